@@ -52,13 +52,25 @@ def test_curve_stability_margin(tmp_path):
     # d = 0.25 m (in-radius of the wheel triangle), h = 0.5 m
     assert s["static_xi"] == pytest.approx(np.arctan(0.25 / 0.5) * 50 * 9.81, rel=1e-6)
     assert 0.0 < s["min_xi"] < s["static_xi"]
-    assert s["tipover_time_s"] is None
-    # a CoM high enough tips it on the same path
+    assert s["tipover_time_s"] is None and s["event"] is None
+    # h = 0.5 m is below sqrt(3) L / mu_peak = 1.08 m: the traction/load loop cannot lose
+    # stability (tests/test_omni_validity.py); its margin stays near 1
+    assert s["min_loop_margin"] > 0.9
+
+
+def test_tall_curve_ends_in_traction_load_instability_not_tipover(tmp_path):
+    """CoM at 3 m. The summary must say what happens: the traction/load-transfer loop's
+    margin reaches the stop threshold (event), the force-angle margin stays positive (no
+    tip-over from the acceleration alone) and no wheel's load reaches zero. None of these
+    keys is derived from another, so a run that really tipped over or lifted a wheel
+    fails here. The closed-form checks of the event are in tests/test_readme_claims.py."""
     tall = run_case("omni-curve-stability", tmp_path / "tall", {"h_com": "3.0"})
-    assert tall["tipover_time_s"] is not None
-    # the run stops where a wheel's load reaches zero; the margin is ~0 there as well
-    assert tall["liftoff_time_s"] == pytest.approx(tall["tipover_time_s"], abs=0.02)
-    assert tall["min_xi"] < 0.05 * s["static_xi"]
+    assert tall["event"] == "traction_load_instability"
+    assert 4.4 < tall["event_time_s"] < 4.5
+    assert tall["tipover_time_s"] is None and tall["liftoff_time_s"] is None
+    assert tall["min_xi"] > 0.0 and tall["min_load_N"] > 20.0
+    assert tall["min_loop_margin"] == pytest.approx(0.01, abs=1e-6)
+    assert "traction/load-transfer loop unstable" in tall["solver_message"]
 
 
 def test_cli_rejects_unknown_parameter(tmp_path, capsys):

@@ -45,6 +45,21 @@ three wheels follow from the platform not rotating about the in-plane axes::
 with ``(dx_i, dy_i)`` the contact points relative to the CoM in {0}, ``h`` the CoM
 height and ``(g_x, g_y, -g_n)`` gravity in {0}. A negative N_i means that wheel
 lifts off; the traction model then gives it zero force.
+
+Traction-load feedback. With the slips fixed, ``F_t = diag(mu) N`` and ``N``
+depends on the acceleration that ``F_t`` itself produces: ``N = N0 + K' F_t``.
+The consistent forces solve ``(I - K) F_t = diag(mu) N0`` with the loop matrix
+``K = diag(mu) dN/dF`` (``wmr_models.omni_sim.solve_traction_loop``). Its *loop margin*
+``det(I - K)`` is 1 at zero slip. Where it reaches 0 the loop gain is 1: the
+traction the slips demand transfers load onto the wheels that produce it as fast
+as it is used, and no finite set of loads carries it. Beyond that
+(``det(I - K) < 0``) the algebraic solution still exists but is an *unstable*
+equilibrium of any load dynamics (pitch compliance, tyre deflection): with
+``eps N' = N0 - (I - K') N`` one eigenvalue of ``I - K'`` is negative, so a real
+robot pitches until a wheel unloads. This is a different event from a wheel's
+load falling to zero at a stable loop margin. For three omni wheels at distance
+``L`` (120 degrees apart) the margin is ``1 + (h/L)^2/3 (mu1 mu2 + mu1 mu3 + mu2 mu3)``,
+so it can reach 0 only when ``h_com > sqrt(3) L / mu_max``.
 """
 
 from __future__ import annotations

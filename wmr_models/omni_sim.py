@@ -12,6 +12,20 @@ solved exactly at every evaluation: with the slips fixed by the state, F_t is
 linear in N, N affine in the {0} acceleration and the acceleration affine in
 F_t, so one 3x3 linear solve gives the consistent set (wheels that would carry
 a negative load are lifted off and the solve is repeated without them).
+
+The run ends where the planar model stops being valid (``stop_on_liftoff``),
+at the first of two events, reported as ``OmniResult.event``:
+
+* ``"wheel_liftoff"``: a wheel's normal load reaches zero while the loop is
+  well conditioned (loop margin above ``loop_margin_min``);
+* ``"traction_load_instability"``: the loop margin ``det(I - K)`` falls to
+  ``loop_margin_min`` (default 0.01: loads amplified 100-fold by the feedback).
+  At margin 0 the traction the slips demand cannot be carried by any finite
+  loads, and beyond it the consistent loads are an unstable equilibrium: a real
+  robot pitches until a wheel unloads (wmr_models.omni, "Traction-load
+  feedback"). Near margin 0 the loads pass through a pole (they reach 1e12 N
+  within 1e-8 of it), so a load-zero test there would report a spurious
+  lift-off; the lift-off event is therefore only evaluated above the margin.
 """
 
 from __future__ import annotations
@@ -61,8 +75,11 @@ class OmniScenario:
     rtol: float = 1e-8
     atol: float = 1e-9
     stop_on_liftoff: bool = True
+    loop_margin_min: float = 0.01
 
     def __post_init__(self) -> None:
+        if not 0.0 < self.loop_margin_min < 1.0:
+            raise ParameterError("loop_margin_min", self.loop_margin_min, "in (0, 1)")
         if self.controller not in CONTROLLERS:
             raise ParameterError("controller", self.controller, f"one of {CONTROLLERS}")
         require_positive("t_end [s]", self.t_end)
@@ -96,9 +113,12 @@ class OmniResult:
     com: np.ndarray  # (T, 3)
     f_r: np.ndarray  # (T, 3)
     n_r: np.ndarray  # (T, 3)
+    loop_margin: np.ndarray | None = None  # (T,) det(I - K) of the traction/load loop
     success: bool = True
     message: str = ""
-    liftoff_time: float | None = None
+    liftoff_time: float | None = None  # a wheel's load reached zero (event "wheel_liftoff")
+    event: str | None = None  # "wheel_liftoff", "traction_load_instability" or None
+    event_time: float | None = None
 
     @property
     def error(self) -> np.ndarray:
@@ -120,6 +140,26 @@ def traction_loop(
     M_dist: float = 0.0,
 ):
     """Consistent ``(F_t, N, slip, mu, nu_dot, theta_ddot)`` at one instant (module docstring)."""
+    return solve_traction_loop(robot, traction, gravity, psi, nu, omega, tau, F_dist, M_dist)[:6]
+
+
+def solve_traction_loop(
+    robot: OmniRobot,
+    traction: TractionModel,
+    gravity: PlaneGravity,
+    psi: float,
+    nu: np.ndarray,
+    omega: np.ndarray,
+    tau: np.ndarray,
+    F_dist=(0.0, 0.0),
+    M_dist: float = 0.0,
+):
+    """:func:`traction_loop` plus the loop margin ``det(I - K)`` with every wheel on the ground.
+
+    The margin (wmr_models.omni, "Traction-load feedback") is 1 at zero slip; at
+    0 the loop gain is 1 and the loads are undetermined, below 0 the consistent
+    loads are an unstable equilibrium (the robot would pitch until a wheel unloads).
+    """
     geo, m = robot.geometry, robot.inertia
     v_roll = geo.rolling_speeds(nu)
     lam = slip_ratio(omega, v_roll, traction.r, traction.v_eps)
@@ -132,17 +172,19 @@ def traction_loop(
     a0 = body_to_world_acceleration(psi, nu, nu_dot0)[:2]
     G = rot2(psi) @ (geo.r * geo.R.T[:2, :] / m.M_p)
     N0 = normal_loads(rel, m.M_p, robot.h_com, a0, gravity)
+    SG = S @ G
+    margin = float(np.linalg.det(np.eye(3) - mu[:, None] * SG))  # all wheels on the ground
     active = np.ones(3, dtype=bool)
     for _ in range(4):
-        D = np.diag(np.where(active, mu, 0.0))
-        F = np.linalg.solve(np.eye(3) - D @ S @ G, D @ N0)
+        mu_a = np.where(active, mu, 0.0)
+        F = np.linalg.solve(np.eye(3) - mu_a[:, None] * SG, mu_a * N0)
         N = N0 + S @ (G @ F)
         lifted = active & (N < 0.0)
         if not lifted.any():
             break
         active &= ~lifted
     nu_dot, theta_ddot = slip_dynamics(robot, psi, nu, tau, F, gravity.in_plane, F_dist, M_dist)
-    return F, N, lam, mu, nu_dot, theta_ddot
+    return F, N, lam, mu, nu_dot, theta_ddot, margin
 
 
 def _controller_torques(sc: OmniScenario, t: float, pose, vel, integral):
@@ -191,7 +233,7 @@ def outputs(sc: OmniScenario, t: np.ndarray, X: np.ndarray) -> OmniResult:
     res = OmniResult(
         t=t, pose=X[:, 0:3].copy(), vel=z3(), acc=z3(), omega=X[:, 6:9].copy(), v_roll=z3(),
         v_slide=z3(), slip=z3(), F_t=z3(), N=z3(), tau=z3(), ref_pose=z3(),
-        contacts=np.zeros((T, 3, 3)), com=z3(), f_r=z3(), n_r=z3(),
+        contacts=np.zeros((T, 3, 3)), com=z3(), f_r=z3(), n_r=z3(), loop_margin=np.zeros(T),
     )
     geo = sc.robot.geometry
     for k in range(T):
@@ -199,7 +241,7 @@ def outputs(sc: OmniScenario, t: np.ndarray, X: np.ndarray) -> OmniResult:
         psi, nu = x[2], x[3:6]
         vel = body_to_world_velocity(psi, nu)
         tau, ref = _controller_torques(sc, t[k], x[0:3], vel, x[9:12])
-        F, N, lam, _, nu_dot, _ = traction_loop(
+        F, N, lam, _, nu_dot, _, res.loop_margin[k] = solve_traction_loop(
             sc.robot, sc.traction, sc.gravity, psi, nu, x[6:9], tau, sc.F_dist, sc.M_dist
         )
         acc = body_to_world_acceleration(psi, nu, nu_dot)
@@ -216,22 +258,57 @@ def outputs(sc: OmniScenario, t: np.ndarray, X: np.ndarray) -> OmniResult:
     return res
 
 
-def min_normal_load(sc: OmniScenario, t: float, x: np.ndarray) -> float:
-    """Smallest wheel load [N] at state ``x`` (zero crossing = a wheel lifts off)."""
+def load_state(sc: OmniScenario, t: float, x: np.ndarray) -> tuple[float, float]:
+    """``(smallest wheel load [N], loop margin det(I - K))`` at state ``x``."""
     psi, nu = x[2], x[3:6]
     vel = body_to_world_velocity(psi, nu)
     tau, _ = _controller_torques(sc, t, x[0:3], vel, x[9:12])
-    _, N, *_ = traction_loop(sc.robot, sc.traction, sc.gravity, psi, nu, x[6:9], tau,
-                             sc.F_dist, sc.M_dist)
-    return float(np.min(N))
+    _, N, *_, margin = solve_traction_loop(sc.robot, sc.traction, sc.gravity, psi, nu, x[6:9],
+                                           tau, sc.F_dist, sc.M_dist)
+    return float(np.min(N)), margin
+
+
+def min_normal_load(sc: OmniScenario, t: float, x: np.ndarray) -> float:
+    """Smallest wheel load [N] at state ``x`` (zero crossing = a wheel lifts off)."""
+    return load_state(sc, t, x)[0]
+
+
+def _validity_events(sc: OmniScenario) -> list:
+    """Terminal events of :func:`simulate`: wheel lift-off, traction/load-loop instability."""
+    static = sc.robot.inertia.M_p * sc.gravity.normal
+
+    def wheel_liftoff(t: float, x: np.ndarray) -> float:
+        n_min, margin = load_state(sc, t, x)
+        # near the loop's pole the loads are meaningless; the instability event stops first
+        return n_min if margin > 0.5 * sc.loop_margin_min else static
+
+    def traction_load_instability(t: float, x: np.ndarray) -> float:
+        return load_state(sc, t, x)[1] - sc.loop_margin_min
+
+    for ev in (wheel_liftoff, traction_load_instability):
+        ev.terminal = True  # type: ignore[attr-defined]
+        ev.direction = -1  # type: ignore[attr-defined]
+    return [wheel_liftoff, traction_load_instability]
+
+
+EVENT_MESSAGES = {
+    "wheel_liftoff": "wheel lift-off (a normal load reached 0)",
+    "traction_load_instability": (
+        "traction/load-transfer loop unstable (loop margin det(I - K) fell to {m:g}: the "
+        "traction the slips demand cannot be carried without the robot pitching until a "
+        "wheel unloads)"
+    ),
+}
 
 
 def simulate(sc: OmniScenario, x0: np.ndarray | None = None) -> OmniResult:
     """Integrate the closed loop with LSODA; on solver failure the partial result is kept.
 
-    With ``sc.stop_on_liftoff`` the run ends when a wheel's normal load reaches
-    zero (the start of tip-over: the planar model is no longer valid); the
-    result then ends there and ``liftoff_time`` is set.
+    With ``sc.stop_on_liftoff`` the run ends at the first validity event (module
+    docstring): a wheel's normal load reaches zero (``event = "wheel_liftoff"``,
+    ``liftoff_time`` set) or the traction/load loop becomes unstable
+    (``event = "traction_load_instability"``); the result ends there and
+    ``event_time`` is set.
 
     Raises :class:`SimulationError` (with ``partial`` = the :class:`OmniResult`
     up to the failure) if the solver fails or the state turns non-finite.
@@ -240,31 +317,28 @@ def simulate(sc: OmniScenario, x0: np.ndarray | None = None) -> OmniResult:
     n_out = int(round(sc.t_end / sc.dt_out))
     t_eval = np.arange(n_out + 1) * sc.dt_out
     t_eval[-1] = min(t_eval[-1], sc.t_end)
-    events = []
-    if sc.stop_on_liftoff:
-        def liftoff(t: float, x: np.ndarray) -> float:
-            return min_normal_load(sc, t, x)
-
-        liftoff.terminal = True  # type: ignore[attr-defined]
-        liftoff.direction = -1  # type: ignore[attr-defined]
-        events.append(liftoff)
+    events = _validity_events(sc) if sc.stop_on_liftoff else []
     sol = solve_ivp(
         lambda t, x: rhs(sc, t, x), (0.0, sc.t_end), x0, method="LSODA", t_eval=t_eval,
         rtol=sc.rtol, atol=sc.atol, max_step=0.05, events=events or None,
     )
     t_out, X = sol.t, sol.y.T
-    lift_t = None
-    if sol.status == 1 and sol.t_events and len(sol.t_events[0]):
-        lift_t = float(sol.t_events[0][0])
-        t_out = np.append(t_out, lift_t)
-        X = np.vstack([X, sol.y_events[0][0]])
+    event, ev_t = None, None
+    if sol.status == 1 and sol.t_events:
+        fired = [(float(te[0]), k) for k, te in enumerate(sol.t_events) if len(te)]
+        ev_t, k = min(fired)
+        event = events[k].__name__
+        t_out = np.append(t_out, ev_t)
+        X = np.vstack([X, sol.y_events[k][0]])
     finite = np.all(np.isfinite(X), axis=1)
     if not finite.all():
         X = X[: int(np.argmin(finite))]
     res = outputs(sc, t_out[: len(X)], X)
-    res.liftoff_time = lift_t
-    if lift_t is not None:
-        res.message = f"wheel lift-off (a normal load reached 0) at t = {lift_t:.4g} s"
+    res.event, res.event_time = event, ev_t
+    res.liftoff_time = ev_t if event == "wheel_liftoff" else None
+    if event is not None:
+        text = EVENT_MESSAGES[event].format(m=sc.loop_margin_min)
+        res.message = f"{text} at t = {ev_t:.4g} s"
         return res
     if not sol.success or len(X) < len(t_eval):
         res.success = False

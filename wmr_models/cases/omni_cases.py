@@ -16,7 +16,13 @@ the notes. Our choices (also in the README), all settable with ``--set``:
   the lecture's (about 0.5 m and 0.2 m).
 * circle: radius 2 m at 0.75 m/s, one revolution (16.8 s).
 * curved path with stability: figure eight (half-width 2 m, parameter speed
-  1 m/s), CoM height 0.5 m to make the margin move visibly.
+  1 m/s), CoM height 0.5 m to make the margin move visibly. The run stops at
+  the end of the planar model's validity, reported as ``event``:
+  ``wheel_liftoff`` (a load reaches zero) or ``traction_load_instability``
+  (the traction/load-transfer loop gain reaches one, see wmr_models.omni). With
+  the CoM at 3 m the figure eight ends in the latter: the force-angle margin
+  stays positive (the acceleration alone would not tip the robot), but the
+  slips' traction cannot be carried without the robot pitching.
 """
 
 from __future__ import annotations
@@ -307,16 +313,20 @@ def run_curve(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
     plt.close(fig)
     files.append("stability.png")
     kmin = int(np.argmin(xi))
-    # tip-over onset: the margin reaches zero, or a wheel's load does (the run stops there)
-    tip_times = ([float(res.t[tip[0]])] if tip.size else []) + (
-        [res.liftoff_time] if res.liftoff_time is not None else [])
     return {
         "min_xi": float(xi[kmin]),
         "min_xi_time_s": float(res.t[kmin]),
         "critical_axis": int(np.asarray(fa.critical_axis)[kmin]) + 1,
         "static_xi": float(xi[0]),
-        "tipover_time_s": min(tip_times) if tip_times else None,
+        # force-angle tip-over: the margin reaches zero (null when it never does)
+        "tipover_time_s": float(res.t[tip[0]]) if tip.size else None,
+        # end of the planar model's validity (omni_sim module docstring)
+        "event": res.event,
+        "event_time_s": res.event_time,
         "liftoff_time_s": res.liftoff_time,
-        "solver_message": msg,
+        "min_load_N": float(res.N.min()),
+        "min_loop_margin": float(np.min(res.loop_margin)),
+        "max_accel_mps2": float(np.hypot(res.acc[:, 0], res.acc[:, 1]).max()),
+        "solver_message": msg or res.message,
         "plots": files,
     }

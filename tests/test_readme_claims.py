@@ -1,0 +1,187 @@
+"""The figures README.md quotes, each reproduced here within a stated band.
+
+Two tiers:
+
+* fast (``make test-fast``, a few seconds on an idle core): figures that a closed
+  form or a *short run* reproduces. A short run ends where the quoted figure is
+  already reached (the PID line's error peaks at 7.3 s of 20 s) or checks a bound
+  that the full run also meets (residuals and slips only grow with time, so the
+  short run's bound is the README's bound); each test says which.
+* slow (``@pytest.mark.slow``): the whole case, for figures only a full run gives.
+
+A band is the README's rounding plus what the solver tolerances move (stated per
+test); a change in the physics moves the figure out of it. Figures the README marks
+as benchmarks (co-simulation speeds, observed orders) are measured by ``make bench``
+and not asserted. The mu-sweep figures (lecture 1 table, circle row and slip row) are
+asserted by their owner's tests next to the sweep (its start is being reworked).
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from wmr_models.cases.cli import run_case
+from wmr_models.cases.omni_cases import CURVE_DEFAULTS, LINE_DEFAULTS, _scenario
+from wmr_models.omni_sim import simulate
+from wmr_models.stability import force_angle_measure_series
+from wmr_models.trajectory import Shape, Trajectory
+
+G = 9.81
+M = 50.0
+L = 0.5
+
+
+def _line(controller: str, t_end: float):
+    p = dict(LINE_DEFAULTS)
+    traj = Trajectory(shape=Shape.LINE, speed=p["speed"], heading=math.radians(p["heading_deg"]))
+    return simulate(_scenario(p, traj, controller, t_end))
+
+
+def _figure_eight(h_com: float, t_end: float):
+    p = dict(CURVE_DEFAULTS, h_com=h_com)
+    traj = Trajectory(shape=Shape.FIGURE_EIGHT, speed=p["speed"], radius=p["radius"])
+    res = simulate(_scenario(p, traj, p["controller"], t_end))
+    xi = np.asarray(force_angle_measure_series(res.contacts, res.com, res.f_r, res.n_r).xi)
+    return res, xi
+
+
+# ----------------------------------------------------------------- fast tier: lecture 1
+
+
+def test_line_pid_errors_0_49_and_0_20_m() -> None:
+    """README: PID max x / y error 0.49 m / 0.20 m. Short run: 8 s of 20 s, the error
+    peaks at 7.27 s (the robot then catches up). Band +-0.01 m: the figure is rounded
+    to 0.01 m; the solver (rtol 1e-8) moves it by < 1e-6 m."""
+    e = np.abs(_line("pid", 8.0).error)
+    assert e[:, 0].max() == pytest.approx(0.49, abs=0.01)
+    assert e[:, 1].max() == pytest.approx(0.20, abs=0.01)
+
+
+def test_line_computed_torque_below_a_tenth_of_pid() -> None:
+    """README: computed torque max x error < 0.1 of the PID's (0.49 m). Short run: 2 s;
+    the computed-torque error peaks at 0.28 s and then decays."""
+    e = np.abs(_line("computed_torque", 2.0).error)
+    assert e[:, 0].max() < 0.1 * 0.49
+
+
+def test_figure_eight_static_margin_227_N() -> None:
+    """README: xi = 227 N at rest with the CoM at 0.5 m. Closed form: the smallest angle
+    between the weight and a tip-over axis normal is atan(d/h), d = L/2 = 0.25 m (the
+    in-radius of the wheel triangle), so xi = atan(0.25/0.5) M g = 227.4 N."""
+    res, xi = _figure_eight(0.5, 0.02)
+    assert xi[0] == pytest.approx(math.atan(0.25 / 0.5) * M * G, rel=1e-9)
+    assert round(xi[0]) == 227
+
+
+def test_tall_figure_eight_ends_in_traction_load_instability() -> None:
+    """README: with the CoM at 3 m the figure eight ends at 4.46 s because the
+    traction/load-transfer loop loses stability; the force-angle margin stays > 0
+    (min 8 N: the acceleration alone would not tip the robot), no wheel's load reaches 0.
+
+    Independent checks of the event: (1) the closed-form loop margin
+    1 + (h/L)^2/3 (mu1 mu2 + mu1 mu3 + mu2 mu3) from the final slips' adhesion equals the
+    stop threshold 0.01 (to the event's root tolerance); (2) the static tip-over
+    condition for the run's own accelerations, h (-a . n_i) < g d (d = L/2, n_i the
+    outward normal of edge i), is never met, and xi equals its closed form for a pure
+    inertial load at every sample. Band on the time:
+    +-0.01 s (LSODA at rtol 1e-8 moves it by < 1e-4 s; the README rounds to 0.01 s).
+    """
+    h = 3.0
+    res, xi = _figure_eight(h, 5.0)
+    assert res.event == "traction_load_instability"
+    assert res.event_time == pytest.approx(4.46, abs=0.01)
+    assert res.liftoff_time is None and res.N.min() > 20.0
+    assert 4.0 < xi.min() < 12.0
+    mu = np.asarray(_scenario(dict(CURVE_DEFAULTS), Trajectory(), "pid", 1.0)
+                    .traction.curve.mu(res.slip[-1]))
+    m1, m2, m3 = mu
+    assert 1 + (h / L) ** 2 / 3 * (m1 * m2 + m1 * m3 + m2 * m3) == pytest.approx(0.01, abs=1e-6)
+    # closed-form force-angle margin of a pure inertial load on flat ground: the angle
+    # between f_r = M (0, 0, -g) - M a and edge i's normal (d n_i, -h) in the plane
+    # normal to the edge is atan(d/h) - atan2(-a . n_i, g); tipping needs h (-a . n_i) >= g d
+    xi_cf, ratio = np.empty(len(res.t)), np.empty(len(res.t))
+    for k in range(len(res.t)):
+        c, a = res.contacts[k, :, :2], res.acc[k, :2]
+        th, r = [], []
+        for i in range(3):
+            edge = c[(i + 1) % 3] - c[i]
+            n = np.array([edge[1], -edge[0]]) / np.linalg.norm(edge)
+            d = n @ (c[i] - res.pose[k, :2])
+            n, d = (n, d) if d > 0 else (-n, -d)  # outward normal, distance to the edge
+            th.append(math.atan2(d, h) - math.atan2(-a @ n, G))
+            r.append(h * (-a @ n) / (G * d))
+        xi_cf[k] = min(th) * M * math.hypot(G, *a)
+        ratio[k] = max(r)
+    np.testing.assert_allclose(xi, xi_cf, rtol=1e-9, atol=1e-9)
+    assert ratio.max() < 1.0  # the acceleration never meets the static tip-over condition
+
+
+# ----------------------------------------------------------------- fast tier: lectures 2-3
+
+
+def test_torus_kinematics_slip_below_1e_11(tmp_path: Path) -> None:
+    """README: max slip speed 2.7e-12 m/s (full 3 s run). Short run 0.5 s: the slip is a
+    rounding residual of the rolling constraint, bounded by 1e-11 over any interval."""
+    s = run_case("torus-single-kinematics", tmp_path, {"t_end": "0.5", "n_out": "51"})
+    assert s["max_slip_speed_mps"] < 1e-11
+
+
+def test_wmr3_direct_kinematics_residual_and_slip(tmp_path: Path) -> None:
+    """README: holonomic residual 6.7e-10 m, slip 1.3e-12 m/s (12 s). Short run 3 s:
+    the residual drifts with time, so the short run is below the full figure's band
+    (1e-9 m); slip is a rounding residual (< 1e-11 m/s)."""
+    s = run_case("wmr3-direct-kinematics", tmp_path, {"t_end": "3.0", "n_out": "61"})
+    assert s["max_holonomic_residual_m"] < 1e-9
+    assert s["max_slip_speed_mps"] < 1e-11
+
+
+# ----------------------------------------------------------------- slow tier: whole cases
+
+
+@pytest.mark.slow
+def test_figure_eight_min_margin_158_N() -> None:
+    """README: min xi 158 N, no tip-over (CoM 0.5 m, whole figure eight). Band +-1 N:
+    rounding to 1 N; the solver moves it by < 1e-3 N."""
+    res, xi = _figure_eight(0.5, 4 * math.pi)
+    assert res.event is None
+    assert xi.min() == pytest.approx(158.0, abs=1.0)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    "case, key, lo, hi",
+    [
+        # README lectures 2-3 table; bands are the quoted digit's rounding, or a factor
+        # 3 for rounding residuals (1e-12..1e-9) that the solver tolerance sets
+        ("torus-single-dynamics", "max_slip_speed_mps", 0.0, 4e-11),
+        ("torus-single-dynamics", "energy_drift_rel", 0.0, 5e-10),
+        ("wmr3-direct-kinematics", "max_holonomic_residual_m", 0.0, 2e-9),
+        ("wmr3-inverse-kinematics", "max_roundtrip_rate_error", 1.35e-4, 1.45e-4),
+        ("wmr3-dynamics", "max_holonomic_residual_m", 0.0, 5e-9),
+        ("wmr3-dynamics", "max_slip_speed_mps", 0.0, 2e-11),
+        ("wmr3-stability-plane", "xi_start_N", 100.5, 101.5),
+        ("wmr3-stability-plane", "min_xi", 78.5, 79.5),
+        ("wmr3-stability-incline", "min_xi", 48.5, 49.5),
+        ("wmr3-stability-incline", "no_slip_invalid_from_s", 3.845, 3.855),
+        ("wmr3-stability-obstacle", "min_xi", 69.5, 70.5),
+        ("wmr3-stability-uneven", "no_slip_invalid_from_s", 2.115, 2.125),
+        ("wmr3-stability-uneven", "tipover_time_s", 2.275, 2.285),
+    ],
+)
+def test_lectures_2_3_figures(tmp_path: Path, case: str, key: str, lo: float, hi: float) -> None:
+    s = _case_summary(case, tmp_path)
+    assert lo <= s[key] <= hi, f"{case} {key} = {s[key]!r}, README band [{lo}, {hi}]"
+
+
+_SUMMARIES: dict[str, dict] = {}
+
+
+def _case_summary(case: str, tmp_path: Path) -> dict:
+    """Each whole case runs once per session (several figures come from one run)."""
+    if case not in _SUMMARIES:
+        _SUMMARIES[case] = run_case(case, tmp_path)
+    return _SUMMARIES[case]
