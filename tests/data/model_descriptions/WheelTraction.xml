@@ -1,0 +1,101 @@
+<fmiModelDescription author="wmr-fmi" description="Longitudinal wheel traction F_t = mu(slip) * N (one wheel)" fmiVersion="2.0" modelName="WheelTraction" variableNamingConvention="structured">
+  <CoSimulation canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canNotUseMemoryManagementFunctions="true" canSerializeFMUstate="true" modelIdentifier="WheelTraction" needsExecutionTool="true" />
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit />
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2" />
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1" />
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1" />
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit rad="1" s="-1" />
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category description="Log messages with fmi2Warning status." name="logStatusWarning" />
+    <Category description="Log messages with fmi2Discard status." name="logStatusDiscard" />
+    <Category description="Log messages with fmi2Error status." name="logStatusError" />
+    <Category description="Log messages with fmi2Fatal status." name="logStatusFatal" />
+    <Category description="Log all messages." name="logAll" />
+  </LogCategories>
+  <ModelVariables>
+    <ScalarVariable causality="parameter" description="wheel radius (&gt; 0)" name="r" valueReference="0" variability="fixed">
+      <Real max="10.0" min="0.0" start="0.1" unit="m" />
+    </ScalarVariable>
+    <ScalarVariable causality="parameter" description="adhesion model: 0 peaked (lecture), 1 Burckhardt, 2 Pacejka, 3 Dugoff" name="model" valueReference="1" variability="fixed">
+      <Integer max="3" min="0" start="0" />
+    </ScalarVariable>
+    <ScalarVariable causality="parameter" description="peak adhesion (models 0, 2, 3; &gt; 0)" name="mu_peak" valueReference="2" variability="fixed">
+      <Real max="2.0" min="0.0" start="0.8" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="parameter" description="slip at the peak (model 0; in (0, 1))" name="slip_peak" valueReference="3" variability="fixed">
+      <Real max="1.0" min="0.0" start="0.1" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="parameter" description="mu(1)/mu_peak (model 0; in (0, 1])" name="slide_ratio" valueReference="4" variability="fixed">
+      <Real max="1.0" min="0.0" start="0.7" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="parameter" description="Burckhardt c1 (model 1; &gt; 0)" name="c1" valueReference="5" variability="fixed">
+      <Real max="10.0" min="0.0" start="1.2801" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="parameter" description="Burckhardt c2 (model 1; &gt; 0)" name="c2" valueReference="6" variability="fixed">
+      <Real max="1000.0" min="0.0" start="23.99" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="parameter" description="Burckhardt c3 (model 1)" name="c3" valueReference="7" variability="fixed">
+      <Real max="10.0" min="0.0" start="0.52" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="parameter" description="Pacejka stiffness factor (model 2; &gt; 0)" name="B" valueReference="8" variability="fixed">
+      <Real max="1000.0" min="0.0" start="10" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="parameter" description="Pacejka shape factor (model 2; in (0, 2])" name="C" valueReference="9" variability="fixed">
+      <Real max="2.0" min="0.0" start="1.9" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="parameter" description="Pacejka curvature factor (model 2; &lt;= 1)" name="E" valueReference="10" variability="fixed">
+      <Real max="1.0" min="-100.0" start="0.97" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="parameter" description="Dugoff stiffness per unit load (model 3; &gt; 0)" name="c_stiff" valueReference="11" variability="fixed">
+      <Real max="1000.0" min="0.0" start="10" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="parameter" description="Dugoff friction decay with slip (model 3; in [0, 1))" name="decay" valueReference="12" variability="fixed">
+      <Real max="1.0" min="0.0" start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="parameter" description="slip regularisation speed (&gt; 0): denominator max(|r omega|, |v|, v_eps)" name="v_eps" valueReference="13" variability="fixed">
+      <Real max="100.0" min="0.0" start="0.1" unit="m/s" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel spin rate" name="omega" valueReference="14" variability="continuous">
+      <Real start="0" unit="rad/s" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel-centre velocity along the rolling direction" name="v_roll" valueReference="15" variability="continuous">
+      <Real start="0" unit="m/s" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="normal load (negative: lifted off, no force)" name="N" valueReference="16" variability="continuous">
+      <Real start="0" unit="N" />
+    </ScalarVariable>
+    <ScalarVariable causality="output" description="tractive force along the rolling direction" name="F_t" valueReference="17" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable causality="output" description="slip ratio lambda in [-1, 1]" name="slip" valueReference="18" variability="continuous">
+      <Real unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="output" description="adhesion coefficient used" name="mu" valueReference="19" variability="continuous">
+      <Real unit="1" />
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown dependencies="15 16 17" index="18" />
+      <Unknown dependencies="15 16" index="19" />
+      <Unknown dependencies="15 16" index="20" />
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17" index="18" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16" index="19" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16" index="20" />
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
