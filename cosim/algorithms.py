@@ -71,7 +71,8 @@ from typing import Any, ClassVar
 import numpy as np
 
 from .errors import CosimError, CosimWarning, ScenarioError, StepSizeError
-from .master import Coupling, Slave, _tarjan
+from .host import Slave
+from .master import Coupling
 
 
 class Algorithm(ABC):
@@ -166,20 +167,13 @@ class Jacobi(FixedStep):
 
 
 def gauss_seidel_order(cs: Coupling, order: list[str] | None = None) -> list[Slave]:
-    """Instances in Gauss-Seidel order (see module docstring)."""
+    """Instances in Gauss-Seidel order (:mod:`cosim.plan`), or in ``order`` (checked)."""
     names = list(cs.slaves)
     if order is not None:
         if sorted(order) != sorted(names):
             raise ScenarioError(f"gauss-seidel order {order} must list every instance {names}")
         return [cs.slaves[n] for n in order]
-    pos = {n: i for i, n in enumerate(names)}
-    succ: dict[int, list[int]] = {}
-    for c in cs.resolved.connections:
-        a, b = pos[c.connection.src_instance], pos[c.connection.dst_instance]
-        if a != b:
-            succ.setdefault(a, []).append(b)
-    comps = _tarjan(range(len(names)), succ)[::-1]
-    return [cs.slaves[names[i]] for comp in comps for i in sorted(comp)]
+    return [cs.slaves[n] for n in cs.plan.gauss_seidel]
 
 
 class GaussSeidel(FixedStep):
@@ -242,10 +236,7 @@ class Adaptive(Algorithm):
         self.m_max = 2**levels * int(o["max_factor"])
         self.order = list(cs.slaves.values()) if o["base"] == "jacobi" \
             else gauss_seidel_order(cs)
-        idx = [k for k in cs.check_idx
-               if cs.signal_vars[k][1].type == "Real"
-               and cs.signal_vars[k][1].variability == "continuous"]
-        self.err_idx = np.array(idx, dtype=np.intp)
+        self.err_idx = cs.plan.continuous_outputs
         self.stats.update(accepted=0, rejected=0, min_step_forced=0, h_min=math.inf, h_max=0.0)
         return self.tick
 

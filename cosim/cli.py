@@ -23,7 +23,7 @@ from pathlib import Path
 
 from .algorithms import METHODS
 from .errors import CosimError, CosimWarning, SystemValidationError
-from .master import Coupling
+from .plan import make_plan
 from .scenario import (
     Scenario,
     apply_overrides,
@@ -112,8 +112,6 @@ def cmd_validate(args: argparse.Namespace) -> int:
 
 
 def cmd_info(args: argparse.Namespace) -> int:
-    from .algorithms import gauss_seidel_order
-
     _, system = _system(args)
     resolved = system.validate(warn=False)
     exp = system.experiment
@@ -128,14 +126,10 @@ def cmd_info(args: argparse.Namespace) -> int:
             "connections": [f"{c.connection} (x{c.factor:g} {c.offset:+g})"
                             for c in resolved.connections],
             "unconnected_inputs": dict(resolved.unconnected_inputs)}
-    cs = Coupling(resolved, start_time=exp.start_time, stop_time=exp.stop_time)
-    try:
-        info["algebraic_loops"] = [{"members": lp.members, "torn_inputs": lp.names}
-                                   for lp in cs.loops]
-        info["gauss_seidel_order"] = [s.name for s in gauss_seidel_order(cs)]
-        info["feedthrough_outputs"] = [cs.signal_names[k] for k in cs.feedthrough_outputs]
-    finally:
-        cs.close()
+    plan = make_plan(resolved)  # reads model descriptions only: no FMU is instantiated
+    info["algebraic_loops"] = plan.describe_loops()
+    info["gauss_seidel_order"] = plan.gauss_seidel
+    info["feedthrough_outputs"] = [plan.names[k] for k in plan.feedthrough_outputs]
     print(json.dumps(info, indent=2, default=str))
     return 0
 

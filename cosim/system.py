@@ -37,10 +37,7 @@ from typing import Any
 from fmpy import read_model_description
 
 from .errors import CosimError, CosimWarning, Problem, SystemValidationError
-
-Value = float | int | bool | str
-
-_INT_TYPES = ("Integer", "Enumeration")
+from .values import INT_TYPES, Value, parse_start, value_fits
 
 
 @dataclass(frozen=True)
@@ -91,22 +88,6 @@ class FMUInfo:
         return [n for n, v in self.variables.items() if v.causality == "output"]
 
 
-def _parse_start(var: Any) -> Value | None:
-    s = var.start
-    if s is None:
-        return None
-    try:
-        if var.type == "Real":
-            return float(s)
-        if var.type in _INT_TYPES:
-            return int(s)
-        if var.type == "Boolean":
-            return s in (True, "true", "1", 1)
-    except (TypeError, ValueError):
-        return None
-    return s
-
-
 @lru_cache(maxsize=256)
 def _load_info(path: str, mtime: float) -> FMUInfo:
     md = read_model_description(path, validate=False)
@@ -121,7 +102,7 @@ def _load_info(path: str, mtime: float) -> FMUInfo:
             unit = getattr(v.declaredType, "unit", None)
         variables[v.name] = VariableInfo(
             v.name, int(v.valueReference), v.type, v.causality, v.variability, unit or None,
-            _parse_start(v),
+            parse_start(v.type, v.start),
         )
     units = {}
     for u in md.unitDefinitions:
@@ -345,7 +326,7 @@ class System:
                     problems.append(Problem(
                         "parameter", f"{inst.name}.{pname}",
                         f"cannot set a value on a {v.causality} {v.variability} variable"))
-                elif not _value_fits(v.type, value):
+                elif not value_fits(v.type, value):
                     problems.append(Problem("parameter", f"{inst.name}.{pname}",
                                             f"value {value!r} does not fit type {v.type}"))
         resolved: list[ResolvedConnection] = []
@@ -385,7 +366,7 @@ class System:
             src, dst = ends
             if src is None or dst is None:
                 continue
-            same = src.type == dst.type or (src.type in _INT_TYPES and dst.type in _INT_TYPES)
+            same = src.type == dst.type or (src.type in INT_TYPES and dst.type in INT_TYPES)
             if not same:
                 problems.append(Problem("type", where, f"{src.type} cannot drive {dst.type}"))
                 continue
@@ -422,39 +403,3 @@ class System:
                 warnings.warn(f"input {key} is not connected; it keeps the value {start!r}",
                               CosimWarning, stacklevel=2)
         return ResolvedSystem(self, infos, tuple(resolved), unconnected)
-
-
-def _value_fits(type_: str, value: Value) -> bool:
-    if type_ == "Real":
-        return isinstance(value, int | float) and not isinstance(value, bool) or \
-            _is_number_text(value)
-    if type_ in _INT_TYPES:
-        return (isinstance(value, int) and not isinstance(value, bool)) or \
-            (isinstance(value, float) and value.is_integer()) or \
-            (isinstance(value, str) and value.strip().lstrip("+-").isdigit())
-    if type_ == "Boolean":
-        return isinstance(value, bool) or value in (0, 1, "true", "false", "0", "1")
-    return isinstance(value, str)
-
-
-def _is_number_text(value: object) -> bool:
-    if not isinstance(value, str):
-        return False
-    try:
-        float(value)
-    except ValueError:
-        return False
-    return True
-
-
-def coerce_value(type_: str, value: Value) -> Value:
-    """Convert a parameter value (possibly text from a file or CLI) to ``type_``."""
-    if type_ == "Real":
-        return float(value)
-    if type_ in _INT_TYPES:
-        return int(float(value))
-    if type_ == "Boolean":
-        if isinstance(value, str):
-            return value.strip().lower() in ("true", "1")
-        return bool(value)
-    return str(value)

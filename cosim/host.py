@@ -1,0 +1,205 @@
+"""The FMU host: one instantiated FMI 2.0 co-simulation FMU over fmpy's ``FMU2Slave``.
+
+Used by the master (:mod:`cosim.master`), the FMU tests and the reference
+tools (``wmr_fmi_tools.host``). It owns the workarounds every host of
+pythonfmu FMUs needs (``shared/design/PITFALLS.md``):
+
+* **Keep-alive**: the callback structs of every instance stay referenced for
+  the life of the process (:data:`KEEP_ALIVE`). pythonfmu may release its
+  Python slave, and log through these callbacks, after ``fmi2FreeInstance``
+  at a later garbage collection; freeing them earlier crashed the interpreter.
+* **No unloading**: :meth:`Slave.free` calls ``fmi2Terminate`` and
+  ``fmi2FreeInstance`` only, never fmpy's ``freeInstance`` (which also unloads
+  the shared library): unloading a pythonfmu binary while Python still holds
+  objects it created (a traceback of an exception raised in the FMU) corrupts
+  the heap at the next garbage collection.
+* **fmi2Fatal**: after a fatal status FMI 2.0 allows no further call on the
+  instance (not even ``fmi2FreeInstance``; pythonfmu has torn its slave down
+  already): the instance is marked dead and :meth:`Slave.free` skips it.
+"""
+
+from __future__ import annotations
+
+import ctypes
+from collections import deque
+from typing import Any
+
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+    fmi2FMUstate,
+)
+
+from .errors import FMUError
+from .system import FMUInfo, VariableInfo
+from .values import CALL_SUFFIX, INT_TYPES, coerce_value, status_label
+
+#: callback structs (and logger closures) of every instance ever created (module docstring)
+KEEP_ALIVE: list = []
+
+_libc = ctypes.CDLL(None)
+_libc.calloc.restype = ctypes.c_void_p
+_libc.calloc.argtypes = [ctypes.c_size_t, ctypes.c_size_t]
+_libc.free.argtypes = [ctypes.c_void_p]
+
+
+def _calloc(n, size):  # noqa: ANN001, ANN202
+    return _libc.calloc(n, size)
+
+
+def _free(ptr):  # noqa: ANN001, ANN202
+    _libc.free(ptr)
+
+
+class Slave:
+    """One instantiated FMU with its log, raw FMI functions and step multiple.
+
+    ``log`` holds the last ``log_size`` messages (all when ``None``) as
+    ``(status, category, text)``. ``fn`` maps FMI function names to the raw
+    ctypes functions (``slave.fn["fmi2DoStep"](slave.comp, t, h, 1)``) for the
+    master's hot path; ``fmu`` is fmpy's ``FMU2Slave`` for everything else.
+    """
+
+    def __init__(self, name: str, info: FMUInfo, unzipdir: str, step_multiple: int = 1,
+                 logging_on: bool = False, log_size: int | None = 50) -> None:
+        self.name = name
+        self.info = info
+        self.step_multiple = step_multiple
+        self.log: deque[tuple[int, str, str]] = deque(maxlen=log_size)
+        self.fmu = FMU2Slave(guid=info.guid, unzipDirectory=unzipdir,
+                             modelIdentifier=info.model_identifier, instanceName=name)
+        cb = fmi2CallbackFunctions()
+        logger = fmi2CallbackLoggerTYPE(self._logger)
+        cb.logger = logger
+        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(_calloc)
+        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(_free)
+        try:
+            from fmpy.logging import addLoggerProxy
+
+            addLoggerProxy(ctypes.byref(cb))
+        except Exception:  # noqa: BLE001 - optional helper of fmpy
+            pass
+        KEEP_ALIVE.append((cb, logger, self._logger))
+        self.fmu.instantiate(callbacks=cb, loggingOn=logging_on)
+        self.comp = self.fmu.component
+        self.fn = self.fmu._functions
+        #: the raw ``fmi2DoStep(comp, t, h, noSetFMUStatePriorToCurrentPoint)``
+        self.raw_do_step = self.fn["fmi2DoStep"]
+        self.alive = True
+        #: True while a multi-rate step runs past the current macro time: its
+        #: outputs are then held (not read) until the macro time reaches its end
+        self.busy = False
+
+    def _logger(self, env, instance, status, category, message) -> None:  # noqa: ANN001
+        def text(b: Any) -> str:
+            # pythonfmu may pass NULL for the category (e.g. when logging a fatal error)
+            if b is None:
+                return ""
+            return b.decode("utf-8", "replace") if isinstance(b, bytes) else str(b)
+
+        self.log.append((int(status), text(category), text(message)))
+
+    @property
+    def messages(self) -> list[str]:
+        """The log as ``"[status] text"`` lines."""
+        return [f"[{status_label(s)}] {m}" for s, _, m in self.log]
+
+    # ------------------------------------------------------------------ errors
+    def error(self, call: str, message: str, *, variable: str | None = None,
+              time: float | None = None, status: int | None = None) -> FMUError:
+        """An :class:`FMUError` with this instance's log; marks the instance dead on fatal."""
+        if status is not None and status >= 4:
+            self.alive = False
+        return FMUError(self.name, call, message, variable=variable, time=time, status=status,
+                        log=self.messages)
+
+    def check(self, call: str, status: int, time: float | None = None,
+              variable: str | None = None) -> None:
+        """Raise :meth:`error` unless ``status`` is ok or warning."""
+        if status > 1:
+            raise self.error(call, f"returned status {status} ({status_label(status)})",
+                             variable=variable, time=time, status=status)
+
+    # ------------------------------------------------------------------ FMI calls
+    def setup_experiment(self, start_time: float, stop_time: float | None = None,
+                         tolerance: float | None = None) -> None:
+        s = self.fn["fmi2SetupExperiment"](
+            self.comp, 1 if tolerance is not None else 0, float(tolerance or 0.0),
+            float(start_time), 1 if stop_time is not None else 0, float(stop_time or 0.0))
+        self.check("fmi2SetupExperiment", s, start_time)
+
+    def enter_initialization(self, time: float | None = None) -> None:
+        self.check("fmi2EnterInitializationMode",
+                   self.fn["fmi2EnterInitializationMode"](self.comp), time)
+
+    def exit_initialization(self, time: float | None = None) -> None:
+        self.check("fmi2ExitInitializationMode",
+                   self.fn["fmi2ExitInitializationMode"](self.comp), time)
+
+    def set_value(self, var: VariableInfo, value: Any) -> None:
+        """Set one variable (value converted to its type; errors name the variable)."""
+        v = coerce_value(var.type, value)
+        call = f"fmi2Set{CALL_SUFFIX.get(var.type, 'String')}"
+        try:
+            if var.type == "Real":
+                self.fmu.setReal([var.vr], [v])
+            elif var.type in INT_TYPES:
+                self.fmu.setInteger([var.vr], [v])
+            elif var.type == "Boolean":
+                self.fmu.setBoolean([var.vr], [v])
+            else:
+                self.fmu.setString([var.vr], [str(v)])
+        except Exception as e:  # noqa: BLE001 - fmpy raises FMICallException
+            raise self.error(call, f"setting {v!r} failed: {e}", variable=var.name,
+                             status=getattr(e, "status", None)) from e
+
+    def get_value(self, var: VariableInfo) -> Any:
+        """Get one variable (errors name the variable)."""
+        call = f"fmi2Get{CALL_SUFFIX.get(var.type, 'String')}"
+        try:
+            if var.type == "Real":
+                return self.fmu.getReal([var.vr])[0]
+            if var.type in INT_TYPES:
+                return self.fmu.getInteger([var.vr])[0]
+            if var.type == "Boolean":
+                return self.fmu.getBoolean([var.vr])[0]
+            return self.fmu.getString([var.vr])[0]
+        except Exception as e:  # noqa: BLE001 - fmpy raises FMICallException
+            raise self.error(call, f"failed: {e}", variable=var.name,
+                             status=getattr(e, "status", None)) from e
+
+    def do_step(self, t: float, h: float) -> int:
+        """``fmi2DoStep(t, h)``; returns the raw fmi2Status (marks the instance dead on fatal)."""
+        s = self.raw_do_step(self.comp, t, h, 1)
+        if s >= 4:
+            self.alive = False
+        return s
+
+    def get_state(self, time: float | None = None) -> fmi2FMUstate:
+        st = fmi2FMUstate()
+        self.check("fmi2GetFMUstate", self.fn["fmi2GetFMUstate"](self.comp, ctypes.byref(st)),
+                   time)
+        return st
+
+    def set_state(self, state: fmi2FMUstate, time: float | None = None) -> None:
+        self.check("fmi2SetFMUstate", self.fn["fmi2SetFMUstate"](self.comp, state), time)
+
+    def free_state(self, state: fmi2FMUstate) -> None:
+        self.fn["fmi2FreeFMUstate"](self.comp, ctypes.byref(state))
+
+    def free(self) -> None:
+        """``fmi2Terminate`` and ``fmi2FreeInstance`` (library stays loaded; module docstring)."""
+        if not self.alive:
+            return
+        self.alive = False
+        try:
+            self.fmu.terminate()
+        except Exception:  # noqa: BLE001 - best effort after an error
+            pass
+        try:
+            self.fmu.fmi2FreeInstance(self.comp)
+        except Exception:  # noqa: BLE001
+            pass
