@@ -1,4 +1,4 @@
-"""Uneven terrain: elevation data, synthetic terrain and B-spline terrain surfaces.
+r"""Uneven terrain: elevation data, synthetic terrain and B-spline terrain surfaces.
 
 A terrain is a :class:`~wmr_models.surfaces.GraphSurface`
 f(u, v) = (u, v, h(u, v)): the parameters (u_g, v_g) are the ground x, y of
@@ -19,11 +19,32 @@ Modelling choices
 * Outside the data's bounding box the spline is not evaluated:
   :class:`OutOfTerrainError` is raised. Simulations stop with a terminal event
   before the contact point reaches the edge.
-* Elevation files: ``.csv`` or ``.npy`` with three columns x, y, z (m),
-  one point per row (a CSV may have one header line and ``#`` comments);
-  points that fill a rectangular grid are fitted as a grid, others as
-  scattered data. ``.npz`` with arrays ``x`` (nx,), ``y`` (ny,), ``z`` (nx, ny)
-  is a grid (z[i, j] at (x[i], y[j])).
+* Elevation files (read by :func:`load_elevation`, and through it by
+  :func:`load_terrain`, ``wmr-cases --set terrain=FILE`` and the FMUs'
+  ``terrain`` parameter); ``#`` starts a comment line, blank lines are skipped:
+
+  - **grid CSV** (the format to write by hand, from a spreadsheet or a DEM
+    export): the first line is a label cell (anything, e.g. ``y\x``, or
+    empty) followed by the x coordinates (m, strictly increasing); every
+    further line is a y coordinate (m, strictly increasing down the file)
+    followed by the heights z (m) at those x::
+
+        y\x, 0,    1,    2,    3,    4
+        0,   0.00, 0.00, 0.00, 0.00, 0.00
+        1,   0.05, 0.05, 0.05, 0.05, 0.05
+        ...
+
+  - **point CSV** (what :func:`save_elevation` writes): a header ``x,y,z``
+    (optional) and one point x, y, z (m) per line; points that fill a
+    rectangular grid are fitted as a grid, others as scattered data;
+  - ``.npy``: an (N, 3) array of points; ``.npz``: arrays ``x`` (nx,),
+    ``y`` (ny,), ``z`` (nx, ny), a grid (z[i, j] at (x[i], y[j])).
+
+  A degree-k spline needs at least k + 1 grid lines per axis (6 for the
+  default degree 5).
+* Built-in terrains (:data:`BUILTIN_TERRAINS`, :func:`builtin_terrain`): the
+  terrains of the ``wmr3-stability-*`` cases, with shape parameters
+  ``terrain_*`` (:data:`TERRAIN_PARAMETERS`).
 * Synthetic terrain: a seeded sum of random cosine modes with wavelengths in
   [wavelength_min, 3 wavelength_min], scaled to a given peak amplitude, plus an
   optional constant slope. Its curvature is at most about
@@ -35,6 +56,7 @@ from __future__ import annotations
 
 import math
 import warnings
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -42,15 +64,28 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy import interpolate
 
-from wmr_models.errors import ParameterError, WMRError, require_positive
-from wmr_models.surfaces import GraphSurface, HeightPartials
+from wmr_models.elevation import (
+    ElevationData,
+    load_elevation,
+    save_elevation,
+    synthetic_elevation,
+)
+from wmr_models.errors import ParameterError, WMRError
+from wmr_models.surfaces import GraphSurface, HeightPartials, Plane, Surface
 
 __all__ = [
+    "BUILTIN_TERRAINS",
+    "TERRAIN_PARAMETERS",
     "BSplineTerrain",
     "ElevationData",
     "OutOfTerrainError",
     "SinusoidTerrain",
+    "TerrainFileError",
+    "builtin_terrain",
+    "hills_terrain",
+    "lecture_like_terrain",
     "load_elevation",
+    "load_terrain",
     "save_elevation",
     "synthetic_elevation",
 ]
@@ -62,194 +97,13 @@ class OutOfTerrainError(WMRError, ValueError):
     """A terrain was evaluated outside the domain of its elevation data."""
 
 
-def _strictly_increasing(name: str, a: Arr) -> None:
-    d = np.diff(a)
-    if np.any(d <= 0):
-        i = int(np.argmax(d <= 0))
-        raise ParameterError(
-            name,
-            f"... {a[i]!r}, {a[i + 1]!r} ... (index {i})",
-            "strictly increasing",
-            "sort the grid and remove duplicate coordinates",
-        )
+class TerrainFileError(WMRError, ValueError):
+    """An elevation file is missing or malformed; the message names the file and the problem."""
 
-
-@dataclass(frozen=True)
-class ElevationData:
-    """Measured or synthetic elevation samples (m).
-
-    Gridded: ``x`` (nx,), ``y`` (ny,) strictly increasing, ``z`` (nx, ny) with
-    z[i, j] at (x[i], y[j]). Scattered: ``x``, ``y``, ``z`` all shape (N,).
-    """
-
-    x: Arr
-    y: Arr
-    z: Arr
-    gridded: bool
-
-    def __post_init__(self) -> None:
-        x = np.asarray(self.x, dtype=float)
-        y = np.asarray(self.y, dtype=float)
-        z = np.asarray(self.z, dtype=float)
-        for nm, a in (("x", x), ("y", y), ("z", z)):
-            bad = ~np.isfinite(a)
-            if np.any(bad):
-                idx = tuple(int(i) for i in np.argwhere(bad)[0])
-                raise ParameterError(
-                    f"ElevationData.{nm} [m]",
-                    f"{a[idx]!r} at index {idx}",
-                    "finite everywhere",
-                    "fill or drop missing samples (NaN/inf) before fitting",
-                )
-        if self.gridded:
-            if x.ndim != 1 or y.ndim != 1 or z.shape != (x.size, y.size):
-                raise ParameterError(
-                    "ElevationData shapes",
-                    f"x {x.shape}, y {y.shape}, z {z.shape}",
-                    "x (nx,), y (ny,), z (nx, ny)",
-                )
-            if x.size < 2 or y.size < 2:
-                raise ParameterError(
-                    "ElevationData grid size", (x.size, y.size), "at least 2 x 2 (see fit degree)"
-                )
-            _strictly_increasing("ElevationData.x [m]", x)
-            _strictly_increasing("ElevationData.y [m]", y)
-        else:
-            if not (x.ndim == y.ndim == z.ndim == 1 and x.size == y.size == z.size):
-                raise ParameterError(
-                    "ElevationData shapes",
-                    f"x {x.shape}, y {y.shape}, z {z.shape}",
-                    "three 1-D arrays of equal length",
-                )
-            if np.ptp(x) <= 0 or np.ptp(y) <= 0:
-                raise ParameterError("ElevationData extent", (np.ptp(x), np.ptp(y)), "> 0 in x, y")
-        for nm, a in (("x", x), ("y", y), ("z", z)):
-            a = a.copy()
-            a.setflags(write=False)
-            object.__setattr__(self, nm, a)
-
-    @property
-    def bounds(self) -> tuple[float, float, float, float]:
-        """(x_min, x_max, y_min, y_max) of the samples (m)."""
-        return (float(self.x.min()), float(self.x.max()), float(self.y.min()), float(self.y.max()))
-
-    def points(self) -> Arr:
-        """All samples as an (N, 3) array of x, y, z (m)."""
-        if self.gridded:
-            X, Y = np.meshgrid(self.x, self.y, indexing="ij")
-            return np.column_stack((X.ravel(), Y.ravel(), self.z.ravel()))
-        return np.column_stack((self.x, self.y, self.z))
-
-    @classmethod
-    def from_points(cls, pts: ArrayLike) -> ElevationData:
-        """From an (N, 3) array; rows that fill a rectangular grid become gridded data."""
-        P = np.asarray(pts, dtype=float)
-        if P.ndim != 2 or P.shape[1] != 3:
-            raise ParameterError("elevation points", f"shape {P.shape}", "an (N, 3) array x, y, z")
-        if not np.all(np.isfinite(P)):
-            r = int(np.argwhere(~np.isfinite(P))[0, 0])
-            raise ParameterError(
-                "elevation points", f"row {r}: {P[r].tolist()}", "finite x, y, z in every row"
-            )
-        xs, ys = np.unique(P[:, 0]), np.unique(P[:, 1])
-        if xs.size * ys.size == P.shape[0] and xs.size >= 2 and ys.size >= 2:
-            ix = np.searchsorted(xs, P[:, 0])
-            iy = np.searchsorted(ys, P[:, 1])
-            Z = np.full((xs.size, ys.size), np.nan)
-            Z[ix, iy] = P[:, 2]
-            if np.all(np.isfinite(Z)):
-                return cls(xs, ys, Z, gridded=True)
-        return cls(P[:, 0], P[:, 1], P[:, 2], gridded=False)
-
-
-def load_elevation(path: str | Path) -> ElevationData:
-    """Read elevation samples from ``.csv``, ``.npy`` (N x 3 points) or ``.npz`` (grid)."""
-    p = Path(path)
-    suf = p.suffix.lower()
-    if suf == ".npz":
-        with np.load(p) as d:
-            missing = {"x", "y", "z"} - set(d.files)
-            if missing:
-                raise ParameterError(f"{p.name} arrays", sorted(d.files), "to contain x, y, z")
-            return ElevationData(d["x"], d["y"], d["z"], gridded=True)
-    if suf == ".npy":
-        return ElevationData.from_points(np.load(p))
-    if suf in (".csv", ".txt"):
-        with open(p, encoding="utf-8") as fh:
-            lines = [ln.strip() for ln in fh if ln.strip() and not ln.lstrip().startswith("#")]
-        if lines:
-            try:
-                [float(t) for t in lines[0].split(",")]
-            except ValueError:
-                lines = lines[1:]  # header
-        rows = []
-        for k, ln in enumerate(lines):
-            parts = [t.strip() for t in ln.split(",")]
-            if len(parts) != 3:
-                raise ParameterError(f"{p.name} line {k + 1}", ln, "three comma-separated x, y, z")
-            try:
-                rows.append([float(t) if t else math.nan for t in parts])
-            except ValueError as exc:
-                raise ParameterError(f"{p.name} line {k + 1}", ln, "numbers x, y, z") from exc
-        return ElevationData.from_points(np.array(rows, dtype=float).reshape(-1, 3))
-    raise ParameterError("elevation file suffix", suf, "one of .csv, .txt, .npy, .npz")
-
-
-def save_elevation(data: ElevationData, path: str | Path) -> None:
-    """Write elevation samples: ``.npz`` keeps a grid, ``.csv``/``.npy`` write points."""
-    p = Path(path)
-    suf = p.suffix.lower()
-    if suf == ".npz":
-        if not data.gridded:
-            raise ParameterError("save_elevation", "scattered data", "gridded data for .npz")
-        np.savez(p, x=data.x, y=data.y, z=data.z)
-    elif suf == ".npy":
-        np.save(p, data.points())
-    elif suf in (".csv", ".txt"):
-        np.savetxt(p, data.points(), delimiter=",", header="x,y,z", comments="", fmt="%.17g")
-    else:
-        raise ParameterError("elevation file suffix", suf, "one of .csv, .txt, .npy, .npz")
-
-
-def synthetic_elevation(
-    seed: int,
-    extent: tuple[float, float, float, float] = (0.0, 10.0, 0.0, 10.0),
-    shape: tuple[int, int] = (41, 41),
-    amplitude: float = 0.15,
-    wavelength_min: float = 3.0,
-    slope: tuple[float, float] = (0.0, 0.0),
-    n_modes: int = 6,
-) -> ElevationData:
-    """Seeded smooth uneven terrain on a grid (see module docstring).
-
-    extent (m), shape (samples per axis), amplitude: peak |h - slope plane| (m),
-    wavelength_min (m), slope (dz/dx, dz/dy).
-    """
-    x0, x1, y0, y1 = (float(e) for e in extent)
-    if not (x1 > x0 and y1 > y0):
-        raise ParameterError("extent [m]", extent, "x_min < x_max and y_min < y_max")
-    amp = float(amplitude)
-    if not (math.isfinite(amp) and amp >= 0):
-        raise ParameterError("amplitude [m]", amplitude, ">= 0")
-    lam = require_positive("wavelength_min [m]", wavelength_min)
-    nx, ny = int(shape[0]), int(shape[1])
-    rng = np.random.default_rng(seed)
-    x = np.linspace(x0, x1, nx)
-    y = np.linspace(y0, y1, ny)
-    X, Y = np.meshgrid(x, y, indexing="ij")
-    bumps = np.zeros_like(X)
-    for _ in range(int(n_modes)):
-        wl = lam * rng.uniform(1.0, 3.0)
-        ang = rng.uniform(0.0, 2 * math.pi)
-        k = 2 * math.pi / wl
-        bumps += rng.uniform(0.3, 1.0) * np.cos(
-            k * (math.cos(ang) * X + math.sin(ang) * Y) + rng.uniform(0, 2 * math.pi)
-        )
-    peak = float(np.max(np.abs(bumps)))
-    if peak > 0:
-        bumps *= amp / peak
-    Z = bumps + float(slope[0]) * (X - x0) + float(slope[1]) * (Y - y0)
-    return ElevationData(x, y, Z, gridded=True)
+    def __init__(self, path: str | Path, problem: str) -> None:
+        self.path = str(path)
+        self.problem = problem
+        super().__init__(f"terrain file {str(path)!r}: {problem}")
 
 
 @dataclass(frozen=True)
@@ -404,3 +258,149 @@ class SinusoidTerrain(GraphSurface):
             -a * kx * ky * cx * sy,
             -a * ky * ky * sx * cy,
         )
+
+
+@dataclass(frozen=True)
+class TwoPlanesTerrain(GraphSurface):
+    """Level ground for y << y0 meeting a plane rising along +y at ``slope`` (rad).
+
+    h = tan(slope) w softplus((y - y0) / w): the two planes joined by a smooth
+    (C-infinity) transition of width ``blend`` = w (m); curvature at most
+    tan(slope) / (4 w) (1/m). Unbounded domain.
+    """
+
+    slope: float = 0.1
+    y0: float = 2.0
+    blend: float = 0.5
+    bounds: tuple[float, float, float, float] = (-math.inf, math.inf, -math.inf, math.inf)
+
+    def height_partials(self, x: float, y: float) -> HeightPartials:
+        m, w = math.tan(self.slope), self.blend
+        s = (y - self.y0) / w
+        sig = 0.5 * (1.0 + math.tanh(0.5 * s))  # logistic, overflow-free
+        softplus = max(s, 0.0) + math.log1p(math.exp(-abs(s)))
+        return (m * w * softplus, 0.0, m * sig, 0.0, 0.0, m * sig * (1.0 - sig) / w)
+
+
+def lecture_like_terrain(seed: int = 3) -> BSplineTerrain:
+    """Seeded smooth uneven terrain on [0, 8] x [-1, 8] m, base height 1.9 m, degree-5 B-spline."""
+    d = synthetic_elevation(
+        seed, extent=(0.0, 8.0, -1.0, 8.0), shape=(37, 37), amplitude=0.15, wavelength_min=3.0
+    )
+    return BSplineTerrain.fit(ElevationData(d.x, d.y, d.z + 1.9, gridded=True), degree=5)
+
+
+def hills_terrain(hills: Sequence[tuple[float, float, float, float]]) -> BSplineTerrain:
+    """Flat ground with Gaussian hills (x0, y0, height, sigma) (m), degree-5 B-spline on
+    [-2, 4] x [-1, 12] m."""
+    x = np.linspace(-2.0, 4.0, 61)
+    y = np.linspace(-1.0, 12.0, 131)
+    X, Y = np.meshgrid(x, y, indexing="ij")
+    Z = np.zeros_like(X)
+    for x0, y0, h, s in hills:
+        Z += h * np.exp(-((X - x0) ** 2 + (Y - y0) ** 2) / (2 * s * s))
+    return BSplineTerrain.fit(ElevationData(x, y, Z, gridded=True), degree=5)
+
+
+#: shape parameters of each built-in terrain with their defaults (SI: m, rad; seed a number)
+TERRAIN_PARAMETERS: dict[str, dict[str, float]] = {
+    "plane": {},
+    "incline": {"terrain_slope": 0.1},
+    "two-planes": {"terrain_slope": 0.1, "terrain_y0": 2.0, "terrain_blend": 0.5},
+    "bump": {
+        "terrain_bump_x": 0.6,
+        "terrain_bump_y": 1.5,
+        "terrain_bump_height": 0.1,
+        "terrain_bump_sigma": 0.35,
+    },
+    "two-hills": {"terrain_hill1": 0.2, "terrain_hill2": 0.6},
+    "lecture": {"terrain_seed": 3.0},
+}
+#: names accepted by :func:`builtin_terrain` and :func:`load_terrain`
+BUILTIN_TERRAINS: tuple[str, ...] = tuple(TERRAIN_PARAMETERS)
+
+
+def builtin_terrain(name: str, params: Mapping[str, float] | None = None) -> Surface:
+    """The built-in terrain ``name`` (:data:`BUILTIN_TERRAINS`), shape parameters from
+    ``params`` (missing ones take :data:`TERRAIN_PARAMETERS`' defaults, others are ignored).
+
+    ``plane``: z = 0; ``incline``: a plane rising along +y at ``terrain_slope``
+    (the ``wmr3-stability-incline`` case); ``two-planes``: level, then rising
+    (:class:`TwoPlanesTerrain`); ``bump``: one Gaussian hill (the obstacle case);
+    ``two-hills``: two Gaussian hills at x = 0.7 m, y = 3 and 6.5 m (the uneven
+    case); ``lecture``: seeded synthetic terrain (the dynamics and kinematics cases).
+    """
+    if name not in TERRAIN_PARAMETERS:
+        raise ParameterError(
+            "terrain", name, f"a built-in name ({', '.join(BUILTIN_TERRAINS)}) or a file"
+        )
+    p = {**TERRAIN_PARAMETERS[name], **{k: float(v) for k, v in (params or {}).items()}}
+    for k in TERRAIN_PARAMETERS[name]:
+        if not math.isfinite(p[k]):
+            raise ParameterError(k, p[k], "a finite number")
+    if name == "plane":
+        return Plane()
+    if name == "incline":
+        return SinusoidTerrain(amplitude=0.0, slope_y=math.tan(p["terrain_slope"]))
+    if name == "two-planes":
+        if not p["terrain_blend"] > 0:
+            raise ParameterError("terrain_blend [m]", p["terrain_blend"], "> 0")
+        return TwoPlanesTerrain(p["terrain_slope"], p["terrain_y0"], p["terrain_blend"])
+    if name == "bump":
+        if not p["terrain_bump_sigma"] > 0:
+            raise ParameterError("terrain_bump_sigma [m]", p["terrain_bump_sigma"], "> 0")
+        keys = ("terrain_bump_x", "terrain_bump_y", "terrain_bump_height", "terrain_bump_sigma")
+        return hills_terrain([tuple(p[k] for k in keys)])
+    if name == "two-hills":
+        return hills_terrain(
+            [(0.7, 3.0, p["terrain_hill1"], 0.5), (0.7, 6.5, p["terrain_hill2"], 0.6)]
+        )
+    seed = p["terrain_seed"]
+    if seed != int(seed) or seed < 0:
+        raise ParameterError("terrain_seed", seed, "a whole number >= 0")
+    return lecture_like_terrain(int(seed))
+
+
+def _find_file(spec: str, search: Sequence[str | Path]) -> Path:
+    p = Path(spec).expanduser()
+    tried = [p] if p.is_absolute() else [Path(d) / p for d in search] + [p]
+    for c in tried:
+        if c.is_file():
+            return c
+    raise TerrainFileError(
+        spec,
+        f"no such file (looked for {', '.join(repr(str(c)) for c in tried)}); give an existing "
+        f"elevation file or a built-in terrain name ({', '.join(BUILTIN_TERRAINS)})",
+    )
+
+
+def load_terrain(
+    spec: str,
+    params: Mapping[str, float] | None = None,
+    search: Sequence[str | Path] = (),
+    degree: int = 5,
+) -> Surface:
+    """The terrain named by ``spec``: a built-in name or the path of an elevation file.
+
+    Built-in names and their ``terrain_*`` parameters: :func:`builtin_terrain`.
+    A file (formats in the module docstring) is fitted with an interpolating
+    B-spline of ``degree`` (:meth:`BSplineTerrain.fit`); a relative path is
+    looked up in each folder of ``search`` first (an FMU passes its
+    ``resources/``), then relative to the working directory. Every problem
+    with the file (missing, unreadable, wrong columns, non-monotonic grid,
+    NaN, too few points for the degree) raises :class:`TerrainFileError`
+    naming the file and the problem.
+    """
+    spec = str(spec).strip()
+    if spec in TERRAIN_PARAMETERS:
+        return builtin_terrain(spec, params)
+    if not spec:
+        raise ParameterError(
+            "terrain", spec, f"a built-in name ({', '.join(BUILTIN_TERRAINS)}) or a file"
+        )
+    path = _find_file(spec, search)
+    try:
+        data = load_elevation(path)
+        return BSplineTerrain.fit(data, degree=degree)
+    except (ParameterError, OSError, UnicodeDecodeError, ValueError) as exc:
+        raise TerrainFileError(path, str(exc)) from exc

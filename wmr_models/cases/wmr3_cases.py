@@ -14,6 +14,10 @@ hills) and the start poses are ours; the plots say so.
   ``max_roundtrip_state_error_m``: direct minus inverse trajectory).
 * ``wmr3-dynamics``: the robot released from rest on the uneven terrain with
   torques (-1, -1, 0) N m; energy balance and real-time factor.
+* Terrains come from :func:`wmr_models.terrain.load_terrain` (the same function
+  the FMUs use): the stability cases take ``--set terrain=NAME_OR_FILE``
+  (a built-in name or an elevation file, e.g. a hand-written grid CSV); empty
+  (default) means the case's own built-in terrain with its shape parameters.
 * ``wmr3-stability-plane`` (-0.5, -0.75, -0.004 t N m on a plane),
   ``-incline`` (-2.4, -4, -0.08 t on a plane rising along +y, the initial
   heading; 0.1 rad; the robot turns right across the slope),
@@ -53,12 +57,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from wmr_models.cases import register  # noqa: E402
-from wmr_models.surfaces import GraphSurface, Plane, Surface  # noqa: E402
-from wmr_models.terrain import (  # noqa: E402
-    BSplineTerrain,
-    ElevationData,
-    SinusoidTerrain,
-    synthetic_elevation,
+from wmr_models.surfaces import GraphSurface, Surface  # noqa: E402
+from wmr_models.terrain import (  # noqa: E402, F401  (hills_terrain: re-exported, moved there)
+    hills_terrain,
+    lecture_like_terrain,
+    load_terrain,
 )
 from wmr_models.wmr3 import (  # noqa: E402
     ACTUATED,
@@ -74,26 +77,6 @@ from wmr_models.wmr3 import (  # noqa: E402
 from wmr_models.wmr3_dynamics import DynamicsRun, WMR3Inertia, simulate_dynamics  # noqa: E402
 
 _RECON = "reconstruction, not the lecture's data"
-
-
-def lecture_like_terrain(seed: int = 3) -> BSplineTerrain:
-    """Seeded smooth uneven terrain on [0, 8] x [-1, 8] m, base height 1.9 m, degree-5 B-spline."""
-    d = synthetic_elevation(
-        seed, extent=(0.0, 8.0, -1.0, 8.0), shape=(37, 37), amplitude=0.15, wavelength_min=3.0
-    )
-    return BSplineTerrain.fit(ElevationData(d.x, d.y, d.z + 1.9, gridded=True), degree=5)
-
-
-def hills_terrain(hills: list[tuple[float, float, float, float]]) -> BSplineTerrain:
-    """Flat ground with Gaussian hills (x0, y0, height, sigma) (m), degree-5 B-spline on
-    [-2, 4] x [-1, 12] m."""
-    x = np.linspace(-2.0, 4.0, 61)
-    y = np.linspace(-1.0, 12.0, 131)
-    X, Y = np.meshgrid(x, y, indexing="ij")
-    Z = np.zeros_like(X)
-    for x0, y0, h, s in hills:
-        Z += h * np.exp(-((X - x0) ** 2 + (Y - y0) ** 2) / (2 * s * s))
-    return BSplineTerrain.fit(ElevationData(x, y, Z, gridded=True), degree=5)
 
 
 # ----------------------------------------------------------------------------- plots
@@ -376,6 +359,14 @@ def _dyn_plots(out: Path, ground: Surface, run: DynamicsRun, name: str, mu: floa
     )
 
 
+def case_terrain(params: Mapping[str, Any], name: str, shape: Mapping[str, float]) -> Surface:
+    """The case's terrain: ``params["terrain"]`` (a built-in name or an elevation file,
+    :func:`wmr_models.terrain.load_terrain`) when set, else the built-in ``name``
+    with the case's shape parameters ``shape`` (``terrain_*``)."""
+    spec = str(params.get("terrain", "") or name)
+    return load_terrain(spec, shape)
+
+
 def _dyn_case(out: Path, params: Mapping[str, Any], ground: Surface, pose, torques, name: str):
     geom = WMR3Geometry()
     inertia = WMR3Inertia()
@@ -402,13 +393,13 @@ def run_dynamics(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
 @register(
     "wmr3-stability-plane",
     "3-wheeled torus robot: curved path on a plane, force-angle stability (figs 47-48)",
-    defaults={"t_end": 10.0, "n_out": 201, "mu": 1.0},
+    defaults={"t_end": 10.0, "n_out": 201, "mu": 1.0, "terrain": ""},
 )
 def run_plane(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
     return _dyn_case(
         out_dir,
         params,
-        Plane(),
+        case_terrain(params, "plane", {}),
         (0.0, 0.0, math.pi / 2),
         lambda t, X: (-0.5, -0.75, -0.004 * t),
         "curved path on a plane",
@@ -418,11 +409,11 @@ def run_plane(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
 @register(
     "wmr3-stability-incline",
     "3-wheeled torus robot on an inclined plane, force-angle stability (figs 49-50)",
-    defaults={"t_end": 4.0, "n_out": 161, "mu": 1.0, "slope_rad": 0.1},
+    defaults={"t_end": 4.0, "n_out": 161, "mu": 1.0, "slope_rad": 0.1, "terrain": ""},
 )
 def run_incline(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
     # uphill along +y (the initial heading); the robot turns across the slope
-    ground = SinusoidTerrain(amplitude=0.0, slope_y=math.tan(float(params["slope_rad"])))
+    ground = case_terrain(params, "incline", {"terrain_slope": float(params["slope_rad"])})
     s = _dyn_case(
         out_dir,
         params,
@@ -438,10 +429,10 @@ def run_incline(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
 @register(
     "wmr3-stability-obstacle",
     "3-wheeled torus robot climbing a bump on a straight path (figs 51-52)",
-    defaults={"t_end": 2.0, "n_out": 101, "mu": 1.0, "bump_height": 0.1},
+    defaults={"t_end": 2.0, "n_out": 101, "mu": 1.0, "bump_height": 0.1, "terrain": ""},
 )
 def run_obstacle(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
-    ter = hills_terrain([(0.6, 1.5, float(params["bump_height"]), 0.35)])
+    ter = case_terrain(params, "bump", {"terrain_bump_height": float(params["bump_height"])})
     return _dyn_case(
         out_dir,
         params,
@@ -455,12 +446,18 @@ def run_obstacle(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
 @register(
     "wmr3-stability-uneven",
     "3-wheeled torus robot over two hills: tip-over (figs 53-54)",
-    defaults={"t_end": 2.5, "n_out": 126, "mu": 1.0, "hill1": 0.2, "hill2": 0.6},
+    defaults={
+        "t_end": 2.5,
+        "n_out": 126,
+        "mu": 1.0,
+        "hill1": 0.2,
+        "hill2": 0.6,
+        "terrain": "",
+    },
 )
 def run_uneven(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
-    ter = hills_terrain(
-        [(0.7, 3.0, float(params["hill1"]), 0.5), (0.7, 6.5, float(params["hill2"]), 0.6)]
-    )
+    shape = {"terrain_hill1": float(params["hill1"]), "terrain_hill2": float(params["hill2"])}
+    ter = case_terrain(params, "two-hills", shape)
     return _dyn_case(
         out_dir, params, ter, (1.0 / 3.0, 0.0, math.pi / 2), (-4.0, -4.0, 0.0), "uneven terrain"
     )
