@@ -74,18 +74,54 @@ def test_oscillator_closed_forms(alg, A):
         z = M @ z
 
 
-def test_gauss_seidel_order_follows_dependencies():
+def _chain(w: float = 5.0) -> System:
+    """src -> g -> i declared in reverse order: i.y' = 3 sin(w t) (units overridden)."""
     f = fmus()
     s = System("chain")
-    # declared in reverse order; data flows src -> g -> i
     s.add_instance("i", f["CosimIntegrator"])
     s.add_instance("g", f["CosimGain"], {"k": 3.0})
-    s.add_instance("src", f["CosimSource"], {"c": 3.6})
+    s.add_instance("src", f["CosimSource"], {"c": 0.0, "A": 1.0, "w": w})
     s.connect("src.y", "g.u", factor=1.0)
     s.connect("g.y", "i.u", factor=1.0)
-    r = simulate(s, stop_time=0.1, step_size=0.1, algorithm="gauss-seidel", keep_in_memory=True)
+    return s
+
+
+def _chain_closed_forms(h: float, n: int, w: float = 5.0):
+    """i.y_n under Gauss-Seidel (i sees the source's new value: 3 h sum_{k=1..n} sin(w t_k))
+    and under Jacobi (held value: 3 h sum_{k=0..n-1} sin(w t_k))."""
+    src = np.sin(w * h * np.arange(n + 1))
+    gs = np.concatenate([[0.0], 3 * h * np.cumsum(src[1:])])
+    jac = np.concatenate([[0.0], 3 * h * np.cumsum(src[:-1])])
+    return gs, jac
+
+
+def test_gauss_seidel_order_follows_dependencies():
+    """A time-varying source tells the schemes apart: Gauss-Seidel in the dependency
+    order feeds each step the upstream's new output (plant: drop the input refresh
+    before each step, or step in declaration order -> the Jacobi sum, off by 3 h sin)."""
+    h, n = 0.1, 10
+    gs, jac = _chain_closed_forms(h, n)
+    assert np.max(np.abs(gs - jac)) > 0.1  # the test can tell them apart
+    r = simulate(_chain(), stop_time=n * h, step_size=h, algorithm="gauss-seidel",
+                 keep_in_memory=True)
     assert r.summary["algorithm_stats"]["order"] == ["src", "g", "i"]
-    assert r.data["i.y"][-1] == pytest.approx(3.6 * 3.0 * 0.1, rel=1e-12)
+    np.testing.assert_allclose(r.data["i.y"], gs, rtol=1e-12, atol=1e-14)
+    d = run(_chain(), stop_time=n * h, step_size=h, algorithm="jacobi")
+    np.testing.assert_allclose(d["i.y"], jac, rtol=1e-12, atol=1e-14)
+
+
+def test_gauss_seidel_user_order_is_used_and_checked():
+    """order=[...] overrides the topological order: integrator first means it steps with
+    the values of the last exchange, i.e. the Jacobi sum."""
+    h, n = 0.1, 10
+    _, jac = _chain_closed_forms(h, n)
+    r = simulate(_chain(), stop_time=n * h, step_size=h, algorithm="gauss-seidel",
+                 algorithm_options={"order": ["i", "g", "src"]}, keep_in_memory=True)
+    assert r.summary["algorithm_stats"]["order"] == ["i", "g", "src"]
+    np.testing.assert_allclose(r.data["i.y"], jac, rtol=1e-12, atol=1e-14)
+    with pytest.raises(ScenarioError, match="must list every instance"):
+        simulate(_chain(), stop_time=h, step_size=h, algorithm="gauss-seidel",
+                 algorithm_options={"order": ["i", "g"]})
 
 
 def test_algebraic_loop_fixed_point():
