@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 
 import numpy as np
 import pytest
@@ -36,16 +37,60 @@ def test_run_ssp_with_set_and_options(decay_ssp, tmp_path, capsys):
     assert s["status"] == "ok" and s["algorithm"] == "gauss-seidel"
 
 
-def test_swap_replaces_fmu(decay_ssp, tmp_path):
-    import shutil
+def _half_gain_copy(src, dest):
+    """A CosimGain FMU with the same interface whose code computes y = k u / 2 + b.
 
-    other = tmp_path / "OtherIntegrator.fmu"
-    shutil.copy(fmus()["CosimIntegrator"], other)
+    The script is renamed (PITFALL 5: pythonfmu keys the Python module by file name,
+    so a copy under the old name would run the already imported original)."""
+    import zipfile
+
+    with zipfile.ZipFile(src) as zin, zipfile.ZipFile(dest, "w") as zout:
+        for name in zin.namelist():
+            data = zin.read(name)
+            if name == "resources/slavemodule.txt":
+                data = b"cosim_fx_gain_half"
+            elif name == "resources/cosim_fx_gain.py":
+                name = "resources/cosim_fx_gain_half.py"
+                data = data.replace(b"getter=lambda: self.k * self.u + self.b",
+                                    b"getter=lambda: 0.5 * self.k * self.u + self.b")
+                assert b"0.5 * self.k" in data
+            zout.writestr(name, data)
+    return dest
+
+
+def test_swap_replaces_fmu(decay_ssp, tmp_path):
+    """--swap G=<half gain>: the run uses the swapped FMU's behaviour, y' = -(a/2) y, so
+    Jacobi gives (1 - a h / 2)^n exactly instead of (1 - a h)^n (plant: a swap that only
+    records the new path, or swaps another instance, leaves (1 - a h)^n)."""
+    other = _half_gain_copy(fmus()["CosimGain"], tmp_path / "HalfGain.fmu")
     out = tmp_path / "swap"
-    assert main(["run", str(decay_ssp), "--out", str(out), "--swap", f"I={other}",
+    assert main(["run", str(decay_ssp), "--out", str(out), "--swap", f"G={other}",
                  "--no-progress"]) == 0
     s = json.loads((out / "summary.json").read_text())
-    assert s["instances"]["I"] == str(other)
+    assert s["instances"]["G"] == str(other)
+    n = np.arange(101)
+    np.testing.assert_allclose(read_results(out / "results.csv")["I.y"], (1 - 0.01) ** n,
+                               rtol=1e-12)
+    assert main(["run", str(decay_ssp), "--out", str(tmp_path / "plain"), "--no-progress"]) == 0
+    np.testing.assert_allclose(read_results(tmp_path / "plain" / "results.csv")["I.y"],
+                               (1 - 0.02) ** n, rtol=1e-12)
+
+
+@pytest.mark.parametrize("swap, match", [
+    ("X={fmu}", r"no instance named 'X' \(have \['G', 'I'\]\)"),
+    ("G={missing}", r"--swap G: FMU .*nope\.fmu does not exist"),
+    # a source in place of the gain: both the parameter and the connection are refused
+    ("G={source}", r"G\.k: no such variable in CosimSource(.|\n)*CosimSource has no variable 'u'"),
+    ("G", r"--swap 'G' is not of the form NAME=VALUE"),
+])
+def test_swap_errors_name_the_problem(decay_ssp, tmp_path, capsys, swap, match):
+    arg = swap.format(fmu=fmus()["CosimGain"], missing=tmp_path / "nope.fmu",
+                      source=fmus()["CosimSource"])
+    rc = main(["run", str(decay_ssp), "--out", str(tmp_path / "o"), "--swap", arg,
+               "--no-progress"])
+    assert rc == 2
+    err = capsys.readouterr().err
+    assert re.search(match, err), err
 
 
 def test_validate_and_info(decay_ssp, tmp_path, capsys):
