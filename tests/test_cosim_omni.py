@@ -83,3 +83,51 @@ def test_circle_close_to_monolithic(ssp):
     x = np.interp(d["time"], ref.t, ref.pose[:, 0])
     y = np.interp(d["time"], ref.t, ref.pose[:, 1])
     assert np.max(np.hypot(d["OmniPlatform.x"] - x, d["OmniPlatform.y"] - y)) < 4 * h * 1.0
+
+
+def test_lqr_swap_into_the_robot_system(ssp, tmp_path):
+    """--swap Controller=LQRController.fmu into omni3_flat: the swapped run is the LQR
+    closed loop, not the computed-torque one. Against the monolithic reference with the
+    LQR law (same design defaults; outputs every 1 ms) over 0.1 s:
+
+    * torques at t0 equal to 1e-9 N m (same Riccati gain, same start state; saturated);
+    * torques within 0.1 N m: the zero-order-hold coupling lags one step h = 0.25 ms,
+      at the torques' rate (< 50 N m/s here) 0.0125 N m; measured 0.014 N m. The
+      computed-torque law's torques differ by 0.88 N m, so a swap that kept the old
+      controller fails;
+    * positions within 5 um (measured 0.15 um; the computed-torque run is 50 um off).
+    """
+    from dataclasses import replace
+
+    from cosim import read_ssp, simulate
+    from cosim.scenario import apply_overrides
+    from wmr_models.cases import omni_cases as oc
+    from wmr_models.omni_sim import simulate as mono
+    from wmr_models.trajectory import Shape, Trajectory
+
+    T = 0.1
+    s = read_ssp(ssp)
+    h = s.experiment.step_size
+    apply_overrides(s, {}, {"Controller": FMUS / "LQRController.fmu"})
+    rec = ["OmniPlatform.x", "OmniPlatform.y"] + [f"Controller.tau[{i}]" for i in (1, 2, 3)]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        d = simulate(s, stop_time=T, step_size=h, keep_in_memory=True, record=rec).data
+    p = oc.CIRCLE_DEFAULTS
+    traj = Trajectory(shape=Shape.CIRCLE, speed=p["speed"], radius=p["radius"])
+    ref = mono(replace(oc._scenario(p, traj, "lqr", T), dt_out=1e-3))
+    ct = mono(replace(oc._scenario(p, traj, "computed_torque", T), dt_out=1e-3))
+    tau0 = np.array([d[f"Controller.tau[{i}]"][0] for i in (1, 2, 3)])
+    np.testing.assert_allclose(tau0, ref.tau[0], rtol=0, atol=1e-9)
+    def pos_err(r):
+        x = np.interp(d["time"], r.t, r.pose[:, 0])
+        y = np.interp(d["time"], r.t, r.pose[:, 1])
+        return np.max(np.hypot(d["OmniPlatform.x"] - x, d["OmniPlatform.y"] - y))
+
+    def tau_err(r):
+        return max(np.max(np.abs(d[f"Controller.tau[{i + 1}]"] - np.interp(d["time"], r.t,
+                                                                           r.tau[:, i])))
+                   for i in range(3))
+
+    assert tau_err(ref) < 0.1 and tau_err(ct) > 0.5
+    assert pos_err(ref) < 5e-6 < pos_err(ct)
