@@ -15,7 +15,9 @@ from scipy.integrate import solve_ivp
 from wmr_models import controllers as ctl
 from wmr_models.errors import ParameterError
 from wmr_models.omni import (
+    OmniGeometry,
     OmniRobot,
+    PlatformInertia,
     body_to_world_velocity,
     ideal_rolling_dynamics,
     world_to_body_velocity,
@@ -52,22 +54,58 @@ def _start(traj: Trajectory, e0, ed0) -> np.ndarray:
     return np.concatenate([pose, world_to_body_velocity(pose[2], vel), np.zeros(3)])
 
 
+ASYMMETRIC = OmniRobot(geometry=OmniGeometry(L=(0.4, 0.5, 0.6), a=(0.1, 2.0, 4.3)),
+                       inertia=PlatformInertia(M_p=40.0, I_p=4.0, I_w=(1.0, 2.0, 3.0)))
+
+
+def _newton_plant(robot: OmniRobot, q, qd, tau) -> np.ndarray:
+    """q_ddot of the ideal-rolling robot by Newton-Euler in {0} coordinates q = (x, y, psi),
+    written here from the wheel layout alone (none of the library's [R], [M*], [Q] or
+    body-frame maps). Wheel i pushes the platform with F_i along its rolling direction
+    e_i = (-sin(a_i + psi), cos(a_i + psi)) at lever arm L_i:
+
+        M_p x_ddot = sum F_i e_i,   I_p psi_ddot = sum F_i L_i,   I_i theta_ddot_i = tau_i - r F_i
+
+    and rolls without slip, r theta_dot_i = e_i . x_dot + L_i psi_dot, differentiated:
+    r theta_ddot_i = e_i . x_ddot + psi_dot e_i' . x_dot + L_i psi_ddot. (Substituting the
+    constraint into the Lagrangian instead would be wrong: it is nonholonomic.)"""
+    g, m = robot.geometry, robot.inertia
+    a, L, r, Iw = np.array(g.a), np.array(g.L), g.r, np.array(m.I_w)
+    c, s = np.cos(a + q[2]), np.sin(a + q[2])
+    E = np.column_stack([-s, c])  # rows e_i
+    dE = np.column_stack([-c, -s])  # rows de_i/dpsi
+    # r (tau_i - r F_i) / I_i = e_i . (E^T F / M_p) + psi_dot e_i' . x_dot + L_i (L . F / I_p)
+    A = E @ E.T / m.M_p + np.outer(L, L) / m.I_p + np.diag(r * r / Iw)
+    F = np.linalg.solve(A, r * tau / Iw - qd[2] * (dE @ qd[:2]))
+    return np.concatenate([E.T @ F / m.M_p, [L @ F / m.I_p]])
+
+
+@pytest.mark.parametrize("robot", [ROBOT, ASYMMETRIC], ids=["lecture", "asymmetric"])
 @pytest.mark.parametrize("shape", [Shape.CIRCLE, Shape.FIGURE_EIGHT])
-def test_computed_torque_gives_exact_critically_damped_error(shape) -> None:
+def test_computed_torque_gives_exact_critically_damped_error(shape, robot) -> None:
     """e_ddot + Kv e_dot + Kp e = 0 with Kv = 2 sqrt(Kp): e = (e0 + (ed0 + w e0) t) exp(-w t).
 
-    Tolerance 1e-8 m: the solver runs at rtol 1e-11 over O(1) states; anything
-    model-wrong (a Coriolis sign, a frame mix-up) shows at the 1e-2 level.
+    The plant is the test's own Newton-Euler model in {0} coordinates (_newton_plant), not the
+    library model the controller inverts, so a sign or frame error in the shared model
+    no longer cancels (plant: flip PlatformInertia.Q, i.e. the body-frame Coriolis term in
+    both ideal_rolling_dynamics and the controller -> 8e-5 m off after 0.1 s; the old test,
+    with the library model as plant, passes with it). The asymmetric robot (unequal L_i,
+    I_i, irregular angles) couples translation and rotation, so the velocity terms act.
+    Tolerance 1e-8 m: the solver runs at rtol 1e-11 over O(1) states.
     """
     gains = ctl.Gains()  # the lecture's Kp = 15, Kv = 2 sqrt(15)
     traj = Trajectory(shape=shape, speed=0.8, radius=2.0, psi0=0.3, heading=0.4)
     e0, ed0 = np.array([0.3, -0.2, 0.15]), np.array([0.1, 0.05, -0.4])
     T = np.linspace(0.0, 6.0, 61)
 
-    def law(ref, pose, vel, integ):
-        return ctl.computed_torque(ROBOT, gains, ref.pose, ref.vel, ref.acc, pose, vel)
+    def f(t, x):
+        ref = traj.evaluate(t)
+        tau = ctl.computed_torque(robot, gains, ref.pose, ref.vel, ref.acc, x[0:3], x[3:6])
+        return np.concatenate([x[3:6], _newton_plant(robot, x[0:3], x[3:6], tau)])
 
-    sol = _closed_loop_ideal(traj, law, _start(traj, e0, ed0), 6.0, T)
+    ref0 = traj.evaluate(0.0)
+    x0 = np.concatenate([ref0.pose - e0, ref0.vel - ed0])
+    sol = solve_ivp(f, (0.0, 6.0), x0, t_eval=T, rtol=1e-11, atol=1e-12)
     assert sol.success
     w = math.sqrt(gains.Kp)
     assert gains.Kv == pytest.approx(2 * w)
@@ -76,7 +114,7 @@ def test_computed_torque_gives_exact_critically_damped_error(shape) -> None:
         e = ref.pose - sol.y[0:3, k]
         expect = (e0 + (ed0 + w * e0) * t) * math.exp(-w * t)
         np.testing.assert_allclose(e, expect, rtol=0, atol=1e-8)
-    # the heading does turn (psi_dot up to ~0.4 rad/s), so the body-frame terms act
+    # the heading does turn (psi_dot up to ~0.4 rad/s), so the velocity terms act
     assert np.abs(sol.y[5]).max() > 0.3
 
 
