@@ -62,13 +62,7 @@ def test_jacobi_direct_matches_libcosim(tmp_path):
     assert 1e-3 < np.max(np.abs(d2["I.y"][:m] - y_lc)) < 0.05
 
 
-OMNI_FMUS = ["Trajectory", "ComputedTorqueController", "OmniPlatform", "WheelTraction",
-             "TerrainContact", "StabilityMonitor"]
-
-
-@pytest.mark.skipif(not all((__import__("pathlib").Path(__file__).resolve().parents[1] / "build"
-                             / "fmus" / f"{n}.fmu").exists() for n in OMNI_FMUS),
-                    reason="robot FMUs missing: run `python build_fmus.py` first")
+@pytest.mark.fmu  # conftest builds stale or missing FMUs first
 def test_omni_direct_with_two_init_passes_equals_libcosim(tmp_path):
     """The explanation of the F_t difference (bench/): libcosim iterates at
     initialization. With init_passes=2 our direct Jacobi equals libcosim on

@@ -1,4 +1,4 @@
-"""omni3_flat system tests: need build/fmus (python build_fmus.py); skip otherwise.
+"""omni3_flat system tests on build/fmus (conftest rebuilds them when missing or stale).
 
 Tolerances: at h = 1 ms the co-simulation of the circle follows the monolithic
 LSODA reference to a few mm (first order in h, bench/ measures the order);
@@ -19,8 +19,6 @@ NEEDED = ["Trajectory", "ComputedTorqueController", "PIDController", "OmniPlatfo
           "WheelTraction", "TerrainContact", "StabilityMonitor"]
 pytestmark = [
     pytest.mark.fmu,
-    pytest.mark.skipif(not all((FMUS / f"{n}.fmu").exists() for n in NEEDED),
-                       reason="robot FMUs missing: run `python build_fmus.py` first"),
 ]
 
 

@@ -35,8 +35,6 @@ NEEDED = ["Trajectory", "ComputedTorqueController", "PIDController", "OmniPlatfo
           "WheelTraction", "TerrainContact", "StabilityMonitor"]
 pytestmark = [
     pytest.mark.fmu,
-    pytest.mark.skipif(not all((FMUS / f"{n}.fmu").exists() for n in NEEDED),
-                       reason="robot FMUs missing: run `python build_fmus.py` first"),
 ]
 
 
@@ -200,7 +198,8 @@ def test_sweep_runs_in_a_process_pool(ssp, tmp_path):
 
     sc = _scenario("omni3_mu_sweep", ssp)
     sc.sweep = {**sc.sweep, "values": [0.8, 0.1]}
-    sw = run_sweep(sc, tmp_path, stop_time=0.02)
+    # two workers asked for explicitly: the pool path runs on any number of CPUs
+    sw = run_sweep(sc, tmp_path, stop_time=0.02, workers=2)
     assert sw["workers"] == 2 and sw["passed"]
     assert [r["status"] for r in sw["runs"]] == ["ok", "ok"]
     assert (tmp_path / "omni3-mu-sweep_1" / "results.csv").exists()

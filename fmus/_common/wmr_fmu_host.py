@@ -35,20 +35,59 @@ def _sources() -> list[Path]:
     return out
 
 
-def ensure_built(fmu_dir: Path = FMU_DIR) -> Path:
-    """Run ``build_fmus.py`` (once, under a file lock) if an FMU is missing or stale."""
+#: lock files this process holds shared (it reads those FMU folders until it exits)
+_READ_LOCKS: dict[Path, Any] = {}
+
+
+def _fresh(fmu_dir: Path) -> bool:
+    newest = max(p.stat().st_mtime for p in _sources())
+    fmus = [fmu_dir / f"{n}.fmu" for n in FMU_NAMES]
+    return all(f.exists() and f.stat().st_mtime >= newest for f in fmus)
+
+
+def ensure_built(fmu_dir: Path = FMU_DIR, wait_s: float = 600.0) -> Path:
+    """Build the FMUs with ``build_fmus.py`` if one is missing or older than a source.
+
+    Readers are covered: once the FMUs are fresh this process keeps a *shared* lock on
+    ``build/.fmu-build.lock`` until it exits, and a rebuild needs the lock *exclusive*,
+    so no process rewrites ``fmu_dir`` while another (an xdist worker) has loaded it. A
+    process that finds them stale while others use them waits up to ``wait_s`` and then
+    raises a RuntimeError telling to run ``make fmus`` before the tests.
+    """
+    import time
+
+    fmu_dir = Path(fmu_dir)
     fmu_dir.mkdir(parents=True, exist_ok=True)
-    with open(fmu_dir.parent / ".fmu-build.lock", "w") as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)
-        newest = max(p.stat().st_mtime for p in _sources())
-        fmus = [fmu_dir / f"{n}.fmu" for n in FMU_NAMES]
-        if not all(f.exists() and f.stat().st_mtime >= newest for f in fmus):
+    lock_path = (fmu_dir.parent / ".fmu-build.lock").resolve()
+    if lock_path in _READ_LOCKS and _fresh(fmu_dir):
+        return fmu_dir
+    lock = _READ_LOCKS.pop(lock_path, None) or open(lock_path, "a")  # noqa: SIM115
+    deadline = time.monotonic() + wait_s
+    while True:
+        fcntl.flock(lock, fcntl.LOCK_SH)  # waits while a rebuild runs
+        if _fresh(fmu_dir):
+            _READ_LOCKS[lock_path] = lock
+            return fmu_dir
+        try:
+            fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)  # no other reader or builder
+        except BlockingIOError:
+            fcntl.flock(lock, fcntl.LOCK_UN)
+            if time.monotonic() > deadline:
+                lock.close()
+                raise RuntimeError(
+                    f"the FMUs in {fmu_dir} are missing or older than their sources, and "
+                    "another process is using them: run `make fmus` before the tests"
+                ) from None
+            time.sleep(0.5)
+            continue
+        if not _fresh(fmu_dir):
             proc = subprocess.run(
                 [sys.executable, str(ROOT / "build_fmus.py"), "--no-systems", "--dest",
                  str(fmu_dir)], capture_output=True, text=True, cwd=ROOT)
             if proc.returncode != 0:
+                lock.close()
                 raise RuntimeError(f"build_fmus.py failed:\n{proc.stdout}\n{proc.stderr}")
-    return fmu_dir
+        fcntl.flock(lock, fcntl.LOCK_SH)  # downgrade: keep reading what was built
 
 
 @dataclass
