@@ -90,5 +90,8 @@ def test_omni_direct_with_two_init_passes_equals_libcosim(tmp_path):
                       record=["WheelTraction1.F_t"]).data
     np.testing.assert_allclose(d2["WheelTraction1.F_t"][:m_], f_lc, rtol=0, atol=1e-8)
     assert np.max(np.abs(d1["WheelTraction1.F_t"][:m_] - f_lc)) > 50.0
+    # one step behind: shifted by one step the runs agree to 1.31 N (measured; median
+    # 0.014 N) while F_t chatters by +-130 N: the shift is not exact because the
+    # one-pass run starts from other t0 values and the chatter amplifies the difference
     np.testing.assert_allclose(d1["WheelTraction1.F_t"][1:m_], f_lc[:m_ - 1], rtol=0,
-                               atol=60.0)  # mostly a one-step shift
+                               atol=2.0)

@@ -327,8 +327,12 @@ def test_cases_run(name, tmp_path):
 
     s = run_case(name, tmp_path)
     assert s["status"] == "ok", s.get("error")
-    assert s["max_holonomic_residual_m"] < 1e-7
-    assert s["max_slip_speed_mps"] < 1e-6
+    # measured (LSODA/Radau at the cases' tolerances): residual <= 3.2e-8 m (obstacle;
+    # the README quotes < 3.3e-8), slip <= 3.0e-11 m/s (plane). The slip speed is read off
+    # a 4th-order finite difference of the contact points, good to about 1e-10 m/s, so
+    # 1e-10 is the finest bound the method supports; 5e-8 m leaves 1.5x on the residual.
+    assert s["max_holonomic_residual_m"] < 5e-8
+    assert s["max_slip_speed_mps"] < 1e-10
     if name.startswith("wmr3-stability"):
         assert {"min_xi", "critical_axis", "tipover_time_s"} <= set(s)
         # the steering stays away from the 90 degree singularity
