@@ -8,9 +8,14 @@ Tolerances (default coupling: Jacobi, consistent exchange, h = 0.25 ms):
 * The coupling error of a zero-order-hold (first-order) co-simulation is
   ``e ~ C h``. bench/ measures the order (about 1) and ``C`` on the reference
   circle: C is about 1 m/s for the position over a revolution (0.26 mm at
-  h = 0.25 ms). Position tolerances below are ``K h`` with K stated per test
-  (a few times the measured C, so a real regression (an extra step of lag, a
-  wrong parameter: >= cm) fails while the O(h) error passes.
+  h = 0.25 ms). Position tolerances below are ``K h`` with K stated per test,
+  about twice what was measured. An extra step of lag is caught where the
+  coupling error is far below it: from rest over 0.8 s the position error is
+  0.87 um and F_t's 0.78 N, while a one-step lag (results shifted by h, or the
+  libcosim-style direct exchange) gives 100 um and 2.4-3.2 N (measured), so
+  test_default_coupling_does_not_chatter bounds them at 10 um and 1.5 N. Over
+  a whole revolution the O(h) error (0.32 mm) exceeds a one-step lag (0.19 mm
+  at 0.75 m/s), so the whole-scenario bounds guard the accuracy, not the lag.
 * Chatter: with an explicit coupling the slip-traction force is forward
   Euler on a fast mode while a wheel's rolling speed is below v_eps. At
   h = 1 ms F_t alternates between about +-130 N for the first 0.6 s (145 N off
@@ -178,8 +183,10 @@ def test_ssp_carries_the_reference_parameters(ssp):
 
 # ----------------------------------------------------------------- chatter
 def test_default_coupling_does_not_chatter(ssp):
-    """Reference circle from rest (the stiffest phase): F_t within 10 N of the
-    monolithic reference at the default step; the same bound fails at 1 ms."""
+    """Reference circle from rest (the stiffest phase), default step: positions within
+    10 um and F_t within 1.5 N of the monolithic reference (measured 0.87 um, 0.78 N; a
+    one-step lag gives 100 um and 2.4-3.2 N, see the module docstring). At 1 ms the
+    chatter puts F_t more than 50 N off."""
     from cosim import read_ssp
 
     T = 0.8
@@ -187,8 +194,8 @@ def test_default_coupling_does_not_chatter(ssp):
     sc = _scenario("omni3_ct_circle", ssp)
     h_default = read_ssp(ssp).experiment.step_size
     d = _cosim(sc, POS_F, stop_time=T, step_size=h_default)
-    assert _force_err(d, ref) < 10.0
-    assert _pos_err(d, ref) < 4.0 * h_default  # K = 4 m/s
+    assert _force_err(d, ref) < 1.5
+    assert _pos_err(d, ref) < 0.04 * h_default  # K = 0.04 m/s: 10 um
     d1 = _cosim(sc, POS_F, stop_time=T, step_size=1e-3)
     assert _force_err(d1, ref) > 50.0  # the chatter the bound guards against
 
@@ -216,24 +223,25 @@ def test_pid_line_matches_monolithic(ssp):
     names = POS_F + ["Trajectory.x_ref", "Trajectory.y_ref"]
     d = _cosim(sc, names, record_every=40)
     ref = _mono("line", oc.LINE_DEFAULTS["t_end"])
-    assert _pos_err(d, ref) < 4.0 * sc.step_size  # K = 4 m/s: 1 mm
+    # measured 23 um; K = 0.2 m/s: 50 um (a one-step lag adds 0.12 m/s x h = 30 um)
+    assert _pos_err(d, ref) < 0.2 * sc.step_size
     ex = np.max(np.abs(d["Trajectory.x_ref"] - d["OmniPlatform.x"]))
     assert ex == pytest.approx(np.max(np.abs(ref.error[:, 0])), abs=2e-3)
     assert _force_err(d, ref) < 10.0
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize(("mu_peak", "K"), [(0.8, 8.0), (0.1, 40.0)])
+@pytest.mark.parametrize(("mu_peak", "K"), [(0.8, 2.0), (0.1, 40.0)])
 def test_ct_circle_matches_monolithic(ssp, mu_peak, K):
-    """Measured at h = 0.25 ms over one revolution: 0.32 mm (mu_peak 0.8) and
-    6.5 mm (0.1: the wheels work past the adhesion peak, where the slip
+    """Measured at h = 0.25 ms over one revolution: 0.32 mm (mu_peak 0.8; K = 2 m/s:
+    0.5 mm) and 6.5 mm (0.1: the wheels work past the adhesion peak, where the slip
     dynamics lose the damping of the curve's slope and small differences
     grow; K = 40 m/s there, not checked for order 1)."""
     sc = _scenario("omni3_ct_circle", ssp)
     over = {f"WheelTraction{i}.mu_peak": mu_peak for i in (1, 2, 3)}
     d = _cosim(sc, POS_F, parameters=over, record_every=40)
     ref = _mono("circle", sc.stop_time, mu_peak=mu_peak)
-    assert _pos_err(d, ref) < K * sc.step_size  # 2 mm, 1 cm
+    assert _pos_err(d, ref) < K * sc.step_size  # 0.5 mm, 1 cm
     rad = np.hypot(d["OmniPlatform.x"], d["OmniPlatform.y"] - 2.0) - 2.0
     rad_ref = np.hypot(ref.pose[:, 0], ref.pose[:, 1] - 2.0) - 2.0
     assert np.max(np.abs(rad)) == pytest.approx(np.max(np.abs(rad_ref)), abs=K * sc.step_size)
