@@ -8,22 +8,31 @@ Examples::
     wmr-cosim validate build/systems/omni3_flat.ssp
     wmr-cosim info build/systems/omni3_flat.ssp
 
-Exit status: 0 success, 1 the run failed (summary.json says why), 2 the
-system, scenario or options are invalid.
+Exit status: 0 success; 1 the run failed (an FMU call, a loop, a failed
+check; summary.json says why, results.csv keeps the rows up to the failure);
+2 the system, scenario or options are invalid (found before the run);
+130 interrupted by Ctrl-C (the run stops at the next step boundary, keeps its
+rows and writes ``status: "interrupted"``). Every error is one line on stderr
+(``error: ...``) naming the file, instance, variable, FMI call and time where
+they apply; ``--debug`` adds the Python traceback.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import sys
+import traceback
 import warnings
 from pathlib import Path
 
 from .algorithms import METHODS
-from .errors import CosimError, CosimWarning, SystemValidationError
+from .errors import CosimError, CosimWarning
 from .master import Coupling
+from .run import NONFINITE_MODES
+from .safefiles import temp_scope
 from .scenario import (
     Scenario,
     apply_overrides,
@@ -33,12 +42,40 @@ from .scenario import (
     run_scenario,
 )
 
+EXIT_OK, EXIT_FAILED, EXIT_INVALID, EXIT_INTERRUPTED = 0, 1, 2, 130
+
 
 def _target(path: str) -> Scenario:
     p = Path(path)
+    if not p.exists():
+        raise CosimError(f"{p} does not exist (give a scenario .toml, an .ssp, an .ssd or a "
+                         "folder)")
     if p.suffix == ".toml":
         return load_scenario(p)
-    return Scenario(name=p.stem, ssp=p.resolve())
+    return Scenario(name=p.stem or "system", ssp=p.resolve())
+
+
+def _float_arg(positive: bool):  # noqa: ANN202 - an argparse type
+    def conv(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+        if not math.isfinite(value):
+            raise argparse.ArgumentTypeError(f"{text!r} is not finite")
+        if positive and value <= 0:
+            raise argparse.ArgumentTypeError(f"{text!r} must be > 0")
+        return value
+
+    return conv
+
+
+def _out_dir(args: argparse.Namespace, sc: Scenario) -> Path:
+    out = Path(args.out) if args.out else Path("runs") / sc.name
+    if out.exists() and not out.is_dir():
+        raise CosimError(f"--out {out} exists and is not a folder; name a folder (it is "
+                         "created if missing)")
+    return out
 
 
 def _overrides(args: argparse.Namespace) -> tuple[dict, dict]:
@@ -63,6 +100,26 @@ def _system(args: argparse.Namespace):  # noqa: ANN202
     return sc, system
 
 
+def _exit_code(status: str, kind: str | None) -> int:
+    if status == "interrupted":
+        return EXIT_INTERRUPTED
+    if status != "ok":
+        return EXIT_INVALID if kind == "invalid-input" else EXIT_FAILED
+    return EXIT_OK
+
+
+def _print_sweep(sw: dict) -> int:
+    rc = EXIT_OK
+    for r in sw["runs"]:
+        ms = ", ".join(f"{k} = {v:.4g}" if isinstance(v, float) else f"{k} = {v}"
+                       for k, v in r["metrics"].items())
+        print(f"{r['status']}: {sw['parameters'][0]} = {r['value']}: {ms}")
+        if r["error"]:
+            print(f"error: {sw['parameters'][0]} = {r['value']}: {r['error']}", file=sys.stderr)
+        rc = max(rc, _exit_code(r["status"], r.get("error_kind")))
+    return rc if rc else (EXIT_OK if sw["passed"] else EXIT_FAILED)
+
+
 def cmd_run(args: argparse.Namespace) -> int:
     sc = _target(args.target)
     params, swap = _overrides(args)
@@ -72,31 +129,37 @@ def cmd_run(args: argparse.Namespace) -> int:
         for s in args.option:
             k, v = parse_assignment(s, "--option")
             opts[k] = parse_value(v)
-    out = Path(args.out) if args.out else Path("runs") / sc.name
+    out = _out_dir(args, sc)
     if sc.sweep:
         from .scenario import run_sweep
 
         sw = run_sweep(sc, out, parameters=params, swap=swap, algorithm=args.algorithm,
                        step_size=args.step, stop_time=args.stop_time, algorithm_options=opts,
-                       progress=not args.no_progress, workers=args.workers)
-        for r in sw["runs"]:
-            ms = ", ".join(f"{k} = {v:.4g}" for k, v in r["metrics"].items())
-            print(f"{r['status']}: {sw['parameters'][0]} = {r['value']}: {ms}")
-        return 0 if sw["passed"] else 1
+                       progress=not args.no_progress, workers=args.workers,
+                       nonfinite=args.nonfinite)
+        return _print_sweep(sw)
     res = run_scenario(sc, out, parameters=params, swap=swap, algorithm=args.algorithm,
                        step_size=args.step, stop_time=args.stop_time, algorithm_options=opts,
-                       progress=not args.no_progress, profile=args.profile)
+                       progress=not args.no_progress, profile=args.profile,
+                       nonfinite=args.nonfinite)
     s = res.summary
-    line = f"{s['status']}: {sc.name} -> {out}  ({s.get('rows', 0)} rows, " \
-           f"{s.get('wall_time_s', 0):.2f} s wall)"
-    print(line)
+    print(f"{s['status']}: {sc.name} -> {out}  ({s.get('rows', 0)} rows, "
+          f"{s.get('wall_time_s', 0):.2f} s wall)")
     for m in s.get("metrics", {}).values():
         flag = "" if "passed" not in m else ("  PASS" if m["passed"] else "  FAIL")
         print(f"  {m['name']} = {m['value']:.6g}{flag}")
+    for w in s.get("warnings", []):
+        print(f"warning: {w}", file=sys.stderr)
+    for nf in s.get("nonfinite", []):
+        print(f"warning: {nf['variable']} is not finite from t = {nf['first_time']:.9g} s "
+              "(flagged, not stopped)", file=sys.stderr)
     if res.status != "ok":
         print(f"error: {res.error}", file=sys.stderr)
-        return 1
-    return 0 if s.get("passed", True) else 1
+        return _exit_code(res.status, s.get("error_kind"))
+    if "metrics_error" in s:
+        print(f"error: {s['metrics_error']}", file=sys.stderr)
+        return EXIT_FAILED
+    return EXIT_OK if s.get("passed", True) else EXIT_FAILED
 
 
 def cmd_validate(args: argparse.Namespace) -> int:
@@ -105,7 +168,7 @@ def cmd_validate(args: argparse.Namespace) -> int:
         warnings.simplefilter("always", CosimWarning)
         system.validate()
     for w in caught:
-        print(f"warning: {w.message}")
+        print(f"warning: {w.message}", file=sys.stderr)
     print(f"ok: {system.name}: {len(system.instances)} instances, "
           f"{len(system.connections)} connections")
     return 0
@@ -148,6 +211,8 @@ def build_parser() -> argparse.ArgumentParser:
         sp.add_argument("target", help="scenario .toml, .ssp archive, .ssd file or directory")
         sp.add_argument("--set", action="append", metavar="INSTANCE.VAR=VALUE")
         sp.add_argument("--swap", action="append", metavar="INSTANCE=path/Other.fmu")
+        sp.add_argument("--debug", action="store_true",
+                        help="print the Python traceback of an error")
 
     r = sub.add_parser("run", help="run a scenario or an SSP with its default experiment")
     common(r)
@@ -155,8 +220,10 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--algorithm", choices=sorted(METHODS))
     r.add_argument("--option", action="append", metavar="KEY=VALUE",
                    help="algorithm option, e.g. exchange=direct, rtol=1e-4")
-    r.add_argument("--step", type=float, help="macro step size (s)")
-    r.add_argument("--stop-time", type=float, help="stop time (s)")
+    r.add_argument("--step", type=_float_arg(True), help="macro step size (s)")
+    r.add_argument("--stop-time", type=_float_arg(False), help="stop time (s)")
+    r.add_argument("--nonfinite", choices=NONFINITE_MODES,
+                   help="a NaN/inf recorded output stops the run (default) or is flagged")
     r.add_argument("--no-progress", action="store_true", help="no progress bar")
     r.add_argument("--profile", action="store_true", help="time the FMU calls")
     r.add_argument("--workers", type=int, metavar="N",
@@ -172,16 +239,39 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+def _warning_line(message, category, filename, lineno, line=None) -> str:  # noqa: ANN001
+    return f"warning: {message}\n"
+
+
 def main(argv: list[str] | None = None) -> int:
+    """Parse ``argv``, run the command; every temporary folder is removed on return.
+
+    Errors become one ``error: ...`` line on stderr and an exit status (module
+    docstring); Python warnings become one ``warning: ...`` line each."""
     args = build_parser().parse_args(argv)
+    debug = getattr(args, "debug", False)
+    old_format = warnings.formatwarning
+    warnings.formatwarning = _warning_line
     try:
-        return args.fn(args)
-    except SystemValidationError as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 2
+        with temp_scope():
+            return args.fn(args)
+    except KeyboardInterrupt:
+        print("error: interrupted (Ctrl-C) before the run started; nothing was run",
+              file=sys.stderr)
+        return EXIT_INTERRUPTED
     except CosimError as e:
+        if debug:
+            traceback.print_exc()
         print(f"error: {e}", file=sys.stderr)
-        return 2
+        return EXIT_INVALID
+    except Exception as e:  # noqa: BLE001 - a bug or an unforeseen input: one line
+        if debug:
+            traceback.print_exc()
+        print(f"error: internal error {type(e).__name__}: {e} (run with --debug for the "
+              "traceback)", file=sys.stderr)
+        return EXIT_FAILED
+    finally:
+        warnings.formatwarning = old_format
 
 
 def console_main() -> None:
@@ -192,17 +282,21 @@ def console_main() -> None:
     binaries stay loaded for the life of the process (unloading them corrupts
     the heap), and tearing the interpreter down under them occasionally
     aborted with "corrupted double-linked list" *after* a successful run,
-    turning its exit status into a crash.
+    turning its exit status into a crash. ``os._exit`` skips ``atexit``, so the
+    temporary folders are removed here first.
     """
+    from .safefiles import cleanup_temp
+
     try:
         rc = main()
     except SystemExit as e:  # argparse errors and --help
         rc = e.code if isinstance(e.code, int) else (0 if e.code is None else 2)
-    except BaseException:
-        import traceback
-
-        traceback.print_exc()
-        rc = 1
+    except KeyboardInterrupt:
+        rc = EXIT_INTERRUPTED
+    except BaseException as e:  # noqa: BLE001
+        print(f"error: internal error {type(e).__name__}: {e}", file=sys.stderr)
+        rc = EXIT_FAILED
+    cleanup_temp()
     sys.stdout.flush()
     sys.stderr.flush()
     os._exit(int(rc))

@@ -41,8 +41,8 @@ class SystemValidationError(CosimError, ValueError):
 
     def __init__(self, problems: list[Problem]) -> None:
         self.problems = list(problems)
-        lines = "\n  ".join(str(p) for p in self.problems)
-        super().__init__(f"system is invalid ({len(self.problems)} problem(s)):\n  {lines}")
+        lines = "; ".join(str(p) for p in self.problems)
+        super().__init__(f"system is invalid ({len(self.problems)} problem(s)): {lines}")
 
 
 class SSPError(CosimError, ValueError):
@@ -84,9 +84,38 @@ class FMUError(CosimError, RuntimeError):
         if time is not None:
             where += f", t = {time:.9g} s"
         msg = f"{where}: {message}"
-        if self.log:
-            msg += "\n  FMU log:\n    " + "\n    ".join(self.log[-5:])
+        reason = fmu_reason(self.log)
+        if reason:
+            msg += f"; the FMU logged: {reason}"
         super().__init__(msg)
+
+
+def fmu_reason(log: list[str]) -> str | None:
+    """The FMU's own explanation: its last error-level log message (one line).
+
+    Log entries are ``"[status] text"``; pythonfmu adds a generic
+    ``"Fatal py exception encountered: ..."`` after the FMU's own message,
+    which says nothing about the cause and is skipped when a better one exists."""
+    best = None
+    for entry in log:
+        if not entry.startswith(("[error]", "[fatal]")):
+            continue
+        text = entry.split("] ", 1)[-1]
+        generic = text.startswith("Fatal py exception encountered")
+        if best is None or not generic:
+            best = text
+    if best is None:
+        return None
+    return " ".join(best.split())
+
+
+class RunInterrupted(CosimError):
+    """The user interrupted a run (Ctrl-C); it stopped at a step boundary at ``time``."""
+
+    def __init__(self, time: float, how: str) -> None:
+        self.time = time
+        super().__init__(f"interrupted ({how}) at t = {time:.9g} s; the rows recorded up to "
+                         "then are kept")
 
 
 class AlgebraicLoopError(CosimError, RuntimeError):

@@ -2,17 +2,35 @@
 
 :func:`simulate` is the one entry point used by the CLI, scenarios and
 benchmarks. It writes ``out_dir/results.csv`` and ``out_dir/summary.json``
-(``status`` ``ok`` or ``failed``, ``error``, timing, algorithm statistics).
-An FMU failure (error status, exception in the FMU, NaN output) or a
-non-converging loop stops the run; what was recorded so far stays on disk,
-the summary says why, and the error is re-raised unless
-``raise_on_error=False``.
+(``status`` ``ok``, ``failed`` or ``interrupted``, ``error``, ``error_kind``,
+timing, algorithm statistics).
+
+- An FMU failure (error status, exception in the FMU, a NaN or infinite
+  output) or a non-converging loop stops the run; what was recorded so far
+  stays on disk, the summary says why, and the error is re-raised unless
+  ``raise_on_error=False``.
+- Non-finite outputs: connected outputs are checked at every exchange (the
+  master), recorded outputs at every recorded point (here). ``nonfinite="flag"``
+  keeps a run going past a non-finite *recorded-only* output and lists the
+  first time of each such variable in ``summary["nonfinite"]`` (a connected
+  one always stops the run: the FMUs downstream would compute from it).
+- Ctrl-C (SIGINT) while the loop runs stops it at the next macro-step
+  boundary: the FMU call in progress finishes, the rows recorded so far are
+  flushed, the summary says ``status: "interrupted"`` and
+  :class:`~cosim.errors.RunInterrupted` is raised (unless
+  ``raise_on_error=False``). A second Ctrl-C interrupts at once.
+- Invalid times (non-finite, step <= 0, stop before start) are refused
+  with :class:`~cosim.errors.ScenarioError` before any FMU is loaded.
 """
 
 from __future__ import annotations
 
+import math
+import signal
+import threading
 import time as _time
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -20,10 +38,20 @@ from typing import Any
 import numpy as np
 
 from .algorithms import get_algorithm
-from .errors import CosimError
+from .errors import (
+    AlgebraicLoopError,
+    CosimError,
+    FMUError,
+    RunInterrupted,
+    ScenarioError,
+    SSPError,
+    SystemValidationError,
+)
 from .master import Coupling, LoopOptions
 from .recording import CsvRecorder, write_summary
 from .system import ResolvedSystem, System
+
+NONFINITE_MODES = ("stop", "flag")
 
 
 @dataclass
@@ -36,6 +64,110 @@ class RunResult:
     out_dir: Path | None
     data: dict[str, np.ndarray] | None = None
     exception: BaseException | None = field(default=None, repr=False)
+
+
+def error_kind(exc: BaseException | None) -> str | None:
+    """``invalid-input``, ``fmu``, ``loop``, ``interrupted`` or ``internal`` (None: no error)."""
+    if exc is None:
+        return None
+    if isinstance(exc, RunInterrupted | KeyboardInterrupt):
+        return "interrupted"
+    if isinstance(exc, ScenarioError | SSPError | SystemValidationError):
+        return "invalid-input"
+    if isinstance(exc, FMUError):
+        return "fmu"
+    if isinstance(exc, AlgebraicLoopError):
+        return "loop"
+    return "internal" if not isinstance(exc, CosimError) else "run"
+
+
+class _StopRequest:
+    """SIGINT sets :attr:`requested`; the loop stops at the next step boundary."""
+
+    def __init__(self) -> None:
+        self.requested = False
+
+    def handler(self, signum: int, frame: object) -> None:
+        if self.requested:  # second Ctrl-C: stop now
+            raise KeyboardInterrupt
+        self.requested = True
+
+
+@contextmanager
+def _sigint_to_flag() -> Iterator[_StopRequest]:
+    stop = _StopRequest()
+    if threading.current_thread() is not threading.main_thread():
+        yield stop
+        return
+    old = signal.signal(signal.SIGINT, stop.handler)
+    try:
+        yield stop
+    finally:
+        signal.signal(signal.SIGINT, old)
+
+
+def _times(resolved: ResolvedSystem, start_time: float | None, stop_time: float | None,
+           step_size: float | None) -> tuple[float, float, float]:
+    exp = resolved.system.experiment
+    t0 = exp.start_time if start_time is None else start_time
+    t_stop = exp.stop_time if stop_time is None else stop_time
+    h = step_size if step_size is not None else exp.step_size
+    if h is None:
+        steps = [i.default_step for i in resolved.infos.values() if i.default_step]
+        h = min(steps) if steps else 1e-3
+    for name, value in (("start time", t0), ("stop time", t_stop), ("step size", h)):
+        try:
+            value = float(value)
+        except (TypeError, ValueError):
+            raise ScenarioError(f"{name} {value!r} is not a number") from None
+        if not math.isfinite(value):
+            raise ScenarioError(f"{name} {value!r} is not finite")
+    if float(h) <= 0:
+        raise ScenarioError(f"step size {h!r} must be > 0")
+    if float(t_stop) <= float(t0):
+        raise ScenarioError(f"stop time {t_stop!r} is not after the start time {t0!r}")
+    return float(t0), float(t_stop), float(h)
+
+
+class _Recorder:
+    """Recorded points: to CSV and/or memory, each checked for non-finite values."""
+
+    def __init__(self, cs: Coupling, out: Path | None, keep: bool, nonfinite: str) -> None:
+        self.cs = cs
+        self.csv = CsvRecorder(out / "results.csv", cs.record_names) if out is not None \
+            else None
+        self.keep = keep
+        self.mem: list[np.ndarray] = []
+        self.nonfinite = nonfinite
+        self.flagged: dict[str, float] = {}
+
+    def emit(self, t: float) -> None:
+        vals = self.cs.recorded_values()
+        if not math.isfinite(float(np.sum(vals))):
+            self._nonfinite(t, vals)
+        if self.csv is not None:
+            self.csv.append(t, vals)
+        if self.keep:
+            self.mem.append(np.concatenate(([t], vals)))
+
+    def _nonfinite(self, t: float, vals: np.ndarray) -> None:
+        for k in np.flatnonzero(~np.isfinite(vals)):
+            key = self.cs.record_names[int(k)]
+            if self.nonfinite == "flag":
+                self.flagged.setdefault(key, t)
+                continue
+            inst, _, var = key.partition(".")
+            raise self.cs.slaves[inst].error(
+                "fmi2GetReal", f"recorded output is {float(vals[k])!r} (not finite); "
+                "set nonfinite = \"flag\" to record it and go on", variable=var, time=t)
+
+    @property
+    def rows(self) -> int:
+        return self.csv.rows if self.csv is not None else len(self.mem)
+
+    def close(self) -> None:
+        if self.csv is not None:
+            self.csv.close()
 
 
 def simulate(
@@ -55,25 +187,25 @@ def simulate(
     keep_in_memory: bool = False,
     raise_on_error: bool = True,
     logging_on: bool = False,
+    nonfinite: str = "stop",
 ) -> RunResult:
     """Simulate ``system`` (validated first if needed); see the module docstring.
 
     ``record``: ``instance.variable`` names (default: every output).
     ``record_every``: keep every k-th communication point (plus the last).
+    ``nonfinite``: ``"stop"`` (default) or ``"flag"`` (module docstring).
     """
     resolved = system if isinstance(system, ResolvedSystem) else system.validate()
-    exp = resolved.system.experiment
-    t0 = exp.start_time if start_time is None else float(start_time)
-    t_stop = exp.stop_time if stop_time is None else float(stop_time)
-    h = step_size if step_size is not None else exp.step_size
-    if h is None:
-        steps = [i.default_step for i in resolved.infos.values() if i.default_step]
-        h = min(steps) if steps else 1e-3
-    alg_name = algorithm or exp.algorithm
+    t0, t_stop, h = _times(resolved, start_time, stop_time, step_size)
+    alg_name = algorithm or resolved.system.experiment.algorithm
     alg = get_algorithm(alg_name, **(algorithm_options or {}))
-    if record_every < 1:
-        raise CosimError(f"record_every must be >= 1, got {record_every}")
+    if isinstance(record_every, bool) or not isinstance(record_every, int) or record_every < 1:
+        raise ScenarioError(f"record_every must be an integer >= 1, got {record_every!r}")
+    if nonfinite not in NONFINITE_MODES:
+        raise ScenarioError(f"nonfinite must be one of {NONFINITE_MODES}, got {nonfinite!r}")
     out = Path(out_dir) if out_dir is not None else None
+    if out is not None and out.exists() and not out.is_dir():
+        raise ScenarioError(f"output folder {out} exists and is not a folder")
     summary: dict[str, Any] = {
         "system": resolved.system.name, "algorithm": alg_name,
         "algorithm_options": alg.opts, "start_time": t0, "stop_time": t_stop,
@@ -81,64 +213,101 @@ def simulate(
                                        resolved.system.instances.items()},
         "unconnected_inputs": dict(resolved.unconnected_inputs),
     }
-    rec: CsvRecorder | None = None
-    mem: list[np.ndarray] = []
-    cs: Coupling | None = None
-    wall0 = _time.perf_counter()
-    status, err, exc = "ok", None, None
-    t_now = t0
-    bar = None
-    try:
-        cs = Coupling(resolved, start_time=t0, stop_time=t_stop, record=record, loop=loop,
-                      profile=profile, logging_on=logging_on)
-        cols = cs.record_names
-        if out is not None:
-            rec = CsvRecorder(out / "results.csv", cols)
-        tick = alg.setup(cs, h, t_stop)
-        cs.time = t0
-        alg.initialize(cs)
-        t_init = _time.perf_counter() - wall0
+    run = _Run(resolved, alg, summary, t0, t_stop, h)
+    with _sigint_to_flag() as stop:
+        run.execute(out, record=record, record_every=record_every, loop=loop,
+                    progress=progress, profile=profile, keep=keep_in_memory,
+                    logging_on=logging_on, nonfinite=nonfinite, stop=stop)
+    if out is not None:
+        write_summary(out / "summary.json", summary)
+    result = RunResult(run.status, run.err, summary, out, run.data, run.exc)
+    if run.exc is not None and raise_on_error:
+        raise run.exc
+    return result
 
-        def emit(t: float) -> None:
-            vals = cs.recorded_values()
-            if rec is not None:
-                rec.append(t, vals)
-            if keep_in_memory:
-                mem.append(np.concatenate(([t], vals)))
 
-        emit(t0)
-        n_end = alg.n_end
+class _Run:
+    """The state of one :func:`simulate` call (split out to keep each step short)."""
+
+    def __init__(self, resolved: ResolvedSystem, alg: Any, summary: dict[str, Any],
+                 t0: float, t_stop: float, h: float) -> None:
+        self.resolved, self.alg, self.summary = resolved, alg, summary
+        self.t0, self.t_stop, self.h = t0, t_stop, h
+        self.status, self.err = "ok", None
+        self.exc: BaseException | None = None
+        self.data: dict[str, np.ndarray] | None = None
+        self.t_now = t0
+
+    def execute(self, out: Path | None, *, record: Sequence[str] | None, record_every: int,
+                loop: LoopOptions | None, progress: bool, profile: bool, keep: bool,
+                logging_on: bool, nonfinite: str, stop: _StopRequest) -> None:
+        summary = self.summary
+        cs: Coupling | None = None
+        rec: _Recorder | None = None
+        wall0 = _time.perf_counter()
+        try:
+            cs = Coupling(self.resolved, start_time=self.t0, stop_time=self.t_stop,
+                          record=record, loop=loop, profile=profile, logging_on=logging_on)
+            rec = _Recorder(cs, out, keep, nonfinite)
+            tick = self.alg.setup(cs, self.h, self.t_stop)
+            cs.time = self.t0
+            self.alg.initialize(cs)
+            summary["wall_time_init_s"] = _time.perf_counter() - wall0
+            rec.emit(self.t0)
+            wall_loop = _time.perf_counter()
+            summary["macro_steps"] = self._loop(cs, rec, tick, record_every, progress, stop)
+            summary["wall_time_loop_s"] = _time.perf_counter() - wall_loop
+        except KeyboardInterrupt:
+            t = cs.time if cs is not None else self.t0
+            self._fail(RunInterrupted(t, "a second Ctrl-C, inside an FMU call or the "
+                                         "master"), "interrupted")
+        except CosimError as e:
+            self._fail(e, "interrupted" if isinstance(e, RunInterrupted) else "failed")
+        except Exception as e:  # noqa: BLE001 - any failure is reported in the summary
+            self._fail(e, "failed", f"{type(e).__name__}: {e}")
+        finally:
+            self._finish(cs, rec, profile, wall0)
+
+    def _fail(self, exc: BaseException, status: str, text: str | None = None) -> None:
+        self.status, self.err, self.exc = status, text or str(exc), exc
+
+    def _loop(self, cs: Coupling, rec: _Recorder, tick: float, record_every: int,
+              progress: bool, stop: _StopRequest) -> int:
+        n_end = self.alg.n_end
+        bar = None
         if progress:
             from tqdm import tqdm
 
-            bar = tqdm(total=n_end, unit="tick", desc=resolved.system.name, leave=False,
+            bar = tqdm(total=n_end, unit="tick", desc=self.resolved.system.name, leave=False,
                        mininterval=0.5, delay=1.0, disable=None)  # None: off when not a TTY
-        n = 0
-        k = 0
-        wall_loop = _time.perf_counter()
-        while n < n_end:
-            n_new = alg.advance(cs, n)
+        n = k = 0
+        try:
+            while n < n_end:
+                n_new = self.alg.advance(cs, n)
+                if bar is not None:
+                    bar.update(n_new - n)
+                n = n_new
+                self.t_now = self.t0 + n * tick
+                k += 1
+                if k % record_every == 0 or n >= n_end or stop.requested:
+                    rec.emit(self.t_now)
+                if stop.requested and n < n_end:
+                    raise RunInterrupted(self.t_now, "Ctrl-C")
+        finally:
             if bar is not None:
-                bar.update(n_new - n)
-            n = n_new
-            t_now = t0 + n * tick
-            k += 1
-            if k % record_every == 0 or n >= n_end:
-                emit(t_now)
-        summary["wall_time_loop_s"] = _time.perf_counter() - wall_loop
-        summary["wall_time_init_s"] = t_init
-        summary["macro_steps"] = k
-    except CosimError as e:
-        status, err, exc = "failed", str(e), e
-    except Exception as e:  # noqa: BLE001 - any failure is reported in the summary
-        status, err, exc = "failed", f"{type(e).__name__}: {e}", e
-    finally:
-        if bar is not None:
-            bar.close()
+                bar.close()
+        return k
+
+    def _finish(self, cs: Coupling | None, rec: _Recorder | None, profile: bool,
+                wall0: float) -> None:
+        summary = self.summary
         if rec is not None:
             rec.close()
+            if rec.flagged:
+                summary["nonfinite"] = [{"variable": k, "first_time": t}
+                                        for k, t in rec.flagged.items()]
         if cs is not None:
-            summary["final_time"] = cs.time if status == "failed" else t_now
+            summary["final_time"] = cs.time if self.status == "failed" else self.t_now
             summary["loops"] = [{"torn_inputs": lp.names, "members": lp.members,
                                  "solves": lp.solves,
                                  "iterations": lp.iterations, "fallbacks": lp.fallbacks,
@@ -150,17 +319,12 @@ def simulate(
                                      "fmu_calls": cs.timing.calls}
             cs.close()
         summary["wall_time_s"] = _time.perf_counter() - wall0
-        summary["algorithm_stats"] = alg.stats
-        summary["status"] = status
-        summary["error"] = err
-        summary["rows"] = rec.rows if rec is not None else len(mem)
-        if out is not None:
-            write_summary(out / "summary.json", summary)
-    data = None
-    if keep_in_memory and cs is not None:
-        arr = np.array(mem) if mem else np.empty((0, len(cs.record_names) + 1))
-        data = {name: arr[:, i] for i, name in enumerate(["time", *cs.record_names])}
-    result = RunResult(status, err, summary, out, data, exc)
-    if exc is not None and raise_on_error:
-        raise exc
-    return result
+        summary["algorithm_stats"] = self.alg.stats
+        summary["status"] = self.status
+        summary["error"] = self.err
+        summary["error_kind"] = error_kind(self.exc)
+        summary["rows"] = rec.rows if rec is not None else 0
+        if rec is not None and rec.keep:
+            names = ["time", *cs.record_names] if cs is not None else ["time"]
+            arr = np.array(rec.mem) if rec.mem else np.empty((0, len(names)))
+            self.data = {name: arr[:, i] for i, name in enumerate(names)}

@@ -14,6 +14,7 @@ Format (every key except ``[scenario] ssp`` optional; unknown keys are errors)::
     record_every = 10
     record = ["Platform.x", "Platform.y"]      # default: every output
     loop = {rtol = 1e-9, atol = 1e-9, maxiter = 100, relaxation = 1.0}
+    nonfinite = "stop"                         # or "flag" (cosim.run)
 
     [parameters]                               # "instance.variable" = value
     "Trajectory.shape" = 1
@@ -24,6 +25,11 @@ Format (every key except ``[scenario] ssp`` optional; unknown keys are errors)::
     [[metrics]]   # see cosim.metrics
     [[plots]]     # see cosim.metrics.make_plots
 
+    [[events]]    # conditions reported as warnings (summary "events", terminal)
+    name = "lift-off"
+    when = "TerrainContact.N[1] < 0"            # an expression as in cosim.metrics
+    message = "wheel 1 lost contact"
+
     [sweep]       # optional: one run per value, into OUT/<name>_<k>/ (process pool)
     parameters = ["WheelTraction1.mu_peak", "WheelTraction2.mu_peak"]  # all set to the value
     values = [0.8, 0.4, 0.08]
@@ -31,26 +37,46 @@ Format (every key except ``[scenario] ssp`` optional; unknown keys are errors)::
 Command-line options (``--set``, ``--swap``, ``--algorithm``, ``--step``,
 ``--stop-time``) override the file. Paths in ``--swap`` are relative to the
 current directory.
+
+Checks: :func:`load_scenario` checks every key's type and range (times finite,
+step > 0, loop options known, expressions parsed and whitelisted, plot files
+relative without ``..``); :func:`run_scenario` checks, before any FMU is
+loaded, that every column a metric, plot or event uses is recorded. Paths
+that are *written* (plot files, sweep run folders) are resolved inside the
+output folder (:mod:`cosim.safefiles`); the ``ssp`` and ``[swap]`` paths are
+read and may point anywhere.
 """
 
 from __future__ import annotations
 
+import math
 import tomllib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
-from .errors import ScenarioError
+from .algorithms import METHODS
+from .errors import CosimError, ScenarioError
 from .master import LoopOptions
-from .metrics import compute_metric, make_plots
+from .metrics import (
+    check_event_spec,
+    check_metric_spec,
+    check_plot_spec,
+    compute_metric,
+    find_event,
+    make_plots,
+    spec_names,
+)
 from .recording import read_results, write_summary
-from .run import RunResult, simulate
+from .run import NONFINITE_MODES, RunResult, simulate
+from .safefiles import inside, safe_name, temp_scope
 from .ssp import read_ssp
-from .system import System, Value
+from .system import ResolvedSystem, System, Value
 
 _SCENARIO_KEYS = {"name", "description", "ssp", "start_time", "stop_time", "step_size",
-                  "algorithm", "algorithm_options", "record_every", "record", "loop"}
-_TOP_KEYS = {"scenario", "parameters", "swap", "metrics", "plots", "sweep"}
+                  "algorithm", "algorithm_options", "record_every", "record", "loop",
+                  "nonfinite"}
+_TOP_KEYS = {"scenario", "parameters", "swap", "metrics", "plots", "sweep", "events"}
 
 
 @dataclass
@@ -74,24 +100,138 @@ class Scenario:
     plots: list[dict[str, Any]] = field(default_factory=list)
     sweep: dict[str, Any] = field(default_factory=dict)
     source: Path | None = None
+    #: "stop" (default) or "flag": what a non-finite recorded output does (cosim.run)
+    nonfinite: str = "stop"
+    #: [[events]]: conditions reported as warnings when they hold (e.g. lift-off)
+    events: list[dict[str, Any]] = field(default_factory=list)
+
+
+def _fail(p: Path, msg: str) -> ScenarioError:
+    return ScenarioError(f"scenario {p}: {msg}")
+
+
+def _number(p: Path, key: str, value: Any, *, positive: bool = False) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise _fail(p, f"{key} = {value!r} is not a number")
+    if not math.isfinite(value):
+        raise _fail(p, f"{key} = {value!r} is not finite")
+    if positive and value <= 0:
+        raise _fail(p, f"{key} = {value!r} must be > 0")
+    return float(value)
+
+
+def _typed(p: Path, key: str, value: Any, typ: type | tuple[type, ...], what: str) -> Any:
+    if not isinstance(value, typ) or isinstance(value, bool) and typ is int:
+        raise _fail(p, f"{key} = {value!r} is not {what}")
+    return value
+
+
+def _check_loop(p: Path, loop: dict[str, Any]) -> dict[str, Any]:
+    known = {f.name: f.type for f in fields(LoopOptions)}
+    unknown = set(loop) - set(known)
+    if unknown:
+        raise _fail(p, f"unknown loop option(s) {sorted(unknown)}; known: {sorted(known)}")
+    for k, v in loop.items():
+        if k in ("method",):
+            _typed(p, f"loop.{k}", v, str, "a string")
+        elif k == "newton_fallback":
+            _typed(p, f"loop.{k}", v, bool, "true or false")
+        elif k == "maxiter":
+            _typed(p, f"loop.{k}", v, int, "an integer")
+        else:
+            _number(p, f"loop.{k}", v)
+    try:
+        LoopOptions(**loop)
+    except CosimError as e:
+        raise _fail(p, str(e)) from None
+    return loop
+
+
+def _check_scenario_table(p: Path, sc: dict[str, Any]) -> None:
+    """Types and ranges of the ``[scenario]`` keys (so that nothing fails mid-run)."""
+    for key in ("name", "description", "ssp", "algorithm"):
+        if key in sc:
+            _typed(p, key, sc[key], str, "a string")
+    if "name" in sc:
+        safe_name(sc["name"], f"scenario {p}: name")
+    for key in ("start_time", "stop_time"):
+        if key in sc:
+            _number(p, key, sc[key])
+    if "step_size" in sc:
+        _number(p, "step_size", sc["step_size"], positive=True)
+    if "stop_time" in sc and sc["stop_time"] <= sc.get("start_time", 0.0):
+        raise _fail(p, f"stop_time = {sc['stop_time']} is not after start_time "
+                       f"{sc.get('start_time', 0.0)}")
+    if "algorithm" in sc and sc["algorithm"] not in METHODS:
+        raise _fail(p, f"algorithm {sc['algorithm']!r} is unknown; known: {sorted(METHODS)}")
+    if "record_every" in sc and (_typed(p, "record_every", sc["record_every"], int,
+                                        "an integer") < 1):
+        raise _fail(p, f"record_every = {sc['record_every']} must be >= 1")
+    if "record" in sc and not (isinstance(sc["record"], list) and
+                               all(isinstance(r, str) for r in sc["record"])):
+        raise _fail(p, "record must be a list of \"instance.variable\" strings")
+    for key in ("algorithm_options", "loop"):
+        if key in sc:
+            _typed(p, key, sc[key], dict, "a table")
+    _check_loop(p, dict(sc.get("loop", {})))
+    if sc.get("nonfinite", "stop") not in NONFINITE_MODES:
+        raise _fail(p, f"nonfinite = {sc['nonfinite']!r}; use one of {NONFINITE_MODES}")
+
+
+def _check_tables(p: Path, doc: dict[str, Any]) -> None:
+    for key in ("parameters", "swap", "sweep"):
+        if key in doc:
+            _typed(p, f"[{key}]", doc[key], dict, "a table")
+    for k, v in doc.get("parameters", {}).items():
+        if "." not in k:
+            raise _fail(p, f"[parameters] {k!r} is not of the form \"INSTANCE.VARIABLE\"")
+        if not isinstance(v, bool | int | float | str):
+            raise _fail(p, f"[parameters] {k} = {v!r} is not a number, Boolean or string")
+        if isinstance(v, float) and not math.isfinite(v):
+            raise _fail(p, f"[parameters] {k} = {v!r} is not finite")
+    for k, v in doc.get("swap", {}).items():
+        _typed(p, f"[swap] {k}", v, str, "a path string")
+    for key in ("metrics", "plots", "events"):
+        items = doc.get(key, [])
+        if not (isinstance(items, list) and all(isinstance(m, dict) for m in items)):
+            raise _fail(p, f"{key} must be an array of tables ([[{key}]])")
+    try:
+        for m in doc.get("metrics", []):
+            check_metric_spec(m)
+        for pl in doc.get("plots", []):
+            check_plot_spec(pl)
+        for ev in doc.get("events", []):
+            check_event_spec(ev)
+    except ScenarioError as e:
+        raise _fail(p, str(e)) from None
 
 
 def load_scenario(path: str | Path) -> Scenario:
-    """Parse a scenario TOML file (see module docstring)."""
+    """Parse and check a scenario TOML file (see module docstring).
+
+    Every key is checked for its type and range here, so that a bad scenario is
+    refused (:class:`ScenarioError`, naming the file and the key) before a run."""
     p = Path(path)
     try:
         doc = tomllib.loads(p.read_text())
-    except (OSError, tomllib.TOMLDecodeError) as e:
-        raise ScenarioError(f"{p}: {e}") from e
+    except OSError as e:
+        raise ScenarioError(f"scenario {p}: cannot be read ({e.strerror or e})") from e
+    except UnicodeDecodeError as e:
+        raise ScenarioError(f"scenario {p}: not a UTF-8 text file ({e.reason})") from e
+    except tomllib.TOMLDecodeError as e:
+        raise ScenarioError(f"scenario {p}: not valid TOML ({e})") from e
     unknown = set(doc) - _TOP_KEYS
     if unknown:
-        raise ScenarioError(f"{p}: unknown table(s) {sorted(unknown)}; known {sorted(_TOP_KEYS)}")
-    sc = doc.get("scenario", {})
+        raise _fail(p, f"unknown table(s) {sorted(unknown)}; known {sorted(_TOP_KEYS)}")
+    sc = _typed(p, "[scenario]", doc.get("scenario", {}), dict, "a table")
     unknown = set(sc) - _SCENARIO_KEYS
     if unknown:
-        raise ScenarioError(f"{p}: unknown [scenario] key(s) {sorted(unknown)}")
+        raise _fail(p, f"unknown [scenario] key(s) {sorted(unknown)}; known "
+                       f"{sorted(_SCENARIO_KEYS)}")
     if "ssp" not in sc:
-        raise ScenarioError(f"{p}: [scenario] needs 'ssp'")
+        raise _fail(p, "[scenario] needs 'ssp'")
+    _check_scenario_table(p, sc)
+    _check_tables(p, doc)
     base = p.resolve().parent
     return Scenario(
         name=sc.get("name", p.stem), ssp=(base / sc["ssp"]).resolve(),
@@ -103,6 +243,7 @@ def load_scenario(path: str | Path) -> Scenario:
         swap={k: (base / v).resolve() for k, v in doc.get("swap", {}).items()},
         metrics=list(doc.get("metrics", [])), plots=list(doc.get("plots", [])),
         sweep=_check_sweep(p, doc.get("sweep", {})), source=p,
+        nonfinite=sc.get("nonfinite", "stop"), events=list(doc.get("events", [])),
     )
 
 
@@ -110,7 +251,13 @@ def _check_sweep(p: Path, sw: dict[str, Any]) -> dict[str, Any]:
     if not sw:
         return {}
     if set(sw) - {"parameters", "values"} or not sw.get("parameters") or not sw.get("values"):
-        raise ScenarioError(f"{p}: [sweep] needs exactly 'parameters' (list) and 'values' (list)")
+        raise _fail(p, "[sweep] needs exactly 'parameters' (list) and 'values' (list)")
+    if not (isinstance(sw["parameters"], list) and
+            all(isinstance(n, str) and "." in n for n in sw["parameters"])):
+        raise _fail(p, "[sweep] parameters must be a list of \"INSTANCE.VARIABLE\" strings")
+    if not (isinstance(sw["values"], list) and
+            all(isinstance(v, bool | int | float | str) for v in sw["values"])):
+        raise _fail(p, "[sweep] values must be a list of numbers, Booleans or strings")
     return {"parameters": list(sw["parameters"]), "values": list(sw["values"])}
 
 
@@ -118,7 +265,8 @@ def _sweep_one(job: tuple[Scenario, Path, dict[str, Any]]) -> dict[str, Any]:
     """One sweep run (top level so that a process pool can pickle it)."""
     sc, out, kw = job
     res = run_scenario(sc, out, **kw)
-    return {"status": res.status, "error": res.error, "passed": res.summary.get("passed"),
+    return {"status": res.status, "error": res.error,
+            "error_kind": res.summary.get("error_kind"), "passed": res.summary.get("passed"),
             "metrics": {n: m["value"] for n, m in res.summary.get("metrics", {}).items()}}
 
 
@@ -149,7 +297,9 @@ def run_sweep(sc: Scenario, out_dir: str | Path, *, workers: int | None = None,
         job_kw = {**kw, "parameters": params}
         if n_workers > 1:
             job_kw["progress"] = False
-        jobs.append((sc, out / f"{sc.name}_{k}", job_kw))
+        run_dir = inside(out, safe_name(f"{sc.name}_{k}", "sweep run folder"),
+                         "sweep run folder")
+        jobs.append((sc, run_dir, job_kw))
     if n_workers > 1 and len(jobs) > 1:
         with ProcessPoolExecutor(max_workers=n_workers,
                                  mp_context=mp.get_context("spawn")) as pool:
@@ -187,13 +337,21 @@ def parse_value(text: str) -> Value:
 def apply_overrides(system: System, parameters: dict[str, Value], swap: dict[str, Path]) -> None:
     """Swap FMUs and set ``instance.variable`` values on ``system``."""
     for inst, fmu in swap.items():
-        if not Path(fmu).exists():
-            raise ScenarioError(f"--swap {inst}: FMU {fmu} does not exist")
+        if not Path(fmu).is_file():
+            raise ScenarioError(f"swap {inst}: FMU {fmu} does not exist or is not a file")
+        if inst not in system.instances:
+            raise ScenarioError(f"swap {inst}: no instance named {inst!r} in {system.name} "
+                                f"(have {', '.join(sorted(system.instances))})")
         system.swap(inst, fmu)
     for key, value in parameters.items():
         inst, _, var = key.partition(".")
         if not var:
             raise ScenarioError(f"parameter {key!r} is not of the form INSTANCE.VARIABLE")
+        if isinstance(value, float) and math.isnan(value):
+            raise ScenarioError(f"parameter {key} = nan is not a value")
+        if inst not in system.instances:
+            raise ScenarioError(f"parameter {key}: no instance named {inst!r} in "
+                                f"{system.name} (have {', '.join(sorted(system.instances))})")
         system.set_parameter(inst, var, value)
 
 
@@ -201,32 +359,81 @@ def run_scenario(sc: Scenario, out_dir: str | Path, *, parameters: dict[str, Val
                  swap: dict[str, Path] | None = None, algorithm: str | None = None,
                  step_size: float | None = None, stop_time: float | None = None,
                  algorithm_options: dict[str, Any] | None = None, progress: bool = False,
-                 raise_on_error: bool = False, profile: bool = False) -> RunResult:
-    """Run a scenario, then compute its metrics and plots into ``summary.json`` / PNGs."""
-    out = Path(out_dir)
+                 raise_on_error: bool = False, profile: bool = False,
+                 nonfinite: str | None = None) -> RunResult:
+    """Run a scenario, then compute its metrics and plots into ``summary.json`` / PNGs.
+
+    The SSP's extraction folder is removed when this returns (whatever the exit).
+    A metric or plot that cannot be computed sets ``metrics_error`` and
+    ``passed = false`` in the summary; the run's status stays what the run was."""
+    with temp_scope():
+        return _run_scenario(sc, Path(out_dir), parameters=parameters, swap=swap,
+                             algorithm=algorithm, step_size=step_size, stop_time=stop_time,
+                             algorithm_options=algorithm_options, progress=progress,
+                             raise_on_error=raise_on_error, profile=profile,
+                             nonfinite=nonfinite)
+
+
+def _check_columns(sc: Scenario, resolved: ResolvedSystem) -> None:
+    """Every column a metric, plot or event uses must be recorded (checked before the run)."""
+    infos = resolved.infos
+    cols = set(sc.record) if sc.record is not None else \
+        {f"{i}.{o}" for i in resolved.system.instances for o in infos[i].outputs}
+    for what, specs in (("metric", sc.metrics), ("plot", sc.plots), ("event", sc.events)):
+        for spec in specs:
+            missing = sorted(spec_names([spec]) - cols - {"time"})
+            if missing:
+                label = spec.get("name", spec.get("file"))
+                hint = "add it to [scenario] record" if sc.record is not None else \
+                    "no instance has such an output"
+                raise ScenarioError(f"scenario {sc.source or sc.name}: {what} {label!r} uses "
+                                    f"{', '.join(missing)}, which is not recorded ({hint})")
+
+
+def _run_scenario(sc: Scenario, out: Path, *, parameters: dict[str, Value] | None,
+                  swap: dict[str, Path] | None, algorithm: str | None, step_size: float | None,
+                  stop_time: float | None, algorithm_options: dict[str, Any] | None,
+                  progress: bool, raise_on_error: bool, profile: bool,
+                  nonfinite: str | None) -> RunResult:
+    if out.exists() and not out.is_dir():
+        raise ScenarioError(f"output folder {out} exists and is not a folder")
+    for spec in sc.plots:
+        inside(out, spec["file"], f"scenario {sc.source}: plot file")
     system = read_ssp(sc.ssp)
     apply_overrides(system, {**sc.parameters, **(parameters or {})}, {**sc.swap, **(swap or {})})
+    resolved = system.validate()
+    _check_columns(sc, resolved)
     alg = algorithm or sc.algorithm
     opts = dict(algorithm_options if algorithm_options is not None else
                 (sc.algorithm_options if alg in (None, sc.algorithm) else {}))
-    res = simulate(system, out, stop_time=stop_time if stop_time is not None else sc.stop_time,
+    res = simulate(resolved, out, stop_time=stop_time if stop_time is not None else sc.stop_time,
                    step_size=step_size if step_size is not None else sc.step_size,
                    start_time=sc.start_time, algorithm=alg, algorithm_options=opts,
                    record=sc.record, record_every=sc.record_every,
                    loop=LoopOptions(**sc.loop), progress=progress, profile=profile,
-                   raise_on_error=raise_on_error)
+                   raise_on_error=raise_on_error, nonfinite=nonfinite or sc.nonfinite)
     summary = res.summary
     summary["scenario"] = sc.name
     summary["description"] = sc.description
-    if (out / "results.csv").exists() and (sc.metrics or sc.plots):
-        data = read_results(out / "results.csv")
-        try:
-            summary["metrics"] = {m["name"]: compute_metric(m, data) for m in sc.metrics}
-            checks = [m["passed"] for m in summary["metrics"].values() if "passed" in m]
-            summary["passed"] = bool(res.status == "ok" and all(checks))
-            summary["plots"] = make_plots(sc.plots, data, out) if len(data["time"]) > 1 else []
-        except ScenarioError as e:
-            summary["metrics_error"] = str(e)
-            summary["passed"] = False
+    if (out / "results.csv").exists() and (sc.metrics or sc.plots or sc.events):
+        _judge(sc, res, out)
         write_summary(out / "summary.json", summary)
     return res
+
+
+def _judge(sc: Scenario, res: RunResult, out: Path) -> None:
+    """Metrics, events and plots of a run (also of a failed or interrupted one)."""
+    summary = res.summary
+    data = read_results(out / "results.csv")
+    if len(data["time"]) == 0:
+        return
+    try:
+        summary["events"] = [e for e in (find_event(ev, data) for ev in sc.events) if e]
+        summary["warnings"] = [e["message"] for e in summary["events"]]
+        summary["metrics"] = {m["name"]: compute_metric(m, data) for m in sc.metrics}
+        checks = [m["passed"] for m in summary["metrics"].values() if "passed" in m]
+        summary["passed"] = bool(res.status == "ok" and all(checks))
+        summary["plots"] = make_plots(sc.plots, data, out) if len(data["time"]) > 1 else []
+    except ScenarioError as e:
+        summary["metrics_error"] = str(e)
+        summary["passed"] = False

@@ -28,15 +28,14 @@ master (``org.wmr-fmi.cosim``) naming the algorithm.
 
 from __future__ import annotations
 
-import atexit
-import shutil
-import tempfile
+import math
 import xml.etree.ElementTree as ET
 import zipfile
 from pathlib import Path
 from typing import Any
 
 from .errors import SSPError
+from .safefiles import DEFAULT_LIMITS, ArchiveLimits, inside, make_temp_dir, safe_extract
 from .system import Experiment, System, Value, load_fmu_info
 
 NS = {
@@ -51,64 +50,81 @@ OUR_TYPE = "org.wmr-fmi.cosim"
 for _p, _u in NS.items():
     ET.register_namespace(_p, _u)
 
-_extract_dirs: list[str] = []
-
-
-@atexit.register
-def _cleanup() -> None:
-    for d in _extract_dirs:
-        shutil.rmtree(d, ignore_errors=True)
-
-
 def _q(prefix: str, tag: str) -> str:
     return f"{{{NS[prefix]}}}{tag}"
 
 
-def _parse_param_set(ps: ET.Element) -> dict[str, Value]:
+def _number(raw: str | None, what: str, where: str, conv: type = float) -> float | int:
+    """``raw`` as a finite number, or an :class:`SSPError` naming ``what`` in ``where``."""
+    try:
+        value = conv(str(raw).strip())
+    except (TypeError, ValueError):
+        kind = "an integer" if conv is int else "a number"
+        raise SSPError(f"{where}: {what} = {raw!r} is not {kind}") from None
+    if isinstance(value, float) and not math.isfinite(value):
+        raise SSPError(f"{where}: {what} = {raw!r} is not finite")
+    return value
+
+
+def _parse_param_set(ps: ET.Element, where: str) -> dict[str, Value]:
     out: dict[str, Value] = {}
     for p in ps.findall("ssv:Parameters/ssv:Parameter", NS):
         name = p.get("name")
         if name is None:
-            raise SSPError("ssv:Parameter without a name")
+            raise SSPError(f"{where}: ssv:Parameter without a name")
         for typ in ("Real", "Integer", "Boolean", "String", "Enumeration"):
             e = p.find(f"ssv:{typ}", NS)
             if e is None:
                 continue
             raw = e.get("value")
             if raw is None:
-                raise SSPError(f"parameter {name!r} has no value")
+                raise SSPError(f"{where}: parameter {name!r} has no value")
+            what = f"parameter {name!r} value"
             if typ == "Real":
-                out[name] = float(raw)
+                out[name] = _number(raw, what, where)
             elif typ == "Integer":
-                out[name] = int(raw)
+                out[name] = _number(raw, what, where, int)
             elif typ == "Boolean":
+                if raw.strip().lower() not in ("true", "false", "1", "0"):
+                    raise SSPError(f"{where}: {what} = {raw!r} is not a Boolean (true/false)")
                 out[name] = raw.strip().lower() in ("true", "1")
             else:
                 out[name] = raw
             break
         else:
-            raise SSPError(f"parameter {name!r} has no supported type element")
+            raise SSPError(f"{where}: parameter {name!r} has no supported type element")
     return out
 
 
-def _bindings(elem: ET.Element, base: Path) -> list[tuple[str, dict[str, Value]]]:
+def _parse_xml(path: Path, where: str) -> ET.Element:
+    try:
+        return ET.parse(path).getroot()
+    except ET.ParseError as e:
+        raise SSPError(f"{where}: not well-formed XML ({e})") from e
+    except OSError as e:
+        raise SSPError(f"{where}: cannot be read ({e.strerror or e})") from e
+
+
+def _bindings(elem: ET.Element, base: Path, label: str, where: str
+              ) -> list[tuple[str, dict[str, Value]]]:
     """(prefix, {name: value}) for each ParameterBinding of ``elem``."""
     out = []
     for b in elem.findall("ssd:ParameterBindings/ssd:ParameterBinding", NS):
         prefix = b.get("prefix", "")
         src = b.get("source")
         if src is not None:
-            path = base / src
-            if not path.exists():
-                raise SSPError(f"parameter set {src!r} not found (looked in {base})")
-            root = ET.parse(path).getroot()
+            path = inside(base, src, f"{where}: parameter binding source", SSPError)
+            ssv_where = f"{label} ({src})"
+            if not path.is_file():
+                raise SSPError(f"{where}: parameter set {src!r} not found")
+            root = _parse_xml(path, ssv_where)
             ps = root if root.tag == _q("ssv", "ParameterSet") else root.find("ssv:ParameterSet",
                                                                                NS)
             if ps is None:
-                raise SSPError(f"{src}: no ssv:ParameterSet")
-            out.append((prefix, _parse_param_set(ps)))
+                raise SSPError(f"{ssv_where}: no ssv:ParameterSet")
+            out.append((prefix, _parse_param_set(ps, ssv_where)))
         for ps in b.findall("ssd:ParameterValues/ssv:ParameterSet", NS):
-            out.append((prefix, _parse_param_set(ps)))
+            out.append((prefix, _parse_param_set(ps, where)))
     return out
 
 
@@ -128,66 +144,104 @@ def _ours(elem: ET.Element) -> ET.Element | None:
     return None
 
 
-def read_ssp(path: str | Path, extract_dir: str | Path | None = None) -> System:
-    """Read an ``.ssp`` archive, an ``.ssd`` file or a directory holding
-    ``SystemStructure.ssd`` into a :class:`System`. An archive is extracted to
-    ``extract_dir`` (default: a temporary folder removed at exit)."""
-    p = Path(path)
-    if not p.exists():
-        raise SSPError(f"{p} does not exist")
+def _locate(p: Path, extract_dir: str | Path | None, limits: ArchiveLimits
+            ) -> tuple[Path, Path, str]:
+    """(SSD file, base folder, label naming the user's file) of an archive, file or folder."""
     if p.is_dir():
-        ssd, base = p / "SystemStructure.ssd", p
-    elif zipfile.is_zipfile(p):
-        if extract_dir is None:
-            extract_dir = tempfile.mkdtemp(prefix="ssp-")
-            _extract_dirs.append(str(extract_dir))
-        base = Path(extract_dir)
-        with zipfile.ZipFile(p) as zf:
-            zf.extractall(base)
-        ssd = base / "SystemStructure.ssd"
-    else:
-        ssd, base = p, p.parent
-    if not ssd.exists():
-        raise SSPError(f"{p}: no SystemStructure.ssd")
-    try:
-        root = ET.parse(ssd).getroot()
-    except ET.ParseError as e:
-        raise SSPError(f"{ssd}: {e}") from e
-    if root.tag != _q("ssd", "SystemStructureDescription"):
-        raise SSPError(f"{ssd}: root element is {root.tag}, not ssd:SystemStructureDescription")
-    sys_el = root.find("ssd:System", NS)
-    if sys_el is None:
-        raise SSPError(f"{ssd}: no ssd:System")
-    if sys_el.find("ssd:Elements/ssd:System", NS) is not None:
-        raise SSPError(f"{ssd}: nested systems are not supported")
+        return p / "SystemStructure.ssd", p, str(p / "SystemStructure.ssd")
+    if zipfile.is_zipfile(p):
+        base = Path(extract_dir) if extract_dir is not None else Path(make_temp_dir("ssp-"))
+        safe_extract(p, base, str(p), SSPError, limits)
+        return base / "SystemStructure.ssd", base, f"{p} (SystemStructure.ssd)"
+    if p.suffix.lower() == ".ssp":
+        raise SSPError(f"{p}: not a zip archive (an .ssp file is a zip holding "
+                       "SystemStructure.ssd and resources/)")
+    return p, p.parent, str(p)
+
+
+def _experiment(root: ET.Element, where: str) -> tuple[Experiment, float | None]:
     exp = Experiment()
     de = root.find("ssd:DefaultExperiment", NS)
     base_step = None
-    if de is not None:
-        exp.start_time = float(de.get("startTime", 0.0))
-        if de.get("stopTime") is not None:
-            exp.stop_time = float(de.get("stopTime"))
-        fs = _osp(de, "FixedStepAlgorithm")
-        if fs is not None and fs.get("baseStepSize"):
-            base_step = float(fs.get("baseStepSize"))
-            exp.step_size = base_step
-        ours = _ours(de)
-        if ours is not None:
-            exp.algorithm = ours.get("algorithm", exp.algorithm)
-            if ours.get("stepSize"):
-                exp.step_size = float(ours.get("stepSize"))
+    if de is None:
+        return exp, None
+    w = f"{where}: DefaultExperiment"
+    exp.start_time = _number(de.get("startTime", 0.0), "startTime", w)
+    if de.get("stopTime") is not None:
+        exp.stop_time = _number(de.get("stopTime"), "stopTime", w)
+    if exp.stop_time <= exp.start_time:
+        raise SSPError(f"{w}: stopTime {exp.stop_time} is not after startTime {exp.start_time}")
+    fs = _osp(de, "FixedStepAlgorithm")
+    if fs is not None and fs.get("baseStepSize"):
+        base_step = _number(fs.get("baseStepSize"), "osp:FixedStepAlgorithm baseStepSize", w)
+        exp.step_size = base_step
+    ours = _ours(de)
+    if ours is not None:
+        exp.algorithm = ours.get("algorithm", exp.algorithm)
+        if ours.get("stepSize"):
+            exp.step_size = _number(ours.get("stepSize"), "stepSize", w)
+    if exp.step_size is not None and exp.step_size <= 0:
+        raise SSPError(f"{w}: step size {exp.step_size} must be > 0")
+    return exp, base_step
+
+
+def read_ssp(path: str | Path, extract_dir: str | Path | None = None,
+             limits: ArchiveLimits = DEFAULT_LIMITS) -> System:
+    """Read an ``.ssp`` archive, an ``.ssd`` file or a directory holding
+    ``SystemStructure.ssd`` into a :class:`System`. An archive is extracted
+    (with ``limits``, see :mod:`cosim.safefiles`) to ``extract_dir`` (default: a
+    temporary folder removed by :func:`cosim.safefiles.cleanup_temp`, at the end
+    of the enclosing :func:`~cosim.safefiles.temp_scope`, or at exit). Errors
+    name the user's file, never the extraction folder."""
+    p = Path(path)
+    if not p.exists():
+        raise SSPError(f"{p} does not exist")
+    ssd, base, where = _locate(p, extract_dir, limits)
+    if not ssd.is_file():
+        raise SSPError(f"{p}: no SystemStructure.ssd")
+    root = _parse_xml(ssd, where)
+    if root.tag != _q("ssd", "SystemStructureDescription"):
+        raise SSPError(f"{where}: root element is {root.tag}, not "
+                       "ssd:SystemStructureDescription")
+    sys_el = root.find("ssd:System", NS)
+    if sys_el is None:
+        raise SSPError(f"{where}: no ssd:System")
+    if sys_el.find("ssd:Elements/ssd:System", NS) is not None:
+        raise SSPError(f"{where}: nested systems are not supported")
+    exp, base_step = _experiment(root, where)
     system = System(sys_el.get("name", root.get("name", "system")), exp)
     system.annotations["source"] = str(p)
+    _read_components(system, sys_el, base, str(p), where, base_step)
+    for prefix, values in _bindings(sys_el, base, str(p), f"{where}: system"):
+        for k, v in values.items():
+            if prefix and k.startswith(prefix):
+                k = k[len(prefix):]
+            inst, _, var = k.partition(".")
+            if inst not in system.instances or not var:
+                raise SSPError(f"{where}: system parameter {k!r} does not name "
+                               "instance.variable")
+            system.instances[inst].parameters[var] = v
+    _read_connections(system, sys_el, where)
+    return system
+
+
+def _read_components(system: System, sys_el: ET.Element, base: Path, label: str, where: str,
+                     base_step: float | None) -> None:
     for comp in sys_el.findall("ssd:Elements/ssd:Component", NS):
         name = comp.get("name")
         src = comp.get("source")
         if not name or not src:
-            raise SSPError("ssd:Component needs name and source")
+            raise SSPError(f"{where}: ssd:Component {name or '(no name)'} needs a name and a "
+                           "source")
+        cw = f"{where}: component {name!r}"
         if comp.get("type", "application/x-fmu-sharedlibrary") != \
                 "application/x-fmu-sharedlibrary":
-            raise SSPError(f"component {name}: type {comp.get('type')} is not an FMU")
+            raise SSPError(f"{cw}: type {comp.get('type')} is not an FMU")
+        fmu = inside(base, src, f"{cw} source", SSPError)
+        if not fmu.exists():
+            raise SSPError(f"{cw}: source {src!r} is not in the archive / folder")
         params: dict[str, Value] = {}
-        for prefix, values in _bindings(comp, base):
+        for prefix, values in _bindings(comp, base, label, cw):
             for k, v in values.items():
                 if prefix and k.startswith(prefix):
                     k = k[len(prefix):]
@@ -195,31 +249,36 @@ def read_ssp(path: str | Path, extract_dir: str | Path | None = None) -> System:
         mult = 1
         hint = _osp(comp, "StepSizeHint")
         if hint is not None and base_step:
-            mult = max(1, round(float(hint.get("value")) / base_step))
-        system.add_instance(name, (base / src).resolve(), params, mult)
-    for prefix, values in _bindings(sys_el, base):
-        for k, v in values.items():
-            if prefix and k.startswith(prefix):
-                k = k[len(prefix):]
-            inst, _, var = k.partition(".")
-            if inst not in system.instances or not var:
-                raise SSPError(f"system parameter {k!r} does not name instance.variable")
-            system.instances[inst].parameters[var] = v
+            mult = max(1, round(_number(hint.get("value"), "osp:StepSizeHint value", cw)
+                                / base_step))
+        if name in system.instances:
+            raise SSPError(f"{where}: two components are named {name!r}")
+        system.add_instance(name, fmu, params, mult)
+
+
+def _read_connections(system: System, sys_el: ET.Element, where: str) -> None:
     for c in sys_el.findall("ssd:Connections/ssd:Connection", NS):
-        se, sc = c.get("startElement"), c.get("startConnector")
-        ee, ec = c.get("endElement"), c.get("endConnector")
-        if not se or not ee:
-            raise SSPError(f"connection {sc} -> {ec}: connections to system connectors are not "
-                           "supported")
+        ends = {k: c.get(k) for k in ("startElement", "startConnector", "endElement",
+                                       "endConnector")}
+        text = f"{ends['startElement']}.{ends['startConnector']} -> " \
+               f"{ends['endElement']}.{ends['endConnector']}"
+        if not ends["startElement"] or not ends["endElement"]:
+            raise SSPError(f"{where}: connection {text}: connections to system connectors are "
+                           "not supported")
+        missing = [k for k, v in ends.items() if not v]
+        if missing:
+            raise SSPError(f"{where}: connection {text} lacks the attribute(s) "
+                           f"{', '.join(missing)}")
         lt = c.find("ssc:LinearTransformation", NS)
         if lt is None:
             lt = c.find("ssd:LinearTransformation", NS)
         factor = offset = None
         if lt is not None:
-            factor = float(lt.get("factor", 1.0))
-            offset = float(lt.get("offset", 0.0))
-        system.connect(f"{se}.{sc}", f"{ee}.{ec}", factor, offset)
-    return system
+            w = f"{where}: connection {text}: LinearTransformation"
+            factor = _number(lt.get("factor", 1.0), "factor", w)
+            offset = _number(lt.get("offset", 0.0), "offset", w)
+        system.connect(f"{ends['startElement']}.{ends['startConnector']}",
+                       f"{ends['endElement']}.{ends['endConnector']}", factor, offset)
 
 
 _TYPE_EL = {"Real": "Real", "Integer": "Integer", "Enumeration": "Integer",
