@@ -16,6 +16,17 @@ pythonfmu FMUs needs (``shared/design/PITFALLS.md``):
 * **fmi2Fatal**: after a fatal status FMI 2.0 allows no further call on the
   instance (not even ``fmi2FreeInstance``; pythonfmu has torn its slave down
   already): the instance is marked dead and :meth:`Slave.free` skips it.
+* **The FMU's own reason**: pythonfmu forwards log messages only when logging
+  is on, and it forwards them to the logger of the *last* instance created in
+  the process, whichever FMU logged (measured: the OmniPlatform's "M_p must be
+  > 0" arrived at the StabilityMonitor's callback). So every instance is
+  created with logging on, restricted with ``fmi2SetDebugLogging`` to the
+  warning/discard/error/fatal categories it declares (unless ``logging_on``
+  asks for all), and each message is filed under the instance named in the
+  callback's ``instanceName`` argument (:data:`LOG_ROUTES`). An FMU that
+  declares no categories keeps ``logging_on`` as given (FMI 2.0 would turn on
+  everything). :class:`~cosim.errors.FMUError` then quotes the last
+  error-level message.
 """
 
 from __future__ import annotations
@@ -39,6 +50,10 @@ from .values import CALL_SUFFIX, INT_TYPES, coerce_value, status_label
 
 #: callback structs (and logger closures) of every instance ever created (module docstring)
 KEEP_ALIVE: list = []
+#: instance name -> the live Slave of that name whose log receives its messages
+LOG_ROUTES: dict[str, Slave] = {}
+#: log categories kept when full logging is off (the problem-level ones)
+_PROBLEM_WORDS = ("warning", "discard", "error", "fatal")
 
 _libc = ctypes.CDLL(None)
 _libc.calloc.restype = ctypes.c_void_p
@@ -83,9 +98,15 @@ class Slave:
         except Exception:  # noqa: BLE001 - optional helper of fmpy
             pass
         KEEP_ALIVE.append((cb, logger, self._logger))
-        self.fmu.instantiate(callbacks=cb, loggingOn=logging_on)
+        LOG_ROUTES[name] = self
+        problem_cats = [c for c in info.log_categories
+                        if any(w in c.lower() for w in _PROBLEM_WORDS)]
+        self.fmu.instantiate(callbacks=cb, loggingOn=logging_on or bool(problem_cats))
         self.comp = self.fmu.component
         self.fn = self.fmu._functions
+        if problem_cats and not logging_on:
+            cats = (ctypes.c_char_p * len(problem_cats))(*[c.encode() for c in problem_cats])
+            self.fn["fmi2SetDebugLogging"](self.comp, 1, len(problem_cats), cats)
         #: the raw ``fmi2DoStep(comp, t, h, noSetFMUStatePriorToCurrentPoint)``
         self.raw_do_step = self.fn["fmi2DoStep"]
         self.alive = True
@@ -100,7 +121,8 @@ class Slave:
                 return ""
             return b.decode("utf-8", "replace") if isinstance(b, bytes) else str(b)
 
-        self.log.append((int(status), text(category), text(message)))
+        target = LOG_ROUTES.get(text(instance), self)
+        target.log.append((int(status), text(category), text(message)))
 
     @property
     def messages(self) -> list[str]:

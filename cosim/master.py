@@ -36,20 +36,19 @@ from __future__ import annotations
 
 import ctypes
 import shutil
-import tempfile
 import time as _time
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from fmpy import extract
 
 from . import loops as _loops
-from .errors import FMUError
+from .errors import AlgebraicLoopError, FMUError
 from .host import Slave
 from .loops import LoopOptions, LoopStats
 from .plan import Batch, LoopPlan, Op, Plan, make_plan
+from .safefiles import make_temp_dir, safe_extract
 from .system import ResolvedSystem
 from .values import CTYPES, call_name, status_label
 
@@ -108,6 +107,10 @@ class _Loop:
     set_groups: list[_Group]
     ops: list[_Ops]
     stats: LoopStats
+    #: the loop's output signals (checked for NaN/inf when the loop fails)
+    outputs: np.ndarray
+    #: (signal index, value, t) of the first non-finite output seen in this solve
+    nonfinite: tuple[int, float] | None = None
 
 
 class Coupling:
@@ -124,7 +127,7 @@ class Coupling:
         self.timing = Timing()
         self.time = self.t0
         self.plan = make_plan(resolved, record)
-        self._tmp = tempfile.mkdtemp(prefix="cosim-")
+        self._tmp = make_temp_dir("cosim-")
         self.slaves: dict[str, Slave] = {}
         self._loops: list[_Loop] = []
         try:
@@ -141,7 +144,7 @@ class Coupling:
             info = self.resolved.infos[inst.name]
             if info.path not in unzipped:
                 d = Path(self._tmp) / f"{len(unzipped)}_{info.model_identifier}"
-                unzipped[info.path] = str(extract(str(info.path), unzipdir=d))
+                unzipped[info.path] = str(safe_extract(info.path, d, f"FMU {info.path}"))
             try:
                 slave = Slave(inst.name, info, unzipped[info.path], inst.step_multiple,
                               logging_on)
@@ -166,9 +169,11 @@ class Coupling:
 
     def _bind_loop(self, lp: LoopPlan) -> _Loop:
         names = self.plan.names
+        outs = [k for k in lp.members if self.plan.vars[k][1].causality == "output"]
         loop = _Loop(np.array(lp.torn, dtype=np.intp), lp.src, lp.fac, lp.off,
                      self._groups("set", lp.set_batches), self._bind_ops(lp.ops),
-                     LoopStats([names[k] for k in lp.torn], [names[k] for k in lp.members]))
+                     LoopStats([names[k] for k in lp.torn], [names[k] for k in lp.members]),
+                     np.array(outs, dtype=np.intp))
         self._loops.append(loop)
         return loop
 
@@ -316,11 +321,28 @@ class Coupling:
         self.v[loop.u_idx] = u
         self._run_groups(loop.set_groups, self._set)
         self._run_ops(loop.ops)
+        if loop.nonfinite is None:
+            vals = self.v[loop.outputs]
+            if not np.isfinite(vals.sum()):
+                k = int(loop.outputs[np.flatnonzero(~np.isfinite(vals))[0]])
+                loop.nonfinite = (k, float(self.v[k]))
         return loop.fac * self.v[loop.src_idx] + loop.off
 
     def _solve_loop(self, loop: _Loop) -> None:
-        _loops.solve(loop.stats, lambda u: self._loop_eval(loop, u), self.v[loop.u_idx].copy(),
-                     self.loop_options, self.time)
+        """Solve the loop; a failure caused by a NaN/inf output names that output's FMU."""
+        loop.nonfinite = None
+        try:
+            _loops.solve(loop.stats, lambda u: self._loop_eval(loop, u),
+                         self.v[loop.u_idx].copy(), self.loop_options, self.time)
+        except AlgebraicLoopError as e:
+            if loop.nonfinite is None:
+                raise
+            k, value = loop.nonfinite
+            inst, var = self.plan.vars[k]
+            raise self.slaves[inst].error(
+                call_name("get", var.type), f"output is {value!r} inside the algebraic loop "
+                f"over {', '.join(loop.stats.names)}, so the loop could not converge",
+                variable=var.name, time=self.time) from e
 
     # ------------------------------------------------------------ recording
     def recorded_values(self) -> np.ndarray:

@@ -78,6 +78,8 @@ class FMUInfo:
     can_get_set_state: bool
     can_handle_variable_step: bool
     default_step: float | None
+    #: the log categories the FMU declares (``LogCategories``)
+    log_categories: tuple[str, ...] = ()
 
     @property
     def inputs(self) -> list[str]:
@@ -88,13 +90,51 @@ class FMUInfo:
         return [n for n, v in self.variables.items() if v.causality == "output"]
 
 
+#: the largest modelDescription.xml read (bytes); a larger one is refused
+MAX_MODEL_DESCRIPTION = 64 * 1024**2
+
+
+def _model_description(path: str):  # noqa: ANN202 - fmpy's ModelDescription
+    """fmpy's model description of the FMU ``path``, with errors that say what is wrong."""
+    import xml.etree.ElementTree as ET
+    import zipfile
+
+    from .safefiles import check_archive, open_archive
+
+    if Path(path).is_dir():
+        raise CosimError(f"FMU {path} is a folder; give the .fmu file")
+    with open_archive(path, f"FMU {path}", CosimError) as zf:
+        check_archive(zf, f"FMU {path}", CosimError)
+        try:
+            info = zf.getinfo("modelDescription.xml")
+        except KeyError:
+            raise CosimError(f"FMU {path}: no modelDescription.xml in the archive") from None
+        if info.file_size > MAX_MODEL_DESCRIPTION:
+            raise CosimError(f"FMU {path}: modelDescription.xml has {info.file_size} bytes, "
+                             f"more than the limit {MAX_MODEL_DESCRIPTION}")
+        try:
+            root = ET.fromstring(zf.read(info))
+        except (ET.ParseError, zipfile.BadZipFile) as e:
+            raise CosimError(f"FMU {path}: modelDescription.xml is not readable XML ({e})") \
+                from None
+    version = root.get("fmiVersion")
+    if version is None:
+        raise CosimError(f"FMU {path}: modelDescription.xml has no fmiVersion attribute "
+                         "(an FMI 2.0 FMU has fmiVersion=\"2.0\")")
+    if version != "2.0":
+        raise CosimError(f"FMU {path}: FMI version {version} is not supported (FMI 2.0 only)")
+    try:
+        return read_model_description(path, validate=False)
+    except Exception as e:  # noqa: BLE001 - fmpy raises many types on malformed XML
+        raise CosimError(f"FMU {path}: modelDescription.xml is invalid "
+                         f"({type(e).__name__}: {e})") from None
+
+
 @lru_cache(maxsize=256)
 def _load_info(path: str, mtime: float) -> FMUInfo:
-    md = read_model_description(path, validate=False)
-    if md.fmiVersion != "2.0":
-        raise CosimError(f"{path}: FMI version {md.fmiVersion} is not supported (FMI 2.0 only)")
+    md = _model_description(path)
     if md.coSimulation is None:
-        raise CosimError(f"{path}: the FMU does not support co-simulation")
+        raise CosimError(f"FMU {path}: the FMU does not support co-simulation")
     variables: dict[str, VariableInfo] = {}
     for v in md.modelVariables:
         unit = v.unit
@@ -138,6 +178,7 @@ def _load_info(path: str, mtime: float) -> FMUInfo:
         can_get_set_state=bool(cs.canGetAndSetFMUstate),
         can_handle_variable_step=bool(cs.canHandleVariableCommunicationStepSize),
         default_step=float(de.stepSize) if de is not None and de.stepSize else None,
+        log_categories=tuple(c.name for c in (md.logCategories or [])),
     )
 
 
