@@ -34,7 +34,7 @@ import zipfile
 from pathlib import Path
 from typing import Any
 
-from .errors import SSPError
+from .errors import CosimError, SSPError
 from .safefiles import DEFAULT_LIMITS, ArchiveLimits, inside, make_temp_dir, safe_extract
 from .system import Experiment, System, Value, load_fmu_info
 
@@ -238,8 +238,13 @@ def _read_components(system: System, sys_el: ET.Element, base: Path, label: str,
                 "application/x-fmu-sharedlibrary":
             raise SSPError(f"{cw}: type {comp.get('type')} is not an FMU")
         fmu = inside(base, src, f"{cw} source", SSPError)
-        if not fmu.exists():
+        if not fmu.is_file():
             raise SSPError(f"{cw}: source {src!r} is not in the archive / folder")
+        try:
+            load_fmu_info(fmu)
+        except CosimError as e:  # name the user's file, not the extraction folder
+            raise SSPError(f"{cw}: source {src!r}: " +
+                           str(e).replace(f"FMU {fmu}: ", "").replace(str(fmu), src)) from None
         params: dict[str, Value] = {}
         for prefix, values in _bindings(comp, base, label, cw):
             for k, v in values.items():

@@ -72,8 +72,12 @@ def coerce_params(case: Case, overrides: Mapping[str, str]) -> dict[str, Any]:
     """Merge string ``overrides`` into ``case.defaults``, converting to each default's type.
 
     Unknown keys raise ``KeyError`` naming the allowed keys; values that do not
-    parse raise ``ValueError`` naming the key and the expected type.
+    parse, and values outside their physical range
+    (:func:`wmr_models.cases.limits.check_params`), raise ``ValueError`` naming
+    the key and what is expected.
     """
+    from wmr_models.cases.limits import check_params
+
     params: dict[str, Any] = dict(case.defaults)
     for key, text in overrides.items():
         if key not in case.defaults:
@@ -98,4 +102,5 @@ def coerce_params(case: Case, overrides: Mapping[str, str]) -> dict[str, Any]:
             raise ValueError(
                 f"--set {key}={text!r}: expected {type(default).__name__} like {default!r}"
             ) from exc
+    check_params(case.name, params)
     return params

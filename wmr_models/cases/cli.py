@@ -4,7 +4,14 @@
     wmr-cases run NAME --out DIR [--set key=value ...]
 
 ``run`` writes plots into DIR and ``DIR/summary.json``: the case's metrics plus
-``case``, ``params``, ``status`` ("ok" or "failed") and, on failure, ``error``.
+``case``, ``params``, ``status`` ("ok", "failed" or "interrupted") and, on
+failure, ``error`` (and ``partial`` results where the solver got part-way).
+
+Exit status: 0 ok; 1 the case failed (summary.json says why); 2 invalid input
+(unknown case or parameter, a value that does not parse or is outside its
+physical range, ``--out`` naming a file), found before anything runs; 130
+interrupted (Ctrl-C). Errors are one line on stderr (``error: ...``);
+``--debug`` adds the Python traceback.
 """
 
 from __future__ import annotations
@@ -38,8 +45,8 @@ def _jsonable(obj: Any) -> Any:
 def _parse_sets(items: list[str]) -> dict[str, str]:
     out: dict[str, str] = {}
     for item in items:
-        if "=" not in item:
-            raise SystemExit(f"wmr-cases: --set expects key=value, got {item!r}")
+        if "=" not in item or not item.split("=", 1)[0].strip():
+            raise ValueError(f"--set expects key=value, got {item!r}")
         k, v = item.split("=", 1)
         out[k.strip()] = v.strip()
     return out
@@ -56,6 +63,10 @@ def run_case(name: str, out: Path, overrides: dict[str, str] | None = None) -> d
         metrics = case.run(out, params)
         summary.update(metrics)
         summary["status"] = "ok"
+    except KeyboardInterrupt:
+        summary["status"] = "interrupted"
+        summary["error"] = "interrupted by the user (Ctrl-C)"
+        raise
     except Exception as exc:
         summary["status"] = "failed"
         summary["error"] = f"{type(exc).__name__}: {exc}"
@@ -69,7 +80,7 @@ def run_case(name: str, out: Path, overrides: dict[str, str] | None = None) -> d
     return summary
 
 
-def main(argv: list[str] | None = None) -> int:
+def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="wmr-cases", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="cmd", required=True)
     sub.add_parser("list", help="list the cases and their settable parameters")
@@ -77,31 +88,47 @@ def main(argv: list[str] | None = None) -> int:
     p_run.add_argument("name")
     p_run.add_argument("--out", type=Path, required=True, help="output folder")
     p_run.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
-    args = parser.parse_args(argv)
+    p_run.add_argument("--debug", action="store_true", help="print Python tracebacks")
+    return parser
 
+
+def _list() -> int:
+    for case in all_cases().values():
+        keys = ", ".join(f"{k}={v!r}" for k, v in case.defaults.items())
+        print(f"{case.name:28s} {case.description}")
+        if keys:
+            print(f"{'':28s}   parameters: {keys}")
+    return 0
+
+
+def _error(text: str) -> None:
+    print(f"error: {' '.join(str(text).split())}", file=sys.stderr)
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
     if args.cmd == "list":
-        for case in all_cases().values():
-            keys = ", ".join(f"{k}={v!r}" for k, v in case.defaults.items())
-            print(f"{case.name:28s} {case.description}")
-            if keys:
-                print(f"{'':28s}   parameters: {keys}")
-        return 0
-
+        return _list()
     try:
         case = get_case(args.name)
-        coerce_params(case, _parse_sets(args.set))
+        sets = _parse_sets(args.set)
+        coerce_params(case, sets)
+        if args.out.exists() and not args.out.is_dir():
+            raise ValueError(f"--out {args.out} exists and is not a folder")
     except (KeyError, ValueError) as exc:
-        print(f"wmr-cases: {exc.args[0] if exc.args else exc}", file=sys.stderr)
+        _error(exc.args[0] if exc.args else exc)
         return 2
     try:
-        summary = run_case(args.name, args.out, _parse_sets(args.set))
+        summary = run_case(args.name, args.out, sets)
+    except KeyboardInterrupt:
+        _error(f"case {args.name!r} interrupted; see {args.out / 'summary.json'}")
+        return 130
     except Exception as exc:
-        if isinstance(exc, WMRError):  # a named, explained error: no traceback needed
-            print(f"wmr-cases: {type(exc).__name__}: {exc}", file=sys.stderr)
-        else:
+        if args.debug:
             traceback.print_exc()
-        print(f"wmr-cases: case {args.name!r} failed; see {args.out / 'summary.json'}",
-              file=sys.stderr)
+        named = "" if isinstance(exc, WMRError) else " (run with --debug for the traceback)"
+        _error(f"case {args.name!r} failed: {type(exc).__name__}: {exc}{named}; "
+               f"see {args.out / 'summary.json'}")
         return 1
     metrics = {k: v for k, v in summary.items() if k not in ("params",)}
     print(json.dumps(_jsonable(metrics), indent=2))
