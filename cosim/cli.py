@@ -117,7 +117,10 @@ def _print_sweep(sw: dict) -> int:
         if r["error"]:
             print(f"error: {sw['parameters'][0]} = {r['value']}: {r['error']}", file=sys.stderr)
         rc = max(rc, _exit_code(r["status"], r.get("error_kind")))
-    return rc if rc else (EXIT_OK if sw["passed"] else EXIT_FAILED)
+    if rc == EXIT_OK and not sw["passed"]:
+        print("error: sweep checks failed (sweep_summary.json lists them)", file=sys.stderr)
+        rc = EXIT_FAILED
+    return rc
 
 
 def cmd_run(args: argparse.Namespace) -> int:
@@ -159,7 +162,15 @@ def cmd_run(args: argparse.Namespace) -> int:
     if "metrics_error" in s:
         print(f"error: {s['metrics_error']}", file=sys.stderr)
         return EXIT_FAILED
-    return EXIT_OK if s.get("passed", True) else EXIT_FAILED
+    failed = [m for m in s.get("metrics", {}).values() if m.get("passed") is False]
+    if failed:
+        print("error: check(s) failed: " + "; ".join(
+            f"{m['name']} = {m['value']:.6g} (allowed" + (f" min {m['min']:g}" if "min" in m
+                                                          else "") +
+            (f" max {m['max']:g}" if "max" in m else "") + ")" for m in failed),
+            file=sys.stderr)
+        return EXIT_FAILED
+    return EXIT_OK
 
 
 def cmd_validate(args: argparse.Namespace) -> int:

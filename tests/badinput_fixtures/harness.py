@@ -155,6 +155,6 @@ def zip_bytes(entries: dict[str, bytes]) -> bytes:
     return buf.getvalue()
 
 
-def scenario_text(ssp: Path, scenario: str = "", tables: str = "") -> str:
+def scenario_text(ssp: Path, scenario: str = "", tables: str = "", name: str = "faulty") -> str:
     """A scenario TOML naming ``ssp``, with extra ``[scenario]`` lines and tables."""
-    return f'[scenario]\nname = "faulty"\nssp = "{ssp.as_posix()}"\n{scenario}\n{tables}\n'
+    return f'[scenario]\nname = "{name}"\nssp = "{ssp.as_posix()}"\n{scenario}\n{tables}\n'
