@@ -300,7 +300,8 @@ class Coupling:
             bad = int(self.check_idx[np.flatnonzero(~np.isfinite(vals))[0]])
             inst, var = self.plan.vars[bad]
             raise self.slaves[inst].error(call_name("get", var.type),
-                                          f"output is {self.v[bad]!r}", variable=var.name,
+                                          f"output is {float(self.v[bad])!r}",
+                                          variable=var.name,
                                           time=self.time)
 
     def _run_ops(self, ops: list[_Ops]) -> None:

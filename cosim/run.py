@@ -158,8 +158,9 @@ class _Recorder:
                 continue
             inst, _, var = key.partition(".")
             raise self.cs.slaves[inst].error(
-                "fmi2GetReal", f"recorded output is {float(vals[k])!r} (not finite); "
-                "set nonfinite = \"flag\" to record it and go on", variable=var, time=t)
+                "fmi2GetReal", f"recorded output is {float(vals[k])!r} (not finite); use "
+                "--nonfinite flag (scenario: nonfinite = \"flag\") to record it and go on",
+                variable=var, time=t)
 
     @property
     def rows(self) -> int:
