@@ -303,3 +303,50 @@ class TractionModel:
         if np.ndim(force) == 0:
             force = float(force)
         return force, lam, mu
+
+
+def combined_slip_traction(
+    curve: AdhesionCurve,
+    omega: float,
+    v_roll: float,
+    v_lat: float,
+    N: float,
+    r: float,
+    v_eps: float = V_EPS_DEFAULT,
+) -> tuple[float, float, float, float, float]:
+    """Combined longitudinal and lateral traction on a friction circle (scalars).
+
+    Returns ``(F_t [N], F_lat [N], slip [1], slip_lat [1], mu [1])``.
+
+    Modelling choice (the notes treat longitudinal slip only): an isotropic
+    *friction circle on the adhesion curve*. With the longitudinal slip
+    ``slip`` of :func:`slip_ratio` and the lateral slip
+    ``slip_lat = -v_lat / max(|r omega|, |v_roll|, v_eps)`` (same
+    denominator; ``v_lat`` is the lateral sliding velocity of the contact
+    point, m/s), the resultant slip ``s = |(slip, slip_lat)|`` (scaled back
+    to 1 when it exceeds 1: full sliding) gives ``mu = mu(s)`` from the same
+    curve, and the force ``mu N`` points along the slip vector:
+    ``F_t = mu N slip / s``, ``F_lat = mu N slip_lat / s``, so
+    ``|(F_t, F_lat)| <= mu_peak N`` and the force opposes the sliding velocity.
+
+    With ``v_lat == 0`` the result is :meth:`TractionModel.evaluate`'s, bit for
+    bit (the same operations), and ``F_lat = slip_lat = 0``. A negative load
+    gives zero force. ``mu`` is the resultant coefficient |F|/N with the sign
+    of ``slip`` (the longitudinal curve's value when ``v_lat == 0``).
+    """
+    v_lat = float(v_lat)
+    lam = slip_ratio(omega, v_roll, r, v_eps)
+    load = max(float(N), 0.0)
+    if v_lat == 0.0:
+        mu = curve.mu(lam)
+        return float(mu * load), 0.0, lam, 0.0, float(mu)
+    den = max(abs(float(omega) * r), abs(float(v_roll)), v_eps)
+    lam_y = -v_lat / den
+    lam_x = (float(omega) * r - float(v_roll)) / den
+    s = math.hypot(lam_x, lam_y)
+    if s > 1.0:
+        lam_x, lam_y, s = lam_x / s, lam_y / s, 1.0
+    mu = float(curve.mu(s))
+    if s == 0.0:
+        return 0.0, 0.0, lam_x, lam_y, 0.0
+    return mu * load * lam_x / s, mu * load * lam_y / s, lam_x, lam_y, math.copysign(mu, lam_x)
