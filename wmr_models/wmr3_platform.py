@@ -1,0 +1,278 @@
+"""The three-wheeled robot's bodies without contact constraints (for compliant contact).
+
+The bodies, joints and mass model of :mod:`wmr_models.wmr3_dynamics`
+(platform, two rear wheels on passive tilt joints with the lecture's springs
+and dampers, the front wheel on the steering joint with its steering link,
+three wheel spins, reflected rotor inertias, steering damper; the same
+:class:`~wmr_models.wmr3.WMR3Geometry` and
+:class:`~wmr_models.wmr3_dynamics.WMR3Inertia` records), but *no* contact
+coordinates and no contact constraints: the ground acts only through the
+contact forces F_c[i] applied at given points p[i] of wheel i.
+
+Coordinates (12, the body coordinates of :mod:`wmr_models.wmr3`)
+----------------------------------------------------------------
+q = (x_c, y_c, z_c, gamma, beta, alpha, theta_1, theta_2, theta_3, delta_1,
+delta_2, phi_3): platform centroid, ZYX Euler angles, wheel spins, rear tilts,
+steering; the state is X = (q, s), s = q' (24 first-order ODEs). The wheel
+chains are :func:`wmr_models.wmr3.chain_wheel_pose`.
+
+Equations of motion (Newton-Euler projected on the 12 coordinates)
+------------------------------------------------------------------
+With v_b = J_b s, omega_b = W_b s for the five bodies (platform, wheels 1-3,
+steering link; J_b, W_b 3 x 12 in {0}),
+
+    M(q) s' = Q_joint + sum_b [J_b^T m_b (g - a0_b) - W_b^T (I_b alpha0_b + omega_b x I_b omega_b)]
+              + sum_i [J_Ci^T F_i + W_wi^T ((p_i - C_i) x F_i)]
+
+M = sum_b m_b J_b^T J_b + W_b^T I_b W_b + diag(rotor inertias on theta_1,
+theta_2, phi_3). The velocity-product accelerations a0_b = J_b' s,
+alpha0_b = W_b' s are in closed form: with the Euler-rate matrix E (omega_p =
+E (gamma', beta', alpha')), alpha0_p = E' (gamma', beta', alpha'); a wheel
+centre at rho = C_i - p has a0 = alpha0_p x rho + omega_p x (omega_p x rho);
+rear wheel omega = omega_p + delta_i' x_p + theta_i' a_i with
+alpha0 = alpha0_p + delta_i' omega_p x x_p + theta_i' (omega_p + delta_i' x_p) x a_i;
+front wheel (steering axis z_p) likewise. Q_joint: tau_1, tau_2 on theta_1,
+theta_2, tau_3 on phi_3, -k_s delta_i - c_s delta_i' on the tilts, -c phi_3'
+on the steering. Gravity 9.81 m/s^2 along -z of {0}.
+
+Energy: E = sum_b ½ (m_b |v_b|^2 + omega_b . I_b omega_b) + ½ rotor terms
++ g sum_b m_b z_b + ½ k_s |delta|^2 (:func:`energy`); its rate is the power
+of the actuators and contact forces minus the joint dampers' dissipation
+(:func:`power_balance`, checked in the tests).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from wmr_models.errors import ParameterError
+from wmr_models.wmr3 import WMR3Geometry, chain_wheel_pose, platform_rotation
+from wmr_models.wmr3_dynamics import WMR3Inertia
+
+__all__ = [
+    "N_Q",
+    "PlatformEval",
+    "WheelKinematics",
+    "energy",
+    "evaluate_platform",
+    "platform_accelerations",
+    "power_balance",
+    "wheel_kinematics",
+]
+
+Vec = NDArray[np.float64]
+#: Number of coordinates q (and rates s).
+N_Q = 12
+N_BODIES = 5  # platform, wheels 1-3, steering link
+_ACT = (6, 7, 11)
+
+
+def _euler_rate(gamma: float, beta: float, gd: float, bd: float) -> tuple[Vec, Vec]:
+    """(E, E'): omega_p = E (gamma', beta', alpha') and its time derivative."""
+    cg, sg, cb, sb = math.cos(gamma), math.sin(gamma), math.cos(beta), math.sin(beta)
+    E = np.array([[0.0, -sg, cb * cg], [0.0, cg, cb * sg], [1.0, 0.0, -sb]])
+    Ed = np.array(
+        [
+            [0.0, -cg * gd, -sb * cg * bd - cb * sg * gd],
+            [0.0, -sg * gd, -sb * sg * bd + cb * cg * gd],
+            [0.0, 0.0, -cb * bd],
+        ]
+    )
+    return E, Ed
+
+
+def _skew(a: Vec) -> Vec:
+    return np.array([[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]])
+
+
+class WheelKinematics(NamedTuple):
+    """Per-wheel kinematics in {0}: centres (3, 3) m, axles (3, 3) unit, centre
+    velocities v_c (3, 3) m/s, wheel angular velocities w (3, 3) rad/s (wheel index first)."""
+
+    centre: Vec
+    axle: Vec
+    v_c: Vec
+    w: Vec
+
+
+class _Kin:
+    """Jacobians J, W (5, 3, 12), bias accelerations a0, alpha0 (5, 3), inertias, positions."""
+
+    __slots__ = ("J", "W", "a0", "al0", "I0", "pos", "axle", "v", "w")
+
+    def __init__(self, geom: WMR3Geometry, inertia: WMR3Inertia, q: Vec, s: Vec) -> None:
+        ch = chain_wheel_pose(geom, q)
+        E, Ed = _euler_rate(q[3], q[4], s[3], s[4])
+        Rp = platform_rotation(q[3], q[4], q[5])
+        wp = E @ s[3:6]
+        alp = Ed @ s[3:6]
+        J = np.zeros((N_BODIES, 3, N_Q))
+        W = np.zeros((N_BODIES, 3, N_Q))
+        J[:, :, 0:3] = np.eye(3)
+        W[:, :, 3:6] = E
+        a0 = np.zeros((N_BODIES, 3))
+        al0 = np.tile(alp, (N_BODIES, 1))
+        pos = np.empty((N_BODIES, 3))
+        pos[0] = q[0:3]
+        axle = np.empty((3, 3))
+        for i in range(3):
+            rho = ch[i].C_chain - q[0:3]
+            pos[1 + i] = ch[i].C_chain
+            J[1 + i, :, 3:6] = -_skew(rho) @ E
+            a0[1 + i] = np.cross(alp, rho) + np.cross(wp, np.cross(wp, rho))
+            j_axis, a_i = ch[i].axes  # tilt (x_p) or steering (z_p) axis; spin axis
+            jc, sc = (9 + i, 6 + i) if i < 2 else (11, 8)
+            W[1 + i, :, jc] = j_axis
+            W[1 + i, :, sc] = a_i
+            w_joint = wp + s[jc] * j_axis
+            al0[1 + i] += s[jc] * np.cross(wp, j_axis) + s[sc] * np.cross(w_joint, a_i)
+            axle[i] = a_i
+        J[4], a0[4], pos[4] = J[3], a0[3], pos[3]
+        W[4, :, 11] = Rp[:, 2]
+        al0[4] += s[11] * np.cross(wp, Rp[:, 2])
+        I0 = np.empty((N_BODIES, 3, 3))
+        I0[0] = Rp @ inertia.plate_inertia(geom) @ Rp.T
+        for i in range(3):
+            R = ch[i].R_chain
+            I0[1 + i] = R @ geom.wheel.inertia @ R.T
+        Js = inertia.steering_inertia
+        I0[4] = Rp @ np.diag([Js / 2, Js / 2, Js]) @ Rp.T
+        self.J, self.W, self.a0, self.al0, self.I0 = J, W, a0, al0, I0
+        self.pos, self.axle = pos, axle
+        self.v, self.w = J @ s, W @ s
+
+
+def _split(X: ArrayLike) -> tuple[Vec, Vec]:
+    X = np.asarray(X, dtype=float).reshape(-1)
+    if X.shape != (2 * N_Q,) or not np.all(np.isfinite(X)):
+        raise ParameterError("platform state X", f"shape {X.shape}", f"finite ({2 * N_Q},)")
+    return X[:N_Q], X[N_Q:]
+
+
+def _masses(geom: WMR3Geometry, inertia: WMR3Inertia) -> Vec:
+    m = geom.wheel.mass
+    return np.array([inertia.platform_mass, m, m, m, 0.0])
+
+
+def wheel_kinematics(geom: WMR3Geometry, inertia: WMR3Inertia, X: ArrayLike) -> WheelKinematics:
+    """Wheel centres, axles, centre velocities and angular velocities at state X (in {0})."""
+    q, s = _split(X)
+    k = _Kin(geom, inertia, q, s)
+    return WheelKinematics(k.pos[1:4].copy(), k.axle, k.v[1:4].copy(), k.w[1:4].copy())
+
+
+class PlatformEval(NamedTuple):
+    """One evaluation: sdot (12,) (rad/s^2, m/s^2); wheels (kinematics); com (3,) m;
+    f_r (3,) N and n_r (3,) N m (net load at the CoM, contact forces excluded,
+    gravity - inertial, as :mod:`wmr_models.wmr3_dynamics`); Qj (12,) joint forces."""
+
+    sdot: Vec
+    wheels: WheelKinematics
+    com: Vec
+    f_r: Vec
+    n_r: Vec
+    Qj: Vec
+
+
+def _joint_forces(inertia: WMR3Inertia, q: Vec, s: Vec, tau: Vec) -> Vec:
+    Q = np.zeros(N_Q)
+    Q[list(_ACT)] = tau
+    Q[9:11] = -inertia.tilt_stiffness * q[9:11] - inertia.tilt_damping * s[9:11]
+    Q[11] -= inertia.steering_damping * s[11]
+    return Q
+
+
+def evaluate_platform(
+    geom: WMR3Geometry,
+    inertia: WMR3Inertia,
+    X: ArrayLike,
+    tau: ArrayLike,
+    F_c: ArrayLike,
+    p: ArrayLike,
+) -> PlatformEval:
+    """Accelerations and loads at X for torques tau (3,) N m and contact forces
+    F_c (3, 3) N on wheel i applied at points p (3, 3) m (rows = wheels, {0})."""
+    q, s = _split(X)
+    tau = np.asarray(tau, dtype=float).reshape(3)
+    F = np.asarray(F_c, dtype=float).reshape(3, 3)
+    P = np.asarray(p, dtype=float).reshape(3, 3)
+    k = _Kin(geom, inertia, q, s)
+    m = _masses(geom, inertia)
+    g = np.array([0.0, 0.0, -inertia.gravity])
+    Qj = _joint_forces(inertia, q, s, tau)
+    M = np.zeros((N_Q, N_Q))
+    M[_ACT, _ACT] = inertia.rotor_inertias
+    f = Qj.copy()
+    for b in range(N_BODIES):
+        Jb, Wb, Ib = k.J[b], k.W[b], k.I0[b]
+        M += m[b] * Jb.T @ Jb + Wb.T @ Ib @ Wb
+        f += Jb.T @ (m[b] * (g - k.a0[b])) - Wb.T @ (Ib @ k.al0[b] + np.cross(k.w[b], Ib @ k.w[b]))
+    for i in range(3):
+        f += k.J[1 + i].T @ F[i] + k.W[1 + i].T @ np.cross(P[i] - k.pos[1 + i], F[i])
+    sdot = np.linalg.solve(M, f)
+    a = np.einsum("bij,j->bi", k.J, sdot) + k.a0
+    al = np.einsum("bij,j->bi", k.W, sdot) + k.al0
+    com = (m @ k.pos) / m.sum()
+    f_r = m.sum() * g - (m[:, None] * a).sum(axis=0)
+    n_r = np.zeros(3)
+    for b in range(N_BODIES):
+        Ib = k.I0[b]
+        n_r -= Ib @ al[b] + np.cross(k.w[b], Ib @ k.w[b]) + np.cross(k.pos[b] - com, m[b] * a[b])
+    wk = WheelKinematics(k.pos[1:4].copy(), k.axle, k.v[1:4].copy(), k.w[1:4].copy())
+    return PlatformEval(sdot, wk, com, f_r, n_r, Qj)
+
+
+def platform_accelerations(
+    geom: WMR3Geometry,
+    inertia: WMR3Inertia,
+    X: ArrayLike,
+    tau: ArrayLike,
+    F_c: ArrayLike,
+    p: ArrayLike,
+) -> Vec:
+    """X' = (s, s') (24,) for :func:`scipy.integrate.solve_ivp` (see :func:`evaluate_platform`)."""
+    ev = evaluate_platform(geom, inertia, X, tau, F_c, p)
+    return np.concatenate((np.asarray(X, dtype=float)[N_Q:], ev.sdot))
+
+
+def energy(geom: WMR3Geometry, inertia: WMR3Inertia, X: ArrayLike) -> Vec:
+    """(kinetic, gravitational + tilt-spring potential) energy (J) at X."""
+    q, s = _split(X)
+    k = _Kin(geom, inertia, q, s)
+    m = _masses(geom, inertia)
+    ke = 0.5 * sum(m[b] * k.v[b] @ k.v[b] + k.w[b] @ k.I0[b] @ k.w[b] for b in range(N_BODIES))
+    ke += 0.5 * float(np.asarray(inertia.rotor_inertias) @ (s[list(_ACT)] ** 2))
+    pe = inertia.gravity * float(m @ k.pos[:, 2]) + 0.5 * inertia.tilt_stiffness * float(
+        q[9:11] @ q[9:11]
+    )
+    return np.array([float(ke), pe])
+
+
+def power_balance(
+    geom: WMR3Geometry,
+    inertia: WMR3Inertia,
+    X: ArrayLike,
+    tau: ArrayLike,
+    F_c: ArrayLike,
+    p: ArrayLike,
+) -> tuple[float, float, float]:
+    """(actuator power, contact-force power, joint-damper dissipation) (W) at X.
+
+    dE/dt = actuator + contact - dissipation (:func:`energy`); the contact
+    power is sum_i F_i . (v_Ci + w_i x (p_i - C_i)).
+    """
+    q, s = _split(X)
+    tau = np.asarray(tau, dtype=float).reshape(3)
+    F = np.asarray(F_c, dtype=float).reshape(3, 3)
+    P = np.asarray(p, dtype=float).reshape(3, 3)
+    k = _Kin(geom, inertia, q, s)
+    act = float(tau @ s[list(_ACT)])
+    con = sum(
+        float(F[i] @ (k.v[1 + i] + np.cross(k.w[1 + i], P[i] - k.pos[1 + i]))) for i in range(3)
+    )
+    diss = inertia.tilt_damping * float(s[9:11] @ s[9:11]) + inertia.steering_damping * s[11] ** 2
+    return act, con, float(diss)
