@@ -75,7 +75,7 @@ from wmr_models.errors import (
     require_nonnegative,
     require_positive,
 )
-from wmr_models.surfaces import Surface
+from wmr_models.surfaces import GraphSurface, Plane, Surface
 
 __all__ = [
     "ContactLaw",
@@ -131,6 +131,13 @@ def _vec3(name: str, a: ArrayLike) -> Vec:
     return v
 
 
+def _cross(a: Vec, b: Vec) -> Vec:
+    """a x b for 3-vectors (np.cross costs about 20x more per call)."""
+    a0, a1, a2 = float(a[0]), float(a[1]), float(a[2])
+    b0, b1, b2 = float(b[0]), float(b[1]), float(b[2])
+    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
+
+
 def _tube_point(c: Vec, a: Vec, n: Vec, r2: float) -> Vec:
     """Q(n): point of the tube-centre circle nearest the ground (normal n)."""
     e = n - float(n @ a) * a
@@ -143,9 +150,32 @@ def _tube_point(c: Vec, a: Vec, n: Vec, r2: float) -> Vec:
     return c - (r2 / ne) * e
 
 
+def _graph_frame(ground: GraphSurface, x: float, y: float) -> tuple[Vec, Vec]:
+    """(frame, point) of a terrain graph: the same {x, y, n} as Surface.frame, in closed form."""
+    h, hx, hy = ground.height_partials(x, y)[:3]
+    kn = 1.0 / math.sqrt(1.0 + hx * hx + hy * hy)
+    kx = 1.0 / math.sqrt(1.0 + hx * hx)
+    n = np.array([-hx * kn, -hy * kn, kn])
+    ex = np.array([kx, 0.0, hx * kx])
+    return np.column_stack((ex, _cross(n, ex), n)), np.array([x, y, h])
+
+
+def _plane_frame(ground: Plane, u: float, v: float) -> tuple[Vec, Vec]:
+    """(frame, point) of a plane: the same {x, y, n} as Surface.frame, in closed form."""
+    n = _cross(ground.e1, ground.e2)
+    n = n / math.sqrt(float(n @ n))
+    ex = ground.e1 / math.sqrt(float(ground.e1 @ ground.e1))
+    return np.column_stack((ex, _cross(n, ex), n)), ground.origin + u * ground.e1 + v * ground.e2
+
+
 def _residual(ground: Surface, c: Vec, a: Vec, r2: float, uv: Vec) -> tuple[Vec, Vec, Vec, Vec]:
-    E = ground.frame(uv[0], uv[1])
-    P = ground.point(uv[0], uv[1])
+    if isinstance(ground, GraphSurface):
+        E, P = _graph_frame(ground, float(uv[0]), float(uv[1]))
+    elif isinstance(ground, Plane):
+        E, P = _plane_frame(ground, float(uv[0]), float(uv[1]))
+    else:
+        E = ground.frame(uv[0], uv[1])
+        P = ground.point(uv[0], uv[1])
     d = _tube_point(c, a, E[:, 2], r2) - P
     return E[:, :2].T @ d, E, P, d
 
@@ -197,10 +227,10 @@ def torus_contact_point(
     n = E[:, 2]
     gap = float(n @ d) - r1
     Q = P + d
-    t = np.cross(n, a)
+    t = _cross(n, a)
     t /= float(np.linalg.norm(t))
-    lat = np.cross(t, n)
-    r_eff = float(np.linalg.norm(np.cross(a, P - c)))
+    lat = _cross(t, n)
+    r_eff = float(np.linalg.norm(_cross(a, P - c)))
     return ContactPoint(P, Q - r1 * n, n, t, lat, gap, r_eff, uv, iterations)
 
 
@@ -227,7 +257,7 @@ def contact_velocities(
     c = _vec3("wheel centre [m]", centre)
     vc = _vec3("wheel centre velocity [m/s]", v_c)
     ww = _vec3("wheel angular velocity [rad/s]", w)
-    spin = np.cross(ww, cp.p - c)
+    spin = _cross(ww, cp.p - c)
     vm = vc + spin
     v_long = float(vc @ cp.t)
     return ContactVelocities(

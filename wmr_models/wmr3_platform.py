@@ -56,10 +56,12 @@ from wmr_models.wmr3_dynamics import WMR3Inertia
 __all__ = [
     "N_Q",
     "PlatformEval",
+    "PlatformKinematics",
     "WheelKinematics",
     "energy",
     "evaluate_platform",
     "platform_accelerations",
+    "platform_kinematics",
     "power_balance",
     "wheel_kinematics",
 ]
@@ -85,6 +87,13 @@ def _euler_rate(gamma: float, beta: float, gd: float, bd: float) -> tuple[Vec, V
     return E, Ed
 
 
+def _cross(a: Vec, b: Vec) -> Vec:
+    """a x b for 3-vectors (np.cross costs about 20x more per call)."""
+    a0, a1, a2 = float(a[0]), float(a[1]), float(a[2])
+    b0, b1, b2 = float(b[0]), float(b[1]), float(b[2])
+    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
+
+
 def _skew(a: Vec) -> Vec:
     return np.array([[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]])
 
@@ -99,8 +108,9 @@ class WheelKinematics(NamedTuple):
     w: Vec
 
 
-class _Kin:
-    """Jacobians J, W (5, 3, 12), bias accelerations a0, alpha0 (5, 3), inertias, positions."""
+class PlatformKinematics:
+    """At one state: Jacobians J, W (5, 3, 12), bias accelerations a0, alpha0 (5, 3),
+    inertias I0 (5, 3, 3) in {0}, body positions (5, 3), wheel axles (3, 3), v, w (5, 3)."""
 
     __slots__ = ("J", "W", "a0", "al0", "I0", "pos", "axle", "v", "w")
 
@@ -123,17 +133,17 @@ class _Kin:
             rho = ch[i].C_chain - q[0:3]
             pos[1 + i] = ch[i].C_chain
             J[1 + i, :, 3:6] = -_skew(rho) @ E
-            a0[1 + i] = np.cross(alp, rho) + np.cross(wp, np.cross(wp, rho))
+            a0[1 + i] = _cross(alp, rho) + _cross(wp, _cross(wp, rho))
             j_axis, a_i = ch[i].axes  # tilt (x_p) or steering (z_p) axis; spin axis
             jc, sc = (9 + i, 6 + i) if i < 2 else (11, 8)
             W[1 + i, :, jc] = j_axis
             W[1 + i, :, sc] = a_i
             w_joint = wp + s[jc] * j_axis
-            al0[1 + i] += s[jc] * np.cross(wp, j_axis) + s[sc] * np.cross(w_joint, a_i)
+            al0[1 + i] += s[jc] * _cross(wp, j_axis) + s[sc] * _cross(w_joint, a_i)
             axle[i] = a_i
         J[4], a0[4], pos[4] = J[3], a0[3], pos[3]
         W[4, :, 11] = Rp[:, 2]
-        al0[4] += s[11] * np.cross(wp, Rp[:, 2])
+        al0[4] += s[11] * _cross(wp, Rp[:, 2])
         I0 = np.empty((N_BODIES, 3, 3))
         I0[0] = Rp @ inertia.plate_inertia(geom) @ Rp.T
         for i in range(3):
@@ -144,6 +154,12 @@ class _Kin:
         self.J, self.W, self.a0, self.al0, self.I0 = J, W, a0, al0, I0
         self.pos, self.axle = pos, axle
         self.v, self.w = J @ s, W @ s
+
+    def wheels(self) -> WheelKinematics:
+        """Wheel centres, axles, centre velocities and angular velocities."""
+        return WheelKinematics(
+            self.pos[1:4].copy(), self.axle, self.v[1:4].copy(), self.w[1:4].copy()
+        )
 
 
 def _split(X: ArrayLike) -> tuple[Vec, Vec]:
@@ -158,11 +174,17 @@ def _masses(geom: WMR3Geometry, inertia: WMR3Inertia) -> Vec:
     return np.array([inertia.platform_mass, m, m, m, 0.0])
 
 
+def platform_kinematics(
+    geom: WMR3Geometry, inertia: WMR3Inertia, X: ArrayLike
+) -> PlatformKinematics:
+    """:class:`PlatformKinematics` at state X (24,)."""
+    q, s = _split(X)
+    return PlatformKinematics(geom, inertia, q, s)
+
+
 def wheel_kinematics(geom: WMR3Geometry, inertia: WMR3Inertia, X: ArrayLike) -> WheelKinematics:
     """Wheel centres, axles, centre velocities and angular velocities at state X (in {0})."""
-    q, s = _split(X)
-    k = _Kin(geom, inertia, q, s)
-    return WheelKinematics(k.pos[1:4].copy(), k.axle, k.v[1:4].copy(), k.w[1:4].copy())
+    return platform_kinematics(geom, inertia, X).wheels()
 
 
 class PlatformEval(NamedTuple):
@@ -193,14 +215,16 @@ def evaluate_platform(
     tau: ArrayLike,
     F_c: ArrayLike,
     p: ArrayLike,
+    kin: PlatformKinematics | None = None,
 ) -> PlatformEval:
     """Accelerations and loads at X for torques tau (3,) N m and contact forces
-    F_c (3, 3) N on wheel i applied at points p (3, 3) m (rows = wheels, {0})."""
+    F_c (3, 3) N on wheel i applied at points p (3, 3) m (rows = wheels, {0}).
+    ``kin``: :func:`platform_kinematics` at the same X, if already computed."""
     q, s = _split(X)
     tau = np.asarray(tau, dtype=float).reshape(3)
     F = np.asarray(F_c, dtype=float).reshape(3, 3)
     P = np.asarray(p, dtype=float).reshape(3, 3)
-    k = _Kin(geom, inertia, q, s)
+    k = PlatformKinematics(geom, inertia, q, s) if kin is None else kin
     m = _masses(geom, inertia)
     g = np.array([0.0, 0.0, -inertia.gravity])
     Qj = _joint_forces(inertia, q, s, tau)
@@ -210,9 +234,9 @@ def evaluate_platform(
     for b in range(N_BODIES):
         Jb, Wb, Ib = k.J[b], k.W[b], k.I0[b]
         M += m[b] * Jb.T @ Jb + Wb.T @ Ib @ Wb
-        f += Jb.T @ (m[b] * (g - k.a0[b])) - Wb.T @ (Ib @ k.al0[b] + np.cross(k.w[b], Ib @ k.w[b]))
+        f += Jb.T @ (m[b] * (g - k.a0[b])) - Wb.T @ (Ib @ k.al0[b] + _cross(k.w[b], Ib @ k.w[b]))
     for i in range(3):
-        f += k.J[1 + i].T @ F[i] + k.W[1 + i].T @ np.cross(P[i] - k.pos[1 + i], F[i])
+        f += k.J[1 + i].T @ F[i] + k.W[1 + i].T @ _cross(P[i] - k.pos[1 + i], F[i])
     sdot = np.linalg.solve(M, f)
     a = np.einsum("bij,j->bi", k.J, sdot) + k.a0
     al = np.einsum("bij,j->bi", k.W, sdot) + k.al0
@@ -221,9 +245,8 @@ def evaluate_platform(
     n_r = np.zeros(3)
     for b in range(N_BODIES):
         Ib = k.I0[b]
-        n_r -= Ib @ al[b] + np.cross(k.w[b], Ib @ k.w[b]) + np.cross(k.pos[b] - com, m[b] * a[b])
-    wk = WheelKinematics(k.pos[1:4].copy(), k.axle, k.v[1:4].copy(), k.w[1:4].copy())
-    return PlatformEval(sdot, wk, com, f_r, n_r, Qj)
+        n_r -= Ib @ al[b] + _cross(k.w[b], Ib @ k.w[b]) + _cross(k.pos[b] - com, m[b] * a[b])
+    return PlatformEval(sdot, k.wheels(), com, f_r, n_r, Qj)
 
 
 def platform_accelerations(
@@ -242,7 +265,7 @@ def platform_accelerations(
 def energy(geom: WMR3Geometry, inertia: WMR3Inertia, X: ArrayLike) -> Vec:
     """(kinetic, gravitational + tilt-spring potential) energy (J) at X."""
     q, s = _split(X)
-    k = _Kin(geom, inertia, q, s)
+    k = PlatformKinematics(geom, inertia, q, s)
     m = _masses(geom, inertia)
     ke = 0.5 * sum(m[b] * k.v[b] @ k.v[b] + k.w[b] @ k.I0[b] @ k.w[b] for b in range(N_BODIES))
     ke += 0.5 * float(np.asarray(inertia.rotor_inertias) @ (s[list(_ACT)] ** 2))
@@ -269,10 +292,10 @@ def power_balance(
     tau = np.asarray(tau, dtype=float).reshape(3)
     F = np.asarray(F_c, dtype=float).reshape(3, 3)
     P = np.asarray(p, dtype=float).reshape(3, 3)
-    k = _Kin(geom, inertia, q, s)
+    k = PlatformKinematics(geom, inertia, q, s)
     act = float(tau @ s[list(_ACT)])
     con = sum(
-        float(F[i] @ (k.v[1 + i] + np.cross(k.w[1 + i], P[i] - k.pos[1 + i]))) for i in range(3)
+        float(F[i] @ (k.v[1 + i] + _cross(k.w[1 + i], P[i] - k.pos[1 + i]))) for i in range(3)
     )
     diss = inertia.tilt_damping * float(s[9:11] @ s[9:11]) + inertia.steering_damping * s[11] ** 2
     return act, con, float(diss)

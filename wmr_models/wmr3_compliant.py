@@ -1,0 +1,282 @@
+"""Monolithic reference of the compliant three-wheeled robot: slip, lift-off, tip-over.
+
+:mod:`wmr_models.wmr3_platform` (bodies without contact constraints) +
+:mod:`wmr_models.compliant_contact` (torus contact point, gap, unilateral
+spring-damper normal force) + :func:`wmr_models.traction.combined_slip_traction`
+(longitudinal and lateral force on a friction circle of an adhesion curve),
+integrated as one ODE with ``solve_ivp``. It is the reference for the
+co-simulation of the same split (TorusContact, WheelTraction, WMR3Platform).
+
+Per wheel i at every evaluation: contact point p_i, normal n_i, rolling
+direction t_i, lateral direction l_i; N_i from the contact law; traction with
+``omega = v_surf / r_ref``, ``v_roll = v_long``, ``v_lat = v_slip_lat`` and
+``r = r_ref = r1 + r2`` (so ``r omega`` is the tread's surface speed); the
+contact force on wheel i, applied at p_i, is F_i = N_i n_i + F_t,i t_i + F_lat,i l_i.
+
+Energy bookkeeping (the passive roll-down test): the state carries four
+quadratures, the actuator work, the joint dampers' dissipation, the contact
+dissipation D_n = sum (N - k_n d) d' and the friction dissipation
+D_f = -sum (F_t v_slip_long + F_lat v_slip_lat) (all >= 0 but the work), so
+
+    E_platform(t) + sum ½ k_n d_i^2 + D_joint + D_n + D_f - W_act = E(0)
+
+up to the integration error (:meth:`CompliantRun.energy_residual`).
+
+Modelling choices: the ones of the three modules above; the no-slip model's
+inertia data; tip-over time = first sample with the force-angle measure
+xi <= 0 (support points: the three contact points, as the no-slip model);
+lift-off time = first sample after ``settle_time`` with some N_i = 0.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from scipy.integrate import solve_ivp
+
+from wmr_models.compliant_contact import ContactLaw, contact_velocities, torus_contact_point
+from wmr_models.errors import ParameterError, SimulationError, require_positive
+from wmr_models.stability import force_angle_measure_series
+from wmr_models.surfaces import Surface
+from wmr_models.traction import V_EPS_DEFAULT, AdhesionCurve, PeakedCurve, combined_slip_traction
+from wmr_models.wmr3 import WMR3Geometry
+from wmr_models.wmr3_dynamics import WMR3Inertia
+from wmr_models.wmr3_platform import energy, evaluate_platform, platform_kinematics
+
+__all__ = ["CompliantModel", "CompliantRun", "WheelLoads", "simulate_compliant", "wheel_loads"]
+
+Vec = NDArray[np.float64]
+N_X = 24
+N_AUG = N_X + 4  # + actuator work, joint, contact and friction dissipation
+
+
+@dataclass(frozen=True)
+class CompliantModel:
+    """Robot (geometry, inertia), contact law, adhesion curve, slip regularisation v_eps (m/s)."""
+
+    geom: WMR3Geometry = field(default_factory=WMR3Geometry)
+    inertia: WMR3Inertia = field(default_factory=WMR3Inertia)
+    law: ContactLaw = field(default_factory=ContactLaw)
+    curve: AdhesionCurve = field(default_factory=lambda: PeakedCurve(mu_peak=1.0))
+    v_eps: float = V_EPS_DEFAULT
+
+    def __post_init__(self) -> None:
+        require_positive("CompliantModel.v_eps [m/s]", self.v_eps)
+
+    @property
+    def r_ref(self) -> float:
+        """Traction radius r1 + r2 (m)."""
+        return self.geom.wheel.r1 + self.geom.wheel.r2
+
+
+@dataclass(frozen=True)
+class WheelLoads:
+    """Contact quantities of the three wheels at one instant (rows = wheels, {0}).
+
+    F (3, 3) N, p (3, 3) m, n (3, 3); N, gap, v_slip_long, v_slip_lat, F_t, F_lat (3,);
+    stored (J) elastic energy, D_n, D_f (W) dissipation.
+    """
+
+    F: Vec
+    p: Vec
+    n: Vec
+    N: Vec
+    gap: Vec
+    v_slip_long: Vec
+    v_slip_lat: Vec
+    F_t: Vec
+    F_lat: Vec
+    stored: float
+    D_n: float
+    D_f: float
+
+
+def wheel_loads(
+    model: CompliantModel, ground: Surface, X: ArrayLike, guesses=None, kin=None
+) -> WheelLoads:
+    """Contact forces of the three wheels at platform state X (24,).
+
+    ``guesses``: optional list of three ground-parameter guesses, updated in place;
+    ``kin``: :func:`~wmr_models.wmr3_platform.platform_kinematics` at X if known.
+    """
+    X = np.asarray(X, dtype=float)
+    if kin is None:
+        kin = platform_kinematics(model.geom, model.inertia, X[:N_X])
+    wk = kin.wheels()
+    w = model.geom.wheel
+    out = {k: np.zeros(3) for k in ("N", "gap", "vl", "vt", "Ft", "Fl")}
+    F, P, n = np.zeros((3, 3)), np.zeros((3, 3)), np.zeros((3, 3))
+    stored = D_n = D_f = 0.0
+    r = model.r_ref
+    for i in range(3):
+        g = None if guesses is None else guesses[i]
+        cp = torus_contact_point(w.r1, w.r2, ground, wk.centre[i], wk.axle[i], g)
+        if guesses is not None:
+            guesses[i] = cp.uv
+        vel = contact_velocities(cp, wk.centre[i], wk.v_c[i], wk.w[i])
+        N = model.law.normal_force(cp.gap, vel.gap_rate)
+        Ft, Fl, *_ = combined_slip_traction(
+            model.curve, vel.v_surf / r, vel.v_long, vel.v_slip_lat, N, r, model.v_eps
+        )
+        F[i] = N * cp.n + Ft * cp.t + Fl * cp.l
+        P[i], n[i] = cp.p, cp.n
+        for k, val in zip(
+            ("N", "gap", "vl", "vt", "Ft", "Fl"),
+            (N, cp.gap, vel.v_slip_long, vel.v_slip_lat, Ft, Fl),
+            strict=True,
+        ):
+            out[k][i] = val
+        stored += model.law.stored_energy(cp.gap)
+        D_n += model.law.dissipation(cp.gap, vel.gap_rate)
+        D_f -= Ft * vel.v_slip_long + Fl * vel.v_slip_lat
+    return WheelLoads(
+        F, P, n, out["N"], out["gap"], out["vl"], out["vt"], out["Ft"], out["Fl"],
+        stored, D_n, D_f,
+    )  # fmt: skip
+
+
+TorqueFn = Callable[[float, Vec], ArrayLike]
+
+
+def _rhs(model: CompliantModel, ground: Surface, torques: TorqueFn):
+    guesses: list = [None, None, None]
+
+    def rhs(t: float, Y: Vec) -> Vec:
+        X = Y[:N_X]
+        tau = np.asarray(torques(t, X), dtype=float).reshape(3)
+        kin = platform_kinematics(model.geom, model.inertia, X)
+        wl = wheel_loads(model, ground, X, guesses, kin)
+        ev = evaluate_platform(model.geom, model.inertia, X, tau, wl.F, wl.p, kin)
+        s = X[12:]
+        ine = model.inertia
+        act = float(tau @ s[[6, 7, 11]])
+        dj = ine.tilt_damping * float(s[9:11] @ s[9:11]) + ine.steering_damping * s[11] ** 2
+        return np.concatenate((s, ev.sdot, [act, dj, wl.D_n, wl.D_f]))
+
+    return rhs
+
+
+@dataclass(frozen=True)
+class CompliantRun:
+    """Sampled compliant run (all in {0}; wheel index second).
+
+    t (T,) s; X (T, 24) platform states; work (T, 4) J: actuator work, joint,
+    contact and friction dissipation; contacts (T, 3, 3) m; N, gap, v_slip_long,
+    v_slip_lat, F_t, F_lat (T, 3); com, f_r, n_r (T, 3); xi (T,) N,
+    critical_axis (T,) 0-based; energy (T, 3) J: kinetic, potential (gravity
+    + tilt springs), contact elastic; wall_s; status.
+    """
+
+    t: Vec
+    X: Vec
+    work: Vec
+    contacts: Vec
+    N: Vec
+    gap: Vec
+    v_slip_long: Vec
+    v_slip_lat: Vec
+    F_t: Vec
+    F_lat: Vec
+    com: Vec
+    f_r: Vec
+    n_r: Vec
+    xi: Vec
+    critical_axis: NDArray[np.int64]
+    energy: Vec
+    wall_s: float
+    status: str
+
+    def energy_residual(self) -> Vec:
+        """E(t) + dissipation - actuator work - E(0) (J), (T,)."""
+        E = self.energy.sum(axis=1) + self.work[:, 1:].sum(axis=1) - self.work[:, 0]
+        return E - E[0]
+
+    @property
+    def tipover_time(self) -> float | None:
+        """First sample time with xi <= 0 (s), None when none."""
+        k = np.flatnonzero(self.xi <= 0)
+        return float(self.t[k[0]]) if k.size else None
+
+    def liftoff_time(self, settle_time: float = 0.2) -> float | None:
+        """First sample time after ``settle_time`` (s) with some N_i = 0, None when none."""
+        k = np.flatnonzero((self.t >= settle_time) & np.any(self.N <= 0.0, axis=1))
+        return float(self.t[k[0]]) if k.size else None
+
+
+def simulate_compliant(
+    model: CompliantModel,
+    ground: Surface,
+    X0: ArrayLike,
+    torques: TorqueFn | ArrayLike,
+    t_end: float,
+    n_out: int = 201,
+    method: str = "LSODA",
+    rtol: float = 1e-7,
+    atol: float = 1e-9,
+    max_tilt: float = 1.2,
+) -> CompliantRun:
+    """Integrate from the platform state X0 (24,) = (q, s) (see :mod:`wmr_models.wmr3_platform`).
+
+    ``torques``: 3 constants (N m) or a callable (t, X) -> 3. Stops early
+    (status says so) when |beta| or |alpha| (platform pitch, roll) exceeds
+    ``max_tilt`` (rad): the robot has fallen over.
+    """
+    X0 = np.asarray(X0, dtype=float).reshape(-1)
+    if X0.shape != (N_X,):
+        raise ParameterError("X0", f"shape {X0.shape}", f"({N_X},) platform state (q, s)")
+    if callable(torques):
+        tq = torques
+    else:
+        c = np.asarray(torques, dtype=float).reshape(3)
+
+        def tq(t: float, X: Vec) -> Vec:
+            return c
+
+    t_end = require_positive("t_end [s]", t_end)
+    t_eval = t_end * np.arange(int(n_out)) / (int(n_out) - 1)
+    rhs = _rhs(model, ground, tq)
+
+    def fallen(t: float, Y: Vec) -> float:
+        return max_tilt - float(max(abs(Y[4]), abs(Y[5])))
+
+    fallen.terminal = True  # type: ignore[attr-defined]
+    t0 = time.perf_counter()
+    try:
+        sol = solve_ivp(rhs, (0.0, t_end), np.concatenate((X0, np.zeros(4))), method=method,
+                        t_eval=t_eval, rtol=rtol, atol=atol, events=[fallen])  # fmt: skip
+    except Exception as exc:
+        raise SimulationError(f"compliant wmr3 failed: {type(exc).__name__}: {exc}") from exc
+    wall = time.perf_counter() - t0
+    if sol.status < 0:
+        raise SimulationError(f"compliant wmr3: {sol.message}", partial={"t": sol.t, "y": sol.y})
+    status = sol.message
+    if sol.status == 1:
+        status = f"stopped at t = {sol.t[-1]:.4g} s: the platform tilted past max_tilt (fallen)"
+    return _post(model, ground, tq, sol.t, sol.y.T, wall, status)
+
+
+def _post(model, ground, tq, T, Y, wall, status) -> CompliantRun:
+    n = len(T)
+    P = np.empty((n, 3, 3))
+    arr = {k: np.empty((n, 3)) for k in ("N", "gap", "vl", "vt", "Ft", "Fl", "com", "fr", "nr")}
+    En = np.empty((n, 3))
+    for k in range(n):
+        X = Y[k, :N_X]
+        wl = wheel_loads(model, ground, X)
+        ev = evaluate_platform(model.geom, model.inertia, X, tq(T[k], X), wl.F, wl.p)
+        P[k] = wl.p
+        vals = (wl.N, wl.gap, wl.v_slip_long, wl.v_slip_lat, wl.F_t, wl.F_lat,
+                ev.com, ev.f_r, ev.n_r)  # fmt: skip
+        for key, v in zip(arr, vals, strict=True):
+            arr[key][k] = v
+        En[k, :2] = energy(model.geom, model.inertia, X)
+        En[k, 2] = wl.stored
+    fa = force_angle_measure_series(P, arr["com"], arr["fr"], arr["nr"])
+    return CompliantRun(
+        T, Y[:, :N_X], Y[:, N_X:], P, arr["N"], arr["gap"], arr["vl"], arr["vt"], arr["Ft"],
+        arr["Fl"], arr["com"], arr["fr"], arr["nr"], fa.xi, fa.critical_axis, En, wall, status,
+    )  # fmt: skip
