@@ -343,6 +343,7 @@ def test_cases_run(name, tmp_path):
         assert s["tipover_time_s"] is not None and s["critical_axis"] == 2
         assert s["no_slip_invalid_from_s"] <= s["tipover_time_s"]
     if name == "wmr3-inverse-kinematics":
-        assert s["max_roundtrip_rate_error"] < 1e-3  # = the inverse's own tracking error
+        # the inverse's own tracking error (issue 16: <= 1e-6; measured 4.4e-7)
+        assert s["max_roundtrip_rate_error"] <= 1e-6
         assert s["max_roundtrip_state_error_m"] < 1e-7
         assert s["max_roundtrip_actuator_rate_error"] < 1e-6

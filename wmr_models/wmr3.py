@@ -71,10 +71,13 @@ at the contact point f_g(u_gi, v_gi) is reported.
 Inverse kinematics (given x_c', y_c', gamma'): the steering axis passes
 through the front wheel's centre, so the 3 x 3 map from the actuator rates to
 the planar twist is nearly singular in phi_3' and its exact inverse is
-unstable; the requested twist fixes the steering *angle*. We use a zero-slip,
-index-reduced formulation with Baumgarte stabilisation of the steering
-consistency (:func:`inverse_state_rate`); the twist is then tracked to about
-1e-4 (m/s, rad/s) while no-slip and holonomic constraints hold exactly.
+unstable where the steering's zero dynamics is (its time constant changes sign
+along a path); the requested twist fixes the steering *angle*. We use a
+zero-slip, index-reduced formulation with a Baumgarte law on the twist error
+and a feed-forward of the steering's direct effect (:func:`inverse_state_rate`);
+from a consistent start the twist is then tracked to about 4e-7 (m/s, rad/s)
+(the plain Baumgarte law on the steering consistency alone: 1.4e-4) while the
+no-slip and holonomic constraints hold exactly.
 
 Initial conditions (:func:`consistent_state`): x_c, y_c, gamma (and the joint
 angles, default 0) are chosen; z_c, beta, alpha and the 15 contact coordinates
@@ -899,47 +902,41 @@ def _inverse_residual(
     return _inverse_split(N[list(PLANAR), :], w, m_ref)
 
 
-def inverse_state_rate(
+class _InversePieces(NamedTuple):
+    """The inverse law's ingredients at one (t, x): the no-slip motions for
+    phi_3' = 0 and 1 (u0, u1 actuated rates, xd0, xd1 state rates), e0 and the
+    unit normal m (see :func:`_inverse_split`), g3 = m^T G[:, 2] (the direct
+    effect of phi_3' on the twist), d0 = de0/dt at phi_3' = 0 and
+    slope = d(de0/dt)/d(phi_3'); G (3 x 3) the actuated-to-planar map."""
+
+    u0: Vec
+    u1: Vec
+    xd0: Vec
+    xd1: Vec
+    e0: float
+    m: Vec
+    g3: float
+    d0: float
+    slope: float
+    G: Vec
+    w: Vec
+
+
+def _inverse_pieces(
     geom: WMR3Geometry,
     ground: Surface,
     t: float,
-    x: ArrayLike,
+    x: Vec,
     inputs: Callable[[float], ArrayLike],
-    k_stab: float = 2.0,
-    h: float = 1e-4,
-) -> InverseRates:
-    """State rate of the inverse kinematics, given inputs(t) = (x_c', y_c', gamma').
-
-    Why not a plain solve of the no-slip system for the 9 other rates: the
-    steering axis passes through the front wheel's centre, so phi_3' changes
-    the platform twist only through the small offset of the contact point
-    from below the centre (on a plane: not at all). The 3 x 3 map G from
-    (theta_1', theta_2', phi_3') to (x_c', y_c', gamma') is nearly singular,
-    and its exact inverse has an unstable zero dynamics (time constant of a
-    few 10 ms): the requested twist fixes the steering *angle* (the front
-    wheel must roll along its centre's velocity), not its rate.
-
-    Formulation used (zero slip, index reduced): the motion is always the
-    no-slip motion s = N(x) u of :func:`body_rates`. For a given phi_3',
-    theta_1', theta_2' are the least-squares solution of
-    G[:, :2] (theta_1', theta_2') = w - G[:, 2] phi_3' (rows weighted
-    (1, 1, 1 m)); with m the unit normal of the range of G[:, :2],
-    e0(x, t) = m^T w is the part of the requested twist that the current
-    steering angle cannot produce. phi_3' is chosen so that
-    de0/dt = -k_stab e0 (Baumgarte; de0/dt is affine in phi_3' and is taken by
-    central differences with step h along the state rate). With a
-    consistent start (e0 = 0, :func:`consistent_inverse_state`) the twist is
-    tracked up to the small direct effect of phi_3' (``tracking_error``,
-    reported), while the no-slip and holonomic constraints hold exactly.
-    """
-    x = _check_state(x)
+    h: float,
+    m_ref: Vec | None = None,
+) -> _InversePieces:
     w = np.asarray(inputs(t), dtype=float).reshape(3)
     ch = chain_wheel_pose(geom, x)
     cgs = [wheel_contact_geometry(geom, ground, x[IX.q(i)]) for i in range(3)]
-    A = _constraint_matrix(x, ch, [c.P for c in cgs])
-    N = _null_space_rates(A)
+    N = _null_space_rates(_constraint_matrix(x, ch, [c.P for c in cgs]))
     G = N[list(PLANAR), :]
-    e0, m = _inverse_split(G, w, None)
+    e0, m = _inverse_split(G, w, m_ref)
     Gw = _PLANAR_W[:, None] * G
 
     def u_for(phid: float) -> Vec:
@@ -960,17 +957,108 @@ def inverse_state_rate(
 
     u0, u1 = u_for(0.0), u_for(1.0)
     xd0, xd1 = xdot_for(u0), xdot_for(u1)
-    d0, d1 = e0dot(xd0), e0dot(xd1)
-    slope = d1 - d0
-    if abs(slope) < 1e-12:
+    d0 = e0dot(xd0)
+    slope = e0dot(xd1) - d0
+    g3 = float(m @ Gw[:, 2])
+    return _InversePieces(u0, u1, xd0, xd1, e0, m, g3, d0, slope, G, w)
+
+
+def _law_phid(p: _InversePieces, k_stab: float, feedforward: float) -> float:
+    """phi_3' with de0/dt = feedforward - k_stab E, E = e0 - g3 phi_3'."""
+    den = p.slope - k_stab * p.g3
+    if abs(p.slope) < 1e-12 or abs(den) < 1e-12:
         raise SingularGeometryError(
             "inverse kinematics: the steering does not change the achievable twist (platform "
             "at rest?); phi_3' is undetermined"
         )
-    phid = (-k_stab * e0 - d0) / slope
-    u = u0 + phid * (u1 - u0)
-    xd = xd0 + phid * (xd1 - xd0)
-    return InverseRates(xd, e0, G @ u - w, float(phid))
+    if k_stab * p.g3 / p.slope >= 1.0:
+        raise SimulationError(
+            f"inverse kinematics: k_stab = {k_stab:g} is too large for this motion (the "
+            f"steering's zero dynamics has time constant {p.g3 / p.slope:.3g} s; "
+            "k_stab must stay below its inverse): lower k_stab"
+        )
+    return (feedforward - k_stab * p.e0 - p.d0) / den
+
+
+def _feedforward_phid(geom, ground, t, x, inputs, p, k_stab, h, h_ff, phid1) -> float:
+    """phi_3' of the law with D = d(g3 phi_3'^(1))/dt along the motion it produces.
+
+    phi_3'^(1)(x, t) is the D = 0 law; its product with g3 is differentiated
+    by central differences (step h_ff) along the state rate for two steering
+    rates (phid1 and phid1 + 0.01 rad/s): D is affine in phi_3' (to first
+    order), and the law, affine too, is solved for phi_3' with it.
+    """
+
+    def d_of(phid: float) -> float:
+        xd = p.xd0 + phid * (p.xd1 - p.xd0)
+        g3p = []
+        for sgn in (1.0, -1.0):
+            q = _inverse_pieces(geom, ground, t + sgn * h_ff, x + sgn * h_ff * xd, inputs, h, p.m)
+            g3p.append(q.g3 * _law_phid(q, k_stab, 0.0))
+        return (g3p[0] - g3p[1]) / (2 * h_ff)
+
+    dp = 0.01
+    da = d_of(phid1)
+    db = (d_of(phid1 + dp) - da) / dp
+    # phid = (da + db (phid - phid1) - k e0 - d0) / (slope - k g3)
+    den = p.slope - k_stab * p.g3 - db
+    return (da - db * phid1 - k_stab * p.e0 - p.d0) / den
+
+
+def inverse_state_rate(
+    geom: WMR3Geometry,
+    ground: Surface,
+    t: float,
+    x: ArrayLike,
+    inputs: Callable[[float], ArrayLike],
+    k_stab: float = 2.0,
+    h: float = 1e-4,
+    feedforward: bool = True,
+    h_ff: float = 1e-2,
+) -> InverseRates:
+    """State rate of the inverse kinematics, given inputs(t) = (x_c', y_c', gamma').
+
+    Why not a plain solve of the no-slip system for the 9 other rates: the
+    steering axis passes through the front wheel's centre, so phi_3' changes
+    the platform twist only through the small offset of the contact point
+    from below the centre (on a plane: not at all). The 3 x 3 map G from
+    (theta_1', theta_2', phi_3') to (x_c', y_c', gamma') is nearly singular:
+    the requested twist fixes the steering *angle* (the front wheel must roll
+    along its centre's velocity), not its rate. The exact inverse's zero
+    dynamics (the steering angle while the twist is tracked exactly) has the
+    time constant tau = g3 / slope (below); it changes sign with g3, e.g.
+    from -0.06 s to +0.05 s along the ``wmr3-inverse-kinematics`` case, so
+    the exact inverse is unstable on part of a path.
+
+    Formulation used (zero slip, index reduced): the motion is always the
+    no-slip motion s = N(x) u of :func:`body_rates`. For a given phi_3',
+    theta_1', theta_2' are the least-squares solution of
+    G[:, :2] (theta_1', theta_2') = w - G[:, 2] phi_3' (rows weighted
+    (1, 1, 1 m)); with m the unit normal of the range of G[:, :2],
+    e0(x, t) = m^T w is the part of the requested twist that the current
+    steering angle cannot produce and the twist error is G u - w = -m E with
+    E = e0 - g3 phi_3', g3 = m^T G[:, 2]. phi_3' is chosen so that
+    de0/dt = D - k_stab E (de0/dt is affine in phi_3' with slope ``slope``,
+    taken by central differences with step h along the state rate). Without
+    ``feedforward`` D = 0 and E settles near -(1/k_stab) d(g3 phi_3')/dt
+    (2.1e-5 at k_stab = 2 in the case); with it (default) D is d(g3 phi_3')/dt
+    of the D = 0 law along the motion the law produces
+    (:func:`_feedforward_phid`, five times the cost), which leaves a
+    second-order remainder (6.2e-7 at k_stab = 2, 4.4e-7 at 5 in the case; D
+    taken along the D = 0 law's own motion instead leaves 1.9e-6). Stable for
+    k_stab tau < 1 (raises otherwise). With a consistent
+    start (E = 0, :func:`consistent_inverse_state` given the input function)
+    the twist is tracked to that remainder (``tracking_error``, reported),
+    while the no-slip and holonomic constraints hold exactly.
+    """
+    x = _check_state(x)
+    p = _inverse_pieces(geom, ground, t, x, inputs, h)
+    phid = _law_phid(p, k_stab, 0.0)
+    if feedforward:
+        phid = _feedforward_phid(geom, ground, t, x, inputs, p, k_stab, h, h_ff, phid)
+    u = p.u0 + phid * (p.u1 - p.u0)
+    xd = p.xd0 + phid * (p.xd1 - p.xd0)
+    return InverseRates(xd, p.e0, p.G @ u - p.w, float(phid))
 
 
 def consistent_inverse_state(
@@ -979,37 +1067,57 @@ def consistent_inverse_state(
     x_c: float,
     y_c: float,
     gamma: float,
-    inputs0: ArrayLike,
+    inputs0: ArrayLike | Callable[[float], ArrayLike],
     joints: ArrayLike = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
     tol: float = 1e-12,
+    k_stab: float = 2.0,
 ) -> Vec:
-    """:func:`consistent_state` with phi_3 chosen so that the requested planar
-    twist ``inputs0`` = (x_c', y_c', gamma') at t = 0 is producible (e0 = 0,
-    see :func:`inverse_state_rate`). ``joints[5]`` is the initial guess for
-    phi_3 (rad); secant iterations.
+    """:func:`consistent_state` with phi_3 chosen so that the inverse
+    kinematics starts on the requested twist.
+
+    ``inputs0`` the twist (x_c', y_c', gamma') at t = 0: then the twist is
+    producible by the steering angle alone (e0 = 0, see
+    :func:`inverse_state_rate`). ``inputs0`` the input function t -> twist:
+    then the twist error of :func:`inverse_state_rate` is zero at t = 0
+    (E = 0: e0 equals the direct effect g3 phi_3' of the steering rate the law
+    needs; independent of ``k_stab``, which only has to keep the law stable).
+    ``joints[5]`` is the initial guess for phi_3 (rad); secant iterations.
     """
-    w = np.asarray(inputs0, dtype=float).reshape(3)
     j = np.asarray(joints, dtype=float).reshape(-1).copy()
+    if callable(inputs0):
+        fn = inputs0
+        w = np.asarray(fn(0.0), dtype=float).reshape(3)
+    else:
+        w = np.asarray(inputs0, dtype=float).reshape(3)
+        fn = None
 
     def state(phi3: float) -> Vec:
         j[5] = phi3
         return consistent_state(geom, ground, x_c, y_c, gamma, j, tol)
 
+    def resid(x: Vec, m_ref: Vec | None) -> tuple[float, Vec]:
+        e0, m = _inverse_residual(geom, ground, x, w, m_ref)
+        if fn is None:
+            return e0, m
+        err = inverse_state_rate(geom, ground, 0.0, x, fn, k_stab).tracking_error
+        return -float(m @ (_PLANAR_W * err)), m
+
     a = float(j[5])
     xa = state(a)
-    ea, m_ref = _inverse_residual(geom, ground, xa, w, None)
+    ea, m_ref = resid(xa, None)
     b = a + 1e-3
     xb = state(b)
-    eb = _inverse_residual(geom, ground, xb, w, m_ref)[0]
-    scale = max(float(np.linalg.norm(w)), 1e-12)
+    eb = resid(xb, m_ref)[0]
+    # E carries the finite-difference noise of the law's de0/dt (about 1e-12 m/s)
+    scale = max(float(np.linalg.norm(w)), 1e-12) * (1e-13 if fn is None else 1e-10)
     for _ in range(40):
-        if abs(eb) <= 1e-13 * scale:
+        if abs(eb) <= scale:
             return xb
         if eb == ea:
             break
         a, b, ea = b, b - eb * (b - a) / (eb - ea), eb
         xb = state(b)
-        eb = _inverse_residual(geom, ground, xb, w, m_ref)[0]
+        eb = resid(xb, m_ref)[0]
     raise SimulationError(
         f"consistent_inverse_state: no steering angle makes the planar twist {w.tolist()} "
         f"producible (residual {eb:.3g} m/s)",

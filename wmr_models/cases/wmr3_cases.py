@@ -11,7 +11,10 @@ hills) and the start poses are ours; the plots say so.
 * ``wmr3-inverse-kinematics``: x_c' = 0.03, y_c' = 0.15 m/s, gamma' = -0.005 t rad/s;
   the actuator rates found are fed back through the direct kinematics
   (``max_roundtrip_rate_error``: recovered minus requested planar twist, and
-  ``max_roundtrip_state_error_m``: direct minus inverse trajectory).
+  ``max_roundtrip_state_error_m``: direct minus inverse trajectory). The first
+  is the inverse law's own tracking error (``max_tracking_error``, about 4e-7
+  with the feed-forward law and k_stab = 5, see
+  :func:`~wmr_models.wmr3.inverse_state_rate`) plus the integrator's 1e-9.
 * ``wmr3-dynamics``: the robot released from rest on the uneven terrain with
   torques (-1, -1, 0) N m; energy balance and real-time factor.
 * ``wmr3-stability-plane`` (-0.5, -0.75, -0.004 t N m on a plane),
@@ -235,7 +238,7 @@ def run_direct(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
 @register(
     "wmr3-inverse-kinematics",
     "3-wheeled torus robot, inverse kinematics and round trip (lecture figs 35-38)",
-    defaults={"t_end": 8.0, "n_out": 161, "seed": 3, "k_stab": 2.0},
+    defaults={"t_end": 8.0, "n_out": 161, "seed": 3, "k_stab": 5.0},
 )
 def run_inverse(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
     geom = WMR3Geometry()
@@ -245,11 +248,11 @@ def run_inverse(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
         return (0.03, 0.15, -0.005 * t)
 
     gamma0 = math.atan2(0.15, 0.03)  # heading along the initial velocity
-    x0 = consistent_inverse_state(geom, ter, 3.0, 0.75, gamma0, w(0.0))
+    k_stab = float(params["k_stab"])
+    # start with zero twist error (E = 0), not only a producible twist (e0 = 0)
+    x0 = consistent_inverse_state(geom, ter, 3.0, 0.75, gamma0, w, k_stab=k_stab)
     t_end, n_out = float(params["t_end"]), int(params["n_out"])
-    inv = simulate_inverse_kinematics(
-        geom, ter, x0, w, t_end, n_out=n_out, k_stab=float(params["k_stab"])
-    )
+    inv = simulate_inverse_kinematics(geom, ter, x0, w, t_end, n_out=n_out, k_stab=k_stab)
     req = np.array([w(t) for t in inv.t])
     track = inv.xdot[:, list(PLANAR)] - req
     direct = simulate_direct_kinematics(geom, ter, x0, inv.actuator_rates, t_end, n_out=n_out)
@@ -259,9 +262,7 @@ def run_inverse(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
     # Actuator rates recovered from the direct run's states by the inverse map.
     rec = np.array(
         [
-            inverse_state_rate(
-                geom, ter, direct.t[k], direct.x[k], w, float(params["k_stab"])
-            ).xdot[list(ACTUATED)]
+            inverse_state_rate(geom, ter, direct.t[k], direct.x[k], w, k_stab).xdot[list(ACTUATED)]
             for k in range(n)
         ]
     )
