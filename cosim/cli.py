@@ -139,12 +139,12 @@ def cmd_run(args: argparse.Namespace) -> int:
         sw = run_sweep(sc, out, parameters=params, swap=swap, algorithm=args.algorithm,
                        step_size=args.step, stop_time=args.stop_time, algorithm_options=opts,
                        progress=not args.no_progress, workers=args.workers,
-                       nonfinite=args.nonfinite)
+                       nonfinite=args.nonfinite, fmu_log=args.fmu_log)
         return _print_sweep(sw)
     res = run_scenario(sc, out, parameters=params, swap=swap, algorithm=args.algorithm,
                        step_size=args.step, stop_time=args.stop_time, algorithm_options=opts,
                        progress=not args.no_progress, profile=args.profile,
-                       nonfinite=args.nonfinite)
+                       nonfinite=args.nonfinite, fmu_log=args.fmu_log)
     s = res.summary
     print(f"{s['status']}: {sc.name} -> {out}  ({s.get('rows', 0)} rows, "
           f"{s.get('wall_time_s', 0):.2f} s wall)")
@@ -227,6 +227,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="algorithm option, e.g. exchange=direct, rtol=1e-4")
     r.add_argument("--step", type=_float_arg(True), help="macro step size (s)")
     r.add_argument("--stop-time", type=_float_arg(False), help="stop time (s)")
+    r.add_argument("--fmu-log", action="store_true",
+                   help="turn on every FMU log category; the last 50 messages of each "
+                        "instance go to OUT/fmu_log.txt")
     r.add_argument("--nonfinite", choices=NONFINITE_MODES,
                    help="a NaN/inf recorded output stops the run (default) or is flagged")
     r.add_argument("--no-progress", action="store_true", help="no progress bar")

@@ -195,6 +195,9 @@ def simulate(
     ``record``: ``instance.variable`` names (default: every output).
     ``record_every``: keep every k-th communication point (plus the last).
     ``nonfinite``: ``"stop"`` (default) or ``"flag"`` (module docstring).
+    ``logging_on``: every log category of every FMU; with ``out_dir`` the last 50
+    messages of each instance go to ``out_dir/fmu_log.txt`` (without it, only
+    the warning/error categories are on and an error quotes the last one).
     """
     resolved = system if isinstance(system, ResolvedSystem) else system.validate()
     t0, t_stop, h = _times(resolved, start_time, stop_time, step_size)
@@ -238,6 +241,8 @@ class _Run:
         self.exc: BaseException | None = None
         self.data: dict[str, np.ndarray] | None = None
         self.t_now = t0
+        #: where the FMU log goes (``logging_on`` with an output folder), else None
+        self.log_file: Path | None = None
 
     def execute(self, out: Path | None, *, record: Sequence[str] | None, record_every: int,
                 loop: LoopOptions | None, progress: bool, profile: bool, keep: bool,
@@ -246,6 +251,8 @@ class _Run:
         cs: Coupling | None = None
         rec: _Recorder | None = None
         wall0 = _time.perf_counter()
+        if logging_on and out is not None:
+            self.log_file = out / "fmu_log.txt"
         try:
             cs = Coupling(self.resolved, start_time=self.t0, stop_time=self.t_stop,
                           record=record, loop=loop, profile=profile, logging_on=logging_on)
@@ -268,6 +275,19 @@ class _Run:
             self._fail(e, "failed", f"{type(e).__name__}: {e}")
         finally:
             self._finish(cs, rec, profile, wall0)
+
+    def _write_log(self, cs: Coupling | None) -> None:
+        """The last messages of every instance, ``instance [status] text`` per line (when
+        the instances could not all be loaded: the failing one's, from its error)."""
+        if cs is not None:
+            lines = [f"{name} {m}" for name, s in cs.slaves.items() for m in s.messages]
+        elif isinstance(self.exc, FMUError):
+            lines = [f"{self.exc.instance} {m}" for m in self.exc.log]
+        else:
+            lines = []
+        self.log_file.parent.mkdir(parents=True, exist_ok=True)
+        self.log_file.write_text("\n".join(lines) + ("\n" if lines else ""))
+        self.summary["fmu_log"] = str(self.log_file)
 
     def _fail(self, exc: BaseException, status: str, text: str | None = None) -> None:
         self.status, self.err, self.exc = status, text or str(exc), exc
@@ -307,6 +327,8 @@ class _Run:
             if rec.flagged:
                 summary["nonfinite"] = [{"variable": k, "first_time": t}
                                         for k, t in rec.flagged.items()]
+        if self.log_file is not None:
+            self._write_log(cs)
         if cs is not None:
             summary["final_time"] = cs.time if self.status == "failed" else self.t_now
             summary["loops"] = [{"torn_inputs": lp.names, "members": lp.members,

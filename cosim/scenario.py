@@ -360,7 +360,7 @@ def run_scenario(sc: Scenario, out_dir: str | Path, *, parameters: dict[str, Val
                  step_size: float | None = None, stop_time: float | None = None,
                  algorithm_options: dict[str, Any] | None = None, progress: bool = False,
                  raise_on_error: bool = False, profile: bool = False,
-                 nonfinite: str | None = None) -> RunResult:
+                 nonfinite: str | None = None, fmu_log: bool = False) -> RunResult:
     """Run a scenario, then compute its metrics and plots into ``summary.json`` / PNGs.
 
     The SSP's extraction folder is removed when this returns (whatever the exit).
@@ -371,7 +371,7 @@ def run_scenario(sc: Scenario, out_dir: str | Path, *, parameters: dict[str, Val
                              algorithm=algorithm, step_size=step_size, stop_time=stop_time,
                              algorithm_options=algorithm_options, progress=progress,
                              raise_on_error=raise_on_error, profile=profile,
-                             nonfinite=nonfinite)
+                             nonfinite=nonfinite, fmu_log=fmu_log)
 
 
 def _check_columns(sc: Scenario, resolved: ResolvedSystem) -> None:
@@ -394,7 +394,7 @@ def _run_scenario(sc: Scenario, out: Path, *, parameters: dict[str, Value] | Non
                   swap: dict[str, Path] | None, algorithm: str | None, step_size: float | None,
                   stop_time: float | None, algorithm_options: dict[str, Any] | None,
                   progress: bool, raise_on_error: bool, profile: bool,
-                  nonfinite: str | None) -> RunResult:
+                  nonfinite: str | None, fmu_log: bool) -> RunResult:
     if out.exists() and not out.is_dir():
         raise ScenarioError(f"output folder {out} exists and is not a folder")
     for spec in sc.plots:
@@ -411,7 +411,8 @@ def _run_scenario(sc: Scenario, out: Path, *, parameters: dict[str, Value] | Non
                    start_time=sc.start_time, algorithm=alg, algorithm_options=opts,
                    record=sc.record, record_every=sc.record_every,
                    loop=LoopOptions(**sc.loop), progress=progress, profile=profile,
-                   raise_on_error=raise_on_error, nonfinite=nonfinite or sc.nonfinite)
+                   raise_on_error=raise_on_error, nonfinite=nonfinite or sc.nonfinite,
+                   logging_on=fmu_log)
     summary = res.summary
     summary["scenario"] = sc.name
     summary["description"] = sc.description

@@ -173,3 +173,11 @@ def test_robot_parameter_refused_with_the_fmu_reason(box: Box, capsys):
         "--no-progress", "--stop-time", "0.01", "--set", "OmniPlatform.M_p=0"], 1,
         "instance 'OmniPlatform'", "fmi2ExitInitializationMode", "M_p", "must be > 0")
     assert res.summary["status"] == "failed"
+
+
+def test_fmu_log_written_on_request(box: Box, capsys):
+    """``--fmu-log``: every category on, each instance's last messages in OUT/fmu_log.txt."""
+    res = _run(box, capsys, 1, ["k must be nonzero"], "--fmu-log", a={"mode": 5, "k": 0.0})
+    log = (box.out / "fmu_log.txt").read_text().splitlines()
+    assert "A [error] BadInputFault: k must be nonzero (got 0)" in log
+    assert res.summary["fmu_log"].endswith("fmu_log.txt")
