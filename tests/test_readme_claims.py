@@ -160,7 +160,7 @@ def test_figure_eight_min_margin_158_N() -> None:
         ("torus-single-dynamics", "max_slip_speed_mps", 0.0, 4e-11),
         ("torus-single-dynamics", "energy_drift_rel", 0.0, 5e-10),
         ("wmr3-direct-kinematics", "max_holonomic_residual_m", 0.0, 2e-9),
-        ("wmr3-inverse-kinematics", "max_roundtrip_rate_error", 1.35e-4, 1.45e-4),
+        ("wmr3-inverse-kinematics", "max_roundtrip_rate_error", 4.35e-7, 4.45e-7),
         ("wmr3-dynamics", "max_holonomic_residual_m", 0.0, 5e-9),
         ("wmr3-dynamics", "max_slip_speed_mps", 0.0, 2e-11),
         ("wmr3-stability-plane", "xi_start_N", 100.5, 101.5),
