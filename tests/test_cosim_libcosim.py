@@ -74,14 +74,11 @@ def test_omni_direct_with_two_init_passes_equals_libcosim(tmp_path):
     initialization. With init_passes=2 our direct Jacobi equals libcosim on
     omni3_flat to rounding even at h = 1 ms, where both chatter; with one pass
     the run lags one step and F_t differs by about twice the chatter amplitude."""
-    import importlib.util
     from pathlib import Path
 
     root = Path(__file__).resolve().parents[1]
-    spec = importlib.util.spec_from_file_location("omni3_flat_sys", root / "systems" /
-                                                  "omni3_flat.py")
-    m = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(m)
+    from systems import omni3_flat as m
+
     s = m.omni3_flat_system(root / "build" / "fmus")
     T, h = 0.1, 1e-3
     s.experiment.step_size, s.experiment.stop_time = h, T

@@ -26,12 +26,8 @@ pytestmark = [
 
 @pytest.fixture(scope="module")
 def ssp(tmp_path_factory):
-    import importlib.util
+    from systems import omni3_flat as m
 
-    spec = importlib.util.spec_from_file_location("omni3_flat_sys", ROOT / "systems" /
-                                                  "omni3_flat.py")
-    m = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(m)
     return m.build_system(FMUS, tmp_path_factory.mktemp("sys") / "omni3_flat.ssp")
 
 

@@ -11,7 +11,6 @@
 
 from __future__ import annotations
 
-import importlib.util
 import subprocess
 import sys
 import zipfile
@@ -19,19 +18,12 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "fmus" / "_common"))
+from wmr_fmi_tools.builder import build_fmu
+from wmr_fmi_tools.host import Instance, ensure_built
 
-from wmr_fmu_host import Instance, ensure_built  # noqa: E402
+ROOT = Path(__file__).resolve().parents[1]
 
 pytestmark = pytest.mark.fmu
-
-
-def _build_fmus_module():
-    spec = importlib.util.spec_from_file_location("_build_fmus_t", ROOT / "build_fmus.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
 
 
 @pytest.fixture(scope="module")
@@ -42,8 +34,7 @@ def fmu_dir() -> Path:
 def test_build_after_loading_an_fmu_still_has_binaries(fmu_dir, tmp_path):
     inst = Instance(fmu_dir / "WheelTraction.fmu", "loaded")
     try:
-        bf = _build_fmus_module()
-        out = bf.build_fmu("WheelTraction", ROOT / "fmus" / "WheelTraction" /
+        out = build_fmu("WheelTraction", ROOT / "fmus" / "WheelTraction" /
                            "wheel_traction_fmu.py", tmp_path)
     finally:
         inst.close()
@@ -67,11 +58,10 @@ class Block(importlib.abc.MetaPathFinder):
             return spec
         return None
 sys.meta_path.insert(0, Block())
-sys.path.insert(0, sys.argv[2])
-from wmr_fmu_host import Instance
+from wmr_fmi_tools.host import Instance
 from pathlib import Path
 for name in ("WheelTraction", "OmniPlatform"):
-    inst = Instance(Path(sys.argv[3]) / f"{name}.fmu", name)
+    inst = Instance(Path(sys.argv[2]) / f"{name}.fmu", name)
     inst.set(**({"omega": 10.0, "v_roll": 0.9, "N": 100.0} if name == "WheelTraction"
                 else {"F_t[1]": 5.0}))
     assert inst.step(0.01, 5) == 0
@@ -88,7 +78,7 @@ __import__("os")._exit(0)
 def test_fmu_runs_on_its_bundled_library(fmu_dir):
     repo_lib = str(ROOT / "wmr_models")
     proc = subprocess.run([sys.executable, "-c", BLOCKED, repo_lib,
-                           str(ROOT / "fmus" / "_common"), str(fmu_dir)],
+                           str(fmu_dir)],
                           capture_output=True, text=True, timeout=300, cwd="/")
     assert proc.returncode == 0, proc.stderr[-3000:]
     line = [s for s in proc.stdout.splitlines() if s.startswith("WMR_MODELS_FROM")][0]
@@ -97,21 +87,18 @@ def test_fmu_runs_on_its_bundled_library(fmu_dir):
     assert "/resources/wmr_models/" in origin
 
 
-def test_build_systems_calls_the_system_builder(tmp_path, monkeypatch):
-    bf = _build_fmus_module()
-    system = tmp_path / "fake_system.py"
-    system.write_text(
-        "from pathlib import Path\n"
-        "def build_system(fmu_dir, out_ssp):\n"
-        "    Path(out_ssp).write_text(str(Path(fmu_dir)))\n")
-    monkeypatch.setattr(bf, "SYSTEMS", {"fake": system, "absent": tmp_path / "none.py"})
-    out = bf.build_systems(tmp_path / "fmus", tmp_path / "systems")
-    assert out == [tmp_path / "systems" / "fake.ssp"]
-    assert out[0].read_text() == str(tmp_path / "fmus")
+def test_build_systems_writes_a_readable_ssp(fmu_dir, tmp_path):
+    """``systems.build_systems`` runs each system's ``build_system`` in a child process."""
+    from cosim import read_ssp
+    from systems import build_systems
+
+    (out,) = build_systems(fmu_dir, tmp_path / "systems")
+    assert out == tmp_path / "systems" / "omni3_flat.ssp"
+    assert len(read_ssp(out).instances) == 8
 
 
 def test_readme_variable_tables_are_current():
-    import make_docs
+    from wmr_fmi_tools import docs
 
-    stale = [n for n in make_docs.NAMES if not make_docs.update(n, check=True)]
-    assert not stale, f"run python fmus/_common/make_docs.py: stale tables in {stale}"
+    stale = [n for n in docs.NAMES if not docs.update(n, check=True)]
+    assert not stale, f"run python -m wmr_fmi_tools.docs: stale tables in {stale}"

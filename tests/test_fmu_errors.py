@@ -17,19 +17,18 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "fmus" / "_common"))
+from wmr_fmi_tools.host import Instance, ensure_built
 
-from wmr_fmu_host import Instance, ensure_built  # noqa: E402
+ROOT = Path(__file__).resolve().parents[1]
 
 pytestmark = pytest.mark.fmu
 
 CHILD = r"""
 import json, sys
-sys.path.insert(0, sys.argv[1])
-from wmr_fmu_host import Instance
+from wmr_fmi_tools.host import Instance
+from cosim.errors import FMUError
 from fmpy.fmi1 import FMICallException
-fmu, params = sys.argv[2], json.loads(sys.argv[3])
+fmu, params = sys.argv[1], json.loads(sys.argv[2])
 inst = Instance(__import__("pathlib").Path(fmu), "bad", initialize=False)
 status, call = 0, ""
 try:
@@ -40,7 +39,7 @@ try:
     call = "exitInitializationMode"
     inst.fmu.exitInitializationMode()
     call = "ok"
-except FMICallException as e:
+except (FMICallException, FMUError) as e:
     status = int(e.status)
 print(json.dumps({"status": status, "call": call, "messages": inst.messages}))
 # leave without interpreter teardown: pythonfmu's occasionally aborts at exit
@@ -76,8 +75,7 @@ def fmu_dir() -> Path:
                          ids=[f"{c[0]}-{'-'.join(c[1])}" for c in CASES])
 def test_bad_parameter_is_refused_with_named_range(fmu_dir, name, params, words, call):
     proc = subprocess.run(
-        [sys.executable, "-c", CHILD, str(ROOT / "fmus" / "_common"),
-         str(fmu_dir / f"{name}.fmu"), json.dumps(params)],
+        [sys.executable, "-c", CHILD, str(fmu_dir / f"{name}.fmu"), json.dumps(params)],
         capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr
     res = json.loads(proc.stdout.strip().splitlines()[-1])

@@ -11,18 +11,16 @@ feedthrough outputs follow the inputs set just before getReal (no step delay).
 from __future__ import annotations
 
 import math
-import sys
 import xml.etree.ElementTree as ET
 import zipfile
 from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "fmus" / "_common"))
+from wmr_fmi_tools.host import FMU_NAMES, Instance, ensure_built
+from wmr_fmi_tools.references import CONTROLLER_INPUTS, SCENARIOS
 
-from make_references import CONTROLLER_INPUTS, SCENARIOS  # noqa: E402
-from wmr_fmu_host import FMU_NAMES, Instance, ensure_built  # noqa: E402
+ROOT = Path(__file__).resolve().parents[1]
 
 pytestmark = pytest.mark.fmu
 

@@ -17,10 +17,9 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "fmus" / "_common"))
+from wmr_fmi_tools.host import FMU_NAMES, ensure_built
 
-from wmr_fmu_host import FMU_NAMES, ensure_built  # noqa: E402
+ROOT = Path(__file__).resolve().parents[1]
 
 pytestmark = pytest.mark.fmu
 

@@ -19,15 +19,12 @@ import control
 import numpy as np
 import pytest
 
+from wmr_fmi_tools.host import Instance
+from wmr_fmi_tools.lti import build_lti_controller
+from wmr_models.errors import ParameterError
+from wmr_models.lti import LtiModel, from_control, on_face
+
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "fmus" / "_common"))
-sys.path.insert(0, str(ROOT / "fmus" / "lti_controller"))
-
-from lti_controller_build import build_lti_controller  # noqa: E402
-from wmr_fmu_host import Instance  # noqa: E402
-
-from wmr_models.errors import ParameterError  # noqa: E402
-from wmr_models.lti import LtiModel, from_control, on_face  # noqa: E402
 
 FACE_IN = ("x_ref", "y_ref", "psi_ref", "vx_ref", "vy_ref", "psi_dot_ref", "ax_ref", "ay_ref",
            "psi_ddot_ref", "x", "y", "psi", "vx", "vy", "psi_dot")

@@ -1,6 +1,6 @@
 """Each FMU driven through fmpy matches the library function it wraps.
 
-* Against ``fmus/<Name>/reference.csv`` (made by ``fmus/_common/make_references.py``
+* Against ``fmus/<Name>/reference.csv`` (made by ``python -m wmr_fmi_tools.references``
   from the library, not from the FMU): the stateless FMUs and the controllers
   call the same library code on the same doubles, so they must agree to
   rounding (rtol 1e-12); OmniPlatform integrates with one RK4 step per 10 ms
@@ -15,20 +15,17 @@
 from __future__ import annotations
 
 import math
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from wmr_fmi_tools.host import Instance, ensure_built, read_csv, run_scenario
+from wmr_fmi_tools.references import SCENARIOS, reference_path
+from wmr_models.omni import OmniGeometry
+from wmr_models.traction import TractionModel, make_curve
+
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "fmus" / "_common"))
-
-from make_references import SCENARIOS, reference_path  # noqa: E402
-from wmr_fmu_host import Instance, ensure_built, read_csv, run_scenario  # noqa: E402
-
-from wmr_models.omni import OmniGeometry  # noqa: E402
-from wmr_models.traction import TractionModel, make_curve  # noqa: E402
 
 pytestmark = pytest.mark.fmu
 

@@ -9,21 +9,18 @@ FMUs, so the test can fail.
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from wmr_fmi_tools.host import FMU_NAMES, Instance, ensure_built
+from wmr_fmi_tools.references import CONTROLLER_INPUTS, SCENARIOS
+from wmr_models import controllers as ctl
+from wmr_models.omni import OmniRobot
+from wmr_models.traction import TractionModel, make_curve
+
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "fmus" / "_common"))
-
-from make_references import CONTROLLER_INPUTS, SCENARIOS  # noqa: E402
-from wmr_fmu_host import FMU_NAMES, Instance, ensure_built  # noqa: E402
-
-from wmr_models import controllers as ctl  # noqa: E402
-from wmr_models.omni import OmniRobot  # noqa: E402
-from wmr_models.traction import TractionModel, make_curve  # noqa: E402
 
 pytestmark = pytest.mark.fmu
 STATEFUL = {"OmniPlatform", "Trajectory", "PIDController", "LQRController", "LtiPdController"}

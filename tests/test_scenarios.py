@@ -41,12 +41,8 @@ pytestmark = [
 
 
 def _omni3_module():
-    import importlib.util
+    from systems import omni3_flat as m
 
-    spec = importlib.util.spec_from_file_location("omni3_flat_sys", ROOT / "systems" /
-                                                  "omni3_flat.py")
-    m = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(m)
     return m
 
 

@@ -1,21 +1,31 @@
-"""Build the cosim test-fixture FMUs with pythonfmu, in a separate process.
+"""Build the cosim test-fixture FMUs (plain pythonfmu slaves) with the project's toolchain.
 
 pythonfmu writes no ``unit`` attributes, no ``UnitDefinitions`` and no output
-``dependencies`` (PITFALLS 1-3), so after building, :func:`patch_model_description`
-rewrites ``modelDescription.xml`` inside each zip from the tables below. Building
-runs in a fresh interpreter because a process that has loaded a pythonfmu FMU
-builds FMUs without binaries (PITFALL 6).
+``dependencies`` (PITFALLS 1-3), so after building, :func:`patch_fixture`
+rewrites ``modelDescription.xml`` inside each zip from the tables below, with
+the same patch the project's FMUs get (:mod:`wmr_fmi_tools.modeldesc`).
+Building runs in a fresh interpreter (:func:`wmr_fmi_tools.builder.build_fmu`,
+PITFALL 6).
 """
 
 from __future__ import annotations
 
+import hashlib
+import os
 import shutil
-import subprocess
 import sys
 import tempfile
 import xml.etree.ElementTree as ET
-import zipfile
 from pathlib import Path
+
+from wmr_fmi_tools import builder, modeldesc
+from wmr_fmi_tools.builder import build_fmu, check_fmu
+from wmr_fmi_tools.modeldesc import (
+    add_unit_definitions,
+    patch_fmu,
+    replace_model_structure,
+    set_units,
+)
 
 HERE = Path(__file__).resolve().parent
 
@@ -36,98 +46,38 @@ DEPENDENCIES = {
     "CosimGain": {"y": ["u"]},
     "CosimSource": {"y": []},
 }
-#: unit name -> (base-unit exponents, factor, offset)
-UNIT_DEFS = {
-    "m": ({"m": 1}, 1.0, 0.0),
-    "m/s": ({"m": 1, "s": -1}, 1.0, 0.0),
-    "km/h": ({"m": 1, "s": -1}, 1.0 / 3.6, 0.0),
-    "s": ({"s": 1}, 1.0, 0.0),
-}
+#: unit name -> BaseUnit attributes
+UNIT_DEFS = {"m": {"m": 1}, "m/s": {"m": 1, "s": -1}, "km/h": {"m": 1, "s": -1, "factor": 1 / 3.6},
+             "s": {"s": 1}}
 
 
-def patch_model_description(
-    fmu: Path,
-    units: dict[str, str],
-    dependencies: dict[str, list[str] | None],
-    unit_defs: dict[str, tuple[dict[str, int], float, float]] = UNIT_DEFS,
-) -> None:
+def patch_fixture(root: ET.Element, units: dict[str, str],
+                  dependencies: dict[str, list[str] | None]) -> None:
     """Add units, ``UnitDefinitions``, output dependencies and ``InitialUnknowns``."""
-    with zipfile.ZipFile(fmu) as zf:
-        members = {n: zf.read(n) for n in zf.namelist()}
-    root = ET.fromstring(members["modelDescription.xml"])
+    add_unit_definitions(root, set_units(root, units), UNIT_DEFS)
     variables = root.find("ModelVariables")
     assert variables is not None
-    svs = list(variables)
-    index = {sv.get("name"): i + 1 for i, sv in enumerate(svs)}
-    used = set()
-    for sv in svs:
-        unit = units.get(sv.get("name", ""))
-        if unit:
-            sv[0].set("unit", unit)
-            used.add(unit)
-    if used:
-        ud = ET.Element("UnitDefinitions")
-        for name in sorted(used):
-            exps, factor, offset = unit_defs[name]
-            u = ET.SubElement(ud, "Unit", name=name)
-            attrs = {k: str(v) for k, v in exps.items()}
-            if factor != 1.0:
-                attrs["factor"] = repr(factor)
-            if offset != 0.0:
-                attrs["offset"] = repr(offset)
-            ET.SubElement(u, "BaseUnit", attrs)
-        cs = root.find("CoSimulation")
-        assert cs is not None
-        root.insert(list(root).index(cs) + 1, ud)
-    old = root.find("ModelStructure")
-    if old is not None:
-        root.remove(old)
-    ms = ET.SubElement(root, "ModelStructure")
-    outs = ET.SubElement(ms, "Outputs")
-    inits = ET.SubElement(ms, "InitialUnknowns")
-    for sv in svs:
-        if sv.get("causality") != "output":
-            continue
-        deps = dependencies.get(sv.get("name", ""), None)
-        attrs = {"index": str(index[sv.get("name")])}
-        if deps is not None:
-            attrs["dependencies"] = " ".join(str(index[d]) for d in deps)
-        ET.SubElement(outs, "Unknown", attrs)
-        if sv.get("initial") != "exact":
-            ET.SubElement(inits, "Unknown", dict(attrs))
-    if not len(inits):
-        ms.remove(inits)
-    members["modelDescription.xml"] = ET.tostring(root, encoding="utf-8", xml_declaration=True)
-    tmp = fmu.with_suffix(".tmp")
-    with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as zf:
-        for name, data in members.items():
-            zf.writestr(name, data)
-    tmp.replace(fmu)
+    outs = [sv for sv in variables if sv.get("causality") == "output"]
+    rows = [(sv.get("name", ""), dependencies.get(sv.get("name", ""))) for sv in outs]
+    initial = [row for row, sv in zip(rows, outs, strict=True) if sv.get("initial") != "exact"]
+    replace_model_structure(root, rows, initial)
 
 
 def build_fixture_fmus(dest: Path) -> dict[str, Path]:
     """Build every fixture FMU into ``dest``; return ``{name: path}``."""
     dest = Path(dest)
-    dest.mkdir(parents=True, exist_ok=True)
+    out = {}
     with tempfile.TemporaryDirectory() as work:
         for name, script in SCRIPTS.items():
             src = Path(work) / script
             shutil.copy(HERE / script, src)
-            cmd = [sys.executable, "-m", "pythonfmu", "build", "-f", str(src), "-d", str(dest),
-                   "--handle-state"]
-            res = subprocess.run(cmd, capture_output=True, text=True, cwd=work)
-            if res.returncode != 0 or not (dest / f"{name}.fmu").exists():
-                raise RuntimeError(f"building {name} failed:\n{res.stdout}\n{res.stderr}")
-    out = {}
-    for name in SCRIPTS:
-        fmu = dest / f"{name}.fmu"
-        patch_model_description(fmu, UNITS.get(name, {}), DEPENDENCIES.get(name, {}))
-        out[name] = fmu
+            fmu = build_fmu(name, src, dest, bundle=False, serialize=False, check=False,
+                            cwd=Path(work))
+            patch_fmu(fmu, lambda root, n=name: patch_fixture(root, UNITS.get(n, {}),
+                                                              DEPENDENCIES.get(n, {})))
+            check_fmu(fmu, name, bundled=False)
+            out[name] = fmu
     return out
-
-
-if __name__ == "__main__":
-    print(build_fixture_fmus(Path(sys.argv[1] if len(sys.argv) > 1 else "build/cosim_fixtures")))
 
 
 def cached_fixture_fmus(cache_root: Path | None = None) -> dict[str, Path]:
@@ -136,12 +86,11 @@ def cached_fixture_fmus(cache_root: Path | None = None) -> dict[str, Path]:
     Safe under pytest-xdist: each builder works in its own folder and renames it
     into place; a loser of the race uses the winner's folder.
     """
-    import hashlib
-    import os
-
     digest = hashlib.sha256()
     for script in sorted(SCRIPTS.values()) + ["build.py"]:
         digest.update((HERE / script).read_bytes())
+    for module in (builder, modeldesc):  # the toolchain the fixtures are built with
+        digest.update(Path(module.__file__).read_bytes())
     root = Path(cache_root) if cache_root else HERE.parents[1] / "build" / "cosim_fixtures"
     final = root / digest.hexdigest()[:16]
     if not all((final / f"{n}.fmu").exists() for n in SCRIPTS):
@@ -153,3 +102,7 @@ def cached_fixture_fmus(cache_root: Path | None = None) -> dict[str, Path]:
         except OSError:
             shutil.rmtree(work, ignore_errors=True)
     return {n: final / f"{n}.fmu" for n in SCRIPTS}
+
+
+if __name__ == "__main__":
+    print(build_fixture_fmus(Path(sys.argv[1] if len(sys.argv) > 1 else "build/cosim_fixtures")))

@@ -34,8 +34,9 @@ and fills four hooks; everything pythonfmu gets wrong for us lives here once
   evaluating outputs (e.g. a singular support polygon) is logged, the outputs
   become NaN and ``do_step`` discards.
 
-This file is bundled into every FMU as ``resources/wmr_fmu_base.py``; all FMUs
-loaded into one Python process share the first copy imported.
+This module is bundled into every FMU (``resources/wmr_fmi_tools/``, imported
+through ``resources/wmr_fmu_base.py``); all FMUs loaded into one Python
+process share the first copy imported.
 """
 
 from __future__ import annotations
@@ -43,30 +44,18 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from typing import Any, ClassVar
-from xml.etree.ElementTree import Element, SubElement
+from xml.etree.ElementTree import Element
 
 import numpy as np
 from pythonfmu import Boolean, Fmi2Causality, Fmi2Slave, Fmi2Variability, Integer, Real
 from pythonfmu.enums import Fmi2Status
 
-#: unit name -> SI base-unit exponents (FMI 2.0 BaseUnit attributes); factor 1, offset 0.
-UNIT_DEFINITIONS: dict[str, dict[str, int]] = {
-    "1": {},
-    "s": {"s": 1},
-    "m": {"m": 1},
-    "m/s": {"m": 1, "s": -1},
-    "m/s2": {"m": 1, "s": -2},
-    "rad": {"rad": 1},
-    "rad/s": {"rad": 1, "s": -1},
-    "rad/s2": {"rad": 1, "s": -2},
-    "kg": {"kg": 1},
-    "kg.m2": {"kg": 1, "m": 2},
-    "N": {"kg": 1, "m": 1, "s": -2},
-    "N.m": {"kg": 1, "m": 2, "s": -2},
-    "N/m": {"kg": 1, "s": -2},
-    "N.s/m": {"kg": 1, "s": -1},
-    "N/(m.s)": {"kg": 1, "s": -3},
-}
+from .modeldesc import (
+    UNIT_DEFINITIONS,
+    add_unit_definitions,
+    annotate_variables,
+    replace_model_structure,
+)
 
 _CAUSALITY = {
     "parameter": Fmi2Causality.parameter,
@@ -365,51 +354,22 @@ class WmrSlave(Fmi2Slave):
     # ------------------------------------------------------------------ XML
     def to_xml(self, model_options: dict[str, str] | None = None) -> Element:
         root = super().to_xml(model_options or {})
-        variables = root.find("ModelVariables")
-        assert variables is not None
-        index: dict[str, int] = {}
-        used: set[str] = set()
-        for i, sv in enumerate(variables):
-            name = sv.get("name", "")
-            index[name] = i + 1
-            spec = self._specs[name]
-            sv.set("variability", spec.variability)
-            typ = sv[0]
-            if spec.unit is not None:
-                typ.set("unit", spec.unit)
-                used.add(spec.unit)
-            if spec.min is not None and math.isfinite(spec.min):
-                typ.set("min", repr(spec.min) if spec.kind == "Real" else str(int(spec.min)))
-            if spec.max is not None and math.isfinite(spec.max):
-                typ.set("max", repr(spec.max) if spec.kind == "Real" else str(int(spec.max)))
-            if spec.kind == "Boolean" and "start" in typ.attrib:
-                typ.set("start", "true" if typ.get("start") in ("True", "true", "1") else "false")
-        # UnitDefinitions go right after CoSimulation (FMI 2.0 element order)
-        units = Element("UnitDefinitions")
-        for u in sorted(used):
-            ue = SubElement(units, "Unit", name=u)
-            SubElement(ue, "BaseUnit", {k: str(v) for k, v in UNIT_DEFINITIONS[u].items()})
-        children = list(root)
-        cs_pos = [c.tag for c in children].index("CoSimulation")
-        root.insert(cs_pos + 1, units)
-        old = root.find("ModelStructure")
-        if old is not None:
-            root.remove(old)
-        structure = SubElement(root, "ModelStructure")
-        outputs = [s for s in self._specs.values() if s.causality == "output"]
-        params = [s.name for s in self._specs.values() if s.causality == "parameter"]
-        if outputs:
-            out_el = SubElement(structure, "Outputs")
-            init_el = SubElement(structure, "InitialUnknowns")
-            for s in outputs:
-                for d in s.depends:
-                    if self._specs[d].causality != "input":
-                        raise ValueError(f"output {s.name} depends on {d}, which is not an input")
-                deps = " ".join(str(index[d]) for d in s.depends)
-                SubElement(out_el, "Unknown", index=str(index[s.name]), dependencies=deps)
-                init_deps = sorted({index[d] for d in (*s.depends, *params)})
-                SubElement(init_el, "Unknown", index=str(index[s.name]),
-                           dependencies=" ".join(map(str, init_deps)))
+        used = annotate_variables(root, self._specs)
+        add_unit_definitions(root, used)
+        specs = list(self._specs.values())
+        params = {s.name for s in specs if s.causality == "parameter"}
+        outputs, initial = [], []
+        for s in specs:
+            if s.causality != "output":
+                continue
+            for d in s.depends:
+                if self._specs[d].causality != "input":
+                    raise ValueError(f"output {s.name} depends on {d}, which is not an input")
+            outputs.append((s.name, s.depends))
+            # every output is an InitialUnknown, depending on its inputs and the parameters
+            initial.append((s.name, [v.name for v in specs
+                                     if v.name in params or v.name in s.depends]))
+        replace_model_structure(root, outputs, initial)
         return root
 
     # ------------------------------------------------------------------ introspection
@@ -417,104 +377,3 @@ class WmrSlave(Fmi2Slave):
     def specs(self) -> dict[str, VarSpec]:
         """The declared variables (for tests and documentation)."""
         return dict(self._specs)
-
-
-# ---------------------------------------------------------------------- controller face
-#: the nine reference inputs of every controller (INTERFACES.md), units
-CONTROLLER_REFS: tuple[tuple[str, str], ...] = (
-    ("x_ref", "m"), ("y_ref", "m"), ("psi_ref", "rad"),
-    ("vx_ref", "m/s"), ("vy_ref", "m/s"), ("psi_dot_ref", "rad/s"),
-    ("ax_ref", "m/s2"), ("ay_ref", "m/s2"), ("psi_ddot_ref", "rad/s2"),
-)
-#: the six measured inputs of every controller
-CONTROLLER_MEASURED: tuple[tuple[str, str], ...] = (
-    ("x", "m"), ("y", "m"), ("psi", "rad"), ("vx", "m/s"), ("vy", "m/s"), ("psi_dot", "rad/s"),
-)
-#: all fifteen controller inputs, in the face's order
-CONTROLLER_INPUTS: tuple[str, ...] = tuple(n for n, _ in CONTROLLER_REFS + CONTROLLER_MEASURED)
-
-
-def declare_controller_inputs(slave: WmrSlave) -> None:
-    """Register the fifteen controller inputs (trajectory reference and measurement)."""
-    for name, unit in CONTROLLER_REFS:
-        slave.input(name, 0.0, unit, f"desired trajectory: {name[:-4]}")
-    for name, unit in CONTROLLER_MEASURED:
-        slave.input(name, 0.0, unit, f"measured {name} in {{0}}")
-
-
-def declare_robot_parameters(slave: WmrSlave, inertia: bool = True) -> None:
-    """Register the omni robot's geometry (and mass) parameters, lecture defaults."""
-    import math as _m
-
-    if inertia:
-        slave.parameter("M_p", 50.0, "kg", 0.0, 1.0e6, "robot mass (> 0), wheels included")
-        slave.parameter("I_p", 5.0, "kg.m2", 0.0, 1.0e6, "yaw inertia about the CoM (> 0)")
-        slave.parameter("I_w", 2.0, "kg.m2", 0.0, 1.0e6, "spin inertia of each wheel (> 0)")
-    slave.parameter("r", 0.1, "m", 0.0, 10.0, "wheel radius (> 0)")
-    for i in range(1, 4):
-        slave.parameter(f"L[{i}]", 0.5, "m", 0.0, 100.0, f"distance of wheel {i} from the centre")
-    for i, a in enumerate((0.0, 2.0 * _m.pi / 3.0, 4.0 * _m.pi / 3.0), start=1):
-        slave.parameter(f"a[{i}]", a, "rad", -10.0, 10.0, f"angular position of wheel {i}")
-
-
-def controller_measured(slave: WmrSlave) -> tuple[np.ndarray, ...]:
-    """``(ref_pose, ref_vel, ref_acc, pose, vel)`` arrays from the current inputs."""
-    v = [slave.p(n) for n in CONTROLLER_INPUTS]
-    return tuple(np.array(v[k:k + 3], dtype=float) for k in range(0, 15, 3))
-
-
-def robot_from_parameters(slave: WmrSlave, h_com: float = 0.0):
-    """:class:`wmr_models.omni.OmniRobot` from the parameters of :func:`declare_robot_parameters`.
-
-    Without inertia parameters the lecture's mass properties are used (they do
-    not enter the kinematic maps).
-    """
-    from wmr_models.omni import OmniGeometry, OmniRobot, PlatformInertia
-
-    geo = OmniGeometry(r=slave.p("r"), L=tuple(slave.vec("L[{}]")), a=tuple(slave.vec("a[{}]")))
-    if "M_p" in slave.specs:
-        inertia = PlatformInertia(M_p=slave.p("M_p"), I_p=slave.p("I_p"),
-                                  I_w=(slave.p("I_w"),) * 3)
-    else:
-        inertia = PlatformInertia()
-    return OmniRobot(geometry=geo, inertia=inertia, h_com=h_com)
-
-
-def gains_from_parameters(slave: WmrSlave):
-    """:class:`wmr_models.controllers.Gains` from the parameters of :func:`declare_gains`."""
-    from wmr_models import controllers as ctl
-
-    return ctl.Gains(Kp=slave.p("Kp"), Kv=slave.p("Kv"), Ki=slave.p("Ki"),
-                     tau_max=slave.p("tau_max"))
-
-
-class IntegralErrorController(WmrSlave):
-    """A controller whose state is the integral of the pose error ``X_d - X``.
-
-    Exact under zero-order hold: the error is constant over the step.
-    """
-
-    #: integral of the pose error X_d - X (heading wrapped) [m.s, m.s, rad.s]
-    STATE = ("_integral",)
-
-    def _initial_state(self):
-        self._integral = np.zeros(3)
-
-    def _advance(self, t, h):
-        from wmr_models import controllers as ctl
-
-        ref_pose, _, _, pose, _ = controller_measured(self)
-        self._integral = self._integral + h * ctl.integral_rate(ref_pose, pose)
-
-
-def declare_gains(slave: WmrSlave) -> None:
-    """Register the controller face's gains Kp, Kv, Ki and saturation tau_max."""
-    from wmr_models import controllers as ctl
-
-    slave.parameter("Kp", ctl.KP_LECTURE, "N/m", 0.0, 1.0e9,
-                    "proportional gain (N/m on x, y; the same number in N.m/rad on psi)")
-    slave.parameter("Kv", ctl.KV_LECTURE, "N.s/m", 0.0, 1.0e9,
-                    "derivative gain (N.s/m on x, y; N.m.s/rad on psi)")
-    slave.parameter("Ki", ctl.KI_LECTURE, "N/(m.s)", 0.0, 1.0e9,
-                    "integral gain (N/(m.s) on x, y; N.m/(rad.s) on psi)")
-    slave.parameter("tau_max", 1.0e6, "N.m", 0.0, 1.0e12, "torque saturation (> 0)")

@@ -1,6 +1,6 @@
 """Reference results ``fmus/<Name>/reference.csv``, computed from the library, not the FMU.
 
-    python fmus/_common/make_references.py        # rewrite every reference.csv
+    python -m wmr_fmi_tools.references        # rewrite every reference.csv
 
 Each FMU has a :data:`SCENARIOS` entry (parameters, inputs as smooth functions
 of time, step, steps) and a library reference that produces the same outputs
@@ -14,22 +14,19 @@ FMUs through the same scenarios (``wmr_fmu_host.run_scenario``) and compare.
 from __future__ import annotations
 
 import math
-import sys
 from pathlib import Path
 
 import numpy as np
 
-HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE))
+from wmr_models import controllers as ctl
+from wmr_models import omni
+from wmr_models.lti import from_control
+from wmr_models.stability import force_angle_measure
+from wmr_models.traction import TractionModel, make_curve
+from wmr_models.trajectory import Trajectory
 
-from wmr_fmu_host import ROOT, Scenario, sin_inputs, write_csv  # noqa: E402
-
-from wmr_models import controllers as ctl  # noqa: E402
-from wmr_models import omni  # noqa: E402
-from wmr_models.lti import from_control  # noqa: E402
-from wmr_models.stability import force_angle_measure  # noqa: E402
-from wmr_models.traction import TractionModel, make_curve  # noqa: E402
-from wmr_models.trajectory import Trajectory  # noqa: E402
+from .host import ROOT, Scenario, sin_inputs, write_csv
+from .lti import load_system
 
 H = 0.01
 N = 100
@@ -221,10 +218,7 @@ def ref_stability(sc: Scenario):
 
 
 def ref_lti_pd(sc: Scenario):
-    sys.path.insert(0, str(ROOT / "fmus" / "lti_controller"))
-    from example_pd import sys as pd_sys
-
-    model = from_control(pd_sys)
+    model = from_control(load_system(f"{ROOT / 'fmus' / 'lti_controller' / 'example_pd.py'}:sys"))
     x = np.zeros(model.nstates)
     rows = []
     for t in _grid():

@@ -1,6 +1,6 @@
 """Write the variable table of each ``fmus/<Name>/README.md`` from the wrapper's declarations.
 
-    python fmus/_common/make_docs.py
+    python -m wmr_fmi_tools.docs
 
 The table sits between ``<!-- variables -->`` and ``<!-- /variables -->``; the
 rest of each README (equations, choices) is written by hand. A test checks the
@@ -9,14 +9,11 @@ tables are current.
 
 from __future__ import annotations
 
-import importlib.util
 import math
-import sys
+import runpy
 from pathlib import Path
 
-HERE = Path(__file__).resolve().parent
-FMUS = HERE.parent
-sys.path.insert(0, str(HERE))
+FMUS = Path(__file__).resolve().parents[1] / "fmus"
 
 START, END = "<!-- variables -->", "<!-- /variables -->"
 
@@ -31,10 +28,9 @@ def _fmt(v) -> str:
 
 def table(name: str) -> str:
     script = next((FMUS / name).glob("*_fmu.py"))
-    spec = importlib.util.spec_from_file_location(f"_doc_{script.stem}", script)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    inst = getattr(mod, name)(instance_name="doc", resources=str(script.parent))
+    # the wrapper source as pythonfmu loads it (not an importable module)
+    namespace = runpy.run_path(str(script), run_name=f"_doc_{script.stem}")
+    inst = namespace[name](instance_name="doc", resources=str(script.parent))
     rows = ["| name | causality | type | unit | start | range | depends on | meaning |",
             "|---|---|---|---|---|---|---|---|"]
     for s in inst.specs.values():

@@ -3,7 +3,7 @@
 Python::
 
     import control
-    from lti_controller_build import build_lti_controller   # fmus/lti_controller/ on sys.path
+    from wmr_fmi_tools.lti import build_lti_controller
     fmu = build_lti_controller(my_sys, "MyController", "build/fmus")
 
 Command line (repository root)::
@@ -20,26 +20,20 @@ names, by position in that order. See README.md in this folder.
 
 from __future__ import annotations
 
-import importlib.util
 import json
-import sys
+import runpy
 import tempfile
 from pathlib import Path
 from typing import Any
 
-HERE = Path(__file__).resolve().parent
-ROOT = HERE.parent.parent
+from .builder import build_fmu
+from .faces import CONTROLLER_INPUTS
+
+ROOT = Path(__file__).resolve().parents[1]
+#: the wrapper source the generated FMU is made from, and its README
+HERE = ROOT / "fmus" / "lti_controller"
 TEMPLATE = HERE / "lti_controller_template.py"
 FACE_OUTPUTS = ("tau[1]", "tau[2]", "tau[3]")
-
-
-def _face_inputs() -> tuple[str, ...]:
-    sys.path.insert(0, str(HERE.parent / "_common"))
-    try:
-        from wmr_fmu_base import CONTROLLER_INPUTS
-    finally:
-        sys.path.pop(0)
-    return CONTROLLER_INPUTS
 
 
 def _snake(name: str) -> str:
@@ -55,13 +49,10 @@ def load_system(spec: str) -> Any:
     p = Path(path).resolve()
     if not p.exists():
         raise FileNotFoundError(f"--model {spec!r}: no file {p}")
-    mod_spec = importlib.util.spec_from_file_location(f"_wmr_lti_model_{p.stem}", p)
-    assert mod_spec is not None and mod_spec.loader is not None
-    module = importlib.util.module_from_spec(mod_spec)
-    mod_spec.loader.exec_module(module)
-    if not hasattr(module, attr):
+    namespace = runpy.run_path(str(p), run_name=f"_wmr_lti_model_{p.stem}")
+    if attr not in namespace:
         raise AttributeError(f"--model {spec!r}: {p.name} has no attribute {attr!r}")
-    obj = getattr(module, attr)
+    obj = namespace[attr]
     return obj() if callable(obj) and not hasattr(obj, "A") and not hasattr(obj, "num") else obj
 
 
@@ -92,22 +83,18 @@ def build_lti_controller(
     if not name.isidentifier() or not name[0].isupper():
         raise ValueError(f"name {name!r}: use a Python identifier starting with a capital letter")
     model = system if isinstance(system, LtiModel) else from_control(system)
-    model = on_face(model, _face_inputs(), FACE_OUTPUTS)
+    model = on_face(model, CONTROLLER_INPUTS, FACE_OUTPUTS)
     text = TEMPLATE.read_text(encoding="utf-8")
     kind = f"discrete, dt = {model.dt!r}" if model.is_discrete else "continuous"
     desc = description or (
         f"Linear controller ({kind}, {model.nstates} states) generated from a python-control model"
     )
     text = text.replace("__CLASS__", name).replace("__DESCRIPTION__", desc.replace('"', "'"))
-    spec_b = importlib.util.spec_from_file_location("_wmr_build_fmus", ROOT / "build_fmus.py")
-    assert spec_b is not None and spec_b.loader is not None
-    build_fmus = importlib.util.module_from_spec(spec_b)
-    spec_b.loader.exec_module(build_fmus)
     with tempfile.TemporaryDirectory(prefix=f"wmr_lti_{name}_") as tmp:
         script = Path(tmp) / f"{_snake(name)}_lti_fmu.py"
         script.write_text(text, encoding="utf-8")
         model_file = Path(tmp) / "lti_model.json"
         model_file.write_text(json.dumps({"model": model.to_dict(), "tau_max": float(tau_max)}),
                               encoding="utf-8")
-        return build_fmus.build_fmu(name, script, Path(dest), extra=[model_file],
+        return build_fmu(name, script, Path(dest), extra=[model_file],
                                     readme=HERE / "README.md")

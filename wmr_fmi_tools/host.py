@@ -1,7 +1,8 @@
-"""Host-side helpers for the WMR FMUs: build-if-stale, name-based fmpy instances, references.
+"""Host-side helpers for the WMR FMUs: build-if-stale, name-based instances, references.
 
-Used by the tests (``tests/test_fmu_*.py``) and by ``make_references.py``;
-not bundled into the FMUs.
+Used by the tests (``tests/test_fmu_*.py``) and by :mod:`wmr_fmi_tools.references`;
+not bundled into the FMUs. Instances run on the master's FMU host
+(:class:`cosim.host.Slave`), so the keep-alive and no-unload workarounds exist once.
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[1]
 FMU_DIR = ROOT / "build" / "fmus"
 #: every FMU build_fmus.py makes
 FMU_NAMES = (
@@ -28,8 +29,8 @@ FMU_NAMES = (
 
 
 def _sources() -> list[Path]:
-    out = [ROOT / "build_fmus.py"]
-    for base in (ROOT / "fmus", ROOT / "wmr_models"):
+    out = [ROOT / "build_fmus.py", ROOT / "wmr_fmu_base.py"]
+    for base in (ROOT / "fmus", ROOT / "wmr_models", ROOT / "wmr_fmi_tools"):
         out += [p for p in base.rglob("*") if p.suffix in (".py", ".md", ".json")
                 and "__pycache__" not in p.parts]
     return out
@@ -53,7 +54,11 @@ def ensure_built(fmu_dir: Path = FMU_DIR) -> Path:
 
 @dataclass
 class Instance:
-    """One FMU instance driven through fmpy by variable name; log messages are collected."""
+    """One FMU instance driven by variable name (on the master's FMU host :class:`Slave`).
+
+    Every log message is kept in :attr:`messages` as ``(status, category, text)``;
+    ``fmu`` is fmpy's ``FMU2Slave`` for calls the name-based API does not cover.
+    """
 
     path: Path
     name: str = "inst"
@@ -63,140 +68,69 @@ class Instance:
 
     def __post_init__(self) -> None:
         from fmpy import extract, read_model_description
-        from fmpy.fmi2 import (
-            FMU2Slave,
-            calloc,
-            fmi2CallbackAllocateMemoryTYPE,
-            fmi2CallbackFreeMemoryTYPE,
-            fmi2CallbackFunctions,
-            fmi2CallbackLoggerTYPE,
-            free,
-        )
+
+        from cosim.host import Slave
+        from cosim.system import load_fmu_info
 
         self.md = read_model_description(str(self.path))
-        self.vars = {v.name: v for v in self.md.modelVariables}
-        self.messages: list[tuple[int, str, str]] = []
-
-        def logger(env, instance, status, category, message):
-            # pythonfmu may pass NULL for the category (e.g. when logging a fatal error)
-            self.messages.append((int(status), (category or b"").decode(errors="replace"),
-                                  (message or b"").decode(errors="replace")))
-
-        self._logger = fmi2CallbackLoggerTYPE(logger)  # keep a reference
-        callbacks = fmi2CallbackFunctions()
-        callbacks.logger = self._logger
-        callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        self._callbacks = callbacks
+        self.info = load_fmu_info(self.path)
+        self.vars = self.info.variables
         self.unzip = extract(str(self.path))
-        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzip,
-                             modelIdentifier=self.md.coSimulation.modelIdentifier,
-                             instanceName=self.name)
-        self.fmu.instantiate(loggingOn=True, callbacks=callbacks)
-        self.dead = False
+        self.slave = Slave(self.name, self.info, self.unzip, logging_on=True, log_size=None)
+        self.fmu = self.slave.fmu
         self.t = self.t0
         if self.initialize:
-            from fmpy.fmi1 import FMICallException
-
-            self.fmu.setupExperiment(startTime=self.t0)
-            self.fmu.enterInitializationMode()
+            self.slave.setup_experiment(self.t0)
+            self.slave.enter_initialization(self.t0)
             self.set(**dict(self.start))
-            try:
-                self.fmu.exitInitializationMode()
-            except FMICallException as e:
-                self._note_status(int(e.status))
-                raise
+            self.slave.exit_initialization(self.t0)
+
+    @property
+    def messages(self) -> list[tuple[int, str, str]]:
+        return list(self.slave.log)
+
+    @property
+    def dead(self) -> bool:
+        return not self.slave.alive
 
     # -------------------------------------------------------------- values by name
-    def _note_status(self, status: int) -> None:
-        # after fmi2Fatal FMI 2.0 allows no further call on the instance (not even
-        # fmi2FreeInstance; pythonfmu has torn the slave down already)
-        if status >= 4:
-            self.dead = True
-
     def set(self, **values: Any) -> None:
-        from fmpy.fmi1 import FMICallException
-
-        try:
-            self._set(**values)
-        except FMICallException as e:
-            self._note_status(int(e.status))
-            raise
-
-    def _set(self, **values: Any) -> None:
+        """Set variables by name (raises :class:`cosim.FMUError` naming the variable)."""
         for k, v in values.items():
-            var = self.vars[k]
-            vr = [var.valueReference]
-            if var.type == "Real":
-                self.fmu.setReal(vr, [float(v)])
-            elif var.type == "Integer":
-                self.fmu.setInteger(vr, [int(v)])
-            elif var.type == "Boolean":
-                self.fmu.setBoolean(vr, [bool(v)])
-            else:
-                raise TypeError(f"{k}: unsupported type {var.type}")
+            self.slave.set_value(self.vars[k], v)
 
     def get(self, *names: str) -> list[Any]:
-        out = []
-        for k in names:
-            var = self.vars[k]
-            vr = [var.valueReference]
-            if var.type == "Real":
-                out.append(self.fmu.getReal(vr)[0])
-            elif var.type == "Integer":
-                out.append(self.fmu.getInteger(vr)[0])
-            else:
-                out.append(self.fmu.getBoolean(vr)[0])
-        return out
+        return [self.slave.get_value(self.vars[k]) for k in names]
 
     def get1(self, name: str) -> Any:
         return self.get(name)[0]
 
     def getv(self, names: list[str]) -> np.ndarray:
         """Real values of ``names`` in one fmi2GetReal call."""
-        return np.array(self.fmu.getReal([self.vars[n].valueReference for n in names]))
+        return np.array(self.fmu.getReal([self.vars[n].vr for n in names]))
 
     def step(self, h: float, n: int = 1) -> int:
         """``n`` steps of ``h`` with integer step counting; returns the fmi2Status of the last."""
-        from fmpy.fmi1 import FMICallException
-
         k0 = round((self.t - self.t0) / h)
         status = 0
         for k in range(n):
-            t = self.t0 + (k0 + k) * h
-            try:
-                self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-            except FMICallException as e:
-                self._note_status(int(e.status))
-                return int(e.status)
+            status = self.slave.do_step(self.t0 + (k0 + k) * h, h)
+            if status > 1:
+                return status
             self.t = self.t0 + (k0 + k + 1) * h
         return status
 
     @property
     def outputs(self) -> list[str]:
-        return [v.name for v in self.md.modelVariables if v.causality == "output"]
+        return self.info.outputs
 
     @property
     def inputs(self) -> list[str]:
-        return [v.name for v in self.md.modelVariables if v.causality == "input"]
+        return self.info.inputs
 
     def close(self) -> None:
-        # fmi2FreeInstance only, not fmpy's freeInstance(): that also unloads the
-        # shared library, and unloading a pythonfmu binary while Python still
-        # holds objects it created corrupts the heap (seen as segfaults in later,
-        # unrelated tests of the same pytest-xdist worker). The library and the
-        # callbacks stay alive for the life of the process.
-        _KEEP_ALIVE.append((self._callbacks, self._logger))
-        if self.dead:
-            return
-        try:
-            self.fmu.terminate()
-        finally:
-            self.fmu.fmi2FreeInstance(self.fmu.component)
-
-
-#: logger/callback structs of every closed instance (see Instance.close).
-_KEEP_ALIVE: list = []
+        """fmi2Terminate + fmi2FreeInstance, library kept loaded (:mod:`cosim.host`)."""
+        self.slave.free()
 
 
 # ---------------------------------------------------------------------- references
