@@ -8,7 +8,7 @@ at the communication points ``t_k = k h`` with the inputs held over each step
 (zero-order hold). The OmniPlatform reference integrates each step with
 ``solve_ivp`` (DOP853, rtol 1e-12), independently of the FMU's RK4; all others
 evaluate the wrapped library function directly. The tests drive the built
-FMUs through the same scenarios (``wmr_fmu_host.run_scenario``) and compare.
+FMUs through the same scenarios (``wmr_fmi_tools.host.run_scenario``) and compare.
 """
 
 from __future__ import annotations
