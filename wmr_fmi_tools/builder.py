@@ -58,6 +58,7 @@ def discover(fmus_dir: Path) -> dict[str, Path]:
 def _stage_runtime(tmp: Path) -> list[Path]:
     """Project files of a bundled FMU, staged in ``tmp``."""
     import wmr_fmu_base
+
     import wmr_models
 
     pkg = tmp / "wmr_fmi_tools"
