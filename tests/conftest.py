@@ -11,12 +11,13 @@ database. ``dev``: random examples, no deadline, for exploring locally:
 FMUs
 ----
 Tests marked ``fmu`` need the robot FMUs in ``build/fmus``. When any is collected,
-each pytest process (xdist workers included) calls ``wmr_fmu_host.ensure_built``
+each pytest process (xdist workers included) calls ``wmr_fmi_tools.host.ensure_built``
 once before the first test: missing or stale FMUs (older than a source in
-``fmus/``, ``wmr_models/`` or ``build_fmus.py``) are rebuilt under the build lock,
-or the session stops with a message saying what to run; a test never skips silently
-because FMUs are missing. The process then holds the build lock shared until it
-exits, so no other process rebuilds the FMUs while it may load them.
+``fmus/``, ``wmr_models/``, ``wmr_fmi_tools/`` or ``build_fmus.py``) are rebuilt
+under the build lock, or the session stops with a message saying what to run; a
+test never skips silently because FMUs are missing. The process then holds the
+build lock shared until it exits, so no other process rebuilds the FMUs while it
+may load them.
 
 Exit
 ----
@@ -32,10 +33,8 @@ left alone: their results are already sent, and xdist ignores how they exit.
 
 from __future__ import annotations
 
-import importlib.util
 import os
 import sys
-from pathlib import Path
 
 import pytest
 from hypothesis import settings
@@ -45,26 +44,15 @@ settings.register_profile("ci", derandomize=True, deadline=None, database=None,
 settings.register_profile("dev", deadline=None)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 
-ROOT = Path(__file__).resolve().parents[1]
 _EXIT_STATUS: list[int] = []
-
-
-def _fmu_host():
-    """The FMU host helpers, one module instance per process (tests import it too)."""
-    if "wmr_fmu_host" in sys.modules:
-        return sys.modules["wmr_fmu_host"]
-    spec = importlib.util.spec_from_file_location(
-        "wmr_fmu_host", ROOT / "fmus" / "_common" / "wmr_fmu_host.py")
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules["wmr_fmu_host"] = mod
-    spec.loader.exec_module(mod)
-    return mod
 
 
 def pytest_collection_finish(session: pytest.Session) -> None:
     if any(item.get_closest_marker("fmu") for item in session.items):
+        from wmr_fmi_tools.host import ensure_built
+
         try:
-            _fmu_host().ensure_built()
+            ensure_built()
         except RuntimeError as exc:
             raise pytest.UsageError(f"FMUs needed by tests marked 'fmu': {exc}") from exc
 
