@@ -10,7 +10,7 @@ STAMP  := $(VENV)/.installed-stamp
 FMU_STAMP := build/fmus/.built-stamp
 PYTEST_ARGS ?=
 
-.PHONY: all venv fmus demo test test-fast lint bench clean
+.PHONY: all venv fmus demo test test-fast test-claims lint bench clean
 
 all: test
 
@@ -43,6 +43,10 @@ test: lint $(FMU_STAMP)
 
 test-fast: lint $(FMU_STAMP)
 	$(BIN)/python -m pytest -n 2 -m "not slow" $(PYTEST_ARGS)
+
+# the README's figures, fast tier (closed forms and short runs; also part of test-fast)
+test-claims: $(STAMP)
+	$(BIN)/python -m pytest -m "not slow" tests/test_readme_claims.py $(PYTEST_ARGS)
 
 bench: $(FMU_STAMP)
 	$(BIN)/python -m bench
