@@ -1,0 +1,107 @@
+"""Animations and Rerun recordings of a co-simulation, from its recorded columns.
+
+The master knows no robots: a scenario says which recorded variables are the
+contact points, the CoM and (optionally) the force-angle margin, in an
+``[animation]`` table::
+
+    [animation]
+    contacts = ["TerrainContact.contact[1]", "TerrainContact.contact[2]",
+                "TerrainContact.contact[3]"]       # each with .x .y .z columns
+    com = "TerrainContact.com"                      # .x .y .z
+    xi = "StabilityMonitor.xi"                      # optional
+    critical_axis = "StabilityMonitor.critical_axis"   # optional, 1-based
+    normal_load = ["TerrainContact.N[1]", ...]       # optional, one per contact
+    slip = ["WheelTraction1.slip", ...]              # optional, one per contact
+    forces = ["WMR3NoSlip.F_c[1]", ...]              # optional, .x .y .z each
+    title = "omni robot on a circle"
+
+:func:`animation_columns` lists the columns this needs (the scenario records
+them), :func:`motion_from_results` builds the
+:class:`wmr_models.animation.RobotMotion` that :func:`wmr_models.animation.animate`
+and :func:`wmr_models.rerun_log.write_recording` draw.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+
+from .errors import ScenarioError
+
+_VECTOR_LISTS = ("contacts", "forces")
+_SCALAR_LISTS = ("normal_load", "slip")
+_KEYS = {"contacts", "com", "xi", "critical_axis", "normal_load", "slip", "forces", "title"}
+
+
+def check_spec(spec: Mapping[str, Any], where: str = "[animation]") -> dict[str, Any]:
+    """Validate an ``[animation]`` table; returns a plain copy. Raises :class:`ScenarioError`."""
+    unknown = sorted(set(spec) - _KEYS)
+    if unknown:
+        raise ScenarioError(f"{where}: unknown key(s) {unknown}; allowed: {sorted(_KEYS)}")
+    for key in ("contacts", "com"):
+        if key not in spec:
+            raise ScenarioError(f"{where}: {key!r} is required")
+    contacts = spec["contacts"]
+    if not isinstance(contacts, list) or len(contacts) < 3 or not all(
+            isinstance(c, str) for c in contacts):
+        raise ScenarioError(f"{where}: 'contacts' must be a list of at least 3 variable "
+                            f"prefixes (each recorded as .x .y .z), got {contacts!r}")
+    for key in ("com", "xi", "critical_axis", "title"):
+        if key in spec and not isinstance(spec[key], str):
+            raise ScenarioError(f"{where}: {key!r} must be a string, got {spec[key]!r}")
+    for key in (*_SCALAR_LISTS, "forces"):
+        if key in spec and (not isinstance(spec[key], list) or len(spec[key]) != len(contacts)
+                            or not all(isinstance(c, str) for c in spec[key])):
+            raise ScenarioError(f"{where}: {key!r} must list one variable per contact "
+                                f"({len(contacts)}), got {spec[key]!r}")
+    return dict(spec)
+
+
+def animation_columns(spec: Mapping[str, Any]) -> list[str]:
+    """The recorded columns (``instance.variable``) that ``spec`` needs."""
+    cols: list[str] = []
+    for key in _VECTOR_LISTS:
+        for prefix in spec.get(key, []):
+            cols += [f"{prefix}.{c}" for c in "xyz"]
+    cols += [f"{spec['com']}.{c}" for c in "xyz"]
+    for key in ("xi", "critical_axis"):
+        if key in spec:
+            cols.append(spec[key])
+    for key in _SCALAR_LISTS:
+        cols += list(spec.get(key, []))
+    return cols
+
+
+def motion_from_results(data: Mapping[str, np.ndarray], spec: Mapping[str, Any]):
+    """A :class:`~wmr_models.animation.RobotMotion` from recorded columns ``data``."""
+    from wmr_models.animation import RobotMotion
+
+    missing = [c for c in ["time", *animation_columns(spec)] if c not in data]
+    if missing:
+        raise ScenarioError(f"[animation] needs recorded columns that the run lacks: {missing}")
+
+    def vectors(prefixes: list[str]) -> np.ndarray:
+        return np.stack([np.stack([np.asarray(data[f"{p}.{c}"], float) for c in "xyz"], axis=1)
+                         for p in prefixes], axis=1)
+
+    def scalars(names: list[str]) -> np.ndarray:
+        return np.stack([np.asarray(data[n], float) for n in names], axis=1)
+
+    kw: dict[str, Any] = {
+        "t": np.asarray(data["time"], float),
+        "contacts": vectors(spec["contacts"]),
+        "com": vectors([spec["com"]])[:, 0],
+        "name": spec.get("title", "co-simulation"),
+    }
+    if "forces" in spec:
+        kw["forces"] = vectors(spec["forces"])
+    if "xi" in spec:
+        kw["xi"] = np.asarray(data[spec["xi"]], float)
+    if "critical_axis" in spec:
+        kw["critical_axis"] = np.asarray(data[spec["critical_axis"]]).astype(np.int64) - 1
+    for key in _SCALAR_LISTS:
+        if key in spec:
+            kw[key] = scalars(spec[key])
+    return RobotMotion(**kw)
