@@ -1,0 +1,1 @@
+"""Fault-injection FMUs and broken inputs for tests/test_bad_input*.py."""
