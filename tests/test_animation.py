@@ -6,6 +6,8 @@ so the expected frame counts, entities and time ranges are known in advance.
 
 from __future__ import annotations
 
+import importlib.util
+import json
 import math
 
 import numpy as np
@@ -124,3 +126,49 @@ def test_rerun_recording_entities_and_time_range(tmp_path):
     assert ent["/world/terrain"][0] == 1  # static mesh
     with pytest.raises(AnimationError, match="must end in .rrd"):
         write_recording(m, tmp_path / "run.txt")
+
+
+# ----------------------------------------------------------------------------- through wmr-cases
+
+
+def test_wmr_cases_animates_a_wmr3_run(tmp_path, capsys):
+    """n_out samples of a wmr3 run -> n_out frames; the recording spans the run's time."""
+    from wmr_models.cases.cli import main
+
+    rc = main(["run", "wmr3-stability-plane", "--out", str(tmp_path), "--set", "t_end=0.2",
+               "--set", "n_out=6", "--animate", "--rerun", "run.rrd"])
+    assert rc == 0, capsys.readouterr().err
+    assert len(_gif_frames(tmp_path / "animation.gif")) == 6
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["animation_frames"] == 6 and "_motion" not in summary
+    if importlib.util.find_spec("rerun") is not None:
+        from wmr_models.rerun_log import read_entities
+
+        ent = read_entities(tmp_path / "run.rrd")
+        assert ent["/world/contacts"][0] == 6
+        assert math.isclose(ent["/series/xi"][2], 0.2, rel_tol=1e-9)
+        assert "/world/terrain" not in ent  # the level Plane is not a graph: no height map
+
+
+def test_wmr_cases_animates_an_omni_run(tmp_path, capsys):
+    """The omni line: one frame per output sample (fewer than max_frames here)."""
+    from wmr_models.cases.cli import main
+
+    rc = main(["run", "omni-line-pid", "--out", str(tmp_path), "--set", "t_end=0.3",
+               "--animate", "line.gif"])
+    assert rc == 0, capsys.readouterr().err
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    frames = _gif_frames(tmp_path / "line.gif")
+    assert len(frames) == summary["animation_frames"] >= 2
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--animate", "a.png"], "--animate a.png: the file must end in .gif or .mp4"),
+    (["--rerun", "a.gif"], "--rerun a.gif: the file must end in .rrd"),
+])
+def test_wmr_cases_view_options_checked_before_the_run(tmp_path, capsys, args, message):
+    from wmr_models.cases.cli import main
+
+    assert main(["run", "omni-line-pid", "--out", str(tmp_path / "o"), *args]) == 2
+    assert message in capsys.readouterr().err
+    assert not (tmp_path / "o").exists()

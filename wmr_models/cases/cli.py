@@ -1,11 +1,15 @@
 """``wmr-cases``: list and run the monolithic reference cases.
 
     wmr-cases list
-    wmr-cases run NAME --out DIR [--set key=value ...]
+    wmr-cases run NAME --out DIR [--set key=value ...] [--animate [FILE]] [--rerun FILE.rrd]
 
 ``run`` writes plots into DIR and ``DIR/summary.json``: the case's metrics plus
 ``case``, ``params``, ``status`` ("ok", "failed" or "interrupted") and, on
 failure, ``error`` (and ``partial`` results where the solver got part-way).
+``--animate`` writes an animation of the robot (GIF, or MP4 for a ``.mp4``
+name; default ``DIR/animation.gif``), ``--rerun`` a 3-D recording for the
+Rerun viewer (``rerun FILE.rrd``); both only for cases that move a robot
+(:mod:`wmr_models.cases.motion`).
 
 Exit status: 0 ok; 1 the case failed (summary.json says why); 2 invalid input
 (unknown case or parameter, a value that does not parse or is outside its
@@ -26,6 +30,7 @@ from pathlib import Path
 from typing import Any
 
 from wmr_models.cases import all_cases, coerce_params, get_case
+from wmr_models.cases.motion import HEIGHT_KEY, MOTION_KEY
 from wmr_models.errors import WMRError
 
 
@@ -52,8 +57,35 @@ def _parse_sets(items: list[str]) -> dict[str, str]:
     return out
 
 
-def run_case(name: str, out: Path, overrides: dict[str, str] | None = None) -> dict[str, Any]:
-    """Run case ``name`` into ``out`` and return the summary written to ``summary.json``."""
+def _views(summary: dict[str, Any], motion: Any, height: Any, animate: Path | None,
+           rerun: Path | None) -> None:
+    """Write the animation / Rerun recording of ``motion``; note them in ``summary``."""
+    if motion is None:
+        if animate or rerun:
+            summary["views_warning"] = "this case moves no robot: no animation or recording"
+        return
+    if callable(motion):
+        motion = motion()
+    if animate is not None:
+        from wmr_models.animation import animate as draw
+
+        animate.parent.mkdir(parents=True, exist_ok=True)
+        summary["animation_frames"] = draw(motion, animate, height=height)
+        summary["animation"] = str(animate)
+    if rerun is not None:
+        from wmr_models.rerun_log import write_recording
+
+        rerun.parent.mkdir(parents=True, exist_ok=True)
+        summary["recording"] = str(write_recording(motion, rerun, height=height))
+
+
+def run_case(name: str, out: Path, overrides: dict[str, str] | None = None, *,
+             animate: Path | None = None, rerun: Path | None = None) -> dict[str, Any]:
+    """Run case ``name`` into ``out`` and return the summary written to ``summary.json``.
+
+    ``animate`` / ``rerun``: files for an animation and a Rerun recording of the
+    robot's motion (cases that move a robot only).
+    """
     case = get_case(name)
     params = coerce_params(case, overrides or {})
     out.mkdir(parents=True, exist_ok=True)
@@ -61,7 +93,9 @@ def run_case(name: str, out: Path, overrides: dict[str, str] | None = None) -> d
     t0 = time.perf_counter()
     try:
         metrics = case.run(out, params)
+        motion, height = metrics.pop(MOTION_KEY, None), metrics.pop(HEIGHT_KEY, None)
         summary.update(metrics)
+        _views(summary, motion, height, animate, rerun)
         summary["status"] = "ok"
     except KeyboardInterrupt:
         summary["status"] = "interrupted"
@@ -88,6 +122,11 @@ def _parser() -> argparse.ArgumentParser:
     p_run.add_argument("name")
     p_run.add_argument("--out", type=Path, required=True, help="output folder")
     p_run.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+    p_run.add_argument("--animate", type=Path, nargs="?", const=Path("animation.gif"),
+                       metavar="FILE", help="write an animation of the robot (.gif or .mp4; "
+                       "default OUT/animation.gif; a relative FILE is inside OUT)")
+    p_run.add_argument("--rerun", type=Path, metavar="FILE.rrd",
+                       help="write a 3-D recording for the Rerun viewer (relative: inside OUT)")
     p_run.add_argument("--debug", action="store_true", help="print Python tracebacks")
     return parser
 
@@ -115,11 +154,12 @@ def main(argv: list[str] | None = None) -> int:
         coerce_params(case, sets)
         if args.out.exists() and not args.out.is_dir():
             raise ValueError(f"--out {args.out} exists and is not a folder")
+        views = _view_paths(args)
     except (KeyError, ValueError) as exc:
         _error(exc.args[0] if exc.args else exc)
         return 2
     try:
-        summary = run_case(args.name, args.out, sets)
+        summary = run_case(args.name, args.out, sets, **views)
     except KeyboardInterrupt:
         _error(f"case {args.name!r} interrupted; see {args.out / 'summary.json'}")
         return 130
@@ -132,7 +172,27 @@ def main(argv: list[str] | None = None) -> int:
         return 1
     metrics = {k: v for k, v in summary.items() if k not in ("params",)}
     print(json.dumps(_jsonable(metrics), indent=2))
+    if "views_warning" in summary:
+        print(f"warning: case {args.name!r}: {summary['views_warning']}", file=sys.stderr)
     return 0
+
+
+def _view_paths(args: argparse.Namespace) -> dict[str, Path | None]:
+    """``--animate`` / ``--rerun`` files (relative ones inside ``--out``), checked up front."""
+    views: dict[str, Path | None] = {"animate": None, "rerun": None}
+    for key, suffixes in (("animate", (".gif", ".mp4")), ("rerun", (".rrd",))):
+        path = getattr(args, key)
+        if path is None:
+            continue
+        if path.suffix.lower() not in suffixes:
+            raise ValueError(f"--{key} {path}: the file must end in {' or '.join(suffixes)}")
+        views[key] = path if path.is_absolute() else args.out / path
+    if views["rerun"] is not None:
+        try:
+            import rerun  # noqa: F401
+        except ImportError as exc:
+            raise ValueError("--rerun needs rerun-sdk: pip install 'wmr-fmi[viz]'") from exc
+    return views
 
 
 if __name__ == "__main__":

@@ -1,7 +1,9 @@
 """The motion of a case's robot as a :class:`wmr_models.animation.RobotMotion`.
 
 A case that moves a robot puts its motion into its summary under the key
-``MOTION_KEY`` (with the terrain's height function under ``HEIGHT_KEY``);
+``MOTION_KEY`` (a :class:`RobotMotion`, or a function without arguments that
+makes one, so that runs without ``--animate`` pay nothing), with the terrain's
+height function under ``HEIGHT_KEY``;
 ``wmr-cases run --animate FILE --rerun FILE.rrd`` draws it and leaves both keys
 out of ``summary.json``.
 """

@@ -37,6 +37,7 @@ import numpy as np
 
 from wmr_models import controllers as ctl
 from wmr_models.cases import register
+from wmr_models.cases.motion import MOTION_KEY, omni_motion
 from wmr_models.errors import SimulationError
 from wmr_models.omni import OmniRobot, PlatformInertia
 from wmr_models.omni_sim import OmniResult, OmniScenario, simulate
@@ -172,6 +173,7 @@ def run_line(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
     files = plot_tracking(res, out, f"straight line, {p['controller']} (reconstruction)", "line")
     e = np.abs(res.error)
     return {
+        MOTION_KEY: lambda: omni_motion(res, f"straight line, {p['controller']}"),
         "max_error_x_m": float(e[:, 0].max()),
         "max_error_y_m": float(e[:, 1].max()),
         "max_error_psi_rad": float(e[:, 2].max()),
@@ -205,6 +207,7 @@ def run_circle(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
     res, msg = _run(_scenario(p, traj, p["controller"], t_end))
     files = plot_tracking(res, out, f"circle R={p['radius']} m, mu_peak={p['mu_peak']}", "circle")
     return {
+        MOTION_KEY: lambda: omni_motion(res, f"circle R = {p['radius']} m"),
         "max_radial_error_m": float(np.abs(radial_error(res, traj)).max()),
         "max_abs_slip": float(np.abs(res.slip).max()),
         "solver_message": msg,
@@ -314,6 +317,7 @@ def run_curve(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
     files.append("stability.png")
     kmin = int(np.argmin(xi))
     return {
+        MOTION_KEY: lambda: omni_motion(res, "figure eight (computed torque)"),
         "min_xi": float(xi[kmin]),
         "min_xi_time_s": float(res.t[kmin]),
         "critical_axis": int(np.asarray(fa.critical_axis)[kmin]) + 1,

@@ -60,6 +60,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from wmr_models.cases import register  # noqa: E402
+from wmr_models.cases.motion import HEIGHT_KEY, MOTION_KEY, surface_height, wmr3_motion  # noqa: E402
 from wmr_models.surfaces import GraphSurface, Surface  # noqa: E402
 from wmr_models.terrain import (  # noqa: E402, F401  (hills_terrain: re-exported, moved there)
     hills_terrain,
@@ -377,7 +378,8 @@ def _dyn_case(out: Path, params: Mapping[str, Any], ground: Surface, pose, torqu
         geom, ground, inertia, x0, torques, float(params["t_end"]), n_out=int(params["n_out"])
     )
     _dyn_plots(out, ground, run, name, mu)
-    return _dyn_summary(run, mu)
+    return {**_dyn_summary(run, mu), MOTION_KEY: wmr3_motion(run, name),
+            HEIGHT_KEY: surface_height(ground)}
 
 
 @register(
