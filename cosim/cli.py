@@ -144,16 +144,23 @@ def cmd_run(args: argparse.Namespace) -> int:
     res = run_scenario(sc, out, parameters=params, swap=swap, algorithm=args.algorithm,
                        step_size=args.step, stop_time=args.stop_time, algorithm_options=opts,
                        progress=not args.no_progress, profile=args.profile,
-                       nonfinite=args.nonfinite, fmu_log=args.fmu_log)
+                       nonfinite=args.nonfinite, fmu_log=args.fmu_log,
+                       animate=args.animate, rerun=args.rerun, real_time=args.real_time)
     s = res.summary
     print(f"{s['status']}: {sc.name} -> {out}  ({s.get('rows', 0)} rows, "
           f"{s.get('wall_time_s', 0):.2f} s wall)")
     for m in s.get("metrics", {}).values():
         flag = "" if "passed" not in m else ("  PASS" if m["passed"] else "  FAIL")
         print(f"  {m['name']} = {m['value']:.6g}{flag}")
-    for w in s.get("warnings", []):
+    if "real_time" in s:
+        print(f"  real time x{s['real_time']['factor']:g}: largest lag "
+              f"{s['real_time']['max_lag_s'] * 1e3:.1f} ms")
+    for key in ("animation", "recording"):
+        if key in s:
+            print(f"  {key}: {s[key]}")
+    for w in [] if args.quiet else s.get("warnings", []):
         print(f"warning: {w}", file=sys.stderr)
-    for nf in s.get("nonfinite", []):
+    for nf in [] if args.quiet else s.get("nonfinite", []):
         print(f"warning: {nf['variable']} is not finite from t = {nf['first_time']:.9g} s "
               "(flagged, not stopped)", file=sys.stderr)
     if res.status != "ok":
@@ -178,7 +185,7 @@ def cmd_validate(args: argparse.Namespace) -> int:
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", CosimWarning)
         system.validate()
-    for w in caught:
+    for w in [] if args.quiet else caught:
         print(f"warning: {w.message}", file=sys.stderr)
     print(f"ok: {system.name}: {len(system.instances)} instances, "
           f"{len(system.connections)} connections")
@@ -218,6 +225,7 @@ def build_parser() -> argparse.ArgumentParser:
         sp.add_argument("--swap", action="append", metavar="INSTANCE=path/Other.fmu")
         sp.add_argument("--debug", action="store_true",
                         help="print the Python traceback of an error")
+        sp.add_argument("-q", "--quiet", action="store_true", help="no warning lines")
 
     r = sub.add_parser("run", help="run a scenario or an SSP with its default experiment")
     common(r)
@@ -233,6 +241,13 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--nonfinite", choices=NONFINITE_MODES,
                    help="a NaN/inf recorded output stops the run (default) or is flagged")
     r.add_argument("--no-progress", action="store_true", help="no progress bar")
+    r.add_argument("--animate", type=Path, nargs="?", const=Path("animation.gif"),
+                   metavar="FILE", help="write an animation of the robot named by the "
+                   "scenario's [animation] table (.gif or .mp4; default OUT/animation.gif)")
+    r.add_argument("--rerun", type=Path, metavar="FILE.rrd",
+                   help="write a 3-D recording for the Rerun viewer (relative: inside OUT)")
+    r.add_argument("--real-time", type=_float_arg(True), nargs="?", const=1.0,
+                   metavar="FACTOR", help="pace the run at FACTOR x real time (default 1)")
     r.add_argument("--profile", action="store_true", help="time the FMU calls")
     r.add_argument("--workers", type=int, metavar="N",
                    help="sweep: processes in the pool (default: CPUs, at most one per run; "
@@ -261,7 +276,9 @@ def main(argv: list[str] | None = None) -> int:
     old_format = warnings.formatwarning
     warnings.formatwarning = _warning_line
     try:
-        with temp_scope():
+        with temp_scope(), warnings.catch_warnings():
+            if getattr(args, "quiet", False):
+                warnings.simplefilter("ignore", CosimWarning)
             return args.fn(args)
     except KeyboardInterrupt:
         print("error: interrupted (Ctrl-C) before the run started; nothing was run",

@@ -189,6 +189,7 @@ def simulate(
     raise_on_error: bool = True,
     logging_on: bool = False,
     nonfinite: str = "stop",
+    real_time: float | None = None,
 ) -> RunResult:
     """Simulate ``system`` (validated first if needed); see the module docstring.
 
@@ -198,7 +199,12 @@ def simulate(
     ``logging_on``: every log category of every FMU; with ``out_dir`` the last 50
     messages of each instance go to ``out_dir/fmu_log.txt`` (without it, only
     the warning/error categories are on and an error quotes the last one).
+    ``real_time``: pace the loop so that simulated time runs at ``real_time`` x
+    wall-clock time (1.0 = real time; None: as fast as possible); the summary's
+    ``real_time`` entry reports the factor and the largest lag behind it.
     """
+    if real_time is not None and not (math.isfinite(real_time) and real_time > 0):
+        raise ScenarioError(f"real-time factor {real_time!r} must be a finite number > 0")
     resolved = system if isinstance(system, ResolvedSystem) else system.validate()
     t0, t_stop, h = _times(resolved, start_time, stop_time, step_size)
     alg_name = algorithm or resolved.system.experiment.algorithm
@@ -218,6 +224,7 @@ def simulate(
         "unconnected_inputs": dict(resolved.unconnected_inputs),
     }
     run = _Run(resolved, alg, summary, t0, t_stop, h)
+    run.pace = _Pacer(real_time, t0) if real_time is not None else None
     with _sigint_to_flag() as stop:
         run.execute(out, record=record, record_every=record_every, loop=loop,
                     progress=progress, profile=profile, keep=keep_in_memory,
@@ -230,8 +237,39 @@ def simulate(
     return result
 
 
+class _Pacer:
+    """Real-time pacing: sleep until wall time catches up with ``(t - t0) / factor``.
+
+    It sleeps only when the run is more than ``slack`` seconds ahead (so fast
+    steps are not slowed by a sleep call each), and records the largest lag
+    (wall time behind the paced schedule) for the summary.
+    """
+
+    slack = 2e-3  # s
+
+    def __init__(self, factor: float, t0: float) -> None:
+        self.factor, self.t0 = factor, t0
+        self.wall0 = 0.0
+        self.max_lag = 0.0
+
+    def start(self) -> None:
+        self.wall0 = _time.perf_counter()
+
+    def wait(self, t: float) -> None:
+        ahead = self.wall0 + (t - self.t0) / self.factor - _time.perf_counter()
+        if ahead > self.slack:
+            _time.sleep(ahead)
+        elif -ahead > self.max_lag:
+            self.max_lag = -ahead
+
+    def report(self) -> dict[str, float]:
+        return {"factor": self.factor, "max_lag_s": self.max_lag}
+
+
 class _Run:
     """The state of one :func:`simulate` call (split out to keep each step short)."""
+
+    pace: _Pacer | None = None
 
     def __init__(self, resolved: ResolvedSystem, alg: Any, summary: dict[str, Any],
                  t0: float, t_stop: float, h: float) -> None:
@@ -302,6 +340,9 @@ class _Run:
             bar = tqdm(total=n_end, unit="tick", desc=self.resolved.system.name, leave=False,
                        mininterval=0.5, delay=1.0, disable=None)  # None: off when not a TTY
         n = k = 0
+        pace = self.pace
+        if pace is not None:
+            pace.start()
         try:
             while n < n_end:
                 n_new = self.alg.advance(cs, n)
@@ -309,6 +350,8 @@ class _Run:
                     bar.update(n_new - n)
                 n = n_new
                 self.t_now = self.t0 + n * tick
+                if pace is not None:
+                    pace.wait(self.t_now)
                 k += 1
                 if k % record_every == 0 or n >= n_end or stop.requested:
                     rec.emit(self.t_now)
@@ -322,6 +365,8 @@ class _Run:
     def _finish(self, cs: Coupling | None, rec: _Recorder | None, profile: bool,
                 wall0: float) -> None:
         summary = self.summary
+        if self.pace is not None:
+            summary["real_time"] = self.pace.report()
         if rec is not None:
             rec.close()
             if rec.flagged:

@@ -56,6 +56,7 @@ from pathlib import Path
 from typing import Any
 
 from .algorithms import METHODS
+from .animation import animation_columns, check_spec, motion_from_results
 from .errors import CosimError, ScenarioError
 from .master import LoopOptions
 from .metrics import (
@@ -76,7 +77,8 @@ from .system import ResolvedSystem, System, Value
 _SCENARIO_KEYS = {"name", "description", "ssp", "start_time", "stop_time", "step_size",
                   "algorithm", "algorithm_options", "record_every", "record", "loop",
                   "nonfinite"}
-_TOP_KEYS = {"scenario", "parameters", "swap", "metrics", "plots", "sweep", "events"}
+_TOP_KEYS = {"scenario", "parameters", "swap", "metrics", "plots", "sweep", "events",
+             "animation"}
 
 
 @dataclass
@@ -104,6 +106,9 @@ class Scenario:
     nonfinite: str = "stop"
     #: [[events]]: conditions reported as warnings when they hold (e.g. lift-off)
     events: list[dict[str, Any]] = field(default_factory=list)
+    #: [animation]: which recorded columns are the robot's contacts, CoM, xi
+    #: (cosim.animation), for ``--animate`` / ``--rerun``
+    animation: dict[str, Any] = field(default_factory=dict)
 
 
 def _fail(p: Path, msg: str) -> ScenarioError:
@@ -244,6 +249,8 @@ def load_scenario(path: str | Path) -> Scenario:
         metrics=list(doc.get("metrics", [])), plots=list(doc.get("plots", [])),
         sweep=_check_sweep(p, doc.get("sweep", {})), source=p,
         nonfinite=sc.get("nonfinite", "stop"), events=list(doc.get("events", [])),
+        animation=check_spec(doc["animation"], f"scenario {p}: [animation]")
+        if "animation" in doc else {},
     )
 
 
@@ -360,8 +367,14 @@ def run_scenario(sc: Scenario, out_dir: str | Path, *, parameters: dict[str, Val
                  step_size: float | None = None, stop_time: float | None = None,
                  algorithm_options: dict[str, Any] | None = None, progress: bool = False,
                  raise_on_error: bool = False, profile: bool = False,
-                 nonfinite: str | None = None, fmu_log: bool = False) -> RunResult:
+                 nonfinite: str | None = None, fmu_log: bool = False,
+                 animate: Path | None = None, rerun: Path | None = None,
+                 real_time: float | None = None) -> RunResult:
     """Run a scenario, then compute its metrics and plots into ``summary.json`` / PNGs.
+
+    ``animate`` (``.gif``/``.mp4``) and ``rerun`` (``.rrd``): an animation and a
+    Rerun recording of the robot named by the scenario's ``[animation]`` table
+    (relative paths inside ``out_dir``); ``real_time``: pacing factor (cosim.run).
 
     The SSP's extraction folder is removed when this returns (whatever the exit).
     A metric or plot that cannot be computed sets ``metrics_error`` and
@@ -371,7 +384,9 @@ def run_scenario(sc: Scenario, out_dir: str | Path, *, parameters: dict[str, Val
                              algorithm=algorithm, step_size=step_size, stop_time=stop_time,
                              algorithm_options=algorithm_options, progress=progress,
                              raise_on_error=raise_on_error, profile=profile,
-                             nonfinite=nonfinite, fmu_log=fmu_log)
+                             nonfinite=nonfinite, fmu_log=fmu_log,
+                             views=_view_paths(sc, Path(out_dir), animate, rerun),
+                             real_time=real_time)
 
 
 def _check_columns(sc: Scenario, resolved: ResolvedSystem) -> None:
@@ -379,6 +394,11 @@ def _check_columns(sc: Scenario, resolved: ResolvedSystem) -> None:
     infos = resolved.infos
     cols = set(sc.record) if sc.record is not None else \
         {f"{i}.{o}" for i in resolved.system.instances for o in infos[i].outputs}
+    if sc.animation:
+        missing = sorted(set(animation_columns(sc.animation)) - cols)
+        if missing:
+            raise ScenarioError(f"scenario {sc.source or sc.name}: [animation] uses "
+                                f"{', '.join(missing)}, which is not recorded")
     for what, specs in (("metric", sc.metrics), ("plot", sc.plots), ("event", sc.events)):
         for spec in specs:
             missing = sorted(spec_names([spec]) - cols - {"time"})
@@ -394,7 +414,8 @@ def _run_scenario(sc: Scenario, out: Path, *, parameters: dict[str, Value] | Non
                   swap: dict[str, Path] | None, algorithm: str | None, step_size: float | None,
                   stop_time: float | None, algorithm_options: dict[str, Any] | None,
                   progress: bool, raise_on_error: bool, profile: bool,
-                  nonfinite: str | None, fmu_log: bool) -> RunResult:
+                  nonfinite: str | None, fmu_log: bool, views: dict[str, Path],
+                  real_time: float | None) -> RunResult:
     if out.exists() and not out.is_dir():
         raise ScenarioError(f"output folder {out} exists and is not a folder")
     for spec in sc.plots:
@@ -412,14 +433,55 @@ def _run_scenario(sc: Scenario, out: Path, *, parameters: dict[str, Value] | Non
                    record=sc.record, record_every=sc.record_every,
                    loop=LoopOptions(**sc.loop), progress=progress, profile=profile,
                    raise_on_error=raise_on_error, nonfinite=nonfinite or sc.nonfinite,
-                   logging_on=fmu_log)
+                   logging_on=fmu_log, real_time=real_time)
     summary = res.summary
     summary["scenario"] = sc.name
     summary["description"] = sc.description
-    if (out / "results.csv").exists() and (sc.metrics or sc.plots or sc.events):
+    if (out / "results.csv").exists() and (sc.metrics or sc.plots or sc.events or views):
         _judge(sc, res, out)
+        _write_views(sc, res, out, views)
         write_summary(out / "summary.json", summary)
     return res
+
+
+def _view_paths(sc: Scenario, out: Path, animate: Path | None,
+                rerun: Path | None) -> dict[str, Path]:
+    """The animation / recording files, checked before the run (inside ``out``)."""
+    views: dict[str, Path] = {}
+    for key, path, suffixes in (("animate", animate, (".gif", ".mp4")),
+                                ("rerun", rerun, (".rrd",))):
+        if path is None:
+            continue
+        if not sc.animation:
+            raise ScenarioError(f"--{key}: scenario {sc.source or sc.name} has no [animation] "
+                                "table naming the robot's recorded contacts and CoM "
+                                "(see cosim.animation)")
+        if Path(path).suffix.lower() not in suffixes:
+            raise ScenarioError(f"--{key} {path}: the file must end in {' or '.join(suffixes)}")
+        views[key] = Path(path) if Path(path).is_absolute() else out / path
+    return views
+
+
+def _write_views(sc: Scenario, res: RunResult, out: Path, views: dict[str, Path]) -> None:
+    """Draw the run's animation / Rerun recording (also of a failed run's partial rows)."""
+    if not views:
+        return
+    from wmr_models.animation import AnimationError
+
+    summary = res.summary
+    try:
+        motion = motion_from_results(read_results(out / "results.csv"), sc.animation)
+        if "animate" in views:
+            from wmr_models.animation import animate
+
+            summary["animation_frames"] = animate(motion, views["animate"])
+            summary["animation"] = str(views["animate"])
+        if "rerun" in views:
+            from wmr_models.rerun_log import write_recording
+
+            summary["recording"] = str(write_recording(motion, views["rerun"]))
+    except (AnimationError, ScenarioError) as e:
+        summary.setdefault("warnings", []).append(f"no animation/recording: {e}")
 
 
 def _judge(sc: Scenario, res: RunResult, out: Path) -> None:

@@ -1,0 +1,146 @@
+"""wmr-cosim run --animate / --rerun / --real-time / -q, and cosim.animation.
+
+The robot test runs the omni3_flat scenario for a few macro steps: the
+animation must have one frame per recorded row (fewer than max_frames), the
+Rerun recording one row per recorded time. The pacing test uses a fixture FMU:
+with ``--real-time F`` the loop cannot take less than (t_stop - t0) / F of
+wall time (a lower bound the pacer guarantees, not a timing measurement).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from cosim_fixtures.helpers import decay_system
+
+from cosim.animation import animation_columns, check_spec, motion_from_results
+from cosim.cli import main
+from cosim.errors import ScenarioError
+from cosim.recording import read_results
+from cosim.ssp import write_ssp
+
+ROOT = Path(__file__).resolve().parents[1]
+FMUS = ROOT / "build" / "fmus"
+SPEC = {"contacts": ["T.contact[1]", "T.contact[2]", "T.contact[3]"], "com": "T.com",
+        "xi": "S.xi", "critical_axis": "S.critical_axis",
+        "normal_load": ["T.N[1]", "T.N[2]", "T.N[3]"]}
+
+
+def _data(n: int = 5) -> dict[str, np.ndarray]:
+    d = {"time": np.linspace(0.0, 1.0, n)}
+    for c in animation_columns(SPEC):
+        d[c] = np.arange(n, dtype=float) + len(c)
+    d["S.critical_axis"] = np.array([1, 2, 3, 3, 1][:n], dtype=float)
+    return d
+
+
+def test_motion_from_results_maps_columns():
+    m = motion_from_results(_data(), SPEC)
+    assert m.contacts.shape == (5, 3, 3) and m.com.shape == (5, 3)
+    assert m.contacts[2, 1, 0] == 2 + len("T.contact[2].x")
+    assert list(m.critical_axis) == [0, 1, 2, 2, 0]  # the FMU's 1-based axis -> 0-based
+    assert m.normal_load.shape == (5, 3)
+
+
+@pytest.mark.parametrize("spec, message", [
+    ({"com": "T.com"}, "'contacts' is required"),
+    ({**SPEC, "contacts": ["a", "b"]}, "at least 3 variable prefixes"),
+    ({**SPEC, "normal_load": ["T.N[1]"]}, "one variable per contact (3)"),
+    ({**SPEC, "colour": "red"}, "unknown key(s) ['colour']"),
+])
+def test_bad_animation_table(spec, message):
+    with pytest.raises(ScenarioError) as e:
+        check_spec(spec)
+    assert message in str(e.value)
+
+
+def test_missing_column_is_named():
+    d = _data()
+    del d["T.com.y"]
+    with pytest.raises(ScenarioError, match=r"T\.com\.y"):
+        motion_from_results(d, SPEC)
+
+
+@pytest.fixture()
+def decay_ssp(tmp_path):
+    s = decay_system()
+    s.experiment.step_size = 0.01
+    s.experiment.stop_time = 0.2
+    return write_ssp(s, tmp_path / "decay.ssp")
+
+
+def test_real_time_pacing_is_a_lower_bound_on_wall_time(decay_ssp, tmp_path, capsys):
+    out = tmp_path / "paced"
+    assert main(["run", str(decay_ssp), "--out", str(out), "--real-time", "0.5",
+                 "--no-progress"]) == 0
+    s = json.loads((out / "summary.json").read_text())
+    assert s["real_time"]["factor"] == 0.5
+    assert s["wall_time_loop_s"] >= 0.2 / 0.5 * 0.999  # 0.2 s simulated at half speed
+    assert "real time x0.5" in capsys.readouterr().out
+
+
+def test_real_time_factor_must_be_positive(decay_ssp, tmp_path, capsys):
+    with pytest.raises(SystemExit):
+        main(["run", str(decay_ssp), "--out", str(tmp_path / "x"), "--real-time", "0"])
+    assert "must be > 0" in capsys.readouterr().err
+
+
+def test_animate_needs_an_animation_table(decay_ssp, tmp_path, capsys):
+    rc = main(["run", str(decay_ssp), "--out", str(tmp_path / "x"), "--animate"])
+    assert rc == 2
+    err = capsys.readouterr().err
+    assert "has no [animation] table" in err and err.count("\n") == 1
+
+
+robot = pytest.mark.skipif(not (FMUS / "OmniPlatform.fmu").exists(),
+                           reason="robot FMUs missing: run `python build_fmus.py` first")
+
+
+@robot
+@pytest.mark.fmu
+def test_omni_cosim_animation_and_recording(tmp_path, capsys):
+    out = tmp_path / "circle"
+    rc = main(["run", str(ROOT / "scenarios" / "omni3_ct_circle.toml"), "--out", str(out),
+               "--stop-time", "0.05", "--animate", "robot.gif", "--rerun", "robot.rrd",
+               "--no-progress", "-q"])
+    io = capsys.readouterr()
+    assert rc == 0, io.err
+    assert "warning" not in io.err  # -q: the unconnected-input warnings are not printed
+    rows = len(read_results(out / "results.csv")["time"])
+    from PIL import Image
+
+    assert Image.open(out / "robot.gif").n_frames == rows
+    s = json.loads((out / "summary.json").read_text())
+    assert s["animation_frames"] == rows
+    if (out / "robot.rrd").exists():
+        from wmr_models.rerun_log import read_entities
+
+        ent = read_entities(out / "robot.rrd")
+        n, t0, t1 = ent["/series/xi"]
+        assert n == rows and t0 == 0.0 and math.isclose(t1, 0.05, rel_tol=1e-9)
+
+
+@robot
+@pytest.mark.fmu
+@pytest.mark.parametrize("quiet", [False, True])
+def test_warnings_are_single_lines_without_source(tmp_path, quiet):
+    """In a real process (pytest captures warnings itself): one line each, or none with -q."""
+    import subprocess
+    import sys
+
+    cmd = [sys.executable, "-c", "from cosim.cli import console_main; console_main()", "run",
+           str(ROOT / "scenarios" / "omni3_ct_circle.toml"), "--out", str(tmp_path / "w"),
+           "--stop-time", "0.001", "--no-progress", *(["-q"] if quiet else [])]
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert p.returncode == 0, p.stderr
+    lines = [ln for ln in p.stderr.splitlines() if ln]
+    if quiet:
+        assert lines == []
+    else:
+        assert len(lines) == 3 and all(ln.startswith("warning: input OmniPlatform.") for ln in
+                                       lines)
+    assert "CosimWarning" not in p.stderr and ".py:" not in p.stderr
