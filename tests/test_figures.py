@@ -81,3 +81,55 @@ def test_inverse_gain_beyond_zero_dynamics_is_refused(terrain, x0):
     negative gain crosses it) would make the law unstable: a clear error."""
     with pytest.raises(SimulationError, match="k_stab"):
         inverse_state_rate(G, terrain, 0.0, x0, _w, -20.0)
+
+
+# ----------------------------------------------------------------- omni mu sweep start
+
+
+def test_on_reference_start_is_consistent_with_the_reference():
+    """The sweep's start: pose, velocity of the reference at t = 0 and wheels rolling
+    without slip (closed form: slip ratio (r theta' - v) / max(...) = 0 to rounding)."""
+    from wmr_models.cases.omni_cases import SWEEP_DEFAULTS, _circle, _scenario, start_state
+    from wmr_models.errors import ParameterError
+    from wmr_models.omni import body_to_world_velocity
+    from wmr_models.traction import slip_ratio
+
+    p = dict(SWEEP_DEFAULTS)
+    traj, t_end = _circle(p)
+    sc = _scenario(p, traj, p["controller"], t_end)
+    x = start_state(sc, "on_reference")
+    ref = traj.evaluate(0.0)
+    np.testing.assert_allclose(x[0:3], ref.pose, atol=1e-15)
+    np.testing.assert_allclose(body_to_world_velocity(x[2], x[3:6]), ref.vel, atol=1e-15)
+    geo = sc.robot.geometry
+    lam = slip_ratio(x[6:9], geo.rolling_speeds(x[3:6]), geo.r, sc.traction.v_eps)
+    np.testing.assert_allclose(lam, 0.0, atol=1e-15)
+    rest = start_state(sc, "rest")
+    np.testing.assert_allclose(rest[3:9], 0.0)
+    with pytest.raises(ParameterError, match="start"):
+        start_state(sc, "moving")
+
+
+# ----------------------------------------------------------------- incline (Figs. 49-50)
+
+
+@pytest.mark.slow
+def test_incline_weight_only_gives_the_lectures_trend(tmp_path):
+    """Lecture: the critical axis shifts as the robot turns and stability increases.
+    Ours: the full measure shifts (rear axle -> left side) but falls, because the robot
+    accelerates (2.5 m/s at 4 s) while turning; the weight alone on the same poses
+    shifts the same way and rises. Bands: figures rounded to 1 N in the README; the
+    rise (6 N) and the fall (38 N) are far above the solver's effect (< 0.01 N)."""
+    from wmr_models.cases.cli import run_case
+
+    s = run_case("wmr3-stability-incline", tmp_path)
+    assert s["status"] == "ok", s.get("error")
+    assert (s["critical_axis_start"], s["critical_axis_end"]) == (1, 2)
+    assert (s["weight_only_critical_axis_start"], s["weight_only_critical_axis_end"]) == (1, 2)
+    assert s["xi_end_N"] < s["xi_start_N"] - 30.0
+    assert s["weight_only_xi_end_N"] > s["weight_only_xi_start_N"] + 3.0
+    assert s["weight_only_xi_start_N"] == pytest.approx(94.0, abs=1.0)
+    assert s["weight_only_xi_end_N"] == pytest.approx(100.0, abs=1.0)
+    assert s["speed_end_mps"] > 2.0
+    # the start from rest: f_r tilted back, so full xi below the weight-only one
+    assert s["xi_start_N"] < s["weight_only_xi_start_N"] - 5.0

@@ -33,15 +33,42 @@ def test_line_pid_is_poor_and_worse_than_model_based(tmp_path):
 
 
 def test_mu_sweep_degrades_and_slip_saturates(tmp_path):
+    """Issue 16, the lecture's Fig. 12 with a start on the reference (default): the
+    error at mu_peak 0.8 measures tracking (below 5 cm; measured 1.9e-4 m, the
+    transient while the wheels build up the slip the traction needs) and grows
+    monotonically as adhesion falls, to at least 10x at 0.08 (measured 5.3 m: the
+    circle's 0.5 m/s2 needs mu_peak >= 0.10, so at 0.1 and 0.08 the slip saturates
+    and the robot leaves the circle). Below the limit the error scales like
+    1 / mu_peak (slip needed ~ demand / mu_peak): 0.8 -> 0.2 at least doubles it."""
     s = run_case("omni-mu-sweep", tmp_path)
     mus, err, slip = s["mu_peak"], np.array(s["max_radial_error_m"]), np.array(s["max_abs_slip"])
+    assert s["start"] == "on_reference"
     assert mus[0] == 0.8 and mus[-1] == 0.08
+    assert err[0] < 0.05
+    # strictly growing as adhesion falls (the smallest step, 0.8 -> 0.6, is 6.7e-5 m;
+    # the solver, rtol 1e-8, moves each value by < 1e-7 m)
+    assert np.all(np.diff(err) > 0)
+    assert err[-1] >= 10 * err[0]
+    assert err[3] > 2 * err[0]
+    # stable branch (slip below the peak 0.1) where adhesion suffices, full slip below
+    assert np.all(slip[:4] < 0.1)
+    assert slip[-1] == pytest.approx(1.0) and slip[-2] == pytest.approx(1.0)
+
+
+def test_mu_sweep_rest_start_is_torque_saturated(tmp_path):
+    """The saturation-start variant (robot at rest, reference at full speed from t = 0,
+    tau_max 10 N m): the high-adhesion error is the start's lag, nearly independent of
+    mu_peak (README: 0.46, 0.46, 0.48, 0.54, 1.60, 2.26 m; lecture about 1.7 m at 0.08,
+    checked within a factor 2)."""
+    s = run_case("omni-mu-sweep-rest-start", tmp_path)
+    mus, err, slip = s["mu_peak"], np.array(s["max_radial_error_m"]), np.array(s["max_abs_slip"])
+    assert s["start"] == "rest" and mus[0] == 0.8 and mus[-1] == 0.08
     # error never improves as adhesion falls (1 mm slack for solver noise)
     assert np.all(np.diff(err) >= -1e-3)
-    # lecture: about 1.7 m at mu_peak = 0.08
     assert 0.85 <= err[-1] <= 3.4
     assert err[-1] > 3 * err[0]
-    # at high adhesion the wheels stay on the stable branch, at low adhesion slip saturates
+    # the start dominates at high adhesion: 0.8 and 0.4 within 10 %
+    assert err[2] < 1.1 * err[0]
     assert slip[0] < 0.1
     assert slip[-1] == pytest.approx(1.0)
 
@@ -80,7 +107,7 @@ def test_cli_rejects_unknown_parameter(tmp_path, capsys):
 
 def test_coerce_params_types():
     case = get_case("omni-mu-sweep")
-    p = coerce_params(case, {"mu_peaks": "0.5,0.2", "workers": "1"})
-    assert p["mu_peaks"] == [0.5, 0.2] and p["workers"] == 1
+    p = coerce_params(case, {"mu_peaks": "0.5,0.2", "workers": "1", "start": "rest"})
+    assert p["mu_peaks"] == [0.5, 0.2] and p["workers"] == 1 and p["start"] == "rest"
     with pytest.raises(ValueError, match="workers"):
         coerce_params(case, {"workers": "two"})

@@ -37,9 +37,9 @@ import numpy as np
 
 from wmr_models import controllers as ctl
 from wmr_models.cases import register
-from wmr_models.errors import SimulationError
-from wmr_models.omni import OmniRobot, PlatformInertia
-from wmr_models.omni_sim import OmniResult, OmniScenario, simulate
+from wmr_models.errors import ParameterError, SimulationError
+from wmr_models.omni import OmniRobot, PlatformInertia, world_to_body_velocity
+from wmr_models.omni_sim import OmniResult, OmniScenario, initial_state, simulate
 from wmr_models.stability import force_angle_measure_series
 from wmr_models.traction import PeakedCurve, TractionModel
 from wmr_models.trajectory import Shape, Trajectory
@@ -86,10 +86,30 @@ def _scenario(
     )
 
 
-def _run(sc: OmniScenario) -> tuple[OmniResult, str]:
+#: Start options of the circle cases: ``rest`` (robot at rest on the reference's
+#: start, reference at full speed from t = 0: a velocity step that saturates the
+#: torques) or ``on_reference`` (robot on the reference with its velocity, wheels
+#: rolling without slip: consistent with the reference).
+STARTS = ("rest", "on_reference")
+
+
+def start_state(sc: OmniScenario, start: str) -> np.ndarray:
+    """Initial state of :func:`~wmr_models.omni_sim.simulate` for a ``start`` of STARTS."""
+    if start not in STARTS:
+        raise ParameterError("start", start, f"one of {STARTS}")
+    x = initial_state(sc)
+    if start == "on_reference":
+        ref = sc.trajectory.evaluate(0.0)
+        nu = world_to_body_velocity(ref.pose[2], ref.vel)
+        x[3:6] = nu
+        x[6:9] = sc.robot.geometry.rolling_speeds(nu) / sc.robot.geometry.r
+    return x
+
+
+def _run(sc: OmniScenario, x0: np.ndarray | None = None) -> tuple[OmniResult, str]:
     """Simulate; on solver failure keep the partial result and report the message."""
     try:
-        return simulate(sc), ""
+        return simulate(sc, x0), ""
     except SimulationError as exc:
         if isinstance(exc.partial, OmniResult) and len(exc.partial.t) > 1:
             return exc.partial, str(exc)
@@ -215,7 +235,8 @@ def run_circle(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
 def _sweep_point(args: tuple[dict[str, Any], float]) -> tuple[float, float, np.ndarray, np.ndarray]:
     p, mu = args
     traj, t_end = _circle(p)
-    res, _ = _run(_scenario(p, traj, p["controller"], t_end, mu_peak=mu))
+    sc = _scenario(p, traj, p["controller"], t_end, mu_peak=mu)
+    res, _ = _run(sc, start_state(sc, p["start"]))
     return (
         float(np.abs(radial_error(res, traj)).max()),
         float(np.abs(res.slip).max()),
@@ -224,15 +245,27 @@ def _sweep_point(args: tuple[dict[str, Any], float]) -> tuple[float, float, np.n
     )
 
 
-SWEEP_DEFAULTS = {**CIRCLE_DEFAULTS, "mu_peaks": [0.8, 0.6, 0.4, 0.2, 0.1, 0.08], "workers": 2}
+_MU_PEAKS = [0.8, 0.6, 0.4, 0.2, 0.1, 0.08]
+#: The lecture's sweep (Fig. 12) with a start consistent with the reference, so that
+#: the error measures tracking: 1 m/s (the centripetal 0.5 m/s2 needs mu_peak >= 2 a / g
+#: = 0.10 on the most loaded wheel direction, so 0.1 and 0.08 cannot hold the circle)
+#: and tau_max = 20 N m (the circle needs 11.7 N m with ideal rolling: spinning the
+#: lecture's I_w = 2 kg m2 wheels up and down takes I_w a / r = 10 N m alone).
+SWEEP_DEFAULTS = {
+    **CIRCLE_DEFAULTS,
+    "speed": 1.0,
+    "tau_max": 20.0,
+    "start": "on_reference",
+    "mu_peaks": _MU_PEAKS,
+    "workers": 2,
+}
+#: The saturation-start variant: the circle case's rest start, 0.75 m/s, 10 N m.
+REST_SWEEP_DEFAULTS = {**CIRCLE_DEFAULTS, "start": "rest", "mu_peaks": _MU_PEAKS, "workers": 2}
 
 
-@register(
-    "omni-mu-sweep",
-    "circle under the model-based law, mu_peak 0.8 -> 0.08 (process pool)",
-    SWEEP_DEFAULTS,
-)
-def run_sweep(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
+def _sweep(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
+    if p["start"] not in STARTS:
+        raise ParameterError("start", p["start"], f"one of {STARTS}")
     mus = [float(m) for m in p["mu_peaks"]]
     base = {k: v for k, v in p.items() if k not in ("mu_peaks",)}
     jobs = [(base, mu) for mu in mus]
@@ -241,6 +274,17 @@ def run_sweep(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
             results = list(pool.map(_sweep_point, jobs))
     else:
         results = [_sweep_point(j) for j in jobs]
+    _plot_sweep(out / "mu_sweep.png", p, mus, results)
+    return {
+        "mu_peak": mus,
+        "max_radial_error_m": [r[0] for r in results],
+        "max_abs_slip": [r[1] for r in results],
+        "start": p["start"],
+        "plots": ["mu_sweep.png"],
+    }
+
+
+def _plot_sweep(path: Path, p: Mapping[str, Any], mus: list[float], results) -> None:
     traj, _ = _circle(p)
     plt = _plt()
     fig, axs = plt.subplots(1, 2, figsize=(11, 5))
@@ -255,21 +299,39 @@ def run_sweep(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
     axs[0].set_xlabel("x [m]")
     axs[0].set_ylabel("y [m]")
     axs[0].legend(fontsize=8)
-    axs[0].set_title("circle tracking vs adhesion (reconstruction)")
-    axs[1].plot(mus, [r[0] for r in results], "o-")
+    start = "start on the reference" if p["start"] == "on_reference" else "start at rest"
+    axs[0].set_title(
+        f"circle R = {p['radius']:g} m at {p['speed']:g} m/s, {start}, "
+        f"tau_max {p['tau_max']:g} N m\n(reconstruction)",
+        fontsize=10,
+    )
+    axs[1].semilogy(mus, [r[0] for r in results], "o-")
     axs[1].set_xlabel("mu_peak [1]")
     axs[1].set_ylabel("max radial error [m]")
     axs[1].invert_xaxis()
-    axs[1].grid(alpha=0.3)
+    axs[1].grid(alpha=0.3, which="both")
     fig.tight_layout()
-    fig.savefig(out / "mu_sweep.png", dpi=110)
+    fig.savefig(path, dpi=110)
     plt.close(fig)
-    return {
-        "mu_peak": mus,
-        "max_radial_error_m": [r[0] for r in results],
-        "max_abs_slip": [r[1] for r in results],
-        "plots": ["mu_sweep.png"],
-    }
+
+
+@register(
+    "omni-mu-sweep",
+    "circle under the model-based law, mu_peak 0.8 -> 0.08, start on the reference "
+    "(lecture Fig. 12, reconstruction; process pool)",
+    SWEEP_DEFAULTS,
+)
+def run_sweep(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
+    return _sweep(out, p)
+
+
+@register(
+    "omni-mu-sweep-rest-start",
+    "the mu sweep from rest with the reference at full speed from t = 0 (torque-saturated start)",
+    REST_SWEEP_DEFAULTS,
+)
+def run_sweep_rest(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
+    return _sweep(out, p)
 
 
 CURVE_DEFAULTS = {

@@ -23,7 +23,11 @@ hills) and the start poses are ours; the plots say so.
   (default) means the case's own built-in terrain with its shape parameters.
 * ``wmr3-stability-plane`` (-0.5, -0.75, -0.004 t N m on a plane),
   ``-incline`` (-2.4, -4, -0.08 t on a plane rising along +y, the initial
-  heading; 0.1 rad; the robot turns right across the slope),
+  heading ``heading_deg`` = 90; 0.1 rad; the robot turns right across the slope;
+  ``weight_only_xi_*``/``_critical_axis_*``: the force-angle measure of the
+  weight alone on the same poses, ``speed_end_mps``, plot ``stability_split.png``:
+  the weight alone gives the lecture's rising margin, the full measure falls with
+  the robot's growing speed in the turn),
   ``-obstacle`` (-4, -4, 0 over a bump under the right wheels),
   ``-uneven`` (-4, -4, 0 towards two hills under the right wheels: the robot,
   accelerating under constant torque, tips over about the left side 2-3 while
@@ -60,6 +64,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from wmr_models.cases import register  # noqa: E402
+from wmr_models.stability import force_angle_measure_series  # noqa: E402
 from wmr_models.surfaces import GraphSurface, Surface  # noqa: E402
 from wmr_models.terrain import (  # noqa: E402, F401  (hills_terrain: re-exported, moved there)
     hills_terrain,
@@ -368,7 +373,7 @@ def case_terrain(params: Mapping[str, Any], name: str, shape: Mapping[str, float
     return load_terrain(spec, shape)
 
 
-def _dyn_case(out: Path, params: Mapping[str, Any], ground: Surface, pose, torques, name: str):
+def _dyn_run(out: Path, params: Mapping[str, Any], ground: Surface, pose, torques, name: str):
     geom = WMR3Geometry()
     inertia = WMR3Inertia()
     x0 = consistent_state(geom, ground, *pose)
@@ -377,7 +382,11 @@ def _dyn_case(out: Path, params: Mapping[str, Any], ground: Surface, pose, torqu
         geom, ground, inertia, x0, torques, float(params["t_end"]), n_out=int(params["n_out"])
     )
     _dyn_plots(out, ground, run, name, mu)
-    return _dyn_summary(run, mu)
+    return _dyn_summary(run, mu), run
+
+
+def _dyn_case(out: Path, params: Mapping[str, Any], ground: Surface, pose, torques, name: str):
+    return _dyn_run(out, params, ground, pose, torques, name)[0]
 
 
 @register(
@@ -410,21 +419,71 @@ def run_plane(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
 @register(
     "wmr3-stability-incline",
     "3-wheeled torus robot on an inclined plane, force-angle stability (figs 49-50)",
-    defaults={"t_end": 4.0, "n_out": 161, "mu": 1.0, "slope_rad": 0.1, "terrain": ""},
+    defaults={
+        "t_end": 4.0,
+        "n_out": 161,
+        "mu": 1.0,
+        "slope_rad": 0.1,
+        "terrain": "",
+        "heading_deg": 90.0,
+    },
 )
 def run_incline(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
-    # uphill along +y (the initial heading); the robot turns across the slope
+    # uphill along +y (the initial heading 90 deg); the robot turns right across the slope
     ground = case_terrain(params, "incline", {"terrain_slope": float(params["slope_rad"])})
-    s = _dyn_case(
+    heading = math.radians(float(params["heading_deg"]))
+    s, run = _dyn_run(
         out_dir,
         params,
         ground,
-        (0.0, 0.0, math.pi / 2),
+        (0.0, 0.0, heading),
         lambda t, X: (-2.4, -4.0, -0.08 * t),
         "inclined plane",
     )
     s["slope_rad"] = float(params["slope_rad"])
+    s["heading_deg"] = float(params["heading_deg"])
+    s.update(_quasi_static_split(out_dir, run))
     return s
+
+
+def _quasi_static_split(out: Path, run: DynamicsRun) -> dict[str, Any]:
+    """The force-angle measure with the weight alone (same contacts and CoM: what the
+    slope and the pose do) beside the full one (plus the inertial load: what the
+    acceleration and the turn do); the platform's speed. Plot ``stability_split.png``."""
+    geom, inertia = WMR3Geometry(), WMR3Inertia()
+    mass = inertia.platform_mass + 3 * geom.wheel.mass
+    weight = np.array([0.0, 0.0, -mass * inertia.gravity])
+    qs = force_angle_measure_series(run.contacts, run.com, weight, np.zeros(3))
+    xi_qs, ax_qs = np.asarray(qs.xi), np.asarray(qs.critical_axis)
+    speed = np.linalg.norm(np.gradient(run.com, run.t, axis=0)[:, :2], axis=1)
+    fig, axs = plt.subplots(2, 1, figsize=(7.5, 6.5), sharex=True)
+    names = ("axis 1 (1-2, rear)", "axis 2 (2-3, left)", "axis 3 (3-1, right)")
+    fr = np.linalg.norm(run.f_r, axis=1)
+    th_qs = np.asarray(qs.theta)
+    for i in range(3):
+        axs[0].plot(run.t, run.theta[:, i] * fr, f"C{i}", label=f"{names[i]}, full")
+        axs[0].plot(run.t, th_qs[:, i] * mass * inertia.gravity, f"C{i}--", label="weight only")
+    axs[0].plot(run.t, run.xi, "k", lw=2, label="xi, full")
+    axs[0].plot(run.t, xi_qs, "k--", lw=2, label="xi, weight only")
+    axs[0].set_ylabel("theta_i |f| [N]")
+    axs[0].legend(fontsize=7, ncol=2)
+    axs[0].set_title(f"inclined plane: full vs weight-only force-angle measure ({_RECON})")
+    axs[1].plot(run.t, speed, label="platform speed [m/s]")
+    axs[1].plot(run.t, run.X[:, 11], label="steering phi_3 [rad]")
+    axs[1].set_xlabel("t [s]")
+    axs[1].legend(fontsize=8)
+    for a in axs:
+        a.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out / "stability_split.png", dpi=110)
+    plt.close(fig)
+    return {
+        "weight_only_xi_start_N": float(xi_qs[0]),
+        "weight_only_xi_end_N": float(xi_qs[-1]),
+        "weight_only_critical_axis_start": int(ax_qs[0]) + 1,
+        "weight_only_critical_axis_end": int(ax_qs[-1]) + 1,
+        "speed_end_mps": float(speed[-1]),
+    }
 
 
 @register(
