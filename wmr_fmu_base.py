@@ -9,21 +9,35 @@ class (:mod:`wmr_fmi_tools.slave`) and the shared faces
 from wmr_fmi_tools.faces import (
     CONTROLLER_INPUTS,
     CONTROLLER_MEASURED,
+    CONTROLLER_OUTPUTS,
     CONTROLLER_REFS,
+    LECTURE_ROBOT,
+    MEASURED_SIGNALS,
+    REFERENCE_SIGNALS,
     IntegralErrorController,
+    Var,
+    controller_inputs_face,
     controller_measured,
     declare_controller_inputs,
+    declare_face,
     declare_gains,
     declare_robot_parameters,
+    gains_face,
     gains_from_parameters,
+    reference_outputs,
+    robot_face,
     robot_from_parameters,
+    torque_outputs,
+    wheel_layout_face,
 )
 from wmr_fmi_tools.modeldesc import UNIT_DEFINITIONS
 from wmr_fmi_tools.slave import VarSpec, WmrSlave
 
 __all__ = [
-    "CONTROLLER_INPUTS", "CONTROLLER_MEASURED", "CONTROLLER_REFS", "IntegralErrorController",
-    "UNIT_DEFINITIONS", "VarSpec", "WmrSlave", "controller_measured",
-    "declare_controller_inputs", "declare_gains", "declare_robot_parameters",
-    "gains_from_parameters", "robot_from_parameters",
+    "CONTROLLER_INPUTS", "CONTROLLER_MEASURED", "CONTROLLER_OUTPUTS", "CONTROLLER_REFS",
+    "LECTURE_ROBOT", "MEASURED_SIGNALS", "REFERENCE_SIGNALS", "UNIT_DEFINITIONS",
+    "IntegralErrorController", "Var", "VarSpec", "WmrSlave", "controller_inputs_face",
+    "controller_measured", "declare_controller_inputs", "declare_face", "declare_gains",
+    "declare_robot_parameters", "gains_face", "gains_from_parameters", "reference_outputs",
+    "robot_face", "robot_from_parameters", "torque_outputs", "wheel_layout_face",
 ]

@@ -87,22 +87,12 @@ def ours(T: float, h: float, alg: str = "jacobi", opts: dict | None = None,
 
 def monolithic(T: float, dt_out: float = 1e-3):
     """The reference circle of ``wmr-cases run omni-circle-model-based``, monolithic."""
-    from wmr_models import controllers as ctl
-    from wmr_models.cases.omni_cases import CIRCLE_DEFAULTS as P
-    from wmr_models.omni import OmniRobot, PlatformInertia
-    from wmr_models.omni_sim import OmniScenario, simulate
-    from wmr_models.traction import PeakedCurve, TractionModel
-    from wmr_models.trajectory import Trajectory
+    from wmr_models.cases import omni_cases as oc
+    from wmr_models.omni_sim import simulate
 
-    robot = OmniRobot(inertia=PlatformInertia(M_p=P["M_p"], I_p=P["I_p"], I_w=(P["I_w"],) * 3),
-                      h_com=P["h_com"])
-    curve = PeakedCurve(mu_peak=P["mu_peak"], slip_peak=P["slip_peak"],
-                        slide_ratio=P["slide_ratio"])
-    return simulate(OmniScenario(
-        robot=robot, traction=TractionModel(curve, r=robot.geometry.r, v_eps=P["v_eps"]),
-        controller=P["controller"], t_end=T, dt_out=dt_out,
-        gains=ctl.Gains(Kp=P["Kp"], Kv=P["Kv"], Ki=P["Ki"], tau_max=P["tau_max"]),
-        trajectory=Trajectory(shape=2, radius=P["radius"], speed=P["speed"])))
+    P = oc.CIRCLE_DEFAULTS
+    return simulate(oc.omni_scenario(P, oc.case_trajectory("circle", P), t_end=T,
+                                     dt_out=dt_out))
 
 
 def _errors(d: dict, ref) -> tuple[float, float]:

@@ -37,30 +37,36 @@ Choices made here:
 
 from __future__ import annotations
 
-import math
 import warnings
 from pathlib import Path
 
 from cosim import CosimWarning, System
 from cosim.ssp import write_ssp
+from wmr_fmi_tools.faces import MEASURED_SIGNALS, REFERENCE_SIGNALS
+from wmr_models.cases import omni_cases as oc
+from wmr_models.trajectory import Shape
 
+#: the lecture's robot (the library's record, wmr_models.omni.OmniRobot())
 GEOMETRY = {
-    "M_p": 50.0, "I_p": 5.0, "I_w": 2.0, "r": 0.1, "h_com": 0.2,
-    "L": (0.5, 0.5, 0.5), "a": (0.0, 2 * math.pi / 3, 4 * math.pi / 3),
+    "M_p": oc.LECTURE_ROBOT.inertia.M_p, "I_p": oc.LECTURE_ROBOT.inertia.I_p,
+    "I_w": oc.LECTURE_ROBOT.inertia.I_w[0], "r": oc.LECTURE_ROBOT.geometry.r,
+    "h_com": oc.LECTURE_ROBOT.h_com, "L": oc.LECTURE_ROBOT.geometry.L,
+    "a": oc.LECTURE_ROBOT.geometry.a,
 }
 #: adhesion and regularisation of the reference cases (wmr_models.cases.omni_cases)
-TRACTION = {"mu_peak": 0.8, "slip_peak": 0.1, "slide_ratio": 0.7, "v_eps": 0.1}
+TRACTION = {k: oc.ROBOT_DEFAULTS[k] for k in ("mu_peak", "slip_peak", "slide_ratio", "v_eps")}
 #: motor torque limit of the reference cases [N m]
-TAU_MAX = 10.0
+TAU_MAX = oc.ROBOT_DEFAULTS["tau_max"]
 #: reference circle: radius [m], speed [m/s]
-CIRCLE = {"shape": 2, "radius": 2.0, "speed": 0.75}
+CIRCLE = {"shape": int(Shape.CIRCLE), "radius": oc.CIRCLE_DEFAULTS["radius"],
+          "speed": oc.CIRCLE_DEFAULTS["speed"]}
 #: one revolution of the reference circle, rounded down to whole steps [s]
 CIRCLE_STOP_TIME = 16.755
 #: default communication step [s] (module docstring: no traction chatter)
 DEFAULT_STEP = 2.5e-4
-REF = ("x_ref", "y_ref", "psi_ref", "vx_ref", "vy_ref", "psi_dot_ref", "ax_ref", "ay_ref",
-       "psi_ddot_ref")
-POSE_VEL = ("x", "y", "psi", "vx", "vy", "psi_dot")
+#: the controller face (wmr_fmi_tools.faces): reference and measured signals
+REF = tuple(name for name, _, _ in REFERENCE_SIGNALS)
+POSE_VEL = tuple(name for name, _, _ in MEASURED_SIGNALS)
 
 
 def omni3_flat_system(fmu_dir: Path, controller: str = "ComputedTorqueController") -> System:

@@ -63,7 +63,6 @@ def test_circle_close_to_monolithic(ssp):
     from cosim import read_ssp, simulate
     from wmr_models.cases import omni_cases as oc
     from wmr_models.omni_sim import simulate as mono
-    from wmr_models.trajectory import Shape, Trajectory
 
     T = 1.0
     s = read_ssp(ssp)
@@ -74,8 +73,7 @@ def test_circle_close_to_monolithic(ssp):
         d = simulate(s, stop_time=T, step_size=h, keep_in_memory=True,
                      record=["OmniPlatform.x", "OmniPlatform.y"]).data
     p = oc.CIRCLE_DEFAULTS
-    traj = Trajectory(shape=Shape.CIRCLE, speed=p["speed"], radius=p["radius"])
-    ref = mono(oc._scenario(p, traj, "computed_torque", T))
+    ref = mono(oc.omni_scenario(p, oc.case_trajectory("circle", p), "computed_torque", T))
     x = np.interp(d["time"], ref.t, ref.pose[:, 0])
     y = np.interp(d["time"], ref.t, ref.pose[:, 1])
     assert np.max(np.hypot(d["OmniPlatform.x"] - x, d["OmniPlatform.y"] - y)) < 4 * h * 1.0

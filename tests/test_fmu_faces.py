@@ -15,6 +15,7 @@ A new FMU gets its file the same way (FMUs without a stored file are not compare
 from __future__ import annotations
 
 import difflib
+import re
 from pathlib import Path
 
 import pytest
@@ -50,3 +51,95 @@ def test_model_description_matches_the_stored_face(built, name):
 def test_every_project_fmu_and_fixture_has_a_stored_face():
     assert set(FIXTURES) <= set(NAMES)
     assert {"WheelTraction", "OmniPlatform", "LtiPdController"} <= set(NAMES)
+
+
+# ---------------------------------------------------------------------- INTERFACES.md
+def _interfaces_md() -> Path | None:
+    """``shared/design/INTERFACES.md`` next to the checkout (the contract; not in the repo)."""
+    for parent in Path(__file__).resolve().parents:
+        cand = parent / "shared" / "design" / "INTERFACES.md"
+        if cand.exists():
+            return cand
+    return None
+
+
+def _expand(token: str) -> list[str]:
+    """``tau[1..3]`` -> tau[1], tau[2], tau[3]; ``f_r.x/.y/.z`` -> f_r.x, f_r.y, f_r.z."""
+    token = re.sub(r"\(.*?\)", "", token).strip().strip("`")
+    names = [token]
+    m = re.search(r"\[(\d)\.\.(\d)\]", token)
+    if m:
+        names = [token[:m.start()] + f"[{i}]" + token[m.end():]
+                 for i in range(int(m.group(1)), int(m.group(2)) + 1)]
+    out = []
+    for n in names:
+        head, sep, comps = n.partition(".")
+        if sep and "/" in comps:
+            out += [f"{head}.{c.lstrip('.')}" for c in comps.split("/")]
+        else:
+            out.append(n)
+    return out
+
+
+def contract(text: str) -> dict[str, dict[str, tuple[str, str, str | None]]]:
+    """FMU -> {variable: (causality, FMI type, unit or None)} from the flat-system tables."""
+    text = text.split("## Uneven-terrain")[0]
+    out: dict[str, dict[str, tuple[str, str, str | None]]] = {}
+    refs: dict[str, str | None] = {}
+    for section in re.split(r"^### ", text, flags=re.M)[1:]:
+        title, *lines = section.splitlines()
+        rows: dict[str, tuple[str, str, str | None]] = {}
+        for line in lines:
+            cells = [c.strip() for c in line.strip().strip("|").split("|")]
+            if len(cells) < 3 or cells[0] in ("name", "") or set(cells[0]) <= {"-"}:
+                continue
+            caus, kind = (cells[1].split(" (") + ["Real)"])[:2]
+            kind = kind.rstrip(")")
+            if "*_ref" in cells[0]:
+                for n, unit in refs.items():  # "the nine `*_ref` signals above"
+                    rows[n] = (caus, "Real", unit)
+                continue
+            tokens = [t for t in cells[0].split(", ") if t.strip()]
+            units = [u.strip() for u in cells[2].split(",")] if cells[2] else []
+            for k, tok in enumerate(tokens):
+                unit = units[k] if len(units) == len(tokens) else \
+                    (units[0] if len(units) == 1 else None)
+                for n in _expand(tok):
+                    rows[n] = (caus, kind, unit)
+        if title.startswith("Trajectory"):
+            refs = {n: u for n, (c, _, u) in rows.items() if c == "output"}
+        names = re.findall(r"`(\w+Controller)`", "\n".join(lines)) if \
+            title.startswith("Controllers") else [title.split()[0]]
+        for n in names:
+            out[n] = rows
+    return out
+
+
+def test_declared_faces_keep_the_interfaces_md_contract():
+    """Every name INTERFACES.md lists for a flat-system FMU is declared by its wrapper with
+    the listed causality, type and (where the table gives one) unit."""
+    from wmr_fmi_tools.docs import declared
+
+    path = _interfaces_md()
+    if path is None:
+        pytest.skip("shared/design/INTERFACES.md is not next to this checkout")
+    table = contract(path.read_text(encoding="utf-8"))
+    assert {"Trajectory", "PIDController", "OmniPlatform", "StabilityMonitor"} <= set(table)
+    problems = []
+    for fmu, rows in table.items():
+        specs = declared(fmu)
+        for name, (caus, kind, unit) in rows.items():
+            s = specs.get(name)
+            if s is None:
+                problems.append(f"{fmu}.{name}: not declared")
+            elif s.causality != caus or s.kind != kind or (unit and s.unit != unit):
+                problems.append(f"{fmu}.{name}: declared {s.causality} {s.kind} [{s.unit}], "
+                                f"INTERFACES.md says {caus} {kind} [{unit}]")
+    assert not problems, "\n".join(problems)
+
+
+def test_the_contract_parser_reads_the_table_notation():
+    assert _expand("contact[1..3].x/.y/.z")[:2] == ["contact[1].x", "contact[1].y"]
+    assert len(_expand("contact[1..3].x/.y/.z")) == 9
+    assert _expand("`tau[1..3]`") == ["tau[1]", "tau[2]", "tau[3]"]
+    assert _expand("mu_peak (+ model coefficients)") == ["mu_peak"]

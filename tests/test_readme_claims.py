@@ -25,7 +25,7 @@ import numpy as np
 import pytest
 
 from wmr_models.cases.cli import run_case
-from wmr_models.cases.omni_cases import CURVE_DEFAULTS, LINE_DEFAULTS, _scenario
+from wmr_models.cases.omni_cases import CURVE_DEFAULTS, LINE_DEFAULTS, omni_scenario
 from wmr_models.omni_sim import simulate
 from wmr_models.stability import force_angle_measure_series
 from wmr_models.trajectory import Shape, Trajectory
@@ -38,13 +38,13 @@ L = 0.5
 def _line(controller: str, t_end: float):
     p = dict(LINE_DEFAULTS)
     traj = Trajectory(shape=Shape.LINE, speed=p["speed"], heading=math.radians(p["heading_deg"]))
-    return simulate(_scenario(p, traj, controller, t_end))
+    return simulate(omni_scenario(p, traj, controller, t_end))
 
 
 def _figure_eight(h_com: float, t_end: float):
     p = dict(CURVE_DEFAULTS, h_com=h_com)
     traj = Trajectory(shape=Shape.FIGURE_EIGHT, speed=p["speed"], radius=p["radius"])
-    res = simulate(_scenario(p, traj, p["controller"], t_end))
+    res = simulate(omni_scenario(p, traj, p["controller"], t_end))
     xi = np.asarray(force_angle_measure_series(res.contacts, res.com, res.f_r, res.n_r).xi)
     return res, xi
 
@@ -96,7 +96,7 @@ def test_tall_figure_eight_ends_in_traction_load_instability() -> None:
     assert res.event_time == pytest.approx(4.46, abs=0.01)
     assert res.liftoff_time is None and res.N.min() > 20.0
     assert 4.0 < xi.min() < 12.0
-    mu = np.asarray(_scenario(dict(CURVE_DEFAULTS), Trajectory(), "pid", 1.0)
+    mu = np.asarray(omni_scenario(dict(CURVE_DEFAULTS), Trajectory(), "pid", 1.0)
                     .traction.curve.mu(res.slip[-1]))
     m1, m2, m3 = mu
     assert 1 + (h / L) ** 2 / 3 * (m1 * m2 + m1 * m3 + m2 * m3) == pytest.approx(0.01, abs=1e-6)

@@ -75,31 +75,12 @@ def _cosim(sc, names, *, stop_time=None, step_size=None, parameters=None, record
 
 def _mono(case: str, t_end: float, **over):
     """The monolithic reference with the parameters of the lecture case ``case``."""
-    from wmr_models import controllers as ctl
     from wmr_models.cases import omni_cases as oc
-    from wmr_models.omni import OmniRobot, PlatformInertia
-    from wmr_models.omni_sim import OmniScenario, simulate
-    from wmr_models.traction import PeakedCurve, TractionModel
-    from wmr_models.trajectory import Shape, Trajectory
+    from wmr_models.omni_sim import simulate
 
     p = {"line": oc.LINE_DEFAULTS, "circle": oc.CIRCLE_DEFAULTS, "curve": oc.CURVE_DEFAULTS}[case]
     p = {**p, **over}
-    if case == "line":
-        traj = Trajectory(shape=Shape.LINE, speed=p["speed"],
-                          heading=math.radians(p["heading_deg"]))
-    elif case == "circle":
-        traj = Trajectory(shape=Shape.CIRCLE, speed=p["speed"], radius=p["radius"])
-    else:
-        traj = Trajectory(shape=Shape.FIGURE_EIGHT, speed=p["speed"], radius=p["radius"])
-    robot = OmniRobot(inertia=PlatformInertia(M_p=p["M_p"], I_p=p["I_p"], I_w=(p["I_w"],) * 3),
-                      h_com=p["h_com"])
-    curve = PeakedCurve(mu_peak=p["mu_peak"], slip_peak=p["slip_peak"],
-                        slide_ratio=p["slide_ratio"])
-    return simulate(OmniScenario(
-        robot=robot, traction=TractionModel(curve, r=robot.geometry.r, v_eps=p["v_eps"]),
-        trajectory=traj, controller=p["controller"],
-        gains=ctl.Gains(Kp=p["Kp"], Kv=p["Kv"], Ki=p["Ki"], tau_max=p["tau_max"]),
-        t_end=t_end, dt_out=1e-3))
+    return simulate(oc.omni_scenario(p, oc.case_trajectory(case, p), t_end=t_end, dt_out=1e-3))
 
 
 def _pos_err(d, ref) -> float:

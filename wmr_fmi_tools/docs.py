@@ -13,6 +13,8 @@ import math
 import runpy
 from pathlib import Path
 
+from .slave import VarSpec
+
 FMUS = Path(__file__).resolve().parents[1] / "fmus"
 
 START, END = "<!-- variables -->", "<!-- /variables -->"
@@ -26,14 +28,19 @@ def _fmt(v) -> str:
     return str(v)
 
 
-def table(name: str) -> str:
+def declared(name: str) -> dict[str, VarSpec]:
+    """The variables ``fmus/<name>/*_fmu.py`` declares (its face), in declaration order."""
     script = next((FMUS / name).glob("*_fmu.py"))
     # the wrapper source as pythonfmu loads it (not an importable module)
     namespace = runpy.run_path(str(script), run_name=f"_doc_{script.stem}")
-    inst = namespace[name](instance_name="doc", resources=str(script.parent))
+    return namespace[name](instance_name="doc", resources=str(script.parent)).specs
+
+
+def table(name: str) -> str:
+    """The README variable table of FMU ``name``, from its declarations."""
     rows = ["| name | causality | type | unit | start | range | depends on | meaning |",
             "|---|---|---|---|---|---|---|---|"]
-    for s in inst.specs.values():
+    for s in declared(name).values():
         rng = f"[{_fmt(s.min)}, {_fmt(s.max)}]" if s.min is not None else ""
         deps = ", ".join(s.depends) if s.causality == "output" else ""
         if s.causality == "output" and not s.depends:

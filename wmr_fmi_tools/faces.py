@@ -1,49 +1,168 @@
-"""Faces shared by several FMUs, declared once: the controller face, the omni robot's parameters.
+"""Faces declared once: tables of variables, and the faces several FMUs share.
 
-Bundled into every FMU (imports only numpy and, lazily, ``wmr_models``).
+A face is a tuple of :class:`Var` rows (name, causality, type, unit, range,
+default, dependencies, description); :func:`declare_face` registers the rows
+on a :class:`~wmr_fmi_tools.slave.WmrSlave` in their order (their order is
+the value-reference order). The FMU's variables, its README table
+(:mod:`wmr_fmi_tools.docs`) and the check against ``INTERFACES.md``
+(``tests/test_fmu_faces.py``) all come from the declarations.
+
+Shared faces (``INTERFACES.md``, "Controllers"):
+
+* :data:`REFERENCE_SIGNALS`: the nine desired-trajectory signals, outputs of
+  ``Trajectory`` (:func:`reference_outputs`) and inputs of every controller;
+* :data:`MEASURED_SIGNALS`: the six measured pose and velocity signals;
+* :func:`controller_inputs_face`: the fifteen controller inputs;
+* :func:`robot_face`, :func:`wheel_layout_face`: the omni robot's parameters,
+  defaults from the library's record of the lecture's robot
+  (``wmr_models.omni.OmniRobot()``), never written here;
+* :func:`gains_face`: Kp, Kv, Ki (the lecture's, ``wmr_models.controllers``)
+  and tau_max.
+
+Bundled into every FMU (imports numpy and ``wmr_models``).
 """
 
 from __future__ import annotations
 
-import math
+from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
+from wmr_models import controllers as ctl
+from wmr_models.omni import OmniRobot
+
 from .slave import WmrSlave
 
-#: the nine reference inputs of every controller (INTERFACES.md), units
-CONTROLLER_REFS: tuple[tuple[str, str], ...] = (
-    ("x_ref", "m"), ("y_ref", "m"), ("psi_ref", "rad"),
-    ("vx_ref", "m/s"), ("vy_ref", "m/s"), ("psi_dot_ref", "rad/s"),
-    ("ax_ref", "m/s2"), ("ay_ref", "m/s2"), ("psi_ddot_ref", "rad/s2"),
-)
-#: the six measured inputs of every controller
-CONTROLLER_MEASURED: tuple[tuple[str, str], ...] = (
-    ("x", "m"), ("y", "m"), ("psi", "rad"), ("vx", "m/s"), ("vy", "m/s"), ("psi_dot", "rad/s"),
-)
+#: the lecture's robot, the one record of its numbers (wmr_models.omni)
+LECTURE_ROBOT = OmniRobot()
+
+
+@dataclass(frozen=True)
+class Var:
+    """One row of a face table.
+
+    ``kind`` is the FMI type; ``unit`` ``"1"`` for dimensionless Reals (no
+    unit for Integer/Boolean); ``lo``/``hi`` the allowed range of a
+    parameter; ``start`` its default (a parameter's or an input's);
+    ``depends`` the inputs an output feeds through from (``()``: a state).
+    """
+
+    name: str
+    causality: str
+    unit: str | None = "1"
+    start: Any = 0.0
+    lo: float | None = None
+    hi: float | None = None
+    description: str = ""
+    kind: str = "Real"
+    depends: tuple[str, ...] = ()
+    variability: str = "fixed"
+
+
+def declare_face(slave: WmrSlave, face: tuple[Var, ...]) -> None:
+    """Register every row of ``face`` on ``slave``, in order."""
+    for v in face:
+        if v.causality == "parameter":
+            slave.parameter(v.name, v.start, v.unit, v.lo, v.hi, v.description, kind=v.kind,
+                            variability=v.variability)
+        elif v.causality == "input":
+            slave.input(v.name, v.start, v.unit, v.description)
+        elif v.causality == "output":
+            slave.output(v.name, v.unit, v.depends, v.description, kind=v.kind)
+        else:
+            raise ValueError(f"face row {v.name}: unknown causality {v.causality!r}")
+
+
+# ---------------------------------------------------------------------- signals
+#: (name, unit, meaning) of the desired-trajectory signals, in the face's order
+REFERENCE_SIGNALS: tuple[tuple[str, str, str], ...] = tuple(
+    (f"{q}_ref", unit, q) for q, unit in (
+        ("x", "m"), ("y", "m"), ("psi", "rad"), ("vx", "m/s"), ("vy", "m/s"),
+        ("psi_dot", "rad/s"), ("ax", "m/s2"), ("ay", "m/s2"), ("psi_ddot", "rad/s2")))
+#: (name, unit, meaning) of the measured pose and velocity in {0}
+MEASURED_SIGNALS: tuple[tuple[str, str, str], ...] = tuple(
+    (q, unit, q) for q, unit in (("x", "m"), ("y", "m"), ("psi", "rad"), ("vx", "m/s"),
+                                 ("vy", "m/s"), ("psi_dot", "rad/s")))
+#: the nine reference inputs of every controller, (name, unit)
+CONTROLLER_REFS: tuple[tuple[str, str], ...] = tuple((n, u) for n, u, _ in REFERENCE_SIGNALS)
+#: the six measured inputs of every controller, (name, unit)
+CONTROLLER_MEASURED: tuple[tuple[str, str], ...] = tuple((n, u) for n, u, _ in MEASURED_SIGNALS)
 #: all fifteen controller inputs, in the face's order
 CONTROLLER_INPUTS: tuple[str, ...] = tuple(n for n, _ in CONTROLLER_REFS + CONTROLLER_MEASURED)
+#: the controller outputs
+CONTROLLER_OUTPUTS: tuple[str, ...] = ("tau[1]", "tau[2]", "tau[3]")
 
 
+def reference_outputs() -> tuple[Var, ...]:
+    """``Trajectory``'s outputs: the reference signals as states of time."""
+    return tuple(Var(n, "output", u, description=f"desired {m} at the current time")
+                 for n, u, m in REFERENCE_SIGNALS)
+
+
+def controller_inputs_face() -> tuple[Var, ...]:
+    """The fifteen controller inputs (trajectory reference and measurement)."""
+    return (*(Var(n, "input", u, description=f"desired trajectory: {m}")
+              for n, u, m in REFERENCE_SIGNALS),
+            *(Var(n, "input", u, description=f"measured {m} in {{0}}")
+              for n, u, m in MEASURED_SIGNALS))
+
+
+def torque_outputs(depends: tuple[str, ...] = CONTROLLER_INPUTS) -> tuple[Var, ...]:
+    """The controller outputs ``tau[1..3]``, feeding through from ``depends``."""
+    return tuple(Var(f"tau[{i}]", "output", "N.m", depends=tuple(depends),
+                     description=f"torque on wheel {i}") for i in (1, 2, 3))
+
+
+# ---------------------------------------------------------------------- parameters
+def wheel_layout_face() -> tuple[Var, ...]:
+    """``L[1..3]``, ``a[1..3]``: where the wheels sit (lecture defaults)."""
+    geo = LECTURE_ROBOT.geometry
+    return (*(Var(f"L[{i}]", "parameter", "m", geo.L[i - 1], 0.0, 100.0,
+                  f"distance of wheel {i} from the centre") for i in (1, 2, 3)),
+            *(Var(f"a[{i}]", "parameter", "rad", geo.a[i - 1], -10.0, 10.0,
+                  f"angular position of wheel {i}") for i in (1, 2, 3)))
+
+
+def robot_face(inertia: bool = True) -> tuple[Var, ...]:
+    """The omni robot's mass (optional), wheel radius and layout (lecture defaults)."""
+    m = LECTURE_ROBOT.inertia
+    mass = (Var("M_p", "parameter", "kg", m.M_p, 0.0, 1.0e6, "robot mass (> 0), wheels included"),
+            Var("I_p", "parameter", "kg.m2", m.I_p, 0.0, 1.0e6,
+                "yaw inertia about the CoM (> 0)"),
+            Var("I_w", "parameter", "kg.m2", m.I_w[0], 0.0, 1.0e6,
+                "spin inertia of each wheel (> 0)")) if inertia else ()
+    r = Var("r", "parameter", "m", LECTURE_ROBOT.geometry.r, 0.0, 10.0, "wheel radius (> 0)")
+    return (*mass, r, *wheel_layout_face())
+
+
+def gains_face() -> tuple[Var, ...]:
+    """The controller face's gains Kp, Kv, Ki and saturation tau_max."""
+    return (
+        Var("Kp", "parameter", "N/m", ctl.KP_LECTURE, 0.0, 1.0e9,
+            "proportional gain (N/m on x, y; the same number in N.m/rad on psi)"),
+        Var("Kv", "parameter", "N.s/m", ctl.KV_LECTURE, 0.0, 1.0e9,
+            "derivative gain (N.s/m on x, y; N.m.s/rad on psi)"),
+        Var("Ki", "parameter", "N/(m.s)", ctl.KI_LECTURE, 0.0, 1.0e9,
+            "integral gain (N/(m.s) on x, y; N.m/(rad.s) on psi)"),
+        Var("tau_max", "parameter", "N.m", 1.0e6, 0.0, 1.0e12, "torque saturation (> 0)"),
+    )
+
+
+# ---------------------------------------------------------------------- helpers
 def declare_controller_inputs(slave: WmrSlave) -> None:
     """Register the fifteen controller inputs (trajectory reference and measurement)."""
-    for name, unit in CONTROLLER_REFS:
-        slave.input(name, 0.0, unit, f"desired trajectory: {name[:-4]}")
-    for name, unit in CONTROLLER_MEASURED:
-        slave.input(name, 0.0, unit, f"measured {name} in {{0}}")
+    declare_face(slave, controller_inputs_face())
 
 
 def declare_robot_parameters(slave: WmrSlave, inertia: bool = True) -> None:
     """Register the omni robot's geometry (and mass) parameters, lecture defaults."""
-    if inertia:
-        slave.parameter("M_p", 50.0, "kg", 0.0, 1.0e6, "robot mass (> 0), wheels included")
-        slave.parameter("I_p", 5.0, "kg.m2", 0.0, 1.0e6, "yaw inertia about the CoM (> 0)")
-        slave.parameter("I_w", 2.0, "kg.m2", 0.0, 1.0e6, "spin inertia of each wheel (> 0)")
-    slave.parameter("r", 0.1, "m", 0.0, 10.0, "wheel radius (> 0)")
-    for i in range(1, 4):
-        slave.parameter(f"L[{i}]", 0.5, "m", 0.0, 100.0, f"distance of wheel {i} from the centre")
-    for i, a in enumerate((0.0, 2.0 * math.pi / 3.0, 4.0 * math.pi / 3.0), start=1):
-        slave.parameter(f"a[{i}]", a, "rad", -10.0, 10.0, f"angular position of wheel {i}")
+    declare_face(slave, robot_face(inertia))
+
+
+def declare_gains(slave: WmrSlave) -> None:
+    """Register the controller face's gains Kp, Kv, Ki and saturation tau_max."""
+    declare_face(slave, gains_face())
 
 
 def controller_measured(slave: WmrSlave) -> tuple[np.ndarray, ...]:
@@ -53,7 +172,7 @@ def controller_measured(slave: WmrSlave) -> tuple[np.ndarray, ...]:
 
 
 def robot_from_parameters(slave: WmrSlave, h_com: float = 0.0):
-    """:class:`wmr_models.omni.OmniRobot` from the parameters of :func:`declare_robot_parameters`.
+    """:class:`wmr_models.omni.OmniRobot` from the parameters of :func:`robot_face`.
 
     Without inertia parameters the lecture's mass properties are used (they do
     not enter the kinematic maps).
@@ -69,10 +188,8 @@ def robot_from_parameters(slave: WmrSlave, h_com: float = 0.0):
     return OmniRobot(geometry=geo, inertia=inertia, h_com=h_com)
 
 
-def gains_from_parameters(slave: WmrSlave):
-    """:class:`wmr_models.controllers.Gains` from the parameters of :func:`declare_gains`."""
-    from wmr_models import controllers as ctl
-
+def gains_from_parameters(slave: WmrSlave) -> ctl.Gains:
+    """:class:`wmr_models.controllers.Gains` from the parameters of :func:`gains_face`."""
     return ctl.Gains(Kp=slave.p("Kp"), Kv=slave.p("Kv"), Ki=slave.p("Ki"),
                      tau_max=slave.p("tau_max"))
 
@@ -90,20 +207,5 @@ class IntegralErrorController(WmrSlave):
         self._integral = np.zeros(3)
 
     def _advance(self, t, h):
-        from wmr_models import controllers as ctl
-
         ref_pose, _, _, pose, _ = controller_measured(self)
         self._integral = self._integral + h * ctl.integral_rate(ref_pose, pose)
-
-
-def declare_gains(slave: WmrSlave) -> None:
-    """Register the controller face's gains Kp, Kv, Ki and saturation tau_max."""
-    from wmr_models import controllers as ctl
-
-    slave.parameter("Kp", ctl.KP_LECTURE, "N/m", 0.0, 1.0e9,
-                    "proportional gain (N/m on x, y; the same number in N.m/rad on psi)")
-    slave.parameter("Kv", ctl.KV_LECTURE, "N.s/m", 0.0, 1.0e9,
-                    "derivative gain (N.s/m on x, y; N.m.s/rad on psi)")
-    slave.parameter("Ki", ctl.KI_LECTURE, "N/(m.s)", 0.0, 1.0e9,
-                    "integral gain (N/(m.s) on x, y; N.m/(rad.s) on psi)")
-    slave.parameter("tau_max", 1.0e6, "N.m", 0.0, 1.0e12, "torque saturation (> 0)")

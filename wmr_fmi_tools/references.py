@@ -25,13 +25,14 @@ from wmr_models.stability import force_angle_measure
 from wmr_models.traction import TractionModel, make_curve
 from wmr_models.trajectory import Trajectory
 
+from . import faces
 from .host import ROOT, Scenario, sin_inputs, write_csv
 from .lti import load_system
 
 H = 0.01
 N = 100
-FACE = ("x_ref", "y_ref", "psi_ref", "vx_ref", "vy_ref", "psi_dot_ref", "ax_ref", "ay_ref",
-        "psi_ddot_ref", "x", "y", "psi", "vx", "vy", "psi_dot")
+#: the controller face's fifteen inputs, in order
+FACE = faces.CONTROLLER_INPUTS
 #: controller inputs: a reference ahead of a moving measurement, heading errors small
 CONTROLLER_INPUTS = sin_inputs({
     "x_ref": (1.0, 0.5, 1.0), "y_ref": (0.5, 0.3, 2.0), "psi_ref": (0.2, 0.1, 1.5),
@@ -155,8 +156,7 @@ def ref_omni_platform(sc: Scenario):
 
 def ref_trajectory(sc: Scenario):
     tr = Trajectory(**{k: v for k, v in sc.params.items()})
-    names = ["x_ref", "y_ref", "psi_ref", "vx_ref", "vy_ref", "psi_dot_ref", "ax_ref",
-             "ay_ref", "psi_ddot_ref"]
+    names = [n for n, _ in faces.CONTROLLER_REFS]
     rows = []
     for t in _grid():
         s = tr.evaluate(t)
@@ -171,19 +171,26 @@ def _face(sc: Scenario, t: float):
 
 
 def _tau_names():
-    return ["tau[1]", "tau[2]", "tau[3]"]
+    return list(faces.CONTROLLER_OUTPUTS)
+
+
+def _with_integral(sc: Scenario, law):
+    """Torques of ``law(rp, rv, ra, pose, vel, z)`` with z the integral of the pose error
+    (exact under zero-order hold: the error is constant over each step)."""
+    z = np.zeros(3)
+    rows = []
+    for t in _grid():
+        rp, rv, ra, pose, vel = _face(sc, t)
+        rows.append(law(rp, rv, ra, pose, vel, z))
+        z = z + H * ctl.integral_rate(rp, pose)
+    return _tau_names(), np.array(rows)
 
 
 def ref_pid(sc: Scenario):
     robot = omni.OmniRobot()
     gains = ctl.Gains(Ki=sc.params.get("Ki", ctl.KI_LECTURE))
-    z = np.zeros(3)
-    rows = []
-    for t in _grid():
-        rp, rv, _, pose, vel = _face(sc, t)
-        rows.append(ctl.pid_torques(robot, gains, rp, rv, pose, vel, z))
-        z = z + H * ctl.integral_rate(rp, pose)
-    return _tau_names(), np.array(rows)
+    return _with_integral(sc, lambda rp, rv, _ra, pose, vel, z:
+                          ctl.pid_torques(robot, gains, rp, rv, pose, vel, z))
 
 
 def ref_computed_torque(sc: Scenario):
@@ -194,13 +201,8 @@ def ref_computed_torque(sc: Scenario):
 
 def ref_lqr(sc: Scenario):
     design = ctl.LQRDesign(omni.OmniRobot())
-    z = np.zeros(3)
-    rows = []
-    for t in _grid():
-        rp, rv, ra, pose, vel = _face(sc, t)
-        rows.append(ctl.lqr_torques(design, rp, rv, ra, pose, vel, z))
-        z = z + H * ctl.integral_rate(rp, pose)
-    return _tau_names(), np.array(rows)
+    return _with_integral(sc, lambda rp, rv, ra, pose, vel, z:
+                          ctl.lqr_torques(design, rp, rv, ra, pose, vel, z))
 
 
 def ref_stability(sc: Scenario):

@@ -4,14 +4,15 @@ Thin wrapper of :func:`wmr_models.controllers.computed_torque` (see README.md).
 """
 
 from wmr_fmu_base import (
-    CONTROLLER_INPUTS,
     WmrSlave,
     controller_measured,
     declare_controller_inputs,
+    declare_face,
     declare_gains,
     declare_robot_parameters,
     gains_from_parameters,
     robot_from_parameters,
+    torque_outputs,
 )
 
 from wmr_models import controllers as ctl
@@ -25,8 +26,7 @@ class ComputedTorqueController(WmrSlave):
         declare_gains(self)
         declare_robot_parameters(self, inertia=True)
         declare_controller_inputs(self)
-        for i in range(1, 4):
-            self.output(f"tau[{i}]", "N.m", CONTROLLER_INPUTS, f"torque on wheel {i}")
+        declare_face(self, torque_outputs())
 
     def _build(self):
         self._robot = robot_from_parameters(self)

@@ -4,13 +4,14 @@ Thin wrapper of :func:`wmr_models.controllers.lqr_torques` (see README.md).
 """
 
 from wmr_fmu_base import (
-    CONTROLLER_INPUTS,
     IntegralErrorController,
     controller_measured,
     declare_controller_inputs,
+    declare_face,
     declare_gains,
     declare_robot_parameters,
     robot_from_parameters,
+    torque_outputs,
 )
 
 from wmr_models import controllers as ctl
@@ -28,8 +29,7 @@ class LQRController(IntegralErrorController):
         par("q_vel", 1.0e3, "1", 0.0, 1.0e12, "LQR weight on the velocity error")
         par("r_tau", 1.0e-2, "1", 0.0, 1.0e12, "LQR weight on the torques (> 0)")
         declare_controller_inputs(self)
-        for i in range(1, 4):
-            self.output(f"tau[{i}]", "N.m", CONTROLLER_INPUTS, f"torque on wheel {i}")
+        declare_face(self, torque_outputs())
 
     def _build(self):
         self._design = ctl.LQRDesign(robot_from_parameters(self), q_int=self.p("q_int"),

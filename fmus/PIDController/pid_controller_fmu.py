@@ -8,10 +8,12 @@ from wmr_fmu_base import (
     IntegralErrorController,
     controller_measured,
     declare_controller_inputs,
+    declare_face,
     declare_gains,
     declare_robot_parameters,
     gains_from_parameters,
     robot_from_parameters,
+    torque_outputs,
 )
 
 from wmr_models import controllers as ctl
@@ -28,8 +30,7 @@ class PIDController(IntegralErrorController):
         declare_gains(self)
         declare_robot_parameters(self, inertia=False)
         declare_controller_inputs(self)
-        for i in range(1, 4):
-            self.output(f"tau[{i}]", "N.m", PID_DEPS, f"torque on wheel {i}")
+        declare_face(self, torque_outputs(PID_DEPS))
 
     def _build(self):
         self._robot = robot_from_parameters(self)

@@ -7,12 +7,12 @@ Thin wrapper of :func:`wmr_models.omni.normal_loads` and
 import math
 
 import numpy as np
-from wmr_fmu_base import WmrSlave
+from wmr_fmu_base import LECTURE_ROBOT, WmrSlave, declare_face, wheel_layout_face
 
 from wmr_models.omni import OmniGeometry, PlaneGravity, normal_loads
 
 #: wheel radius used only to build the contact geometry (contact points do not depend on it)
-_R_GEOMETRY = 0.1
+_R_GEOMETRY = LECTURE_ROBOT.geometry.r
 
 
 class TerrainContact(WmrSlave):
@@ -24,12 +24,10 @@ class TerrainContact(WmrSlave):
         par("slope", 0.0, "rad", 0.0, math.pi / 2, "plane inclination (in [0, pi/2))")
         par("slope_dir", 0.0, "rad", -10.0, 10.0,
             "direction in {0} of steepest descent of the plane")
-        par("M_total", 50.0, "kg", 0.0, 1.0e6, "total mass carried by the wheels (> 0)")
-        par("h_com", 0.2, "m", 0.0, 100.0, "CoM height above the plane")
-        for i in range(1, 4):
-            par(f"L[{i}]", 0.5, "m", 0.0, 100.0, f"distance of wheel {i} from the centre")
-        for i, a in enumerate((0.0, 2 * math.pi / 3, 4 * math.pi / 3), start=1):
-            par(f"a[{i}]", a, "rad", -10.0, 10.0, f"angular position of wheel {i}")
+        par("M_total", LECTURE_ROBOT.inertia.M_p, "kg", 0.0, 1.0e6,
+            "total mass carried by the wheels (> 0)")
+        par("h_com", LECTURE_ROBOT.h_com, "m", 0.0, 100.0, "CoM height above the plane")
+        declare_face(self, wheel_layout_face())
         par("g", 9.81, "m/s2", 0.0, 1000.0, "gravitational acceleration (> 0)")
         self.input("x", 0.0, "m", "platform centre (CoM) x in {0}")
         self.input("y", 0.0, "m", "platform centre (CoM) y in {0}")

@@ -3,13 +3,9 @@
 Thin wrapper of :class:`wmr_models.trajectory.Trajectory` (see README.md).
 """
 
-from wmr_fmu_base import WmrSlave
+from wmr_fmu_base import CONTROLLER_REFS, WmrSlave, declare_face, reference_outputs
 
 from wmr_models.trajectory import Trajectory as TrajectoryModel
-
-NAMES = (("x_ref", "m"), ("y_ref", "m"), ("psi_ref", "rad"), ("vx_ref", "m/s"),
-         ("vy_ref", "m/s"), ("psi_dot_ref", "rad/s"), ("ax_ref", "m/s2"), ("ay_ref", "m/s2"),
-         ("psi_ddot_ref", "rad/s2"))
 
 
 class Trajectory(WmrSlave):
@@ -27,8 +23,7 @@ class Trajectory(WmrSlave):
         par("psi0", 0.0, "rad", -100.0, 100.0, "heading reference (constant)")
         par("heading", 0.0, "rad", -100.0, 100.0, "direction of the path at the start")
         par("ramp_time", 0.0, "s", 0.0, 1.0e6, "smooth speed ramp duration (0: step)")
-        for name, unit in NAMES:
-            self.output(name, unit, (), f"desired {name[:-4]} at the current time")
+        declare_face(self, reference_outputs())
 
     def _build(self):
         self._traj = TrajectoryModel(
@@ -39,4 +34,4 @@ class Trajectory(WmrSlave):
     def _outputs(self):
         s = self._traj.evaluate(self._time)
         vals = [*s.pose, *s.vel, *s.acc]
-        return {name: float(v) for (name, _), v in zip(NAMES, vals, strict=True)}
+        return {name: float(v) for (name, _), v in zip(CONTROLLER_REFS, vals, strict=True)}

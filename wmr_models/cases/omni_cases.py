@@ -44,11 +44,13 @@ from wmr_models.stability import force_angle_measure_series
 from wmr_models.traction import PeakedCurve, TractionModel
 from wmr_models.trajectory import Shape, Trajectory
 
+#: the lecture's robot: its numbers live in the library's records (wmr_models.omni)
+LECTURE_ROBOT = OmniRobot()
 ROBOT_DEFAULTS: dict[str, Any] = {
-    "M_p": 50.0,
-    "I_p": 5.0,
-    "I_w": 2.0,
-    "h_com": 0.2,
+    "M_p": LECTURE_ROBOT.inertia.M_p,
+    "I_p": LECTURE_ROBOT.inertia.I_p,
+    "I_w": LECTURE_ROBOT.inertia.I_w[0],
+    "h_com": LECTURE_ROBOT.h_com,
     "Kp": ctl.KP_LECTURE,
     "Kv": ctl.KV_LECTURE,
     "Ki": ctl.KI_LECTURE,
@@ -60,13 +62,20 @@ ROBOT_DEFAULTS: dict[str, Any] = {
 }
 
 
-def _scenario(
+def omni_scenario(
     p: Mapping[str, Any],
     trajectory: Trajectory,
-    controller: str,
-    t_end: float,
+    controller: str | None = None,
+    t_end: float | None = None,
     mu_peak: float | None = None,
+    **options: Any,
 ) -> OmniScenario:
+    """The monolithic scenario of the case parameters ``p`` (the one place they are assembled).
+
+    ``controller`` and ``t_end`` default to ``p["controller"]`` and ``p["t_end"]``;
+    ``mu_peak`` overrides ``p["mu_peak"]``; ``options`` go to :class:`OmniScenario`
+    (e.g. ``dt_out``).
+    """
     robot = OmniRobot(
         inertia=PlatformInertia(M_p=p["M_p"], I_p=p["I_p"], I_w=(p["I_w"],) * 3),
         h_com=p["h_com"],
@@ -80,10 +89,20 @@ def _scenario(
         robot=robot,
         traction=TractionModel(curve, r=robot.geometry.r, v_eps=p["v_eps"]),
         trajectory=trajectory,
-        controller=controller,
+        controller=p["controller"] if controller is None else controller,
         gains=ctl.Gains(Kp=p["Kp"], Kv=p["Kv"], Ki=p["Ki"], tau_max=p["tau_max"]),
-        t_end=t_end,
+        t_end=p["t_end"] if t_end is None else t_end,
+        **options,
     )
+
+
+def case_trajectory(case: str, p: Mapping[str, Any]) -> Trajectory:
+    """The reference path of case ``"line"``, ``"circle"`` or ``"curve"`` (figure eight)."""
+    if case == "line":
+        return Trajectory(shape=Shape.LINE, speed=p["speed"],
+                          heading=math.radians(p["heading_deg"]))
+    shape = {"circle": Shape.CIRCLE, "curve": Shape.FIGURE_EIGHT}[case]
+    return Trajectory(shape=shape, speed=p["speed"], radius=p["radius"])
 
 
 def _run(sc: OmniScenario) -> tuple[OmniResult, str]:
@@ -167,8 +186,8 @@ LINE_DEFAULTS = {
     LINE_DEFAULTS,
 )
 def run_line(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
-    traj = Trajectory(shape=Shape.LINE, speed=p["speed"], heading=math.radians(p["heading_deg"]))
-    res, msg = _run(_scenario(p, traj, p["controller"], p["t_end"]))
+    traj = case_trajectory("line", p)
+    res, msg = _run(omni_scenario(p, traj))
     files = plot_tracking(res, out, f"straight line, {p['controller']} (reconstruction)", "line")
     e = np.abs(res.error)
     return {
@@ -191,7 +210,7 @@ CIRCLE_DEFAULTS = {
 
 
 def _circle(p: Mapping[str, Any]) -> tuple[Trajectory, float]:
-    traj = Trajectory(shape=Shape.CIRCLE, speed=p["speed"], radius=p["radius"])
+    traj = case_trajectory("circle", p)
     return traj, p["revolutions"] * 2.0 * math.pi * p["radius"] / p["speed"]
 
 
@@ -202,7 +221,7 @@ def _circle(p: Mapping[str, Any]) -> tuple[Trajectory, float]:
 )
 def run_circle(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
     traj, t_end = _circle(p)
-    res, msg = _run(_scenario(p, traj, p["controller"], t_end))
+    res, msg = _run(omni_scenario(p, traj, t_end=t_end))
     files = plot_tracking(res, out, f"circle R={p['radius']} m, mu_peak={p['mu_peak']}", "circle")
     return {
         "max_radial_error_m": float(np.abs(radial_error(res, traj)).max()),
@@ -215,7 +234,7 @@ def run_circle(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
 def _sweep_point(args: tuple[dict[str, Any], float]) -> tuple[float, float, np.ndarray, np.ndarray]:
     p, mu = args
     traj, t_end = _circle(p)
-    res, _ = _run(_scenario(p, traj, p["controller"], t_end, mu_peak=mu))
+    res, _ = _run(omni_scenario(p, traj, t_end=t_end, mu_peak=mu))
     return (
         float(np.abs(radial_error(res, traj)).max()),
         float(np.abs(res.slip).max()),
@@ -288,9 +307,9 @@ CURVE_DEFAULTS = {
     CURVE_DEFAULTS,
 )
 def run_curve(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
-    traj = Trajectory(shape=Shape.FIGURE_EIGHT, speed=p["speed"], radius=p["radius"])
+    traj = case_trajectory("curve", p)
     t_end = p["t_end"] if p["t_end"] > 0 else 2.0 * math.pi * p["radius"] / p["speed"]
-    sc = _scenario(p, traj, p["controller"], t_end)
+    sc = omni_scenario(p, traj, t_end=t_end)
     res, msg = _run(sc)
     fa = force_angle_measure_series(res.contacts, res.com, res.f_r, res.n_r)
     xi = np.asarray(fa.xi)
