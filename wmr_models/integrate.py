@@ -1,17 +1,132 @@
-"""Fixed-step integration used inside FMUs over one communication step.
+"""Time integration of the library: one ``solve_ivp`` helper and the fixed-step RK4 of the FMUs.
 
-The FMU wrappers hold no physics; they call :func:`rk4_steps` with the model's
-right-hand side and the inputs held constant over the step (zero-order hold,
-the FMI 2.0 co-simulation default).
+* :func:`integrate` runs :func:`scipy.integrate.solve_ivp` for the library's
+  reference simulations (``omni_sim``, ``single_wheel``, ``torus_wheel``):
+  named terminal events, the samples where the state is still finite, errors
+  raised inside the right-hand side turned into :class:`SimulationError`, and
+  one result type, :class:`TimeResponse` (the base of the simulations' own
+  result types).
+* :func:`output_times`: output grids by integer counting (``k * dt``).
+* :func:`rk4_steps`: the FMU wrappers hold no physics; they call it with the
+  model's right-hand side and the inputs held constant over the step
+  (zero-order hold, the FMI 2.0 co-simulation default).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import math
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
 
 import numpy as np
+from scipy.integrate import solve_ivp
 
 from wmr_models.errors import SimulationError
+
+Event = Callable[[float, np.ndarray], float]
+
+
+@dataclass
+class TimeResponse:
+    """A sampled time response: times ``t`` (N,) [s] and how the run ended.
+
+    ``success`` is False when the solver failed; ``event`` names the terminal
+    event that ended the run (``event_time`` when), ``message`` says why it
+    stopped ("" for a run to the end). The simulations' result types
+    (:class:`wmr_models.omni_sim.OmniResult`,
+    :class:`wmr_models.single_wheel.SingleWheelResult`) extend it with their
+    signals; :func:`integrate` returns it with the states ``x`` (N, n).
+    """
+
+    t: np.ndarray
+    success: bool = field(default=True, kw_only=True)
+    message: str = field(default="", kw_only=True)
+    event: str | None = field(default=None, kw_only=True)
+    event_time: float | None = field(default=None, kw_only=True)
+
+
+@dataclass
+class Solution(TimeResponse):
+    """:class:`TimeResponse` with the states ``x`` (N, n); ``event_state`` at ``event_time``."""
+
+    x: np.ndarray = field(default_factory=lambda: np.empty((0, 0)))
+    event_state: np.ndarray | None = field(default=None, kw_only=True)
+    complete: bool = field(default=True, kw_only=True)  #: every requested sample reached
+
+    def with_event_point(self) -> Solution:
+        """The samples plus the state at the terminal event (if one ended the run)."""
+        if self.event_state is None:
+            return self
+        return Solution(np.append(self.t, self.event_time), np.vstack([self.x, self.event_state]),
+                        success=self.success, message=self.message, event=self.event,
+                        event_time=self.event_time, complete=self.complete)
+
+
+def output_times(t_end: float, dt: float, include_end: bool = True) -> np.ndarray:
+    """``k * dt`` for k = 0, 1, ... up to ``t_end`` (integer counting); ``t_end`` itself
+    appended when it is not a multiple of ``dt`` and ``include_end``."""
+    n = int(math.floor(t_end / dt + 1e-9))
+    t = np.arange(n + 1) * dt
+    if include_end and t_end - t[-1] > 1e-9 * dt:
+        t = np.append(t, t_end)
+    return t
+
+
+def integrate(
+    rhs: Callable[..., np.ndarray],
+    x0: np.ndarray,
+    t_eval: np.ndarray,
+    *,
+    method: str = "LSODA",
+    rtol: float = 1e-9,
+    atol: float = 1e-11,
+    events: Mapping[str, Event] | None = None,
+    args: Sequence = (),
+    what: str = "simulation",
+    catch: tuple[type[BaseException], ...] = (),
+    **options,
+) -> Solution:
+    """``solve_ivp`` from ``t_eval[0]`` to ``t_eval[-1]``, sampled at ``t_eval``.
+
+    ``events``: name -> terminal event function (``direction`` attributes are
+    kept). Exceptions of the types in ``catch`` raised by ``rhs`` become a
+    :class:`SimulationError` naming ``what``. Samples from the first
+    non-finite state on are dropped (``complete`` is then False). The solver
+    status is reported, not raised: ``success`` False when it failed;
+    ``message`` is ``"solve_ivp (<method>) stopped at t = ... s: ..."`` for a
+    failed or incomplete run, the event's name when one fired, the solver's
+    message otherwise.
+    """
+    names = list(events or {})
+    evs = []
+    for name in names:
+        ev = events[name]
+        ev.terminal = True  # type: ignore[attr-defined]
+        evs.append(ev)
+    try:
+        sol = solve_ivp(rhs, (float(t_eval[0]), float(t_eval[-1])), x0, method=method,
+                        t_eval=t_eval, rtol=rtol, atol=atol, events=evs or None,
+                        args=tuple(args) or None, **options)
+    except catch as exc:
+        raise SimulationError(f"{what} failed: {type(exc).__name__}: {exc}") from exc
+    X = sol.y.T
+    finite = np.all(np.isfinite(X), axis=1)
+    if not finite.all():
+        X = X[: int(np.argmin(finite))]
+    out = Solution(sol.t[: len(X)], X, success=sol.status >= 0,
+                   complete=len(X) == len(t_eval))
+    if sol.status == 1 and sol.t_events:
+        fired = [(float(te[0]), k) for k, te in enumerate(sol.t_events) if len(te)]
+        out.event_time, k = min(fired)
+        out.event, out.event_state = names[k], sol.y_events[k][0]
+        out.message = names[k]
+    elif not out.success or not out.complete:
+        t_stop = out.t[-1] if len(out.t) else float(t_eval[0])
+        out.success = False
+        out.message = f"solve_ivp ({method}) stopped at t = {t_stop:.4g} s: {sol.message}"
+    else:
+        out.message = str(sol.message)
+    return out
 
 Rhs = Callable[[float, np.ndarray], np.ndarray]
 

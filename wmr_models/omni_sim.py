@@ -35,10 +35,10 @@ from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from wmr_models import controllers as ctl
 from wmr_models.errors import ParameterError, SimulationError, require_positive
+from wmr_models.integrate import TimeResponse, integrate
 from wmr_models.omni import (
     OmniRobot,
     PlaneGravity,
@@ -94,10 +94,14 @@ class OmniScenario:
 
 
 @dataclass
-class OmniResult:
-    """Time series of a run (arrays over ``t``); all vectors in {0} unless stated."""
+class OmniResult(TimeResponse):
+    """Time series of a run (arrays over ``t``); all vectors in {0} unless stated.
 
-    t: np.ndarray
+    ``success``, ``message``, ``event`` (``"wheel_liftoff"``,
+    ``"traction_load_instability"`` or None) and ``event_time`` come from
+    :class:`wmr_models.integrate.TimeResponse`.
+    """
+
     pose: np.ndarray  # (T, 3) x, y, psi
     vel: np.ndarray  # (T, 3) vx, vy, psi_dot
     acc: np.ndarray  # (T, 3)
@@ -114,11 +118,7 @@ class OmniResult:
     f_r: np.ndarray  # (T, 3)
     n_r: np.ndarray  # (T, 3)
     loop_margin: np.ndarray | None = None  # (T,) det(I - K) of the traction/load loop
-    success: bool = True
-    message: str = ""
     liftoff_time: float | None = None  # a wheel's load reached zero (event "wheel_liftoff")
-    event: str | None = None  # "wheel_liftoff", "traction_load_instability" or None
-    event_time: float | None = None
 
     @property
     def error(self) -> np.ndarray:
@@ -317,32 +317,17 @@ def simulate(sc: OmniScenario, x0: np.ndarray | None = None) -> OmniResult:
     n_out = int(round(sc.t_end / sc.dt_out))
     t_eval = np.arange(n_out + 1) * sc.dt_out
     t_eval[-1] = min(t_eval[-1], sc.t_end)
-    events = _validity_events(sc) if sc.stop_on_liftoff else []
-    sol = solve_ivp(
-        lambda t, x: rhs(sc, t, x), (0.0, sc.t_end), x0, method="LSODA", t_eval=t_eval,
-        rtol=sc.rtol, atol=sc.atol, max_step=0.05, events=events or None,
-    )
-    t_out, X = sol.t, sol.y.T
-    event, ev_t = None, None
-    if sol.status == 1 and sol.t_events:
-        fired = [(float(te[0]), k) for k, te in enumerate(sol.t_events) if len(te)]
-        ev_t, k = min(fired)
-        event = events[k].__name__
-        t_out = np.append(t_out, ev_t)
-        X = np.vstack([X, sol.y_events[k][0]])
-    finite = np.all(np.isfinite(X), axis=1)
-    if not finite.all():
-        X = X[: int(np.argmin(finite))]
-    res = outputs(sc, t_out[: len(X)], X)
-    res.event, res.event_time = event, ev_t
-    res.liftoff_time = ev_t if event == "wheel_liftoff" else None
-    if event is not None:
-        text = EVENT_MESSAGES[event].format(m=sc.loop_margin_min)
-        res.message = f"{text} at t = {ev_t:.4g} s"
+    events = {ev.__name__: ev for ev in _validity_events(sc)} if sc.stop_on_liftoff else {}
+    sol = integrate(lambda t, x: rhs(sc, t, x), x0, t_eval, method="LSODA", rtol=sc.rtol,
+                    atol=sc.atol, max_step=0.05, events=events).with_event_point()
+    res = outputs(sc, sol.t, sol.x)
+    res.event, res.event_time = sol.event, sol.event_time
+    res.liftoff_time = sol.event_time if sol.event == "wheel_liftoff" else None
+    if sol.event is not None:
+        text = EVENT_MESSAGES[sol.event].format(m=sc.loop_margin_min)
+        res.message = f"{text} at t = {sol.event_time:.4g} s"
         return res
-    if not sol.success or len(X) < len(t_eval):
-        res.success = False
-        res.message = f"solve_ivp (LSODA) stopped at t = {res.t[-1] if len(res.t) else 0.0:.4g} s: "
-        res.message += sol.message
+    if not sol.success:
+        res.success, res.message = False, sol.message
         raise SimulationError(res.message, partial=res)
     return res

@@ -90,7 +90,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
 from wmr_models.errors import (
@@ -100,6 +99,7 @@ from wmr_models.errors import (
     require_in_range,
     require_positive,
 )
+from wmr_models.integrate import TimeResponse, integrate, output_times
 from wmr_models.omni import G_EARTH
 from wmr_models.traction import AdhesionCurve, TractionModel
 
@@ -209,11 +209,10 @@ def rhs(
     return np.array([state[1], x_ddot, state[3], theta_ddot])
 
 
-@dataclass
-class SingleWheelResult:
-    """Time series of a run (arrays over ``t`` [s])."""
+@dataclass(kw_only=True)
+class SingleWheelResult(TimeResponse):
+    """Time series of a run (arrays over ``t`` [s]; status from :class:`TimeResponse`)."""
 
-    t: np.ndarray
     x: np.ndarray  # [m]
     x_dot: np.ndarray  # [m/s]
     theta: np.ndarray  # [rad]
@@ -252,31 +251,23 @@ def simulate(
     y0 = np.asarray(x0, dtype=float)
     if y0.shape != (4,) or not np.all(np.isfinite(y0)):
         raise ParameterError("x0", x0, "four finite numbers (x, x_dot, theta, theta_dot)")
-    n = int(math.floor(t_end / dt_out + 1e-9))
-    t_eval = np.arange(n + 1) * dt_out
-    if t_end - t_eval[-1] > 1e-9 * dt_out:
-        t_eval = np.append(t_eval, t_end)
-    sol = solve_ivp(
-        rhs, (0.0, t_end), y0, method="LSODA", t_eval=t_eval, rtol=rtol, atol=atol,
-        args=(wheel, traction, tau, beta, g, F_ext),
-    )
-    Y = sol.y.T
+    sol = integrate(rhs, y0, output_times(t_end, dt_out), method="LSODA", rtol=rtol, atol=atol,
+                    args=(wheel, traction, tau, beta, g, F_ext))
+    Y = sol.x
     k = len(sol.t)
     res = SingleWheelResult(
-        t=sol.t, x=Y[:, 0].copy(), x_dot=Y[:, 1].copy(), theta=Y[:, 2].copy(),
+        sol.t, x=Y[:, 0].copy(), x_dot=Y[:, 1].copy(), theta=Y[:, 2].copy(),
         theta_dot=Y[:, 3].copy(), x_ddot=np.zeros(k), theta_ddot=np.zeros(k), F_t=np.zeros(k),
-        slip=np.zeros(k), mu=np.zeros(k), tau=np.zeros(k),
+        slip=np.zeros(k), mu=np.zeros(k), tau=np.zeros(k), success=sol.success,
+        message=sol.message,
     )
     for i in range(k):
         tq = _torque(tau, float(sol.t[i]), Y[i])
         acc = accelerations(wheel, traction, Y[i], tq, beta, g, F_ext)
         res.x_ddot[i], res.theta_ddot[i], res.F_t[i], res.slip[i], res.mu[i] = acc
         res.tau[i] = tq
-    if not sol.success or k < len(t_eval):
-        t_stop = sol.t[-1] if k else 0.0
-        raise SimulationError(
-            f"solve_ivp (LSODA) stopped at t = {t_stop:.4g} s: {sol.message}", partial=res
-        )
+    if not sol.success:
+        raise SimulationError(sol.message, partial=res)
     return res
 
 

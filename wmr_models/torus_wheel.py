@@ -57,7 +57,6 @@ from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.integrate import solve_ivp
 
 from wmr_models.contact import (
     contact_frame_rotation,
@@ -66,6 +65,7 @@ from wmr_models.contact import (
     twist_from_pose_rate,
 )
 from wmr_models.errors import ParameterError, SimulationError, require_positive
+from wmr_models.integrate import Solution, integrate
 from wmr_models.surfaces import GraphSurface, Surface, Torus
 
 __all__ = [
@@ -361,10 +361,10 @@ def _events(
     margin: float,
     domain: tuple[float, float, float, float] | None,
     max_tilt: float,
-) -> tuple[list[Callable[[float, Vec], float]], list[str]]:
-    """Terminal events: contact near the ground domain's edge; wheel tilted past max_tilt."""
-    evs: list[Callable[[float, Vec], float]] = []
-    names: list[str] = []
+) -> dict[str, Callable[[float, Vec], float]]:
+    """Terminal events by name: contact near the ground domain's edge; wheel tilted past
+    max_tilt."""
+    evs: dict[str, Callable[[float, Vec], float]] = {}
     if domain is None and isinstance(ground, GraphSurface):
         domain = ground.bounds
     if domain is not None and all(math.isfinite(b) for b in domain):
@@ -373,26 +373,20 @@ def _events(
         def edge(t: float, x: Vec) -> float:
             return min(x[2] - x0, x1 - x[2], x[3] - y0, y1 - x[3]) - margin
 
-        edge.terminal = True  # type: ignore[attr-defined]
-        evs.append(edge)
-        names.append("the contact reached the edge of the ground domain")
+        evs["the contact reached the edge of the ground domain"] = edge
     if math.isfinite(max_tilt):
 
         def tilt(t: float, x: Vec) -> float:
             return max_tilt - abs(x[0] - math.pi / 2)
 
-        tilt.terminal = True  # type: ignore[attr-defined]
-        evs.append(tilt)
-        names.append("the wheel tilt |u_w - pi/2| exceeded max_tilt")
-    return evs, names
+        evs["the wheel tilt |u_w - pi/2| exceeded max_tilt"] = tilt
+    return evs
 
 
-def _stop_reason(sol, names: list[str]) -> str:
-    if sol.status == 1:
-        for k, te in enumerate(sol.t_events):
-            if len(te):
-                return f"stopped early at t = {te[0]:.6g} s: {names[k]}"
-    return str(sol.message)
+def _stop_reason(sol: Solution) -> str:
+    if sol.event is not None:
+        return f"stopped early at t = {sol.event_time:.6g} s: {sol.event}"
+    return sol.message
 
 
 def _times(t_end: float, n_out: int) -> Vec:
@@ -403,31 +397,14 @@ def _times(t_end: float, n_out: int) -> Vec:
     return t_end * np.arange(n) / (n - 1)
 
 
-def _integrate(
-    rhs: Callable[[float, Vec], Vec],
-    x0: Vec,
-    t_eval: Vec,
-    events: list[Callable[[float, Vec], float]],
-    rtol: float,
-    atol: float,
-    what: str,
-):
-    """solve_ivp (DOP853) with geometry errors turned into SimulationError."""
-    try:
-        sol = solve_ivp(
-            rhs,
-            (0.0, float(t_eval[-1])),
-            x0,
-            method="DOP853",
-            t_eval=t_eval,
-            rtol=rtol,
-            atol=atol,
-            events=events or None,
-        )
-    except Exception as exc:  # geometry errors inside the rhs
-        raise SimulationError(f"{what} failed: {type(exc).__name__}: {exc}") from exc
-    if sol.status < 0:
-        raise SimulationError(f"{what} failed: {sol.message}", partial={"t": sol.t, "y": sol.y})
+def _integrate(rhs: Callable[[float, Vec], Vec], x0: Vec, t_eval: Vec,
+               events: dict[str, Callable[[float, Vec], float]], rtol: float, atol: float,
+               what: str) -> Solution:
+    """DOP853 with geometry errors turned into SimulationError."""
+    sol = integrate(rhs, x0, t_eval, method="DOP853", rtol=rtol, atol=atol, events=events,
+                    what=what, catch=(Exception,))
+    if not sol.success:
+        raise SimulationError(f"{what} failed: {sol.message}", partial={"t": sol.t, "y": sol.x.T})
     return sol
 
 
@@ -453,9 +430,9 @@ def simulate_kinematics(
     """
     t_eval = _times(t_end, n_out)
     rhs = kinematics_rhs(wheel, ground, omega)
-    ev, ev_names = _events(ground, edge_margin, ground_domain, max_tilt)
+    ev = _events(ground, edge_margin, ground_domain, max_tilt)
     sol = _integrate(rhs, np.asarray(q0, float), t_eval, ev, rtol, atol, "torus kinematics")
-    Q = sol.y.T
+    Q = sol.x
     n = len(sol.t)
     C, P, S, W = (np.empty((n, 3)) for _ in range(4))
     for k in range(n):
@@ -465,7 +442,7 @@ def simulate_kinematics(
         S[k], _ = slip_velocity(wheel, ground, Q[k], qd)
         W[k] = st.R02 @ np.asarray(omega(sol.t[k], Q[k]), float)
     nan = np.full(n, np.nan)
-    return WheelTrajectory(sol.t, Q, W, C, P, S, nan, nan.copy(), _stop_reason(sol, ev_names))
+    return WheelTrajectory(sol.t, Q, W, C, P, S, nan, nan.copy(), _stop_reason(sol))
 
 
 def simulate_dynamics(
@@ -488,9 +465,9 @@ def simulate_dynamics(
     """
     t_eval = _times(t_end, n_out)
     rhs = dynamics_rhs(wheel, ground)
-    ev, ev_names = _events(ground, edge_margin, ground_domain, max_tilt)
+    ev = _events(ground, edge_margin, ground_domain, max_tilt)
     sol = _integrate(rhs, np.asarray(x0, float), t_eval, ev, rtol, atol, "torus dynamics")
-    X = sol.y.T
+    X = sol.x
     n = len(sol.t)
     C, P, S = (np.empty((n, 3)) for _ in range(3))
     KE, PE = np.empty(n), np.empty(n)
@@ -500,4 +477,4 @@ def simulate_dynamics(
         C[k], P[k] = st.centre, st.contact
         S[k], _ = slip_velocity(wheel, ground, X[k, :5], xd[:5])
         KE[k], PE[k] = energy(wheel, ground, X[k])
-    return WheelTrajectory(sol.t, X[:, :5], X[:, 5:8], C, P, S, KE, PE, _stop_reason(sol, ev_names))
+    return WheelTrajectory(sol.t, X[:, :5], X[:, 5:8], C, P, S, KE, PE, _stop_reason(sol))
