@@ -14,6 +14,7 @@ from wmr_fmi_tools.faces import (
     LECTURE_ROBOT,
     MEASURED_SIGNALS,
     REFERENCE_SIGNALS,
+    ControllerSlave,
     IntegralErrorController,
     Var,
     controller_inputs_face,
@@ -36,8 +37,9 @@ from wmr_fmi_tools.slave import VarSpec, WmrSlave
 __all__ = [
     "CONTROLLER_INPUTS", "CONTROLLER_MEASURED", "CONTROLLER_OUTPUTS", "CONTROLLER_REFS",
     "LECTURE_ROBOT", "MEASURED_SIGNALS", "REFERENCE_SIGNALS", "UNIT_DEFINITIONS",
-    "IntegralErrorController", "Var", "VarSpec", "WmrSlave", "controller_inputs_face",
-    "controller_measured", "declare_controller_inputs", "declare_face", "declare_gains",
-    "declare_robot_parameters", "gains_face", "gains_from_parameters", "reference_outputs",
-    "robot_face", "robot_from_parameters", "torque_outputs", "wheel_layout_face",
+    "ControllerSlave", "IntegralErrorController", "Var", "VarSpec", "WmrSlave",
+    "controller_inputs_face", "controller_measured", "declare_controller_inputs",
+    "declare_face", "declare_gains", "declare_robot_parameters", "gains_face",
+    "gains_from_parameters", "reference_outputs", "robot_face", "robot_from_parameters",
+    "torque_outputs", "wheel_layout_face",
 ]

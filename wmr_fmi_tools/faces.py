@@ -194,7 +194,43 @@ def gains_from_parameters(slave: WmrSlave) -> ctl.Gains:
                      tau_max=slave.p("tau_max"))
 
 
-class IntegralErrorController(WmrSlave):
+class ControllerSlave(WmrSlave):
+    """A controller with the controller face: gains, robot parameters, 15 inputs, 3 torques.
+
+    Declares, in this order: :func:`gains_face`, :func:`robot_face` (with the
+    mass properties when ``INERTIA``), the subclass's own parameters
+    (:meth:`_declare_parameters`), :func:`controller_inputs_face` and
+    :func:`torque_outputs` feeding through from ``TORQUE_DEPENDS``. ``_build``
+    makes ``self._robot`` and ``self._gains``; a subclass implements
+    ``_torques(ref_pose, ref_vel, ref_acc, pose, vel)``.
+    """
+
+    INERTIA: bool = True
+    TORQUE_DEPENDS: tuple[str, ...] = CONTROLLER_INPUTS
+
+    def _declare(self):
+        declare_gains(self)
+        declare_robot_parameters(self, inertia=self.INERTIA)
+        self._declare_parameters()
+        declare_controller_inputs(self)
+        declare_face(self, torque_outputs(self.TORQUE_DEPENDS))
+
+    def _declare_parameters(self) -> None:
+        """Parameters of the law itself (none by default)."""
+
+    def _build(self):
+        self._robot = robot_from_parameters(self)
+        self._gains = gains_from_parameters(self)
+
+    def _torques(self, ref_pose, ref_vel, ref_acc, pose, vel) -> np.ndarray:
+        raise NotImplementedError
+
+    def _outputs(self):
+        tau = self._torques(*controller_measured(self))
+        return {name: float(tau[i]) for i, name in enumerate(CONTROLLER_OUTPUTS)}
+
+
+class IntegralErrorController(ControllerSlave):
     """A controller whose state is the integral of the pose error ``X_d - X``.
 
     Exact under zero-order hold: the error is constant over the step.

@@ -3,16 +3,7 @@
 Thin wrapper of :func:`wmr_models.controllers.lqr_torques` (see README.md).
 """
 
-from wmr_fmu_base import (
-    IntegralErrorController,
-    controller_measured,
-    declare_controller_inputs,
-    declare_face,
-    declare_gains,
-    declare_robot_parameters,
-    robot_from_parameters,
-    torque_outputs,
-)
+from wmr_fmu_base import IntegralErrorController, robot_from_parameters
 
 from wmr_models import controllers as ctl
 
@@ -20,24 +11,19 @@ from wmr_models import controllers as ctl
 class LQRController(IntegralErrorController):
     author = "wmr-fmi"
     description = "LQR controller of the omni robot (ideal-rolling design, feed-forward)"
-    def _declare(self):
-        declare_gains(self)
-        declare_robot_parameters(self, inertia=True)
+
+    def _declare_parameters(self):
         par = self.parameter
         par("q_int", 100.0, "1", 0.0, 1.0e12, "LQR weight on the integral of the error")
         par("q_pos", 1.0e4, "1", 0.0, 1.0e12, "LQR weight on the pose error")
         par("q_vel", 1.0e3, "1", 0.0, 1.0e12, "LQR weight on the velocity error")
         par("r_tau", 1.0e-2, "1", 0.0, 1.0e12, "LQR weight on the torques (> 0)")
-        declare_controller_inputs(self)
-        declare_face(self, torque_outputs())
 
     def _build(self):
         self._design = ctl.LQRDesign(robot_from_parameters(self), q_int=self.p("q_int"),
                                      q_pos=self.p("q_pos"), q_vel=self.p("q_vel"),
                                      r_tau=self.p("r_tau"), tau_max=self.p("tau_max"))
 
-    def _outputs(self):
-        ref_pose, ref_vel, ref_acc, pose, vel = controller_measured(self)
-        tau = ctl.lqr_torques(self._design, ref_pose, ref_vel, ref_acc, pose, vel,
-                              self._integral)
-        return {f"tau[{i + 1}]": float(tau[i]) for i in range(3)}
+    def _torques(self, ref_pose, ref_vel, ref_acc, pose, vel):
+        return ctl.lqr_torques(self._design, ref_pose, ref_vel, ref_acc, pose, vel,
+                               self._integral)
