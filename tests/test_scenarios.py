@@ -27,17 +27,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from cosim_fixtures.helpers import NEEDS_ROBOT_FMUS
 
 ROOT = Path(__file__).resolve().parents[1]
 FMUS = ROOT / "build" / "fmus"
 SCEN = ROOT / "scenarios"
-NEEDED = ["Trajectory", "ComputedTorqueController", "PIDController", "OmniPlatform",
-          "WheelTraction", "TerrainContact", "StabilityMonitor"]
-pytestmark = [
-    pytest.mark.fmu,
-    pytest.mark.skipif(not all((FMUS / f"{n}.fmu").exists() for n in NEEDED),
-                       reason="robot FMUs missing: run `python build_fmus.py` first"),
-]
+pytestmark = NEEDS_ROBOT_FMUS
 
 
 def _omni3_module():

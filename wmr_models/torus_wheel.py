@@ -408,6 +408,20 @@ def _integrate(rhs: Callable[[float, Vec], Vec], x0: Vec, t_eval: Vec,
     return sol
 
 
+def _contact_samples(wheel: TorusWheel, ground: Surface, rhs: Callable[[float, Vec], Vec],
+                     sol: Solution) -> tuple[Vec, Vec, Vec]:
+    """Wheel centre, contact point and slip velocity (each (N, 3)) along a solution whose
+    first five states are the contact coordinates q."""
+    n = len(sol.t)
+    C, P, S = (np.empty((n, 3)) for _ in range(3))
+    for k in range(n):
+        q, qd = sol.x[k, :5], rhs(sol.t[k], sol.x[k])[:5]
+        st = wheel_state(wheel, ground, q)
+        C[k], P[k] = st.centre, st.contact
+        S[k], _ = slip_velocity(wheel, ground, q, qd)
+    return C, P, S
+
+
 def simulate_kinematics(
     wheel: TorusWheel,
     ground: Surface,
@@ -433,15 +447,10 @@ def simulate_kinematics(
     ev = _events(ground, edge_margin, ground_domain, max_tilt)
     sol = _integrate(rhs, np.asarray(q0, float), t_eval, ev, rtol, atol, "torus kinematics")
     Q = sol.x
-    n = len(sol.t)
-    C, P, S, W = (np.empty((n, 3)) for _ in range(4))
-    for k in range(n):
-        qd = rhs(sol.t[k], Q[k])
-        st = wheel_state(wheel, ground, Q[k])
-        C[k], P[k] = st.centre, st.contact
-        S[k], _ = slip_velocity(wheel, ground, Q[k], qd)
-        W[k] = st.R02 @ np.asarray(omega(sol.t[k], Q[k]), float)
-    nan = np.full(n, np.nan)
+    C, P, S = _contact_samples(wheel, ground, rhs, sol)
+    W = np.array([wheel_state(wheel, ground, q).R02 @ np.asarray(omega(t, q), float)
+                  for t, q in zip(sol.t, Q, strict=True)]).reshape(-1, 3)
+    nan = np.full(len(sol.t), np.nan)
     return WheelTrajectory(sol.t, Q, W, C, P, S, nan, nan.copy(), _stop_reason(sol))
 
 
@@ -468,13 +477,7 @@ def simulate_dynamics(
     ev = _events(ground, edge_margin, ground_domain, max_tilt)
     sol = _integrate(rhs, np.asarray(x0, float), t_eval, ev, rtol, atol, "torus dynamics")
     X = sol.x
-    n = len(sol.t)
-    C, P, S = (np.empty((n, 3)) for _ in range(3))
-    KE, PE = np.empty(n), np.empty(n)
-    for k in range(n):
-        xd = rhs(sol.t[k], X[k])
-        st = wheel_state(wheel, ground, X[k, :5])
-        C[k], P[k] = st.centre, st.contact
-        S[k], _ = slip_velocity(wheel, ground, X[k, :5], xd[:5])
-        KE[k], PE[k] = energy(wheel, ground, X[k])
+    C, P, S = _contact_samples(wheel, ground, rhs, sol)
+    E = np.array([energy(wheel, ground, x) for x in X], dtype=float).reshape(-1, 2)
+    KE, PE = E[:, 0].copy(), E[:, 1].copy()
     return WheelTrajectory(sol.t, X[:, :5], X[:, 5:8], C, P, S, KE, PE, _stop_reason(sol))

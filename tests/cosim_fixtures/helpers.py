@@ -5,9 +5,21 @@ from __future__ import annotations
 import zipfile
 from pathlib import Path
 
+import pytest
+
 from cosim import System
 
 from .build import cached_fixture_fmus
+
+#: the robot FMUs (build_fmus.py) and the marks of tests that need them built
+ROBOT_FMU_DIR = Path(__file__).resolve().parents[2] / "build" / "fmus"
+ROBOT_FMUS = ("Trajectory", "ComputedTorqueController", "PIDController", "OmniPlatform",
+              "WheelTraction", "TerrainContact", "StabilityMonitor")
+NEEDS_ROBOT_FMUS = [
+    pytest.mark.fmu,
+    pytest.mark.skipif(not all((ROBOT_FMU_DIR / f"{n}.fmu").exists() for n in ROBOT_FMUS),
+                       reason="robot FMUs missing: run `python build_fmus.py` first"),
+]
 
 
 def fmus() -> dict[str, Path]:
