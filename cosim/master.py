@@ -45,10 +45,10 @@ from pathlib import Path
 import numpy as np
 from fmpy import extract
 
-from . import loops as _loops
 from .errors import FMUError
 from .host import Slave
 from .loops import LoopOptions, LoopStats
+from .loops import solve as solve_loop
 from .plan import Batch, LoopPlan, Op, Plan, make_plan
 from .system import ResolvedSystem
 from .values import CTYPES, call_name, status_label
@@ -319,7 +319,7 @@ class Coupling:
         return loop.fac * self.v[loop.src_idx] + loop.off
 
     def _solve_loop(self, loop: _Loop) -> None:
-        _loops.solve(loop.stats, lambda u: self._loop_eval(loop, u), self.v[loop.u_idx].copy(),
+        solve_loop(loop.stats, lambda u: self._loop_eval(loop, u), self.v[loop.u_idx].copy(),
                      self.loop_options, self.time)
 
     # ------------------------------------------------------------ recording

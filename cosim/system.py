@@ -306,6 +306,35 @@ class System:
         unconnected input gives one :class:`CosimWarning` naming its start value.
         """
         problems: list[Problem] = []
+        infos = self._check_instances(problems)
+        resolved: list[ResolvedConnection] = []
+        driven: dict[str, Connection] = {}
+        for c in self.connections:
+            if c.dst in driven:
+                problems.append(Problem("driven-twice", c.dst,
+                                        f"driven by {driven[c.dst].src} and by {c.src}"))
+            else:
+                driven[c.dst] = c
+            rc = self._resolve(c, infos, problems)
+            if rc is not None:
+                resolved.append(rc)
+        if problems:
+            raise SystemValidationError(problems)
+        unconnected: dict[str, Value | None] = {}
+        for inst in self.instances.values():
+            info = infos[inst.name]
+            for name in info.inputs:
+                key = f"{inst.name}.{name}"
+                if key not in driven:
+                    unconnected[key] = inst.parameters.get(name, info.variables[name].start)
+        if warn and unconnected:
+            for key, start in unconnected.items():
+                warnings.warn(f"input {key} is not connected; it keeps the value {start!r}",
+                              CosimWarning, stacklevel=2)
+        return ResolvedSystem(self, infos, tuple(resolved), unconnected)
+
+    def _check_instances(self, problems: list[Problem]) -> dict[str, FMUInfo]:
+        """Model descriptions of the instances; bad FMUs, options and parameters noted."""
         infos: dict[str, FMUInfo] = {}
         for inst in self.instances.values():
             try:
@@ -319,87 +348,64 @@ class System:
             info = infos[inst.name]
             for pname, value in inst.parameters.items():
                 v = info.variables.get(pname)
+                where = f"{inst.name}.{pname}"
                 if v is None:
-                    problems.append(Problem("parameter", f"{inst.name}.{pname}",
+                    problems.append(Problem("parameter", where,
                                             f"no such variable in {info.model_name}"))
                 elif v.causality not in ("parameter", "input") or v.variability == "constant":
                     problems.append(Problem(
-                        "parameter", f"{inst.name}.{pname}",
+                        "parameter", where,
                         f"cannot set a value on a {v.causality} {v.variability} variable"))
                 elif not value_fits(v.type, value):
-                    problems.append(Problem("parameter", f"{inst.name}.{pname}",
+                    problems.append(Problem("parameter", where,
                                             f"value {value!r} does not fit type {v.type}"))
-        resolved: list[ResolvedConnection] = []
-        driven: dict[str, Connection] = {}
-        for c in self.connections:
-            where = str(c)
-            ends = []
-            for inst_name, var_name, role in ((c.src_instance, c.src_variable, "output"),
-                                              (c.dst_instance, c.dst_variable, "input")):
-                if inst_name not in self.instances:
-                    problems.append(Problem("unknown-instance", where,
-                                            f"no instance named {inst_name!r}"))
-                    ends.append(None)
-                    continue
-                info = infos.get(inst_name)
-                if info is None:
-                    ends.append(None)
-                    continue
-                v = info.variables.get(var_name)
-                if v is None:
-                    problems.append(Problem("unknown-variable", where,
-                                            f"{info.model_name} has no variable {var_name!r}"))
-                    ends.append(None)
-                    continue
-                if v.causality != role:
-                    problems.append(Problem("causality", where,
-                                            f"{inst_name}.{var_name} is "
-                                            f"{'an' if v.causality[0] in 'aeiou' else 'a'} "
-                                            f"{v.causality}, "
-                                            f"connections go from an output to an input"))
-                ends.append(v)
-            if c.dst in driven:
-                problems.append(Problem("driven-twice", c.dst,
-                                        f"driven by {driven[c.dst].src} and by {c.src}"))
-            else:
-                driven[c.dst] = c
-            src, dst = ends
-            if src is None or dst is None:
-                continue
-            same = src.type == dst.type or (src.type in INT_TYPES and dst.type in INT_TYPES)
-            if not same:
-                problems.append(Problem("type", where, f"{src.type} cannot drive {dst.type}"))
-                continue
-            if src.type == "String":
-                problems.append(Problem("type", where, "String connections are not supported"))
-                continue
-            conv = unit_conversion(src.unit, infos[c.src_instance], dst.unit,
-                                   infos[c.dst_instance])
-            if isinstance(conv, str):
-                if c.factor is None:
-                    problems.append(Problem("unit", where, conv))
-                    continue
-                conv = (1.0, 0.0)
-            factor = conv[0] if c.factor is None else float(c.factor)
-            offset = conv[1] if c.offset is None else float(c.offset)
-            if src.type != "Real" and (factor != 1.0 or offset != 0.0):
-                problems.append(Problem("unit", where,
-                                        "unit conversion of a non-Real connection"))
-                continue
-            resolved.append(ResolvedConnection(c, src, dst, factor, offset))
-        if problems:
-            raise SystemValidationError(problems)
-        unconnected: dict[str, Value | None] = {}
-        for inst in self.instances.values():
-            info = infos[inst.name]
-            for name in info.inputs:
-                key = f"{inst.name}.{name}"
-                if key in driven:
-                    continue
-                start = inst.parameters.get(name, info.variables[name].start)
-                unconnected[key] = start
-        if warn and unconnected:
-            for key, start in unconnected.items():
-                warnings.warn(f"input {key} is not connected; it keeps the value {start!r}",
-                              CosimWarning, stacklevel=2)
-        return ResolvedSystem(self, infos, tuple(resolved), unconnected)
+        return infos
+
+    def _endpoint(self, c: Connection, inst_name: str, var_name: str, role: str,
+                  infos: Mapping[str, FMUInfo], problems: list[Problem]) -> VariableInfo | None:
+        where = str(c)
+        if inst_name not in self.instances:
+            problems.append(Problem("unknown-instance", where, f"no instance named {inst_name!r}"))
+            return None
+        info = infos.get(inst_name)
+        if info is None:
+            return None
+        v = info.variables.get(var_name)
+        if v is None:
+            problems.append(Problem("unknown-variable", where,
+                                    f"{info.model_name} has no variable {var_name!r}"))
+            return None
+        if v.causality != role:
+            problems.append(Problem("causality", where,
+                                    f"{inst_name}.{var_name} is "
+                                    f"{'an' if v.causality[0] in 'aeiou' else 'a'} "
+                                    f"{v.causality}, connections go from an output to an input"))
+        return v
+
+    def _resolve(self, c: Connection, infos: Mapping[str, FMUInfo],
+                 problems: list[Problem]) -> ResolvedConnection | None:
+        """Endpoints, type and unit conversion of one connection (None: a problem noted)."""
+        where = str(c)
+        src = self._endpoint(c, c.src_instance, c.src_variable, "output", infos, problems)
+        dst = self._endpoint(c, c.dst_instance, c.dst_variable, "input", infos, problems)
+        if src is None or dst is None:
+            return None
+        same = src.type == dst.type or (src.type in INT_TYPES and dst.type in INT_TYPES)
+        if not same:
+            problems.append(Problem("type", where, f"{src.type} cannot drive {dst.type}"))
+            return None
+        if src.type == "String":
+            problems.append(Problem("type", where, "String connections are not supported"))
+            return None
+        conv = unit_conversion(src.unit, infos[c.src_instance], dst.unit, infos[c.dst_instance])
+        if isinstance(conv, str):
+            if c.factor is None:
+                problems.append(Problem("unit", where, conv))
+                return None
+            conv = (1.0, 0.0)
+        factor = conv[0] if c.factor is None else float(c.factor)
+        offset = conv[1] if c.offset is None else float(c.offset)
+        if src.type != "Real" and (factor != 1.0 or offset != 0.0):
+            problems.append(Problem("unit", where, "unit conversion of a non-Real connection"))
+            return None
+        return ResolvedConnection(c, src, dst, factor, offset)
