@@ -89,14 +89,19 @@ def test_inverse_gain_beyond_zero_dynamics_is_refused(terrain, x0):
 def test_on_reference_start_is_consistent_with_the_reference():
     """The sweep's start: pose, velocity of the reference at t = 0 and wheels rolling
     without slip (closed form: slip ratio (r theta' - v) / max(...) = 0 to rounding)."""
-    from wmr_models.cases.omni_cases import SWEEP_DEFAULTS, _circle, _scenario, start_state
+    from wmr_models.cases.omni_cases import (
+        SWEEP_DEFAULTS,
+        circle_path,
+        omni_scenario,
+        start_state,
+    )
     from wmr_models.errors import ParameterError
     from wmr_models.omni import body_to_world_velocity
     from wmr_models.traction import slip_ratio
 
     p = dict(SWEEP_DEFAULTS)
-    traj, t_end = _circle(p)
-    sc = _scenario(p, traj, p["controller"], t_end)
+    traj, t_end = circle_path(p)
+    sc = omni_scenario(p, traj, t_end=t_end)
     x = start_state(sc, "on_reference")
     ref = traj.evaluate(0.0)
     np.testing.assert_allclose(x[0:3], ref.pose, atol=1e-15)
