@@ -5,9 +5,19 @@ from __future__ import annotations
 import zipfile
 from pathlib import Path
 
+import pytest
+
 from cosim import System
 
 from .build import cached_fixture_fmus
+
+#: the robot FMUs (build_fmus.py) and the marks of tests that need them built
+ROBOT_FMU_DIR = Path(__file__).resolve().parents[2] / "build" / "fmus"
+ROBOT_FMUS = ("Trajectory", "ComputedTorqueController", "PIDController", "OmniPlatform",
+              "WheelTraction", "TerrainContact", "StabilityMonitor")
+#: marks of a module that needs the robot FMUs: tests/conftest.py builds missing or
+#: stale ones before the first test (or stops the session saying what to run); no skip
+NEEDS_ROBOT_FMUS = [pytest.mark.fmu]
 
 
 def fmus() -> dict[str, Path]:
