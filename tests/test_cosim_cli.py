@@ -77,8 +77,8 @@ def test_swap_replaces_fmu(decay_ssp, tmp_path):
 
 
 @pytest.mark.parametrize("swap, match", [
-    ("X={fmu}", r"no instance named 'X' \(have \['G', 'I'\]\)"),
-    ("G={missing}", r"--swap G: FMU .*nope\.fmu does not exist"),
+    ("X={fmu}", r"swap X: no instance named 'X' in decay \(have G, I\)"),
+    ("G={missing}", r"swap G: FMU .*nope\.fmu does not exist or is not a file"),
     # a source in place of the gain: both the parameter and the connection are refused
     ("G={source}", r"G\.k: no such variable in CosimSource(.|\n)*CosimSource has no variable 'u'"),
     ("G", r"--swap 'G' is not of the form NAME=VALUE"),

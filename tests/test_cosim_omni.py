@@ -86,8 +86,6 @@ def test_lqr_swap_into_the_robot_system(ssp, tmp_path):
       controller fails;
     * positions within 5 um (measured 0.15 um; the computed-torque run is 50 um off).
     """
-    from dataclasses import replace
-
     from cosim import read_ssp, simulate
     from cosim.scenario import apply_overrides
     from wmr_models.cases import omni_cases as oc
@@ -104,8 +102,8 @@ def test_lqr_swap_into_the_robot_system(ssp, tmp_path):
         d = simulate(s, stop_time=T, step_size=h, keep_in_memory=True, record=rec).data
     p = oc.CIRCLE_DEFAULTS
     traj = Trajectory(shape=Shape.CIRCLE, speed=p["speed"], radius=p["radius"])
-    ref = mono(replace(oc._scenario(p, traj, "lqr", T), dt_out=1e-3))
-    ct = mono(replace(oc._scenario(p, traj, "computed_torque", T), dt_out=1e-3))
+    ref = mono(oc.omni_scenario(p, traj, "lqr", T, dt_out=1e-3))
+    ct = mono(oc.omni_scenario(p, traj, "computed_torque", T, dt_out=1e-3))
     tau0 = np.array([d[f"Controller.tau[{i}]"][0] for i in (1, 2, 3)])
     np.testing.assert_allclose(tau0, ref.tau[0], rtol=0, atol=1e-9)
     def pos_err(r):

@@ -14,11 +14,11 @@ import warnings
 
 import numpy as np
 import pytest
-from cosim_fixtures.build import patch_model_description
 from cosim_fixtures.helpers import decay_system, fmus
 
 from cosim import CosimError, System, simulate
 from cosim.errors import CosimWarning, ScenarioError, StepSizeError
+from wmr_fmi_tools.modeldesc import add_unit_definitions, patch_fmu, set_units
 
 W = 5.0
 
@@ -129,8 +129,16 @@ def test_adaptive_steps_every_instance_every_step():
 
 
 def _with_units(src, dest, units, unit_defs):
+    """Copy of ``src`` whose variables carry ``units``, defined by ``unit_defs`` only."""
     shutil.copy(src, dest)
-    patch_model_description(dest, units, {}, unit_defs)
+
+    def patch(root):
+        for old in root.findall("UnitDefinitions"):
+            root.remove(old)
+        used = set_units(root, units)
+        add_unit_definitions(root, used & set(unit_defs), unit_defs)
+
+    patch_fmu(dest, patch)
     return dest
 
 
@@ -138,7 +146,7 @@ def test_unit_conversion_with_offset(tmp_path):
     """degC -> K: SI value = value + 273.15 for degC (factor 1, offset 273.15) and = value
     for K, so the connection converts with factor 1 and offset 273.15 (FMI 2.0, 2.2.2)."""
     f = fmus()
-    defs = {"degC": ({"K": 1}, 1.0, 273.15), "K": ({"K": 1}, 1.0, 0.0)}
+    defs = {"degC": {"K": 1, "offset": 273.15}, "K": {"K": 1}}
     src = _with_units(f["CosimSource"], tmp_path / "TempSource.fmu", {"y": "degC"}, defs)
     gain = _with_units(f["CosimGain"], tmp_path / "KelvinGain.fmu", {"u": "K", "y": "K"}, defs)
     s = System("offset")
@@ -156,23 +164,9 @@ def test_unit_without_definition_is_named(tmp_path):
     """A unit the FMU uses but does not define cannot be converted: the validation error
     names both units and the one lacking a UnitDefinition."""
     f = fmus()
-    defs = {"degF": ({"K": 1}, 5 / 9, 255.372), "K": ({"K": 1}, 1.0, 0.0)}
+    defs = {"degF": {"K": 1, "factor": 5 / 9, "offset": 255.372}}
     src = _with_units(f["CosimSource"], tmp_path / "F.fmu", {"y": "degF"}, defs)
-    gain = _with_units(f["CosimGain"], tmp_path / "G.fmu", {"u": "K"}, defs)
-    # strip the K definition from the gain: it uses "K" without defining it
-    import zipfile
-
-    data = {}
-    with zipfile.ZipFile(gain) as zf:
-        for n in zf.namelist():
-            data[n] = zf.read(n)
-    md = data["modelDescription.xml"].decode()
-    start = md.index("<UnitDefinitions>")
-    end = md.index("</UnitDefinitions>") + len("</UnitDefinitions>")
-    data["modelDescription.xml"] = (md[:start] + md[end:]).encode()
-    with zipfile.ZipFile(gain, "w") as zf:
-        for n, b in data.items():
-            zf.writestr(n, b)
+    gain = _with_units(f["CosimGain"], tmp_path / "G.fmu", {"u": "K"}, defs)  # K undefined
     s = System("nodef")
     s.add_instance("src", src)
     s.add_instance("g", gain)
