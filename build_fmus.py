@@ -34,7 +34,10 @@ BASE = COMMON / "wmr_fmu_base.py"
 LIBRARY = ROOT / "wmr_models"
 BUILD_FMUS = ROOT / "build" / "fmus"
 BUILD_SYSTEMS = ROOT / "build" / "systems"
-SYSTEMS = {"omni3_flat": ROOT / "systems" / "omni3_flat.py"}
+SYSTEMS = {
+    "omni3_flat": ROOT / "systems" / "omni3_flat.py",
+    "wmr3_noslip": ROOT / "systems" / "wmr3_noslip.py",
+}
 #: the example controller generated from a python-control model (fmus/lti_controller/)
 LTI_EXAMPLE = ("LtiPdController", FMUS / "lti_controller" / "example_pd.py", "sys")
 

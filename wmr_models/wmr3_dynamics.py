@@ -91,10 +91,7 @@ from wmr_models.wmr3 import (
     _null_space_rates,
     _skew,
     chain_wheel_pose,
-    distance_residuals,
-    holonomic_residuals,
     platform_rotation,
-    slip_velocities,
     wheel_contact_geometry,
 )
 
@@ -106,6 +103,7 @@ __all__ = [
     "dynamics_rhs",
     "energy",
     "evaluate",
+    "contact_loads",
     "simulate_dynamics",
 ]
 
@@ -238,7 +236,7 @@ def _body_inertias(geom: WMR3Geometry, inertia: WMR3Inertia, k: _Kin) -> Vec:
     return out
 
 
-class _Eval:
+class Evaluation:
     """Everything at one (t, X): rates, accelerations, loads."""
 
     __slots__ = (
@@ -268,7 +266,7 @@ def evaluate(
     torques: TorqueFn,
     disturbance: DisturbanceFn | None = None,
     fd_step: float = 1e-5,
-) -> _Eval:
+) -> Evaluation:
     """Rates and body accelerations at (t, X) (see module docstring)."""
     X = np.asarray(X, dtype=float)
     x, u = X[:N_STATE], X[N_STATE:]
@@ -307,7 +305,7 @@ def evaluate(
         f -= Om[b].T @ (I0[b] @ al0[b] + np.cross(w[b], I0[b] @ w[b]))
     f += V[0].T @ Fd + Om[0].T @ Md
     udot = np.linalg.solve(Mu, f)
-    ev = _Eval()
+    ev = Evaluation()
     ev.xdot, ev.udot, ev.v, ev.w = xdot, udot, v, w
     ev.a = np.einsum("bij,j->bi", V, udot) + a0
     ev.alpha = np.einsum("bij,j->bi", Om, udot) + al0
@@ -351,7 +349,7 @@ def energy(geom: WMR3Geometry, ground: Surface, inertia: WMR3Inertia, X: ArrayLi
     return np.array([ke, pe])
 
 
-def _loads(geom, ground, inertia, ev: _Eval, x: Vec) -> tuple[Vec, Vec, Vec, Vec, Vec]:
+def contact_loads(geom, ground, inertia, ev: Evaluation, x: Vec) -> tuple[Vec, Vec, Vec, Vec, Vec]:
     """(f_r, n_r, com, contact forces (3, 3), normals (3, 3)) at one evaluation."""
     m, a, al, I0, w, pos = ev.masses, ev.a, ev.alpha, ev.I0, ev.w, ev.pos
     g = np.array([0.0, 0.0, -inertia.gravity])
@@ -502,7 +500,7 @@ def simulate_dynamics(
 
         def lift(t: float, X: Vec) -> float:
             ev = evaluate(geom, ground, inertia, t, X, tq, disturbance)
-            _, _, _, F, nrm = _loads(geom, ground, inertia, ev, X[:N_STATE])
+            _, _, _, F, nrm = contact_loads(geom, ground, inertia, ev, X[:N_STATE])
             return float(np.min(np.einsum("ij,ij->i", F, nrm))) - stop_load * weight
 
         lift.terminal = True  # type: ignore[attr-defined]
@@ -534,40 +532,31 @@ def simulate_dynamics(
 
 
 def _post(geom, ground, inertia, T, X, tq, disturbance, wall, status) -> DynamicsRun:
+    from wmr_models.wmr3_stepping import sample_outputs  # it builds on this module
+
     n = len(T)
-    P, C = np.empty((n, 3, 3)), np.empty((n, 3, 3))
-    com, fr, nr = np.empty((n, 3)), np.empty((n, 3)), np.empty((n, 3))
-    Fc, Nl, Tr = np.empty((n, 3, 3)), np.empty((n, 3)), np.empty((n, 3))
-    H, D, S, En = np.empty((n, 18)), np.empty((n, 3)), np.empty((n, 3, 3)), np.empty((n, 2))
-    for k in range(n):
-        x = X[k, :N_STATE]
-        ev = evaluate(geom, ground, inertia, T[k], X[k], tq, disturbance)
-        for i in range(3):
-            cg = wheel_contact_geometry(geom, ground, x[12 + 5 * i : 17 + 5 * i])
-            P[k, i], C[k, i] = cg.P, cg.C
-        fr[k], nr[k], com[k], Fc[k], nrm = _loads(geom, ground, inertia, ev, x)
-        Nl[k] = np.einsum("ij,ij->i", Fc[k], nrm)
-        Ft = Fc[k] - Nl[k][:, None] * nrm
-        Tr[k] = np.linalg.norm(Ft, axis=1) / np.maximum(np.abs(Nl[k]), 1e-12)
-        H[k] = holonomic_residuals(geom, ground, x)
-        D[k] = distance_residuals(geom, ground, x)
-        S[k] = slip_velocities(geom, ground, x, ev.xdot)
-        En[k] = energy(geom, ground, inertia, X[k])
+    smp = [sample_outputs(geom, ground, inertia, T[k], X[k], tq, disturbance) for k in range(n)]
+
+    def stack(name: str) -> Vec:
+        return np.array([getattr(s, name) for s in smp])
+
+    En = np.array([energy(geom, ground, inertia, X[k]) for k in range(n)])
+    P, com, fr, nr = stack("contacts"), stack("com"), stack("f_r"), stack("n_r")
     fa = force_angle_measure_series(P, com, fr, nr)
     return DynamicsRun(
         T,
         X,
         P,
-        C,
+        stack("centres"),
         com,
         fr,
         nr,
-        Fc,
-        Nl,
-        Tr,
-        H,
-        D,
-        S,
+        stack("contact_force"),
+        stack("normal_load"),
+        stack("traction_ratio"),
+        stack("holonomic"),
+        stack("distance"),
+        stack("slip"),
         fa.theta,
         fa.xi,
         fa.critical_axis,

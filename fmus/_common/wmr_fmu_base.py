@@ -46,7 +46,7 @@ from typing import Any, ClassVar
 from xml.etree.ElementTree import Element, SubElement
 
 import numpy as np
-from pythonfmu import Boolean, Fmi2Causality, Fmi2Slave, Fmi2Variability, Integer, Real
+from pythonfmu import Boolean, Fmi2Causality, Fmi2Slave, Fmi2Variability, Integer, Real, String
 from pythonfmu.enums import Fmi2Status
 
 #: unit name -> SI base-unit exponents (FMI 2.0 BaseUnit attributes); factor 1, offset 0.
@@ -63,6 +63,9 @@ UNIT_DEFINITIONS: dict[str, dict[str, int]] = {
     "kg.m2": {"kg": 1, "m": 2},
     "N": {"kg": 1, "m": 1, "s": -2},
     "N.m": {"kg": 1, "m": 2, "s": -2},
+    "N.m/s": {"kg": 1, "m": 2, "s": -3},
+    "N.m/rad": {"kg": 1, "m": 2, "s": -2, "rad": -1},
+    "N.m.s/rad": {"kg": 1, "m": 2, "s": -1, "rad": -1},
     "N/m": {"kg": 1, "s": -2},
     "N.s/m": {"kg": 1, "s": -1},
     "N/(m.s)": {"kg": 1, "s": -3},
@@ -79,7 +82,7 @@ _VARIABILITY = {
     "continuous": Fmi2Variability.continuous,
     "discrete": Fmi2Variability.discrete,
 }
-_TYPES = {"Real": Real, "Integer": Integer, "Boolean": Boolean}
+_TYPES = {"Real": Real, "Integer": Integer, "Boolean": Boolean, "String": String}
 
 
 @dataclass(frozen=True)
@@ -231,6 +234,14 @@ class WmrSlave(Fmi2Slave):
 
     def _set_parameter(self, name: str, value: Any) -> None:
         spec = self._specs[name]
+        if spec.kind == "String":  # no range; checked by _build (e.g. a terrain file)
+            value = str(value)
+            if self._initialized and spec.variability == "fixed" and value != self._val[name]:
+                self._fail(f"parameter {name} is fixed: it cannot change after initialization")
+            self._val[name] = value
+            self._built = False
+            self._cache = None
+            return
         if spec.kind == "Integer":
             value = int(value)
         elif spec.kind == "Boolean":
@@ -290,7 +301,7 @@ class WmrSlave(Fmi2Slave):
 
     @staticmethod
     def _undefined(spec: VarSpec) -> Any:
-        return {"Real": math.nan, "Integer": 0, "Boolean": False}[spec.kind]
+        return {"Real": math.nan, "Integer": 0, "Boolean": False, "String": ""}[spec.kind]
 
     # ------------------------------------------------------------------ FMI calls
     def exit_initialization_mode(self) -> None:
@@ -518,3 +529,54 @@ def declare_gains(slave: WmrSlave) -> None:
     slave.parameter("Ki", ctl.KI_LECTURE, "N/(m.s)", 0.0, 1.0e9,
                     "integral gain (N/(m.s) on x, y; N.m/(rad.s) on psi)")
     slave.parameter("tau_max", 1.0e6, "N.m", 0.0, 1.0e12, "torque saturation (> 0)")
+
+
+# ---------------------------------------------------------------------- uneven terrain (wmr3)
+def declare_terrain(slave: WmrSlave, default: str = "plane") -> None:
+    """Register the ``terrain`` String parameter and every built-in's ``terrain_*`` shape
+    parameter (INTERFACES.md, "Terrain"; :func:`wmr_models.terrain.load_terrain`)."""
+    from wmr_models.terrain import BUILTIN_TERRAINS, TERRAIN_PARAMETERS
+
+    slave.parameter("terrain", default, None, description=(
+        f"built-in terrain ({', '.join(BUILTIN_TERRAINS)}) or an elevation file (grid or "
+        "point CSV, .npy, .npz; relative paths: resources/ first)"), kind="String")
+    units = {"terrain_slope": "rad", "terrain_seed": "1"}
+    seen: dict[str, float] = {}
+    for name, shape in TERRAIN_PARAMETERS.items():
+        for key, value in shape.items():
+            if key not in seen:
+                seen[key] = value
+                lo, hi = (0.0, 1.0e9) if key == "terrain_seed" else (-1.0e3, 1.0e3)
+                slave.parameter(key, value, units.get(key, "m"), lo, hi,
+                                f"shape parameter of the built-in terrain(s) using it ({name})")
+
+
+def terrain_from_parameters(slave: WmrSlave):
+    """The terrain surface named by the parameters of :func:`declare_terrain`."""
+    from wmr_models.terrain import load_terrain
+
+    shape = {k: slave.p(k) for k in slave.specs if k.startswith("terrain_")}
+    search = [slave.resources] if slave.resources else []
+    return load_terrain(slave.p("terrain"), shape, search=search)
+
+
+def declare_wmr3_geometry(slave: WmrSlave) -> None:
+    """Register the three-wheeled robot's geometry and initial pose (lecture defaults)."""
+    par = slave.parameter
+    par("axle_length", 1.0, "m", 0.0, 100.0, "rear axle length |C1 C2| (> 2 (r1 + r2))")
+    par("front_offset", 1.0, "m", 0.0, 100.0, "front wheel centre ahead of the rear axle")
+    par("r1", 0.05, "m", 0.0, 10.0, "torus tube radius (< r2)")
+    par("r2", 0.25, "m", 0.0, 10.0, "torus centre-circle radius")
+    par("wheel_mass", 1.0, "kg", 0.0, 1.0e6, "mass of each wheel (> 0)")
+    par("x_c0", 0.0, "m", -1.0e6, 1.0e6, "initial platform centroid x in {0}")
+    par("y_c0", 0.0, "m", -1.0e6, 1.0e6, "initial platform centroid y in {0}")
+    par("gamma0", 1.5707963267948966, "rad", -10.0, 10.0, "initial heading (yaw)")
+
+
+def wmr3_geometry_from_parameters(slave: WmrSlave):
+    """:class:`wmr_models.wmr3.WMR3Geometry` from :func:`declare_wmr3_geometry`'s parameters."""
+    from wmr_models.torus_wheel import TorusWheel
+    from wmr_models.wmr3 import WMR3Geometry
+
+    wheel = TorusWheel(r1=slave.p("r1"), r2=slave.p("r2"), mass=slave.p("wheel_mass"))
+    return WMR3Geometry(slave.p("axle_length"), slave.p("front_offset"), wheel)

@@ -133,6 +133,8 @@ class Instance:
                 self.fmu.setInteger(vr, [int(v)])
             elif var.type == "Boolean":
                 self.fmu.setBoolean(vr, [bool(v)])
+            elif var.type == "String":
+                self.fmu.setString(vr, [str(v)])
             else:
                 raise TypeError(f"{k}: unsupported type {var.type}")
 
@@ -145,6 +147,8 @@ class Instance:
                 out.append(self.fmu.getReal(vr)[0])
             elif var.type == "Integer":
                 out.append(self.fmu.getInteger(vr)[0])
+            elif var.type == "String":
+                out.append(self.fmu.getString(vr)[0])
             else:
                 out.append(self.fmu.getBoolean(vr)[0])
         return out

@@ -376,7 +376,24 @@ def _dyn_case(out: Path, params: Mapping[str, Any], ground: Surface, pose, torqu
         geom, ground, inertia, x0, torques, float(params["t_end"]), n_out=int(params["n_out"])
     )
     _dyn_plots(out, ground, run, name, mu)
+    write_timeseries(out / "timeseries.csv", run, mu)
     return _dyn_summary(run, mu)
+
+
+def write_timeseries(path: Path, run: DynamicsRun, mu: float = 1.0) -> None:
+    """CSV of a dynamics run at its output times: t, platform pose, xi, critical axis
+    (1-based), normal loads, traction ratios, no-slip validity (1/0, latched as in the
+    WMR3NoSlip FMU), holonomic residual (m); the co-simulation tests compare with it."""
+    n = len(run.t)
+    inv = run.invalid_from(mu)
+    valid = np.ones(n) if inv is None else (run.t < inv).astype(float)
+    pos = np.max(np.abs(run.holonomic.reshape(n, 3, 6)[:, :, :3]), axis=(1, 2))
+    hol = np.maximum(pos, np.max(np.abs(run.distance), axis=1))
+    cols = [run.t, *run.X[:, 0:6].T, run.xi, run.critical_axis + 1.0, *run.normal_load.T,
+            *run.traction_ratio.T, valid, hol]
+    head = ("t,x_c,y_c,z_c,gamma,beta,alpha,xi,critical_axis,N1,N2,N3,traction_ratio1,"
+            "traction_ratio2,traction_ratio3,valid,holonomic_residual")
+    np.savetxt(path, np.column_stack(cols), delimiter=",", header=head, comments="", fmt="%.17g")
 
 
 @register(

@@ -1,0 +1,148 @@
+"""WMR3NoSlip FMU: the three-wheeled torus robot's no-slip dynamics (27 coordinates).
+
+Thin wrapper of :mod:`wmr_models.wmr3_stepping` (integration over a step,
+outputs at a communication point) on the terrain of
+:func:`wmr_models.terrain.load_terrain` (see README.md).
+"""
+
+import numpy as np
+from wmr_fmu_base import (
+    WmrSlave,
+    declare_terrain,
+    declare_wmr3_geometry,
+    terrain_from_parameters,
+    wmr3_geometry_from_parameters,
+)
+
+from wmr_models.wmr3 import IX
+from wmr_models.wmr3_dynamics import WMR3Inertia
+from wmr_models.wmr3_stepping import advance, check_on_terrain, initial_state, sample_outputs
+
+XYZ = "xyz"
+WRENCH = tuple(f"F_dist.{c}" for c in XYZ) + tuple(f"M_dist.{c}" for c in XYZ)
+LOADED = ("tau[1]", "tau[2]", "tau[3]", *WRENCH)
+
+
+class WMR3NoSlip(WmrSlave):
+    author = "wmr-fmi"
+    description = "Three-wheeled torus robot on uneven terrain, no-slip dynamics (lecture 3)"
+    STATE = ("_X", "_valid", "_h_next")
+
+    def _declare(self):
+        declare_terrain(self)
+        declare_wmr3_geometry(self)
+        par = self.parameter
+        par("platform_mass", 10.0, "kg", 0.0, 1.0e6, "platform mass (> 0)")
+        par("k_s", 16.24, "N.m/rad", 0.0, 1.0e9, "tilt spring stiffness")
+        par("c_s", 0.57, "N.m.s/rad", 0.0, 1.0e9, "tilt damper")
+        par("steering_inertia", 0.02, "kg.m2", 0.0, 1.0e6, "steering link about its axis")
+        par("steering_damping", 1.0, "N.m.s/rad", 0.0, 1.0e9, "steering joint viscous friction")
+        for i, j in enumerate((0.018, 0.018, 0.05), start=1):
+            par(f"rotor_inertia[{i}]", j, "kg.m2", 0.0, 1.0e6,
+                f"reflected rotor inertia of actuator {i} (theta_1, theta_2, phi_3)")
+        par("g", 9.81, "m/s2", 0.0, 1000.0, "gravity along -z of {0}")
+        par("mu", 1.0, "1", 0.0, 100.0, "friction coefficient for the validity test")
+        par("slip_limit", 1.0e-3, "m/s", 0.0, 1.0e3, "largest contact slip speed deemed valid")
+        par("edge_margin", 0.05, "m", 0.0, 100.0, "fail a step this close to a terrain edge")
+        par("rtol", 1.0e-9, "1", 1.0e-14, 1.0e-2, "relative tolerance of the step solver")
+        par("atol", 1.0e-11, "1", 1.0e-16, 1.0, "absolute tolerance of the step solver")
+        for i, w in enumerate(("rear wheel 1", "rear wheel 2", "front steering"), start=1):
+            self.input(f"tau[{i}]", 0.0, "N.m", f"actuator torque on {w}")
+        for i in range(1, 4):
+            self.input(f"tau_rate[{i}]", 0.0, "N.m/s",
+                       f"d tau_{i}/dt over the step (first-order hold; 0: zero-order hold)")
+        for n in WRENCH:
+            self.input(n, 0.0, "N" if n[0] == "F" else "N.m",
+                       f"disturbance {'force' if n[0] == 'F' else 'moment'} at the CoM, {{0}}")
+        out = self.output
+        for n, u, d in (("x_c", "m", "platform centroid x"), ("y_c", "m", "platform centroid y"),
+                        ("z_c", "m", "platform centroid z"), ("gamma", "rad", "yaw (Z)"),
+                        ("beta", "rad", "pitch (Y)"), ("alpha", "rad", "roll (X)")):
+            out(n, u, (), f"{d} in {{0}} (state)")
+        for i in range(1, 4):
+            out(f"theta[{i}]", "rad", (), f"wheel {i} rotation (state)")
+        for i in range(1, 4):
+            out(f"theta_dot[{i}]", "rad/s", (), f"wheel {i} rotation rate (state)")
+        out("delta[1]", "rad", (), "lateral tilt of rear wheel 1 (state)")
+        out("delta[2]", "rad", (), "lateral tilt of rear wheel 2 (state)")
+        out("phi_3", "rad", (), "front steering angle (state)")
+        out("phi_3_dot", "rad/s", (), "front steering rate (state)")
+        for i in range(1, 4):
+            for c in XYZ:
+                out(f"contact[{i}].{c}", "m", (), f"ground contact point of wheel {i}, {c}")
+        for i in range(1, 4):
+            for c in XYZ:
+                out(f"centre[{i}].{c}", "m", (), f"centre of wheel {i}, {c}")
+        for c in XYZ:
+            out(f"com.{c}", "m", (), f"centre of mass of the robot, {c}")
+        for c in XYZ:
+            out(f"f_r.{c}", "N", LOADED, f"net force at the CoM (no support reactions), {c}")
+        for c in XYZ:
+            out(f"n_r.{c}", "N.m", LOADED, f"net moment about the CoM (no reactions), {c}")
+        for i in range(1, 4):
+            out(f"N[{i}]", "N", LOADED, f"normal load on wheel {i} (negative: pulls)")
+        for i in range(1, 4):
+            out(f"traction_ratio[{i}]", "1", LOADED, f"|F_t| / |N| at contact {i}")
+        out("valid", None, LOADED, "false from the first communication point with a load "
+            "<= 0, a traction ratio > mu or slip > slip_limit", kind="Boolean")
+        out("holonomic_residual", "m", (), "largest holonomic-constraint residual")
+        out("max_slip_speed", "m/s", (), "largest contact slip speed (independent check)")
+
+    def _build(self):
+        self._geom = wmr3_geometry_from_parameters(self)
+        self._inertia = WMR3Inertia(
+            platform_mass=self.p("platform_mass"), tilt_stiffness=self.p("k_s"),
+            tilt_damping=self.p("c_s"), gravity=self.p("g"),
+            steering_inertia=self.p("steering_inertia"),
+            steering_damping=self.p("steering_damping"),
+            rotor_inertias=tuple(self.vec("rotor_inertia[{}]")))
+        self._ground = terrain_from_parameters(self)
+
+    def _initial_state(self):
+        self._X = initial_state(self._geom, self._ground, self.p("x_c0"), self.p("y_c0"),
+                                self.p("gamma0"))
+        self._valid = True
+        self._h_next = 0.0  # no proposal yet: the solver chooses its first step
+
+    def _wrench(self):
+        w = np.array([self.p(n) for n in WRENCH])
+        return w[:3], w[3:]
+
+    def _sample(self):
+        tau = self.vec("tau[{}]")
+        F, M = self._wrench()
+        return sample_outputs(self._geom, self._ground, self._inertia, self._time, self._X,
+                              lambda t, X: tau, lambda t, X: (F, M))
+
+    def _outputs(self):
+        s = self._sample()
+        X, xd = self._X, s.ev.xdot
+        out = dict(zip(("x_c", "y_c", "z_c", "gamma", "beta", "alpha"), map(float, X[0:6]),
+                       strict=True))
+        for i in range(3):
+            out[f"theta[{i + 1}]"] = float(X[IX.theta][i])
+            out[f"theta_dot[{i + 1}]"] = float(xd[IX.theta][i])
+            out[f"N[{i + 1}]"] = float(s.normal_load[i])
+            out[f"traction_ratio[{i + 1}]"] = float(s.traction_ratio[i])
+            for k, c in enumerate(XYZ):
+                out[f"contact[{i + 1}].{c}"] = float(s.contacts[i, k])
+                out[f"centre[{i + 1}].{c}"] = float(s.centres[i, k])
+        out["delta[1]"], out["delta[2]"] = (float(v) for v in X[IX.delta])
+        out["phi_3"], out["phi_3_dot"] = float(X[IX.phi3]), float(xd[IX.phi3])
+        for k, c in enumerate(XYZ):
+            out[f"com.{c}"] = float(s.com[k])
+            out[f"f_r.{c}"] = float(s.f_r[k])
+            out[f"n_r.{c}"] = float(s.n_r[k])
+        out["valid"] = bool(self._valid and s.valid(self.p("mu"), self.p("slip_limit")))
+        out["holonomic_residual"] = s.holonomic_residual
+        out["max_slip_speed"] = float(np.max(np.linalg.norm(s.slip, axis=1)))
+        return out
+
+    def _advance(self, t, h):
+        check_on_terrain(self._ground, self._X, self.p("edge_margin"))
+        # latch validity at the communication point the step starts from
+        self._valid = bool(self._get_output("valid"))
+        self._X, self._h_next = advance(
+            self._geom, self._ground, self._inertia, t, self._X, h, self.vec("tau[{}]"),
+            self.vec("tau_rate[{}]"), self._wrench(), self.p("rtol"), self.p("atol"),
+            self._h_next or None)

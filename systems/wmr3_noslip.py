@@ -1,0 +1,77 @@
+"""The three-wheeled robot on uneven terrain ``wmr3_noslip`` as an SSP system (INTERFACES.md).
+
+Instances: ``TorqueProfile`` (tau_i = a_i + b_i t) -> ``WMR3NoSlip`` (the
+lecture's 27-coordinate no-slip dynamics) -> ``StabilityMonitor`` (force-angle
+measure on the three 3-D ground contact points, the robot's CoM and the net
+load f_r, n_r at it).
+
+Choices made here:
+- ``TorqueProfile.tau_rate[i]`` feeds ``WMR3NoSlip.tau_rate[i]``: the platform
+  FMU integrates each step with the torque ``tau + tau_rate (t - t_k)`` (a
+  first-order hold; pythonfmu FMUs cannot receive FMI input derivatives,
+  PITFALLS 10). For the lecture's linear profiles that is exact, so the
+  co-simulation integrates the same ODE as the monolithic ``wmr3-stability-*``
+  cases and differs from them only by the solvers' tolerances. Leave it
+  unconnected for a zero-order hold (error O(b h) in the torque).
+- The default experiment is the lecture's curved path on a plane (tau =
+  -0.5, -0.75, -0.004 t N m, 10 s) at h = 0.05 s, the output interval of
+  ``wmr-cases run wmr3-stability-plane``; Jacobi with the consistent exchange
+  (no algebraic loop: the monitor's inputs are WMR3NoSlip outputs, fed
+  through from the torques set at the same communication point).
+- ``F_dist`` / ``M_dist`` stay unconnected (0 by default).
+- ``StabilityMonitor.mass`` = the robot's mass (10 kg platform + 3 x 1 kg
+  wheels; informational, f_r carries it).
+"""
+
+from __future__ import annotations
+
+import warnings
+from pathlib import Path
+
+from cosim import CosimWarning, System
+from cosim.ssp import write_ssp
+
+#: the lecture's plane inputs (tau = -0.5, -0.75, -0.004 t N m) and experiment
+TORQUES = {"a[1]": -0.5, "a[2]": -0.75, "a[3]": 0.0, "b[1]": 0.0, "b[2]": 0.0, "b[3]": -0.004}
+STOP_TIME = 10.0
+DEFAULT_STEP = 0.05
+ROBOT_MASS = 13.0
+
+
+def wmr3_noslip_system(fmu_dir: Path) -> System:
+    """Assemble the system from ``fmu_dir/<Name>.fmu`` (see module docstring)."""
+    fmu_dir = Path(fmu_dir)
+    s = System("wmr3_noslip")
+    s.experiment.stop_time = STOP_TIME
+    s.experiment.step_size = DEFAULT_STEP
+    s.experiment.algorithm = "jacobi"
+    s.add_instance("TorqueProfile", fmu_dir / "TorqueProfile.fmu", dict(TORQUES))
+    s.add_instance("WMR3NoSlip", fmu_dir / "WMR3NoSlip.fmu", {"terrain": "plane"})
+    s.add_instance("StabilityMonitor", fmu_dir / "StabilityMonitor.fmu", {"mass": ROBOT_MASS})
+    for i in range(1, 4):
+        s.connect(f"TorqueProfile.tau[{i}]", f"WMR3NoSlip.tau[{i}]")
+        s.connect(f"TorqueProfile.tau_rate[{i}]", f"WMR3NoSlip.tau_rate[{i}]")
+        for c in "xyz":
+            s.connect(f"WMR3NoSlip.contact[{i}].{c}", f"StabilityMonitor.contact[{i}].{c}")
+    for c in "xyz":
+        s.connect(f"WMR3NoSlip.com.{c}", f"StabilityMonitor.com.{c}")
+        s.connect(f"WMR3NoSlip.f_r.{c}", f"StabilityMonitor.f_r.{c}")
+        s.connect(f"WMR3NoSlip.n_r.{c}", f"StabilityMonitor.n_r.{c}")
+    return s
+
+
+def build_system(fmu_dir: Path, out_ssp: Path) -> Path:
+    """Validate the system and write it to ``out_ssp`` (FMUs copied in)."""
+    s = wmr3_noslip_system(fmu_dir)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CosimWarning)  # F_dist/M_dist unconnected on purpose
+        s.validate()
+    return write_ssp(s, out_ssp)
+
+
+if __name__ == "__main__":
+    import sys
+
+    root = Path(__file__).resolve().parents[1]
+    print(build_system(root / "build" / "fmus", Path(sys.argv[1]) if len(sys.argv) > 1 else
+                       root / "build" / "systems" / "wmr3_noslip.ssp"))
