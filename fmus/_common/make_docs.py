@@ -61,7 +61,8 @@ def update(name: str, check: bool = False) -> bool:
 
 
 NAMES = ("WheelTraction", "TerrainContact", "OmniPlatform", "Trajectory", "PIDController",
-         "ComputedTorqueController", "LQRController", "StabilityMonitor")
+         "ComputedTorqueController", "LQRController", "StabilityMonitor", "TorqueProfile",
+         "WMR3NoSlip", "WMR3Kinematics")
 
 if __name__ == "__main__":
     for n in NAMES:
