@@ -25,11 +25,8 @@ import numpy as np
 import pytest
 from wmr3_fmu_helpers import ROOT, WMR3_FMUS, ensure_wmr3_built, torque_inputs
 
-sys.path.insert(0, str(ROOT / "fmus" / "_common"))
-sys.path.insert(0, str(ROOT / "systems"))
-
-from make_wmr3_references import REFERENCES  # noqa: E402
-from wmr_fmu_host import Instance, read_csv  # noqa: E402
+from wmr_fmi_tools.host import Instance, read_csv  # noqa: E402
+from wmr_fmi_tools.make_wmr3_references import REFERENCES  # noqa: E402
 
 pytestmark = pytest.mark.fmu
 
@@ -235,18 +232,17 @@ def test_matches_library_reference(fmu_dir, name):
 
 
 def test_bad_terrain_file_fails_initialization_naming_the_file(fmu_dir, tmp_path):
-    from fmpy.fmi1 import FMICallException
+    from cosim import FMUError
 
     bad = tmp_path / "bad_grid.csv"
     bad.write_text("y\\x,0,1,2,3,4,5\n0,0,0,0,0,0,0\n1,0,0,0\n")
     inst = Instance(fmu_dir / "WMR3NoSlip.fmu", "bad", initialize=False)
     try:
-        inst.fmu.setupExperiment(startTime=0.0)
-        inst.fmu.enterInitializationMode()
+        inst.slave.setup_experiment(0.0)
+        inst.slave.enter_initialization(0.0)
         inst.set(terrain=str(bad))
-        with pytest.raises(FMICallException):
-            inst.fmu.exitInitializationMode()
-        inst.dead = True  # fmi2Fatal (pythonfmu): no further call allowed
+        with pytest.raises(FMUError):
+            inst.slave.exit_initialization(0.0)
         errors = [m for st, _, m in inst.messages if st >= 3]
         assert errors and str(bad) in errors[0] and "line 3" in errors[0], errors
     finally:
@@ -266,9 +262,8 @@ def test_hand_written_csv_runs_through_the_fmu_system(fmu_dir, tmp_path):
     """The wmr3_noslip system on a hand-written 9-line ramp CSV and on the built-in
     incline of the same slope: the degree-5 spline of linear data is that plane to
     rounding, so the trajectories agree to the integrators' reproducibility (1e-8 m)."""
-    from wmr3_noslip import wmr3_noslip_system
-
     from cosim import simulate
+    from systems.wmr3_noslip import wmr3_noslip_system
 
     ramp = _ramp_csv(tmp_path / "ramp.csv", math.tan(0.1))
     res = {}
@@ -322,10 +317,9 @@ def test_ssp_in_libcosim_equals_our_jacobi(fmu_dir, tmp_path):
     masters feed it the same values; the platform trajectory agrees to 1e-9 m (rounding
     of the ns time grid in libcosim is the only difference)."""
     pytest.importorskip("libcosimpy")
-    from wmr3_noslip import wmr3_noslip_system
-
     from cosim import simulate
     from cosim.ssp import write_ssp
+    from systems.wmr3_noslip import wmr3_noslip_system
 
     s = wmr3_noslip_system(fmu_dir)
     s.set_parameter("WMR3NoSlip", "terrain", "bump")

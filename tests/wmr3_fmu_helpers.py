@@ -8,9 +8,7 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "fmus" / "_common"))
-
-from wmr_fmu_host import FMU_DIR, ensure_built  # noqa: E402
+from wmr_fmi_tools.host import FMU_DIR, ensure_built  # noqa: E402
 
 
 def _newest_source() -> float:
@@ -40,8 +38,7 @@ def ensure_wmr3_built() -> Path:
         src = ROOT / "systems" / "wmr3_noslip.py"
         if not ssp.exists() or ssp.stat().st_mtime < max(src.stat().st_mtime,
                                                          *(f.stat().st_mtime for f in fmus)):
-            code = ("import sys; sys.path.insert(0, 'systems'); from pathlib import Path; "
-                    "from wmr3_noslip import build_system; "
+            code = ("from pathlib import Path; from systems.wmr3_noslip import build_system; "
                     f"build_system(Path({str(FMU_DIR)!r}), Path({str(ssp)!r}))")
             proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                                   cwd=ROOT)

@@ -1,6 +1,6 @@
 """Reference results of the uneven-terrain FMUs, computed from the library, not the FMU.
 
-    python fmus/_common/make_wmr3_references.py   # rewrite their reference.csv
+    python -m wmr_fmi_tools.make_wmr3_references   # rewrite their reference.csv
 
 * ``TorqueProfile``: the closed form a_i + b_i t.
 * ``WMR3NoSlip``: :func:`wmr_models.wmr3_dynamics.simulate_dynamics` over the whole
@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[1]
 
 
 @dataclass(frozen=True)
