@@ -92,9 +92,10 @@ def test_build_systems_writes_a_readable_ssp(fmu_dir, tmp_path):
     from cosim import read_ssp
     from systems import build_systems
 
-    (out,) = build_systems(fmu_dir, tmp_path / "systems")
-    assert out == tmp_path / "systems" / "omni3_flat.ssp"
-    assert len(read_ssp(out).instances) == 8
+    outs = {p.stem: p for p in build_systems(fmu_dir, tmp_path / "systems")}
+    assert outs["omni3_flat"] == tmp_path / "systems" / "omni3_flat.ssp"
+    assert len(read_ssp(outs["omni3_flat"]).instances) == 8
+    assert len(read_ssp(outs["wmr3_noslip"]).instances) == 3
 
 
 def test_readme_variable_tables_are_current():
