@@ -64,6 +64,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from wmr_models.cases import register  # noqa: E402
+from wmr_models.cases.motion import HEIGHT_KEY, MOTION_KEY, surface_height, wmr3_motion  # noqa: E402
 from wmr_models.stability import force_angle_measure_series  # noqa: E402
 from wmr_models.surfaces import GraphSurface, Surface  # noqa: E402
 from wmr_models.terrain import (  # noqa: E402, F401  (hills_terrain: re-exported, moved there)
@@ -383,7 +384,9 @@ def _dyn_run(out: Path, params: Mapping[str, Any], ground: Surface, pose, torque
     )
     _dyn_plots(out, ground, run, name, mu)
     write_timeseries(out / "timeseries.csv", run, mu)
-    return _dyn_summary(run, mu), run
+    summary = {**_dyn_summary(run, mu), MOTION_KEY: wmr3_motion(run, name),
+               HEIGHT_KEY: surface_height(ground)}
+    return summary, run
 
 
 def _dyn_case(out: Path, params: Mapping[str, Any], ground: Surface, pose, torques, name: str):
