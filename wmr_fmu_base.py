@@ -23,13 +23,17 @@ from wmr_fmi_tools.faces import (
     declare_face,
     declare_gains,
     declare_robot_parameters,
+    declare_terrain,
+    declare_wmr3_geometry,
     gains_face,
     gains_from_parameters,
     reference_outputs,
     robot_face,
     robot_from_parameters,
+    terrain_from_parameters,
     torque_outputs,
     wheel_layout_face,
+    wmr3_geometry_from_parameters,
 )
 from wmr_fmi_tools.modeldesc import UNIT_DEFINITIONS
 from wmr_fmi_tools.slave import VarSpec, WmrSlave
@@ -41,5 +45,6 @@ __all__ = [
     "controller_inputs_face", "controller_measured", "declare_controller_inputs",
     "declare_face", "declare_gains", "declare_robot_parameters", "gains_face",
     "gains_from_parameters", "reference_outputs", "robot_face", "robot_from_parameters",
-    "torque_outputs", "wheel_layout_face",
+    "torque_outputs", "wheel_layout_face", "declare_terrain", "declare_wmr3_geometry",
+    "terrain_from_parameters", "wmr3_geometry_from_parameters",
 ]
