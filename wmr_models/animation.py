@@ -158,13 +158,13 @@ def animate(
     writer = _writer(path, fps)
     frames = motion.frame_indices(max_frames)
     x0, x1, y0, y1 = _extent(motion)
-    fig, ax = plt.subplots(figsize=(6, 6))
+    fig, ax = plt.subplots(figsize=(7.5, 6))
     try:
         if height is not None:
             X, Y = np.meshgrid(np.linspace(x0, x1, 80), np.linspace(y0, y1, 80))
             im = ax.imshow(height(X, Y), origin="lower", extent=(x0, x1, y0, y1),
                            cmap="terrain", alpha=0.55, interpolation="bilinear")
-            fig.colorbar(im, ax=ax, shrink=0.7, label="terrain height [m]")
+            fig.colorbar(im, ax=ax, shrink=0.6, pad=0.02, label="terrain height [m]")
         ax.plot(motion.com[:, 0], motion.com[:, 1], color="0.5", lw=0.8, ls="--")
         (trail,) = ax.plot([], [], "k-", lw=1.6, label="CoM path")
         poly = Polygon(np.zeros((motion.n_contacts, 2)), closed=True, fc="tab:blue", alpha=0.25,
@@ -181,7 +181,7 @@ def animate(
         xi_max = xi_max if np.isfinite(xi_max) and xi_max > 0 else 1.0
         if motion.xi is not None:
             sm = plt.cm.ScalarMappable(cmap=cmap, norm=plt.Normalize(0.0, xi_max))
-            fig.colorbar(sm, ax=ax, shrink=0.7, label="xi [N]")
+            fig.colorbar(sm, ax=ax, shrink=0.6, pad=0.02, label="xi [N]")
         quiv = None
         if motion.forces is not None:
             fmax = float(np.nanmax(np.linalg.norm(motion.forces[:, :, :2], axis=2))) or 1.0
@@ -198,7 +198,7 @@ def animate(
         ax.set_xlabel("x [m]")
         ax.set_ylabel("y [m]")
         ax.set_title(motion.name, fontsize=10)
-        ax.legend(loc="lower right", fontsize=7)
+        ax.legend(loc="lower right", fontsize=6, framealpha=0.8)
         fig.tight_layout()
         n_c = motion.n_contacts
         with writer.saving(fig, str(path), dpi):
