@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import fcntl
 import subprocess
 import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-from wmr_fmi_tools.host import FMU_DIR, ensure_built  # noqa: E402
+from wmr_fmi_tools.host import FMU_DIR, ensure_built, exclusive_build_lock  # noqa: E402
 
 
 def _newest_source() -> float:
@@ -19,14 +18,26 @@ def _newest_source() -> float:
     return max(p.stat().st_mtime for p in files)
 
 WMR3_FMUS = ("TorqueProfile", "WMR3NoSlip", "WMR3Kinematics")
+SSP = ROOT / "build" / "systems" / "wmr3_noslip.ssp"
+
+
+def _wmr3_fresh() -> bool:
+    newest = _newest_source()
+    fmus = [FMU_DIR / f"{n}.fmu" for n in WMR3_FMUS]
+    if not all(f.exists() and f.stat().st_mtime >= newest for f in fmus):
+        return False
+    src = ROOT / "systems" / "wmr3_noslip.py"
+    return SSP.exists() and SSP.stat().st_mtime >= max(src.stat().st_mtime,
+                                                       *(f.stat().st_mtime for f in fmus))
 
 
 def ensure_wmr3_built() -> Path:
     """All FMUs current (one build: FMUs loaded into one process share one bundled
     ``wmr_models``), plus ``build/systems/wmr3_noslip.ssp``."""
-    ensure_built()
-    with open(FMU_DIR.parent / ".fmu-build.lock", "w") as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)
+    ensure_built()  # holds the build lock shared for this process from here on
+    if _wmr3_fresh():
+        return FMU_DIR
+    with exclusive_build_lock():  # gives up this process's shared lock meanwhile
         newest = _newest_source()
         fmus = [FMU_DIR / f"{n}.fmu" for n in WMR3_FMUS]
         if not all(f.exists() and f.stat().st_mtime >= newest for f in fmus):

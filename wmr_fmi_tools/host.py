@@ -13,6 +13,7 @@ import math
 import subprocess
 import sys
 from collections.abc import Callable, Mapping
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -89,6 +90,35 @@ def ensure_built(fmu_dir: Path = FMU_DIR, wait_s: float = 600.0) -> Path:
                 lock.close()
                 raise RuntimeError(f"build_fmus.py failed:\n{proc.stdout}\n{proc.stderr}")
         fcntl.flock(lock, fcntl.LOCK_SH)  # downgrade: keep reading what was built
+
+
+@contextmanager
+def exclusive_build_lock(fmu_dir: Path = FMU_DIR, wait_s: float = 600.0):
+    """Hold ``build/.fmu-build.lock`` exclusive for a build into ``fmu_dir`` (no reader
+    elsewhere), giving up this process's shared reader lock meanwhile (a blocking
+    exclusive request beside it would deadlock the process). Raises RuntimeError after
+    ``wait_s`` if other processes keep reading (run ``make fmus`` before the tests)."""
+    import time
+
+    lock_path = (Path(fmu_dir).parent / ".fmu-build.lock").resolve()
+    lock = _READ_LOCKS.pop(lock_path, None) or open(lock_path, "a")  # noqa: SIM115
+    fcntl.flock(lock, fcntl.LOCK_UN)
+    deadline = time.monotonic() + wait_s
+    while True:
+        try:
+            fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            break
+        except BlockingIOError:
+            if time.monotonic() > deadline:
+                lock.close()
+                raise RuntimeError(f"the FMUs in {fmu_dir} need a rebuild while another "
+                                   "process uses them: run `make fmus` before the tests") from None
+            time.sleep(0.5)
+    try:
+        yield
+    finally:
+        fcntl.flock(lock, fcntl.LOCK_SH)
+        _READ_LOCKS[lock_path] = lock
 
 
 @dataclass
