@@ -22,6 +22,7 @@ _CASE_MODULES: tuple[str, ...] = (
     "wmr_models.cases.omni_cases",
     "wmr_models.cases.torus_cases",
     "wmr_models.cases.wmr3_cases",
+    "wmr_models.cases.studies",
 )
 
 _REGISTRY: dict[str, Case] = {}

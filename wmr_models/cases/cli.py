@@ -2,6 +2,7 @@
 
     wmr-cases list
     wmr-cases run NAME --out DIR [--set key=value ...]
+    wmr-cases sweep NAME --out DIR --grid key=v1,v2 ... [--random key=uniform:a:b ...]
 
 ``run`` writes plots into DIR and ``DIR/summary.json``: the case's metrics plus
 ``case``, ``params``, ``status`` ("ok" or "failed") and, on failure, ``error``.
@@ -77,7 +78,20 @@ def main(argv: list[str] | None = None) -> int:
     p_run.add_argument("name")
     p_run.add_argument("--out", type=Path, required=True, help="output folder")
     p_run.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+    from wmr_models.cases import studies, sweep
+
+    studies.add_run_arguments(p_run)
+    sweep.add_parser(sub)
     args = parser.parse_args(argv)
+    if args.cmd == "sweep":
+        try:
+            base = _parse_sets(args.set)
+        except SystemExit as exc:
+            print(exc, file=sys.stderr)
+            return 2
+        return sweep.cmd_sweep(args, base)
+    if args.cmd == "run":
+        args.set = [*args.set, *studies.run_argument_sets(args)]
 
     if args.cmd == "list":
         for case in all_cases().values():

@@ -1,0 +1,134 @@
+"""Run a sweep: design -> executor -> one results table, written as runs finish.
+
+:func:`run_sweep` knows nothing of FMI or robots: it calls a model function
+``fn(params, run_dir) -> metrics`` once per run of the design (see
+:mod:`wmr_sweep.design`) on an executor (:mod:`wmr_sweep.executors`), and keeps
+``out_dir/sweep.parquet`` (or ``.csv``, :mod:`wmr_sweep.table`) up to date
+after every finished run. Each run writes its own files into
+``out_dir/runs/<run_id>/``.
+
+``resume=True`` reads the existing table and runs only the runs missing from
+it (a failed row counts as done: rerun those with ``rerun_failed=True``). The
+existing rows must have the same parameters as the design's runs of the same
+``run_id``, else :class:`SweepError` (the design changed: use a new folder).
+"""
+
+from __future__ import annotations
+
+import functools
+import json
+import math
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from .design import Run
+from .executors import ProcessExecutor, SerialExecutor
+from .table import find_table, index_rows, read_table, table_path, write_table
+from .task import RunFn, execute_run
+
+
+class SweepError(ValueError):
+    """A sweep that cannot start (bad folder, changed design); the message names the fix."""
+
+
+@dataclass
+class SweepResult:
+    """The finished sweep: every row (design order), the table's path, counts."""
+
+    rows: list[dict[str, Any]]
+    table: Path
+    n_run: int
+    n_skipped: int
+    wall_time_s: float
+
+    @property
+    def n_ok(self) -> int:
+        return sum(r["status"] == "ok" for r in self.rows)
+
+    @property
+    def n_failed(self) -> int:
+        return sum(r["status"] != "ok" for r in self.rows)
+
+
+def _same(a: Any, b: Any) -> bool:
+    if isinstance(a, float | int) and isinstance(b, float | int) and not isinstance(a, bool):
+        return a == b or (isinstance(a, float) and isinstance(b, float) and
+                          math.isclose(a, b, rel_tol=1e-15, abs_tol=0.0))
+    return a == b
+
+
+def _resume_rows(path: Path | None, runs: Sequence[Run], rerun_failed: bool) -> dict[str, dict]:
+    if path is None:
+        return {}
+    by_id = {r.run_id: r for r in runs}
+    done = index_rows(read_table(path))
+    for rid, row in done.items():
+        run = by_id.get(rid)
+        bad = run is None or any(not _same(row.get(k), v) for k, v in run.params.items())
+        if bad:
+            raise SweepError(f"--resume: row {rid} of {path} does not match this design "
+                             f"(table {({k: row.get(k) for k in (run.params if run else {})})}, "
+                             f"design {run.params if run else 'no such run'}); the design "
+                             "changed: run it into a new folder")
+    if rerun_failed:
+        done = {k: v for k, v in done.items() if v.get("status") == "ok"}
+    return done
+
+
+def run_sweep(fn: RunFn, runs: Sequence[Run], out_dir: str | Path, *, executor: Any = None,
+              timeout_s: float | None = None, resume: bool = False, rerun_failed: bool = False,
+              progress: bool = True, table_format: str = "auto",
+              description: str = "sweep") -> SweepResult:
+    """Run ``fn`` over ``runs`` into ``out_dir`` (see the module docstring).
+
+    ``executor``: a :mod:`wmr_sweep.executors` instance (default: a process pool
+    over the usable CPUs; a single run goes serial). ``fn`` must be picklable
+    (a module-level function or an instance of a module-level class) for the
+    process pool and Dask. ``progress``: a tqdm bar on stderr (off when stderr
+    is not a terminal).
+    """
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    if len({r.run_id for r in runs}) != len(runs):
+        raise SweepError("the design has duplicate run ids")
+    existing = find_table(out)
+    done = _resume_rows(existing, runs, rerun_failed) if resume else {}
+    path = existing if (resume and existing is not None) else table_path(out, table_format)
+    if not resume:
+        for old in ("parquet", "csv"):
+            (out / f"sweep.{old}").unlink(missing_ok=True)
+    todo = [r for r in runs if r.run_id not in done]
+    if executor is None:
+        executor = ProcessExecutor() if len(todo) > 1 else SerialExecutor()
+    param_names = list(dict.fromkeys(k for r in runs for k in r.params))
+    rows = dict(done)
+    call = functools.partial(execute_run, fn, out_dir=str(out.resolve()), timeout_s=timeout_s)
+    from tqdm import tqdm
+
+    t0 = time.perf_counter()
+    bar = tqdm(total=len(todo), desc=description, unit="run", disable=None if progress else True,
+               mininterval=0.5)
+    try:
+        for row in executor.imap(call, todo):
+            rows[row["run_id"]] = row
+            write_table(path, list(rows.values()), param_names)
+            bar.update(1)
+            if row["status"] != "ok":
+                bar.write(f"run {row['run_id']} failed: {row['error']}")
+    finally:
+        bar.close()
+        if rows:
+            write_table(path, list(rows.values()), param_names)
+    wall = time.perf_counter() - t0
+    ordered = [rows[r.run_id] for r in runs]
+    meta = {"runs": len(runs), "run_now": len(todo), "skipped": len(done),
+            "ok": sum(r["status"] == "ok" for r in ordered),
+            "failed": sum(r["status"] != "ok" for r in ordered),
+            "executor": getattr(executor, "name", type(executor).__name__),
+            "workers": getattr(executor, "workers", None), "wall_time_s": wall,
+            "table": path.name, "parameters": param_names}
+    (out / "sweep.json").write_text(json.dumps(meta, indent=2) + "\n")
+    return SweepResult(ordered, path, len(todo), len(done), wall)

@@ -1,0 +1,168 @@
+"""Where the runs of a sweep execute: serial, a local process pool, or Dask distributed.
+
+Each executor's :meth:`imap` takes ``call(run, attempt) -> row`` (picklable)
+and the runs, and yields one row per run as runs finish (any order). A run
+whose *worker* dies (killed, out of memory, a crash in an FMU's C code) is
+submitted again, up to ``retries`` more times; after that it is a failed row
+saying so. A run that raises is not retried: :func:`~wmr_sweep.task.execute_run`
+already made it a failed row.
+
+- :class:`SerialExecutor`: in this process, one after another.
+- :class:`ProcessExecutor` (default): ``concurrent.futures.ProcessPoolExecutor``
+  with the ``spawn`` start method (no FMU library or open file is inherited
+  from this process). At most ``workers`` runs are in flight, so when a worker
+  dies (the pool is then broken) only those runs are resubmitted, to a fresh
+  pool; each of them counts an attempt, as the pool cannot say which one died.
+- :class:`DaskExecutor`: ``distributed.Client`` on an existing scheduler
+  (``scheduler="tcp://host:8786"``) or on a ``LocalCluster`` it starts
+  (``local=True``, ``workers`` single-threaded worker processes). ``dask`` is
+  imported only here. A ``KilledWorker`` from the scheduler is resubmitted
+  like a dead pool process. The LocalCluster's scheduler is started with
+  ``distributed.scheduler.allowed-failures = 0`` so that ``retries`` counts
+  every death; an existing cluster also applies its own allowed-failures.
+  The workers must see the sweep folder (a shared file system) and import the
+  model's module (the project installed in their environment).
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import os
+from collections import deque
+from collections.abc import Callable, Iterable, Iterator
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
+from typing import Any
+
+from .design import Run
+from .task import lost_row
+
+Call = Callable[[Run, int], dict[str, Any]]
+
+
+class SerialExecutor:
+    """Runs in this process, in design order. ``retries`` is moot (nothing can die alone)."""
+
+    name = "serial"
+    workers = 1
+
+    def imap(self, call: Call, runs: Iterable[Run]) -> Iterator[dict[str, Any]]:
+        for run in runs:
+            yield call(run, 1)
+
+
+def _cpu_count() -> int:
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # pragma: no cover - not Linux
+        return os.cpu_count() or 1
+
+
+class ProcessExecutor:
+    """Local process pool (see module docstring); ``workers`` default: the usable CPUs."""
+
+    name = "process"
+
+    def __init__(self, workers: int | None = None, retries: int = 2) -> None:
+        if workers is not None and int(workers) < 1:
+            raise ValueError(f"workers must be >= 1, got {workers}")
+        if int(retries) < 0:
+            raise ValueError(f"retries must be >= 0, got {retries}")
+        self.workers = int(workers) if workers else _cpu_count()
+        self.retries = int(retries)
+
+    def imap(self, call: Call, runs: Iterable[Run]) -> Iterator[dict[str, Any]]:
+        pending = deque(runs)
+        attempts: dict[str, int] = {}
+        n = max(1, min(self.workers, len(pending)))
+        while pending:
+            lost: list[Run] = []
+            pool = ProcessPoolExecutor(max_workers=n, mp_context=mp.get_context("spawn"))
+            try:
+                inflight: dict[Any, Run] = {}
+                while (pending or inflight) and not lost:
+                    while pending and len(inflight) < n:
+                        run = pending.popleft()
+                        attempts[run.run_id] = attempts.get(run.run_id, 0) + 1
+                        inflight[pool.submit(call, run, attempts[run.run_id])] = run
+                    done, _ = wait(inflight, return_when=FIRST_COMPLETED)
+                    for fut in done:
+                        run = inflight.pop(fut)
+                        try:
+                            row = fut.result()
+                        except BrokenProcessPool:
+                            lost.append(run)
+                            continue
+                        yield row
+                lost.extend(inflight.values())  # the pool is broken: all in flight are lost
+            finally:
+                pool.shutdown(wait=not lost, cancel_futures=True)
+            for run in reversed(lost):
+                if attempts[run.run_id] > self.retries:
+                    yield lost_row(run, attempts[run.run_id], "worker process died")
+                else:
+                    pending.appendleft(run)
+
+
+class DaskExecutor:
+    """Dask distributed (see module docstring)."""
+
+    name = "dask"
+
+    def __init__(self, scheduler: str | None = None, *, local: bool = False,
+                 workers: int | None = None, retries: int = 2) -> None:
+        if bool(scheduler) == bool(local):
+            raise ValueError("Dask needs either a scheduler address or local=True (not both)")
+        if int(retries) < 0:
+            raise ValueError(f"retries must be >= 0, got {retries}")
+        self.scheduler = scheduler
+        self.local = local
+        self.workers = int(workers) if workers else _cpu_count()
+        self.retries = int(retries)
+
+    def _client(self) -> tuple[Any, Any]:
+        try:
+            import dask
+            from distributed import Client, LocalCluster
+        except ImportError as exc:
+            raise RuntimeError("the Dask executor needs dask[distributed]: "
+                               "pip install 'dask[distributed]'") from exc
+        if not self.local:
+            return Client(self.scheduler), None
+        with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
+            cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
+                                   dashboard_address=":0", silence_logs=40)
+        return Client(cluster), cluster
+
+    def imap(self, call: Call, runs: Iterable[Run]) -> Iterator[dict[str, Any]]:
+        from distributed import as_completed
+
+        runs = list(runs)
+        if not runs:
+            return
+        client, cluster = self._client()
+        try:
+            attempts = {r.run_id: 1 for r in runs}
+            futs = {client.submit(call, r, 1, key=f"wmr-run-{r.run_id}-1-{os.urandom(4).hex()}",
+                                  pure=False): r for r in runs}
+            ac = as_completed(list(futs))
+            for fut in ac:
+                run = futs.pop(fut)
+                try:
+                    row = fut.result()
+                except Exception as exc:  # noqa: BLE001 - KilledWorker, lost connection
+                    k = attempts[run.run_id]
+                    if k > self.retries:
+                        yield lost_row(run, k, f"Dask worker lost ({type(exc).__name__})")
+                        continue
+                    attempts[run.run_id] = k + 1
+                    new = client.submit(call, run, k + 1, pure=False,
+                                        key=f"wmr-run-{run.run_id}-{k + 1}-{os.urandom(4).hex()}")
+                    futs[new] = run
+                    ac.add(new)
+                    continue
+                yield row
+        finally:
+            client.close()
+            if cluster is not None:
+                cluster.close()
