@@ -34,6 +34,9 @@ RunFn = Callable[[dict[str, Any], Path], Mapping[str, Any]]
 class RunTimeout(Exception):  # noqa: N818 - reads as "run timeout" in the error column
     """The run exceeded the sweep's per-run timeout."""
 
+    def __init__(self, msg: str = "run exceeded the per-run timeout") -> None:
+        super().__init__(msg)
+
 
 @contextlib.contextmanager
 def deadline(seconds: float | None) -> Iterator[None]:
@@ -100,6 +103,8 @@ def execute_run(fn: RunFn, run: Run, attempt: int, *, out_dir: str,
     try:
         with deadline(timeout_s):
             metrics = scalar_metrics(fn(dict(run.all_params), run_dir))
+    except RunTimeout:
+        status, error = "failed", f"RunTimeout: run exceeded the per-run timeout of {timeout_s:g} s"
     except Exception as exc:  # noqa: BLE001 - a failed run is a row, the sweep goes on
         status, error = "failed", f"{type(exc).__name__}: {exc}"
     row: dict[str, Any] = {"run_id": run.run_id, **run.params, "status": status,

@@ -10,7 +10,8 @@ parameters) plus a seeded random draw (``seed``), and on request misbehaves:
   ``crash_always = true`` kills it every time;
 - ``sleep_s``: busy-waits in small sleeps first (for timeouts and speed-up
   measurements);
-- ``spin_s``: burns CPU in Python for that long (a CPU-bound run).
+- ``spin_s``: burns CPU in Python for that long (a CPU-bound run);
+- ``interrupt = true``: raises ``KeyboardInterrupt`` (a user stopping the sweep).
 """
 
 from __future__ import annotations
@@ -28,6 +29,8 @@ import numpy as np
 def toy_model(params: dict[str, Any], run_dir: Path) -> dict[str, Any]:
     w = float(params.get("w", 1.0))
     zeta = float(params.get("zeta", 0.1))
+    if params.get("interrupt"):
+        raise KeyboardInterrupt
     if params.get("fail"):
         raise ValueError(f"toy model asked to fail (w = {w})")
     marker = params.get("crash_marker")
