@@ -35,6 +35,8 @@ which ``build/systems/omni3_flat.ssp`` carries (systems/omni3_flat.py).
    h = 0.25 ms nothing chatters and the remaining difference between our
    consistent exchange and libcosim is the O(h) one-step lag of libcosim's
    direct exchange through the feedthrough loop.
+4. sweeps (``bench/sweeps.py``, alone with ``--sweeps-only``): the same
+   8-run sweep on 1 and 2 local processes and a 2-worker Dask LocalCluster.
 3. speed: wall time per simulated second, ours vs libcosim (numWorkerThreads
    0 from the SSP annotation, and libcosim's default threads) vs FMPy's
    ``fmpy.ssp.simulation.simulate_ssp``; share of our wall time outside FMU
@@ -209,8 +211,14 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m bench")
     ap.add_argument("--quick", action="store_true", help="short runs (about 4 minutes)")
     ap.add_argument("--speed-only", action="store_true", help="only part 3")
+    ap.add_argument("--sweeps-only", action="store_true",
+                    help="only the sweep engine speed-up (bench/sweeps.py)")
     args = ap.parse_args(argv)
     OUT.mkdir(parents=True, exist_ok=True)
+    from bench import sweeps
+
+    if args.sweeps_only:
+        return sweeps.main([])
     T_acc = 1.0 if args.quick else 2.0
     T_speed = 0.25 if args.quick else 0.5
     h = H_DEFAULT
@@ -219,6 +227,7 @@ def main(argv: list[str] | None = None) -> int:
     if not args.speed_only:
         _parts_1_2(res, T_acc, T_speed, h, names)
     _part_3(res, T_speed, h, names)
+    res["sweeps"] = sweeps.run()  # also bench/out/sweeps.json via python -m bench.sweeps
     (OUT / "results.json").write_text(json.dumps(res, indent=2) + "\n")
     print(f"written {OUT / 'results.json'}")
     return 0

@@ -21,8 +21,10 @@ import sys
 import warnings
 from pathlib import Path
 
+from wmr_sweep.cli import add_executor_arguments, sweep_options
+
 from .algorithms import METHODS
-from .errors import CosimError, CosimWarning, SystemValidationError
+from .errors import CosimError, CosimWarning, ScenarioError, SystemValidationError
 from .plan import make_plan
 from .scenario import (
     Scenario,
@@ -75,13 +77,16 @@ def cmd_run(args: argparse.Namespace) -> int:
     out = Path(args.out) if args.out else Path("runs") / sc.name
     if sc.sweep:
         from .scenario import run_sweep
+        from .sweep import print_sweep
 
+        try:
+            ex = sweep_options(args)
+        except ValueError as e:
+            raise ScenarioError(str(e)) from e
         sw = run_sweep(sc, out, parameters=params, swap=swap, algorithm=args.algorithm,
                        step_size=args.step, stop_time=args.stop_time, algorithm_options=opts,
-                       progress=not args.no_progress, workers=args.workers)
-        for r in sw["runs"]:
-            ms = ", ".join(f"{k} = {v:.4g}" for k, v in r["metrics"].items())
-            print(f"{r['status']}: {sw['parameters'][0]} = {r['value']}: {ms}")
+                       progress=not args.no_progress, **ex)
+        print_sweep(sw, out)
         return 0 if sw["passed"] else 1
     res = run_scenario(sc, out, parameters=params, swap=swap, algorithm=args.algorithm,
                        step_size=args.step, stop_time=args.stop_time, algorithm_options=opts,
@@ -156,6 +161,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--workers", type=int, metavar="N",
                    help="sweep: processes in the pool (default: CPUs, at most one per run; "
                         "1 = serial)")
+    add_executor_arguments(r, workers=False)
     r.set_defaults(fn=cmd_run)
     v = sub.add_parser("validate", help="check connections, types, units")
     common(v)

@@ -24,9 +24,9 @@ Format (every key except ``[scenario] ssp`` optional; unknown keys are errors)::
     [[metrics]]   # see cosim.metrics
     [[plots]]     # see cosim.metrics.make_plots
 
-    [sweep]       # optional: one run per value, into OUT/<name>_<k>/ (process pool)
+    [sweep]       # optional: a design (cosim.sweep), runs into OUT/runs/<id>/, OUT/sweep.parquet
     parameters = ["WheelTraction1.mu_peak", "WheelTraction2.mu_peak"]  # all set to the value
-    values = [0.8, 0.4, 0.08]
+    values = [0.8, 0.4, 0.08]     # or grid = {...} / list = [...] / random = {...}
 
 Command-line options (``--set``, ``--swap``, ``--algorithm``, ``--step``,
 ``--stop-time``) override the file. Paths in ``--swap`` are relative to the
@@ -109,59 +109,22 @@ def load_scenario(path: str | Path) -> Scenario:
 def _check_sweep(p: Path, sw: dict[str, Any]) -> dict[str, Any]:
     if not sw:
         return {}
-    if set(sw) - {"parameters", "values"} or not sw.get("parameters") or not sw.get("values"):
-        raise ScenarioError(f"{p}: [sweep] needs exactly 'parameters' (list) and 'values' (list)")
-    return {"parameters": list(sw["parameters"]), "values": list(sw["values"])}
+    from .sweep import design_of
+
+    try:
+        design_of(sw)
+    except ScenarioError as e:
+        raise ScenarioError(f"{p}: {e}") from e
+    return dict(sw)
 
 
-def _sweep_one(job: tuple[Scenario, Path, dict[str, Any]]) -> dict[str, Any]:
-    """One sweep run (top level so that a process pool can pickle it)."""
-    sc, out, kw = job
-    res = run_scenario(sc, out, **kw)
-    return {"status": res.status, "error": res.error, "passed": res.summary.get("passed"),
-            "metrics": {n: m["value"] for n, m in res.summary.get("metrics", {}).items()}}
+def run_sweep(sc: Scenario, out_dir: str | Path, **kw: Any) -> dict[str, Any]:
+    """Run ``sc`` once per run of its ``[sweep]`` design on the sweep engine; see
+    :func:`cosim.sweep.run_scenario_sweep` (executors, table ``out_dir/sweep.parquet``,
+    runs in ``out_dir/runs/<run_id>/``, ``out_dir/sweep_summary.json``)."""
+    from .sweep import run_scenario_sweep
 
-
-def run_sweep(sc: Scenario, out_dir: str | Path, *, workers: int | None = None,
-              **kw: Any) -> dict[str, Any]:
-    """Run ``sc`` once per sweep value into ``out_dir/<name>_<k>``; write
-    ``out_dir/sweep_summary.json`` with each run's status and metrics.
-
-    The runs go to a process pool (``spawn`` start method: no FMU library is
-    inherited from this process) of ``workers`` processes; default
-    ``min(os.cpu_count(), number of runs)``; ``workers=1`` runs them here, one
-    after another. Progress bars are off in pool workers. Keyword arguments
-    are those of :func:`run_scenario`.
-    """
-    import multiprocessing as mp
-    import os
-    from concurrent.futures import ProcessPoolExecutor
-
-    out = Path(out_dir)
-    values = list(sc.sweep["values"])
-    base = dict(kw.pop("parameters", None) or {})
-    n_workers = min(os.cpu_count() or 1, len(values)) if workers is None else int(workers)
-    if n_workers < 1:
-        raise ScenarioError(f"sweep workers must be >= 1, got {workers}")
-    jobs = []
-    for k, value in enumerate(values):
-        params = {**base, **{name: value for name in sc.sweep["parameters"]}}
-        job_kw = {**kw, "parameters": params}
-        if n_workers > 1:
-            job_kw["progress"] = False
-        jobs.append((sc, out / f"{sc.name}_{k}", job_kw))
-    if n_workers > 1 and len(jobs) > 1:
-        with ProcessPoolExecutor(max_workers=n_workers,
-                                 mp_context=mp.get_context("spawn")) as pool:
-            results = list(pool.map(_sweep_one, jobs))
-    else:
-        results = [_sweep_one(j) for j in jobs]
-    rows = [{"value": v, **r} for v, r in zip(values, results, strict=True)]
-    summary = {"scenario": sc.name, "parameters": sc.sweep["parameters"], "workers": n_workers,
-               "runs": rows,
-               "passed": all(r["status"] == "ok" and r["passed"] is not False for r in rows)}
-    write_summary(out / "sweep_summary.json", summary)
-    return summary
+    return run_scenario_sweep(sc, out_dir, **kw)
 
 
 def parse_assignment(text: str, what: str) -> tuple[str, str]:

@@ -201,11 +201,29 @@ def test_sweep_runs_in_a_process_pool(ssp, tmp_path):
     sc = _scenario("omni3_mu_sweep", ssp)
     sc.sweep = {**sc.sweep, "values": [0.8, 0.1]}
     sw = run_sweep(sc, tmp_path, stop_time=0.02)
-    assert sw["workers"] == 2 and sw["passed"]
+    assert sw["executor"] == "process" and sw["workers"] == 2 and sw["passed"]
     assert [r["status"] for r in sw["runs"]] == ["ok", "ok"]
-    assert (tmp_path / "omni3-mu-sweep_1" / "results.csv").exists()
+    assert (tmp_path / "runs" / "0001" / "results.csv").exists()
     slips = [r["metrics"]["max_abs_slip"] for r in sw["runs"]]
     assert slips[1] > slips[0]  # less adhesion, more slip
+    from wmr_sweep import read_table
+
+    rows = read_table(tmp_path / sw["table"])  # the one table: same values as the summary
+    assert [r["WheelTraction1.mu_peak"] for r in rows] == [0.8, 0.1]
+    assert [r["max_abs_slip"] for r in rows] == slips
+
+
+def test_sweep_failed_cosim_run_is_a_row(ssp, tmp_path):
+    """A run whose FMU refuses a parameter (mu_peak < 0) is a failed row with the master's
+    message; the other run completes (serial executor: in this process)."""
+    from cosim.scenario import run_sweep
+
+    sc = _scenario("omni3_mu_sweep", ssp)
+    sc.sweep = {**sc.sweep, "values": [-1.0, 0.8]}
+    sw = run_sweep(sc, tmp_path, stop_time=0.01, workers=1)
+    assert not sw["passed"]
+    assert [r["status"] for r in sw["runs"]] == ["failed", "ok"]
+    assert "mu_peak" in sw["runs"][0]["error"]
 
 
 # ----------------------------------------------------------------- vs monolithic

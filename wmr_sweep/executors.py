@@ -20,6 +20,12 @@ already made it a failed row.
   like a dead pool process. The LocalCluster's scheduler is started with
   ``distributed.scheduler.allowed-failures = 0`` so that ``retries`` counts
   every death; an existing cluster also applies its own allowed-failures.
+  The LocalCluster's workers run with Dask's statistical profiler off
+  (``distributed.worker.profile.enabled = False``): sampling the deep
+  pure-Python stacks of our models every 10 ms cost 57 % more run time
+  (4 omni circle runs: 81.5 s vs 52.0 s of run wall time, same machine and
+  load); for an existing cluster start the workers with
+  ``DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED=False``.
   The workers must see the sweep folder (a shared file system) and import the
   model's module (the project installed in their environment).
 """
@@ -129,7 +135,8 @@ class DaskExecutor:
                                "pip install 'dask[distributed]'") from exc
         if not self.local:
             return Client(self.scheduler), None
-        with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
+        with dask.config.set({"distributed.scheduler.allowed-failures": 0,
+                              "distributed.worker.profile.enabled": False}):
             cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
                                    dashboard_address=":0", silence_logs=40)
         return Client(cluster), cluster

@@ -1,0 +1,115 @@
+"""Scenario sweeps on the generic sweep engine (:mod:`wmr_sweep`).
+
+A scenario's ``[sweep]`` table is a :func:`wmr_sweep.design.from_spec` design
+over ``instance.variable`` parameters::
+
+    [sweep]                          # the original form: every value on all names
+    parameters = ["WheelTraction1.mu_peak", "WheelTraction2.mu_peak"]
+    values = [0.8, 0.4, 0.08]
+
+    [sweep]                          # a grid (or list = [...], or random + samples + seed)
+    grid = {"WheelTraction1.mu_peak" = [0.8, 0.2], "Trajectory.speed" = [0.5, 0.75]}
+    tie = {"WheelTraction1.mu_peak" = ["WheelTraction2.mu_peak", "WheelTraction3.mu_peak"]}
+
+Each run is :func:`cosim.scenario.run_scenario` into ``OUT/runs/<run_id>/``
+(results.csv, summary.json, plots); a run whose co-simulation fails is a
+failed row with the master's message. The table ``OUT/sweep.parquet`` (or
+``.csv``) has the parameters, status, error, the scenario's metrics and
+``passed``; ``OUT/sweep_summary.json`` lists the runs as before.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from .errors import CosimError, ScenarioError
+from .recording import write_summary
+
+
+@dataclass(frozen=True)
+class ScenarioModel:
+    """Sweep model: one scenario run with the designed parameters (picklable)."""
+
+    scenario: Any
+    options: dict[str, Any] = field(default_factory=dict)
+
+    def __call__(self, params: dict[str, Any], run_dir: Path) -> dict[str, Any]:
+        from .scenario import run_scenario
+
+        kw = dict(self.options)
+        kw["parameters"] = {**(kw.get("parameters") or {}), **params}
+        res = run_scenario(self.scenario, run_dir, **kw)
+        if res.status != "ok":
+            raise CosimError(res.error or "run failed")
+        out = {n: m["value"] for n, m in res.summary.get("metrics", {}).items()}
+        out["passed"] = res.summary.get("passed")
+        return out
+
+
+def design_of(spec: dict[str, Any]):
+    """The runs of a ``[sweep]`` table; a bad table raises ScenarioError."""
+    from wmr_sweep import DesignError, from_spec
+
+    try:
+        return from_spec(spec)
+    except DesignError as exc:
+        raise ScenarioError(f"[sweep]: {exc}") from exc
+
+
+def run_scenario_sweep(sc: Any, out_dir: str | Path, *, workers: int | None = None,
+                       executor: Any = None, timeout_s: float | None = None,
+                       resume: bool = False, rerun_failed: bool = False,
+                       table_format: str = "auto", progress: bool = True,
+                       **kw: Any) -> dict[str, Any]:
+    """Run the sweep of ``sc``; ``kw`` are :func:`run_scenario` options for every run.
+
+    ``executor`` (a :mod:`wmr_sweep.executors` instance) wins over ``workers``
+    (a local process pool of that many processes; 1 = serial in this process).
+    """
+    from wmr_sweep import ProcessExecutor, SerialExecutor, SweepError, run_sweep
+
+    runs = design_of(sc.sweep)
+    if executor is None:
+        if workers is not None and int(workers) < 1:
+            raise ScenarioError(f"sweep workers must be >= 1, got {workers}")
+        executor = (SerialExecutor() if workers == 1 or len(runs) == 1 else
+                    ProcessExecutor(workers))
+    kw["progress"] = False  # one bar for the sweep, none per run
+    try:
+        res = run_sweep(ScenarioModel(sc, kw), runs, out_dir, executor=executor,
+                        timeout_s=timeout_s, resume=resume, rerun_failed=rerun_failed,
+                        progress=progress, table_format=table_format, description=sc.name)
+    except (SweepError, ValueError) as exc:
+        raise ScenarioError(str(exc)) from exc
+    names = list(dict.fromkeys(k for r in runs for k in r.params))
+    rows = [{"run_id": r["run_id"], "params": {k: r.get(k) for k in names},
+             "value": r.get(names[0]), "status": r["status"], "error": r["error"],
+             "passed": r.get("passed"), "results_path": r["results_path"],
+             "metrics": {k: v for k, v in r.items() if k not in names and k not in
+                         ("run_id", "status", "error", "attempts", "wall_time_s",
+                          "results_path", "passed")}}
+            for r in res.rows]
+    summary = {"scenario": sc.name, "parameters": names,
+               "executor": getattr(executor, "name", "?"),
+               "workers": getattr(executor, "workers", None), "table": res.table.name,
+               "skipped": res.n_skipped, "runs": rows,
+               "passed": all(r["status"] == "ok" and r["passed"] is not False for r in rows)}
+    write_summary(Path(out_dir) / "sweep_summary.json", summary)
+    return summary
+
+
+def print_sweep(sw: dict[str, Any], out: Path) -> None:
+    """One line per run (parameters, status, metrics) and where the table is."""
+    import sys
+
+    for r in sw["runs"]:
+        ps = ", ".join(f"{k} = {v}" for k, v in r["params"].items())
+        ms = ", ".join(f"{k} = {v:.4g}" if isinstance(v, float) else f"{k} = {v}"
+                       for k, v in r["metrics"].items())
+        print(f"{r['status']}: {ps}: {ms}")
+        if r["status"] != "ok":
+            print(f"  run {r['run_id']} failed: {r['error']}", file=sys.stderr)
+    print(f"table: {Path(out) / sw['table']} ({len(sw['runs'])} runs, "
+          f"{sw['skipped']} already done)")
