@@ -80,7 +80,8 @@ def run_scenario_sweep(sc: Any, out_dir: str | Path, *, workers: int | None = No
     try:
         res = run_sweep(ScenarioModel(sc, kw), runs, out_dir, executor=executor,
                         timeout_s=timeout_s, resume=resume, rerun_failed=rerun_failed,
-                        progress=progress, table_format=table_format, description=sc.name)
+                        progress=progress, table_format=table_format, description=sc.name,
+                        context={"scenario": sc.name, "ssp": str(sc.ssp), "options": kw})
     except (SweepError, ValueError) as exc:
         raise ScenarioError(str(exc)) from exc
     names = list(dict.fromkeys(k for r in runs for k in r.params))

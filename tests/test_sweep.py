@@ -111,7 +111,8 @@ def test_resume_after_an_interrupt_runs_only_the_missing_rows(tmp_path):
     runs = grid({"w": [1.0, 2.0, 3.0, 4.0, 5.0], "interrupt": [False]})
     runs[3].params["interrupt"] = True
     with pytest.raises(KeyboardInterrupt):
-        run_sweep(toy_model, runs, tmp_path, executor=SerialExecutor(), progress=False)
+        run_sweep(toy_model, runs, tmp_path, executor=SerialExecutor(), progress=False,
+                  context={"zeta": 0.1})
     first = read_table(tmp_path / "sweep.parquet")
     assert [r["run_id"] for r in first] == ["0000", "0001", "0002"]  # kept on disk
     runs[3].params["interrupt"] = False
@@ -122,11 +123,14 @@ def test_resume_after_an_interrupt_runs_only_the_missing_rows(tmp_path):
         return toy_model(params, run_dir)
 
     res = run_sweep(recording, runs, tmp_path, executor=SerialExecutor(), resume=True,
-                    progress=False)
+                    progress=False, context={"zeta": 0.1})
     assert called == [4.0, 5.0] and res.n_skipped == 3 and res.n_run == 2
     final = read_table(res.table)
     assert len(final) == 5 and all(r["status"] == "ok" for r in final)
     assert final[:3] == first  # the earlier rows untouched
+    with pytest.raises(SweepError, match="new folder"):  # other fixed settings: refused
+        run_sweep(toy_model, runs, tmp_path, executor=SerialExecutor(), resume=True,
+                  progress=False, context={"zeta": 0.3})
     changed = grid({"w": [1.5, 2.0, 3.0, 4.0, 5.0], "interrupt": [False]})
     with pytest.raises(SweepError, match="design changed"):
         run_sweep(toy_model, changed, tmp_path, executor=SerialExecutor(), resume=True,

@@ -54,6 +54,8 @@ class SweepResult:
 
 
 def _same(a: Any, b: Any) -> bool:
+    if a is None and b == "":  # an empty string is an empty cell in CSV
+        return True
     if isinstance(a, float | int) and isinstance(b, float | int) and not isinstance(a, bool):
         return a == b or (isinstance(a, float) and isinstance(b, float) and
                           math.isclose(a, b, rel_tol=1e-15, abs_tol=0.0))
@@ -78,23 +80,41 @@ def _resume_rows(path: Path | None, runs: Sequence[Run], rerun_failed: bool) -> 
     return done
 
 
+def _check_context(out: Path, context: Any) -> None:
+    meta = out / "sweep.json"
+    if context is None or not meta.exists():
+        return
+    try:
+        old = json.loads(meta.read_text()).get("context")
+    except (OSError, ValueError):
+        return
+    new = json.loads(json.dumps(context, default=str))
+    if old is not None and old != new:
+        raise SweepError(f"--resume: the sweep in {out} was run with {old}, this one with "
+                         f"{new}; run it into a new folder")
+
+
 def run_sweep(fn: RunFn, runs: Sequence[Run], out_dir: str | Path, *, executor: Any = None,
               timeout_s: float | None = None, resume: bool = False, rerun_failed: bool = False,
               progress: bool = True, table_format: str = "auto",
-              description: str = "sweep") -> SweepResult:
+              description: str = "sweep", context: Any = None) -> SweepResult:
     """Run ``fn`` over ``runs`` into ``out_dir`` (see the module docstring).
 
     ``executor``: a :mod:`wmr_sweep.executors` instance (default: a process pool
     over the usable CPUs; a single run goes serial). ``fn`` must be picklable
     (a module-level function or an instance of a module-level class) for the
     process pool and Dask. ``progress``: a tqdm bar on stderr (off when stderr
-    is not a terminal).
+    is not a terminal). ``context``: JSON-able settings common to all runs (the
+    case and its fixed values), kept in ``sweep.json``; ``resume`` refuses a
+    different one.
     """
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     if len({r.run_id for r in runs}) != len(runs):
         raise SweepError("the design has duplicate run ids")
     existing = find_table(out)
+    if resume:
+        _check_context(out, context)
     done = _resume_rows(existing, runs, rerun_failed) if resume else {}
     path = existing if (resume and existing is not None) else table_path(out, table_format)
     if not resume:
@@ -105,6 +125,9 @@ def run_sweep(fn: RunFn, runs: Sequence[Run], out_dir: str | Path, *, executor: 
         executor = ProcessExecutor() if len(todo) > 1 else SerialExecutor()
     param_names = list(dict.fromkeys(k for r in runs for k in r.params))
     rows = dict(done)
+    ctx = json.loads(json.dumps(context, default=str))
+    (out / "sweep.json").write_text(json.dumps({"runs": len(runs), "state": "running",
+                                                "context": ctx}, indent=2) + "\n")
     call = functools.partial(execute_run, fn, out_dir=str(out.resolve()), timeout_s=timeout_s)
     from tqdm import tqdm
 
@@ -124,11 +147,12 @@ def run_sweep(fn: RunFn, runs: Sequence[Run], out_dir: str | Path, *, executor: 
             write_table(path, list(rows.values()), param_names)
     wall = time.perf_counter() - t0
     ordered = [rows[r.run_id] for r in runs]
-    meta = {"runs": len(runs), "run_now": len(todo), "skipped": len(done),
+    meta = {"runs": len(runs), "state": "finished", "run_now": len(todo), "skipped": len(done),
             "ok": sum(r["status"] == "ok" for r in ordered),
             "failed": sum(r["status"] != "ok" for r in ordered),
             "executor": getattr(executor, "name", type(executor).__name__),
             "workers": getattr(executor, "workers", None), "wall_time_s": wall,
-            "table": path.name, "parameters": param_names}
+            "table": path.name, "parameters": param_names,
+            "context": ctx}
     (out / "sweep.json").write_text(json.dumps(meta, indent=2) + "\n")
     return SweepResult(ordered, path, len(todo), len(done), wall)

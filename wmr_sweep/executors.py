@@ -10,16 +10,20 @@ already made it a failed row.
 - :class:`SerialExecutor`: in this process, one after another.
 - :class:`ProcessExecutor` (default): ``concurrent.futures.ProcessPoolExecutor``
   with the ``spawn`` start method (no FMU library or open file is inherited
-  from this process). At most ``workers`` runs are in flight, so when a worker
-  dies (the pool is then broken) only those runs are resubmitted, to a fresh
-  pool; each of them counts an attempt, as the pool cannot say which one died.
+  from this process). At most ``workers`` runs are in flight. When a worker
+  dies the pool is broken and cannot say which run it was running, so the
+  runs in flight are resubmitted to a fresh pool as suspects, each running
+  alone; a run whose worker dies while it runs alone is charged the death
+  (``attempts``), and after ``retries`` + 1 deaths it is a failed row.
 - :class:`DaskExecutor`: ``distributed.Client`` on an existing scheduler
   (``scheduler="tcp://host:8786"``) or on a ``LocalCluster`` it starts
   (``local=True``, ``workers`` single-threaded worker processes). ``dask`` is
   imported only here. A ``KilledWorker`` from the scheduler is resubmitted
   like a dead pool process. The LocalCluster's scheduler is started with
   ``distributed.scheduler.allowed-failures = 0`` so that ``retries`` counts
-  every death; an existing cluster also applies its own allowed-failures.
+  every death, and ``worker-saturation = 1.0`` so that a worker holds only
+  the run it executes (with Dask's default 1.1 a queued run on a dying
+  worker was charged too); an existing cluster applies its own settings.
   The LocalCluster's workers run with Dask's statistical profiler off
   (``distributed.worker.profile.enabled = False``): sampling the deep
   pure-Python stacks of our models every 10 ms cost 57 % more run time
@@ -78,19 +82,19 @@ class ProcessExecutor:
         self.retries = int(retries)
 
     def imap(self, call: Call, runs: Iterable[Run]) -> Iterator[dict[str, Any]]:
-        pending = deque(runs)
-        attempts: dict[str, int] = {}
+        pending: deque[Run] = deque(runs)
+        suspects: deque[Run] = deque()  # in flight when a worker died: each reruns alone
+        sus: set[str] = set()
+        deaths: dict[str, int] = {}
         n = max(1, min(self.workers, len(pending)))
-        while pending:
+        while pending or suspects:
             lost: list[Run] = []
             pool = ProcessPoolExecutor(max_workers=n, mp_context=mp.get_context("spawn"))
             try:
                 inflight: dict[Any, Run] = {}
-                while (pending or inflight) and not lost:
-                    while pending and len(inflight) < n:
-                        run = pending.popleft()
-                        attempts[run.run_id] = attempts.get(run.run_id, 0) + 1
-                        inflight[pool.submit(call, run, attempts[run.run_id])] = run
+                while (pending or suspects or inflight) and not lost:
+                    while (run := self._next(inflight, pending, suspects, sus, n)) is not None:
+                        inflight[pool.submit(call, run, deaths.get(run.run_id, 0) + 1)] = run
                     done, _ = wait(inflight, return_when=FIRST_COMPLETED)
                     for fut in done:
                         run = inflight.pop(fut)
@@ -99,15 +103,33 @@ class ProcessExecutor:
                         except BrokenProcessPool:
                             lost.append(run)
                             continue
+                        sus.discard(run.run_id)
                         yield row
                 lost.extend(inflight.values())  # the pool is broken: all in flight are lost
             finally:
                 pool.shutdown(wait=not lost, cancel_futures=True)
-            for run in reversed(lost):
-                if attempts[run.run_id] > self.retries:
-                    yield lost_row(run, attempts[run.run_id], "worker process died")
+            if len(lost) == 1:  # it ran alone: it is the one whose worker died
+                run = lost[0]
+                deaths[run.run_id] = deaths.get(run.run_id, 0) + 1
+                if deaths[run.run_id] > self.retries:
+                    sus.discard(run.run_id)
+                    yield lost_row(run, deaths[run.run_id], "worker process died")
                 else:
-                    pending.appendleft(run)
+                    suspects.appendleft(run)
+                    sus.add(run.run_id)
+            else:
+                suspects.extend(lost)
+                sus.update(r.run_id for r in lost)
+
+    @staticmethod
+    def _next(inflight: dict[Any, Run], pending: deque[Run], suspects: deque[Run],
+              sus: set[str], n: int) -> Run | None:
+        """The next run to submit, or None: a suspect runs alone, others up to ``n``."""
+        if any(r.run_id in sus for r in inflight.values()):
+            return None
+        if suspects:
+            return None if inflight else suspects.popleft()
+        return pending.popleft() if pending and len(inflight) < n else None
 
 
 class DaskExecutor:
@@ -136,6 +158,7 @@ class DaskExecutor:
         if not self.local:
             return Client(self.scheduler), None
         with dask.config.set({"distributed.scheduler.allowed-failures": 0,
+                              "distributed.scheduler.worker-saturation": 1.0,
                               "distributed.worker.profile.enabled": False}):
             cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
                                    dashboard_address=":0", silence_logs=40)

@@ -64,7 +64,8 @@ def run_case_sweep(name: str, runs: list, out: Path, base: Mapping[str, str] | N
     model = CaseModel(name, dict(base or {}))
     for run in runs:
         model.check(run.all_params)
-    return run_sweep(model, runs, out, description=name, **sweep_kw)
+    return run_sweep(model, runs, out, description=name,
+                     context={"case": name, "set": dict(model.base)}, **sweep_kw)
 
 
 def add_parser(sub: Any) -> None:
