@@ -7,8 +7,9 @@ processes and on a 2-worker Dask LocalCluster (cluster start included), in
 ``--rounds`` rounds with the order reversed every other round so that a load
 that drifts during the bench biases no executor. Speed-ups are ratios of wall
 times within one round, against the 1-process pool (the same spawn and
-import costs per worker); ``run_wall_sum_s`` (the runs' own wall times
-added up) shows how much the runs themselves were slowed by sharing the CPUs.
+import costs per worker); ``run_wall_sum_s`` and ``run_cpu_sum_s`` (the
+runs' own wall and CPU times added up) show how much of the wall time the
+runs spent waiting for a CPU shared with other work.
 The load average before and after is recorded: on a shared machine the
 ratios are lower than on an idle one. Writes ``bench/out/sweeps.json``.
 """
@@ -40,6 +41,7 @@ def _timed(executor, runs, revolutions: float) -> dict:
     if bad:
         raise RuntimeError(f"bench sweep had failed runs: {bad}")
     return {"wall_s": wall, "run_wall_sum_s": sum(r["wall_time_s"] for r in res.rows),
+            "run_cpu_sum_s": sum(r["cpu_time_s"] for r in res.rows),
             "metrics": [r["max_radial_error_m"] for r in res.rows]}
 
 

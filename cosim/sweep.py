@@ -89,7 +89,7 @@ def run_scenario_sweep(sc: Any, out_dir: str | Path, *, workers: int | None = No
              "value": r.get(names[0]), "status": r["status"], "error": r["error"],
              "passed": r.get("passed"), "results_path": r["results_path"],
              "metrics": {k: v for k, v in r.items() if k not in names and k not in
-                         ("run_id", "status", "error", "attempts", "wall_time_s",
+                         ("run_id", "status", "error", "attempts", "wall_time_s", "cpu_time_s",
                           "results_path", "passed")}}
             for r in res.rows]
     summary = {"scenario": sc.name, "parameters": names,

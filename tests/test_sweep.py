@@ -27,7 +27,7 @@ from wmr_sweep import (
 )
 from wmr_sweep.testing import toy_model
 
-VOLATILE = ("wall_time_s", "pid", "attempts")  # differ between executors by nature
+VOLATILE = ("wall_time_s", "cpu_time_s", "pid", "attempts")  # differ between executors by nature
 
 
 def _stable(rows):

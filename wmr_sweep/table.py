@@ -5,7 +5,8 @@ otherwise or on request. Each write goes to a temporary file that replaces the
 table atomically (``os.replace``), so an interrupted sweep leaves a readable
 table with every run finished so far. Columns: ``run_id``, the designed
 parameters, ``status`` (``ok`` or ``failed``), ``error``, ``attempts``,
-``wall_time_s``, ``results_path`` (the run's own folder, relative to the
+``wall_time_s``, ``cpu_time_s`` (CPU time of the thread that ran it),
+``results_path`` (the run's own folder, relative to the
 sweep folder), then the metrics (the union over all runs; missing = empty).
 """
 
@@ -19,7 +20,8 @@ from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
-FIXED_COLUMNS = ("run_id", "status", "error", "attempts", "wall_time_s", "results_path")
+FIXED_COLUMNS = ("run_id", "status", "error", "attempts", "wall_time_s", "cpu_time_s",
+                 "results_path")
 
 
 def have_pyarrow() -> bool:

@@ -98,7 +98,7 @@ def execute_run(fn: RunFn, run: Run, attempt: int, *, out_dir: str,
     rel = Path("runs") / run.run_id
     run_dir = Path(out_dir) / rel
     run_dir.mkdir(parents=True, exist_ok=True)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.thread_time()
     status, error, metrics = "ok", None, {}
     try:
         with deadline(timeout_s):
@@ -109,7 +109,8 @@ def execute_run(fn: RunFn, run: Run, attempt: int, *, out_dir: str,
         status, error = "failed", f"{type(exc).__name__}: {exc}"
     row: dict[str, Any] = {"run_id": run.run_id, **run.params, "status": status,
                            "error": error, "attempts": attempt,
-                           "wall_time_s": time.perf_counter() - t0, "results_path": str(rel)}
+                           "wall_time_s": time.perf_counter() - t0,
+                           "cpu_time_s": time.thread_time() - c0, "results_path": str(rel)}
     for k, v in metrics.items():
         row[f"metric_{k}" if k in row else k] = v
     return row
@@ -119,4 +120,5 @@ def lost_row(run: Run, attempts: int, why: str) -> dict[str, Any]:
     """The row of a run that never returned (its worker died ``attempts`` times)."""
     return {"run_id": run.run_id, **run.params, "status": "failed",
             "error": f"{why} (after {attempts} attempt(s))", "attempts": attempts,
-            "wall_time_s": None, "results_path": str(Path("runs") / run.run_id)}
+            "wall_time_s": None, "cpu_time_s": None,
+            "results_path": str(Path("runs") / run.run_id)}
