@@ -41,10 +41,15 @@ class ScenarioModel:
         kw = dict(self.options)
         kw["parameters"] = {**(kw.get("parameters") or {}), **params}
         res = run_scenario(self.scenario, run_dir, **kw)
-        if res.status != "ok":
-            raise CosimError(res.error or "run failed")
         out = {n: m["value"] for n, m in res.summary.get("metrics", {}).items()}
         out["passed"] = res.summary.get("passed")
+        out["error_kind"] = res.summary.get("error_kind")
+        if res.status == "interrupted":
+            raise KeyboardInterrupt
+        if res.status != "ok":
+            exc = CosimError(res.error or "run failed")
+            exc.metrics = out  # type: ignore[attr-defined] - kept in the failed row
+            raise exc
         return out
 
 
@@ -87,10 +92,11 @@ def run_scenario_sweep(sc: Any, out_dir: str | Path, *, workers: int | None = No
     names = list(dict.fromkeys(k for r in runs for k in r.params))
     rows = [{"run_id": r["run_id"], "params": {k: r.get(k) for k in names},
              "value": r.get(names[0]), "status": r["status"], "error": r["error"],
+             "error_kind": r.get("error_kind"),
              "passed": r.get("passed"), "results_path": r["results_path"],
              "metrics": {k: v for k, v in r.items() if k not in names and k not in
                          ("run_id", "status", "error", "attempts", "wall_time_s", "cpu_time_s",
-                          "results_path", "passed")}}
+                          "results_path", "passed", "error_kind")}}
             for r in res.rows]
     summary = {"scenario": sc.name, "parameters": names,
                "executor": getattr(executor, "name", "?"),
@@ -100,17 +106,3 @@ def run_scenario_sweep(sc: Any, out_dir: str | Path, *, workers: int | None = No
     write_summary(Path(out_dir) / "sweep_summary.json", summary)
     return summary
 
-
-def print_sweep(sw: dict[str, Any], out: Path) -> None:
-    """One line per run (parameters, status, metrics) and where the table is."""
-    import sys
-
-    for r in sw["runs"]:
-        ps = ", ".join(f"{k} = {v}" for k, v in r["params"].items())
-        ms = ", ".join(f"{k} = {v:.4g}" if isinstance(v, float) else f"{k} = {v}"
-                       for k, v in r["metrics"].items())
-        print(f"{r['status']}: {ps}: {ms}")
-        if r["status"] != "ok":
-            print(f"  run {r['run_id']} failed: {r['error']}", file=sys.stderr)
-    print(f"table: {Path(out) / sw['table']} ({len(sw['runs'])} runs, "
-          f"{sw['skipped']} already done)")

@@ -94,7 +94,11 @@ def scalar_metrics(metrics: Mapping[str, Any] | None) -> dict[str, Any]:
 
 def execute_run(fn: RunFn, run: Run, attempt: int, *, out_dir: str,
                 timeout_s: float | None = None) -> dict[str, Any]:
-    """Run ``fn`` on ``run`` into ``out_dir/runs/<run_id>`` and return its table row."""
+    """Run ``fn`` on ``run`` into ``out_dir/runs/<run_id>`` and return its table row.
+
+    An exception with a ``metrics`` mapping attribute (partial results, an error
+    kind) has those values in its failed row too.
+    """
     rel = Path("runs") / run.run_id
     run_dir = Path(out_dir) / rel
     run_dir.mkdir(parents=True, exist_ok=True)
@@ -107,6 +111,7 @@ def execute_run(fn: RunFn, run: Run, attempt: int, *, out_dir: str,
         status, error = "failed", f"RunTimeout: run exceeded the per-run timeout of {timeout_s:g} s"
     except Exception as exc:  # noqa: BLE001 - a failed run is a row, the sweep goes on
         status, error = "failed", f"{type(exc).__name__}: {exc}"
+        metrics = scalar_metrics(getattr(exc, "metrics", None))  # what it had, if it says
     row: dict[str, Any] = {"run_id": run.run_id, **run.params, "status": status,
                            "error": error, "attempts": attempt,
                            "wall_time_s": time.perf_counter() - t0,

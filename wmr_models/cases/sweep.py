@@ -92,7 +92,7 @@ def cmd_sweep(args: argparse.Namespace, base: Mapping[str, str]) -> int:
         res = run_case_sweep(args.name, runs, args.out, base, progress=not args.no_progress,
                              **opts)
     except (KeyError, ValueError, DesignError, SweepError) as exc:
-        print(f"wmr-cases: {exc.args[0] if exc.args else exc}", file=sys.stderr)
+        print(f"error: {exc.args[0] if exc.args else exc}", file=sys.stderr)
         return 2
     print(f"{res.n_ok} ok, {res.n_failed} failed, {res.n_skipped} already done -> {res.table}")
     for r in res.rows:
