@@ -92,7 +92,7 @@ def test_killed_worker_is_retried_and_the_table_is_complete(tmp_path):
     res = run_sweep(toy_model, runs, tmp_path / "q", executor=ProcessExecutor(2, retries=1),
                     progress=False)
     assert res.rows[2]["status"] == "failed" and "worker process died" in res.rows[2]["error"]
-    assert "after 2 attempt(s)" in res.rows[2]["error"]
+    assert "died 2 times" in res.rows[2]["error"]
     assert sum(r["status"] == "ok" for r in res.rows) == 3
 
 
@@ -169,15 +169,21 @@ def test_cases_sweep_cli_records_model_errors_and_rejects_bad_keys(tmp_path, cap
     assert main(["sweep", "wmr3-tipover-point", "--out", str(tmp_path / "x"),
                  "--grid", "nope=1,2"]) == 2
     assert "nope" in capsys.readouterr().err
-    # wavelength_min = 0 is refused by the terrain (ParameterError): a failed row, exit 1
+    # out of range for one run: refused before anything runs (exit 2, no table)
+    assert main(["sweep", "wmr3-tipover-point", "--out", str(tmp_path / "z"),
+                 "--grid", "wavelength_min=0.0,2.0"]) == 2
+    assert "wavelength_min" in capsys.readouterr().err and not (tmp_path / "z").exists()
+    # 300 N m drives the robot off its terrain within 2 s (OutOfTerrainError): a failed
+    # row with the error, the other run completes, exit 1
     rc = main(["sweep", "wmr3-tipover-point", "--out", str(tmp_path / "y"), "--executor",
-               "serial", "--no-progress", "--set", "t_end=0.05", "--set", "n_out=3",
-               "--grid", "wavelength_min=0.0,2.0", "--grid", "roughness=0.1"])
+               "serial", "--no-progress", "--set", "t_end=2.0", "--set", "n_out=5",
+               "--grid", "torque=300,1", "--grid", "roughness=0.0"])
     assert rc == 1
     rows = read_table(tmp_path / "y" / "sweep.parquet")
-    assert rows[0]["status"] == "failed" and "wavelength_min" in rows[0]["error"]
+    assert rows[0]["status"] == "failed" and "OutOfTerrainError" in rows[0]["error"]
     assert rows[1]["status"] == "ok" and rows[1]["tipped"] is False
     assert (tmp_path / "y" / "runs" / "0001" / "summary.json").exists()
+    assert "failed" in (tmp_path / "y" / "runs" / "0000" / "summary.json").read_text()
 
 
 # ----------------------------------------------------------------- Dask

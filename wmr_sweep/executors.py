@@ -14,7 +14,8 @@ already made it a failed row.
   dies the pool is broken and cannot say which run it was running, so the
   runs in flight are resubmitted to a fresh pool as suspects, each running
   alone; a run whose worker dies while it runs alone is charged the death
-  (``attempts``), and after ``retries`` + 1 deaths it is a failed row.
+  and after ``retries`` + 1 such deaths it is a failed row. ``attempts`` in
+  the row counts every submission.
 - :class:`DaskExecutor`: ``distributed.Client`` on an existing scheduler
   (``scheduler="tcp://host:8786"``) or on a ``LocalCluster`` it starts
   (``local=True``, ``workers`` single-threaded worker processes). ``dask`` is
@@ -85,7 +86,8 @@ class ProcessExecutor:
         pending: deque[Run] = deque(runs)
         suspects: deque[Run] = deque()  # in flight when a worker died: each reruns alone
         sus: set[str] = set()
-        deaths: dict[str, int] = {}
+        deaths: dict[str, int] = {}  # deaths charged to a run (it ran alone)
+        tries: dict[str, int] = {}  # submissions of a run (the row's attempts)
         n = max(1, min(self.workers, len(pending)))
         while pending or suspects:
             lost: list[Run] = []
@@ -94,7 +96,8 @@ class ProcessExecutor:
                 inflight: dict[Any, Run] = {}
                 while (pending or suspects or inflight) and not lost:
                     while (run := self._next(inflight, pending, suspects, sus, n)) is not None:
-                        inflight[pool.submit(call, run, deaths.get(run.run_id, 0) + 1)] = run
+                        tries[run.run_id] = tries.get(run.run_id, 0) + 1
+                        inflight[pool.submit(call, run, tries[run.run_id])] = run
                     done, _ = wait(inflight, return_when=FIRST_COMPLETED)
                     for fut in done:
                         run = inflight.pop(fut)
@@ -113,7 +116,8 @@ class ProcessExecutor:
                 deaths[run.run_id] = deaths.get(run.run_id, 0) + 1
                 if deaths[run.run_id] > self.retries:
                     sus.discard(run.run_id)
-                    yield lost_row(run, deaths[run.run_id], "worker process died")
+                    yield lost_row(run, tries[run.run_id],
+                                   f"worker process died {deaths[run.run_id]} times running it")
                 else:
                     suspects.appendleft(run)
                     sus.add(run.run_id)

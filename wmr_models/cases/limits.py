@@ -76,6 +76,15 @@ RANGES: dict[str, Range] = {
 CASE_RANGES: dict[str, dict[str, Range]] = {
     "omni-curve-stability": {"t_end": NONNEGATIVE},  # 0 = one lap of the figure eight
 }
+# the studies (cases/studies.py): workers 0 = the usable CPUs; sweep execution settings
+_STUDY = {"workers": Range(ge=0, integer=True), "retries": Range(ge=0, integer=True),
+          "timeout_s": NONNEGATIVE, "samples": Range(ge=1, integer=True),
+          "mu_min": POSITIVE, "mu_max": POSITIVE, "slip_min": Range(gt=0.0, le=1.0),
+          "slip_max": Range(gt=0.0, le=1.0), "roughnesses": NONNEGATIVE,
+          "wavelength_min": POSITIVE}
+CASE_RANGES.update({"wmr3-tipover-map": _STUDY, "omni-mu-montecarlo": _STUDY,
+                    "wmr3-tipover-point": {"roughness": NONNEGATIVE,
+                                           "wavelength_min": POSITIVE}})
 #: parameter name -> allowed values (strings)
 CHOICES: dict[str, tuple[str, ...]] = {
     "controller": ("pid", "computed_torque", "lqr"),
