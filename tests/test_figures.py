@@ -133,3 +133,10 @@ def test_incline_weight_only_gives_the_lectures_trend(tmp_path):
     assert s["speed_end_mps"] > 2.0
     # the start from rest: f_r tilted back, so full xi below the weight-only one
     assert s["xi_start_N"] < s["weight_only_xi_start_N"] - 5.0
+
+
+def test_bad_start_rejected_before_the_run():
+    from wmr_models.cases import coerce_params, get_case
+
+    with pytest.raises(ValueError, match="start"):
+        coerce_params(get_case("omni-mu-sweep"), {"start": "moving"})

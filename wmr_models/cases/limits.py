@@ -79,6 +79,7 @@ CASE_RANGES: dict[str, dict[str, Range]] = {
 #: parameter name -> allowed values (strings)
 CHOICES: dict[str, tuple[str, ...]] = {
     "controller": ("pid", "computed_torque", "lqr"),
+    "start": ("rest", "on_reference"),  # omni circle sweeps (omni_cases.STARTS)
 }
 
 
