@@ -100,7 +100,8 @@ def main(argv: list[str] | None = None) -> int:
             for src, dst in plots.items():
                 if (Path(tmp) / src).exists():
                     shutil.copyfile(Path(tmp) / src, IMG / dst)
-        s.pop("plots", None)
+        for key in ("plots", "wall_time_s", "wall_s", "real_time_factor"):  # not results
+            s.pop(key, None)
         summaries[case] = s
     summaries_file.write_text(json.dumps(summaries, indent=1, sort_keys=True, default=str) + "\n")
     if failed:

@@ -53,6 +53,11 @@ def test_mu_sweep_degrades_and_slip_saturates(tmp_path):
     # stable branch (slip below the peak 0.1) where adhesion suffices, full slip below
     assert np.all(slip[:4] < 0.1)
     assert slip[-1] == pytest.approx(1.0) and slip[-2] == pytest.approx(1.0)
+    # README digits (rounded to 2 figures; the solver moves them by < 1e-7 m)
+    np.testing.assert_allclose(err[:4], [1.9e-4, 2.6e-4, 4.0e-4, 8.7e-4], atol=0.05e-4)
+    np.testing.assert_allclose(err[4:], [5.0, 5.3], atol=0.05)
+    assert slip[0] == pytest.approx(0.007, abs=0.0005)
+    assert slip[3] == pytest.approx(0.033, abs=0.0005)
 
 
 def test_mu_sweep_rest_start_is_torque_saturated(tmp_path):
@@ -71,6 +76,9 @@ def test_mu_sweep_rest_start_is_torque_saturated(tmp_path):
     assert err[2] < 1.1 * err[0]
     assert slip[0] < 0.1
     assert slip[-1] == pytest.approx(1.0)
+    # README digits (rounded to 0.01 m; the solver moves them by < 1e-6 m)
+    np.testing.assert_allclose(err, [0.46, 0.46, 0.48, 0.54, 1.60, 2.26], atol=0.005)
+    assert slip[0] == pytest.approx(0.007, abs=0.0005)
 
 
 def test_curve_stability_margin(tmp_path):

@@ -12,8 +12,9 @@ Two tiers:
 A band is the README's rounding plus what the solver tolerances move (stated per
 test); a change in the physics moves the figure out of it. Figures the README marks
 as benchmarks (co-simulation speeds, observed orders) are measured by ``make bench``
-and not asserted. The mu-sweep figures (lecture 1 table, circle row and slip row) are
-asserted by their owner's tests next to the sweep (its start is being reworked).
+and not asserted. The mu-sweep rows (both sweeps' errors and slips) are asserted in
+``tests/test_omni_cases.py`` next to the sweeps' shape (one run of each sweep);
+the figures of "Why the two sweeps differ" are here.
 """
 
 from __future__ import annotations
@@ -96,8 +97,9 @@ def test_tall_figure_eight_ends_in_traction_load_instability() -> None:
     assert res.event_time == pytest.approx(4.46, abs=0.01)
     assert res.liftoff_time is None and res.N.min() > 20.0
     assert 4.0 < xi.min() < 12.0
-    mu = np.asarray(_scenario(dict(CURVE_DEFAULTS), Trajectory(), "pid", 1.0)
-                    .traction.curve.mu(res.slip[-1]))
+    mu = np.asarray(
+        _scenario(dict(CURVE_DEFAULTS), Trajectory(), "pid", 1.0).traction.curve.mu(res.slip[-1])
+    )
     m1, m2, m3 = mu
     assert 1 + (h / L) ** 2 / 3 * (m1 * m2 + m1 * m3 + m2 * m3) == pytest.approx(0.01, abs=1e-6)
     # closed-form force-angle margin of a pure inertial load on flat ground: the angle
@@ -166,6 +168,10 @@ def test_figure_eight_min_margin_158_N() -> None:
         ("wmr3-stability-plane", "xi_start_N", 100.5, 101.5),
         ("wmr3-stability-plane", "min_xi", 78.5, 79.5),
         ("wmr3-stability-incline", "min_xi", 48.5, 49.5),
+        ("wmr3-stability-incline", "xi_start_N", 86.5, 87.5),
+        ("wmr3-stability-incline", "weight_only_xi_start_N", 93.5, 94.5),
+        ("wmr3-stability-incline", "weight_only_xi_end_N", 99.5, 100.5),
+        ("wmr3-stability-incline", "speed_end_mps", 2.45, 2.55),
         ("wmr3-stability-incline", "no_slip_invalid_from_s", 3.845, 3.855),
         ("wmr3-stability-obstacle", "min_xi", 69.5, 70.5),
         ("wmr3-stability-uneven", "no_slip_invalid_from_s", 2.115, 2.125),
@@ -185,3 +191,31 @@ def _case_summary(case: str, tmp_path: Path) -> dict:
     if case not in _SUMMARIES:
         _SUMMARIES[case] = run_case(case, tmp_path)
     return _SUMMARIES[case]
+
+
+@pytest.mark.slow
+def test_why_the_sweeps_differ_at_high_adhesion() -> None:
+    """README "Why the two sweeps differ" (mu_peak 0.8, 0.75 m/s): from rest the torques
+    sit at the 10 N m limit for the first 7.8 s and the radial error peaks at 0.46 m at
+    5.1 s; unlimited torque from rest 9.3 mm; a start on the reference with 10 N m
+    8.4e-5 m. Bands: the quoted rounding (0.1 s, 0.01 m, 0.1 mm, 0.1e-5 m); the solver
+    (rtol 1e-8, output every 10 ms) moves them by less than the output step."""
+    from wmr_models.cases.omni_cases import REST_SWEEP_DEFAULTS, _circle, radial_error, start_state
+
+    def run(tau_max: float, start: str):
+        p = dict(REST_SWEEP_DEFAULTS, tau_max=tau_max)
+        traj, t_end = _circle(p)
+        sc = _scenario(p, traj, p["controller"], t_end, mu_peak=0.8)
+        res = simulate(sc, start_state(sc, start))
+        return res, np.abs(radial_error(res, traj))
+
+    res, e = run(10.0, "rest")
+    saturated = np.any(np.abs(res.tau) >= 10.0 - 1e-9, axis=1)
+    assert res.t[saturated].max() == pytest.approx(7.8, abs=0.05)
+    assert e.max() == pytest.approx(0.46, abs=0.005)
+    assert res.t[np.argmax(e)] == pytest.approx(5.1, abs=0.05)
+    _, e = run(1000.0, "rest")
+    assert e.max() == pytest.approx(9.3e-3, abs=0.05e-3)
+    res, e = run(10.0, "on_reference")
+    assert e.max() == pytest.approx(8.4e-5, abs=0.05e-5)
+    assert not np.any(np.abs(res.tau) >= 10.0 - 1e-9)
