@@ -10,7 +10,12 @@ the notes. Our choices (also in the README), all settable with ``--set``:
 * adhesion: the lecture-style peaked curve (traction.PeakedCurve) with
   slip_peak = 0.1, slide_ratio = 0.7; regularisation v_eps = 0.1 m/s.
 * the robot starts at rest on the reference's start point; the reference moves
-  at full speed from t = 0 (a velocity step), holding psi_ref = 0.
+  at full speed from t = 0 (a velocity step), holding psi_ref = 0. Exception:
+  ``omni-mu-sweep`` (the lecture's Fig. 12) starts on the reference (its pose and
+  velocity, wheels rolling without slip, ``start = on_reference``) at 1 m/s with
+  tau_max = 20 N m, so that the error at high adhesion measures tracking (from
+  rest the torque limit dominates it: 0.46 m at mu_peak 0.8, see the README);
+  ``omni-mu-sweep-rest-start`` is the rest-start sweep.
 * straight line: 0.12 m/s at heading atan(2/5) = 21.8 deg for 20 s. The
   heading is a reconstruction chosen so that the x and y errors split like
   the lecture's (about 0.5 m and 0.2 m).
