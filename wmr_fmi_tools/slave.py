@@ -47,7 +47,7 @@ from typing import Any, ClassVar
 from xml.etree.ElementTree import Element
 
 import numpy as np
-from pythonfmu import Boolean, Fmi2Causality, Fmi2Slave, Fmi2Variability, Integer, Real
+from pythonfmu import Boolean, Fmi2Causality, Fmi2Slave, Fmi2Variability, Integer, Real, String
 from pythonfmu.enums import Fmi2Status
 
 from .modeldesc import (
@@ -68,7 +68,7 @@ _VARIABILITY = {
     "continuous": Fmi2Variability.continuous,
     "discrete": Fmi2Variability.discrete,
 }
-_TYPES = {"Real": Real, "Integer": Integer, "Boolean": Boolean}
+_TYPES = {"Real": Real, "Integer": Integer, "Boolean": Boolean, "String": String}
 
 
 @dataclass(frozen=True)
@@ -220,6 +220,14 @@ class WmrSlave(Fmi2Slave):
 
     def _set_parameter(self, name: str, value: Any) -> None:
         spec = self._specs[name]
+        if spec.kind == "String":  # no range; checked by _build (e.g. a terrain file)
+            value = str(value)
+            if self._initialized and spec.variability == "fixed" and value != self._val[name]:
+                self._fail(f"parameter {name} is fixed: it cannot change after initialization")
+            self._val[name] = value
+            self._built = False
+            self._cache = None
+            return
         if spec.kind == "Integer":
             value = int(value)
         elif spec.kind == "Boolean":
