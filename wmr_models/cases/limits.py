@@ -88,6 +88,7 @@ CASE_RANGES.update({"wmr3-tipover-map": _STUDY, "omni-mu-montecarlo": _STUDY,
 #: parameter name -> allowed values (strings)
 CHOICES: dict[str, tuple[str, ...]] = {
     "controller": ("pid", "computed_torque", "lqr"),
+    "start": ("rest", "on_reference"),  # omni circle sweeps (omni_cases.STARTS)
 }
 
 
