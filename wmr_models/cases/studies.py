@@ -8,10 +8,12 @@
   ``-torque``, the lecture's sign for forward motion), steering torque 0.
   The same ``seed`` gives the same terrain shape at every roughness (the
   roughness scales it). Summary: ``min_xi`` (N), ``tipped`` (true when xi
-  reached 0 or the run was stopped by the lift-off or tilt-limit event: the
-  bilateral contact model then needs a wheel to pull on the ground, i.e. the
-  robot is tipping), ``tipover_time_s`` (the first of those times, null when
-  none), ``stop_reason``, ``distance_m`` (platform centre, start to end).
+  reached 0 or the run was stopped by the lift-off event: the bilateral
+  contact model then needs a wheel to pull on the ground, i.e. the robot is
+  tipping), ``tipover_time_s`` (the first of those times, null when none),
+  ``tilt_limit`` (the run stopped because a rear wheel's lateral tilt passed
+  ``max_tilt`` = 1.2 rad: the model left its range, which is not counted as a
+  tip-over), ``stop_reason``, ``distance_m`` (platform centre, start to end).
   No plots (it is the unit of the map).
 * ``wmr3-tipover-map``: the point case over the grid ``roughnesses`` x
   ``torques``; a heatmap of min xi with the tip-over time written in the
@@ -95,13 +97,14 @@ def run_tipover_point(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
     tq = float(p["torque"])
     run = simulate_dynamics(geom, ter, WMR3Inertia(), x0, (-tq, -tq, 0.0), float(p["t_end"]),
                             n_out=int(p["n_out"]))
-    stopped = "lift-off" in run.status or "tilt limit" in run.status
-    times = [t for t in (run.tipover_time, float(run.t[-1]) if stopped else None)
+    lifted = "lift-off" in run.status
+    times = [t for t in (run.tipover_time, float(run.t[-1]) if lifted else None)
              if t is not None]
     k = int(np.argmin(run.xi))
     return {"min_xi": float(run.xi[k]), "min_xi_time_s": float(run.t[k]),
             "critical_axis": int(run.critical_axis[k]) + 1, "tipped": bool(times),
-            "tipover_time_s": min(times) if times else None, "stop_reason": run.status,
+            "tipover_time_s": min(times) if times else None,
+            "tilt_limit": "tilt limit" in run.status, "stop_reason": run.status,
             "t_end_s": float(run.t[-1]),
             "distance_m": float(np.linalg.norm(run.X[-1, :2] - run.X[0, :2])),
             "no_slip_invalid_from_s": run.invalid_from(float(p["mu"]))}
@@ -124,7 +127,8 @@ def _tipover_plot(out: Path, rough: list[float], torques: list[float], rows: lis
     for r in rows:
         i, j = rough.index(r["roughness"]), torques.index(r["torque"])
         txt = ("failed" if r["status"] != "ok" else
-               f"tip\n{r['tipover_time_s']:.2f} s" if r.get("tipped") else "")
+               f"tip\n{r['tipover_time_s']:.2f} s" if r.get("tipped") else
+               f"tilt limit\n{r['t_end_s']:.2f} s" if r.get("tilt_limit") else "")
         ax.text(j, i, txt, ha="center", va="center", fontsize=7)
     ax.set_xticks(range(len(torques)), [f"{t:g}" for t in torques])
     ax.set_yticks(range(len(rough)), [f"{v:g}" for v in rough])
@@ -152,6 +156,7 @@ def run_tipover_map(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
     ok = [r for r in res.rows if r["status"] == "ok"]
     return {"runs": len(res.rows), "failed_runs": res.n_failed, "table": res.table.name,
             "tipped_runs": sum(bool(r.get("tipped")) for r in ok),
+            "tilt_limit_runs": sum(bool(r.get("tilt_limit")) for r in ok),
             "min_xi": min((r["min_xi"] for r in ok), default=None),
             "plots": ["tipover_map.png"]}
 
