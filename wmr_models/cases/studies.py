@@ -172,7 +172,10 @@ def _mc_plot(out: Path, rows: list[dict], pct: dict[str, float]) -> None:
     ok = [r for r in rows if r["status"] == "ok"]
     err = np.array([r["max_radial_error_m"] for r in ok])
     fig, axs = plt.subplots(1, 2, figsize=(11, 4.5))
-    axs[0].hist(err, bins=max(5, int(math.sqrt(len(err)))), color="C0", alpha=0.8)
+    lo, hi = float(err.min()), float(err.max())
+    bins = np.geomspace(lo, hi, max(5, 2 * int(math.sqrt(len(err))))) if hi > lo else 5
+    axs[0].hist(err, bins=bins, color="C0", alpha=0.8)  # log bins: a few runs lose the circle
+    axs[0].set_xscale("log" if hi > 2 * lo else "linear")
     for (name, v), c in zip(pct.items(), ("C1", "C2", "C3"), strict=False):
         axs[0].axvline(v, color=c, ls="--", label=f"{name} = {v:.3f} m")
     axs[0].set_xlabel("max radial error [m]")
@@ -184,6 +187,7 @@ def _mc_plot(out: Path, rows: list[dict], pct: dict[str, float]) -> None:
     fig.colorbar(sc, ax=axs[1], label="slip_peak [1]")
     axs[1].set_xlabel("mu_peak [1]")
     axs[1].set_ylabel("max radial error [m]")
+    axs[1].set_yscale("log" if hi > 2 * lo else "linear")
     axs[1].grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(out / "mu_montecarlo.png", dpi=110)
