@@ -264,7 +264,7 @@ def main(argv: list[str] | None = None) -> int:
         with temp_scope():
             return args.fn(args)
     except KeyboardInterrupt:
-        print("error: interrupted (Ctrl-C) before the run started; nothing was run",
+        print("error: interrupted (Ctrl-C)",
               file=sys.stderr)
         return EXIT_INTERRUPTED
     except CosimError as e:

@@ -265,8 +265,9 @@ def _read_connections(system: System, sys_el: ET.Element, where: str) -> None:
     for c in sys_el.findall("ssd:Connections/ssd:Connection", NS):
         ends = {k: c.get(k) for k in ("startElement", "startConnector", "endElement",
                                        "endConnector")}
-        text = f"{ends['startElement']}.{ends['startConnector']} -> " \
-               f"{ends['endElement']}.{ends['endConnector']}"
+        shown = {k: v or "?" for k, v in ends.items()}
+        text = f"{shown['startElement']}.{shown['startConnector']} -> " \
+               f"{shown['endElement']}.{shown['endConnector']}"
         if not ends["startElement"] or not ends["endElement"]:
             raise SSPError(f"{where}: connection {text}: connections to system connectors are "
                            "not supported")

@@ -180,7 +180,7 @@ CASES = [
                                      '<ssv:Boolean value="maybe" />'),
      ["bad.ssp", "parameter 'mode'", "Boolean"]),
     ("connection-no-end-connector", _ssd_edit(' endConnector="u"', ""),
-     ["bad.ssp", "A.y -> B.None", "endConnector"]),
+     ["bad.ssp", "A.y -> B.?", "lacks the attribute(s) endConnector"]),
     ("connection-factor-text", _ssd_edit(
         _CONN, _CONN[:-3] + '><ssc:LinearTransformation factor="abc"/></ssd:Connection>'),
      ["bad.ssp", "A.y -> B.u", "factor", "'abc'"]),

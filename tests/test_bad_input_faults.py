@@ -181,3 +181,23 @@ def test_fmu_log_written_on_request(box: Box, capsys):
     log = (box.out / "fmu_log.txt").read_text().splitlines()
     assert "A [error] BadInputFault: k must be nonzero (got 0)" in log
     assert res.summary["fmu_log"].endswith("fmu_log.txt")
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not (ROOT / "build" / "systems" / "omni3_flat.ssp").exists(),
+                    reason="robot FMUs missing: run `python build_fmus.py` first")
+def test_robot_lift_off_is_a_warning(box: Box, capsys):
+    """The omni robot with its CoM 5 m high lifts a wheel within 3 ms (monolithic
+    ``omni-curve-stability --set h_com=5``: lift-off and tip-over at 2.7 ms). The
+    co-simulation of the same scenario must say so: lift-off and tip-over events as
+    warnings and in the summary (negative N and tipover = 1 used to pass silently).
+    The events are checked at the recorded points (every 10 ms here)."""
+    sc = ROOT / "scenarios" / "omni3_curve_stability.toml"
+    res = check_cli(box, capsys, main, [
+        "run", sc, "--out", box.out, "--no-progress", "--stop-time", "0.02",
+        "--set", "OmniPlatform.h_com=5", "--set", "TerrainContact.h_com=5"], 1,
+        "min_xi")  # the scenario's own xi >= 0 check fails too
+    names = [e["name"] for e in res.summary["events"]]
+    assert names == ["lift-off", "tip-over"] and res.summary["status"] == "ok"
+    assert "warning: lift-off at t = 0.01 s" in res.err
+    assert "warning: tip-over at t = 0.01 s" in res.err
