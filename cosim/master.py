@@ -109,8 +109,6 @@ class _Loop:
     stats: LoopStats
     #: the loop's output signals (checked for NaN/inf when the loop fails)
     outputs: np.ndarray
-    #: (signal index, value, t) of the first non-finite output seen in this solve
-    nonfinite: tuple[int, float] | None = None
 
 
 class Coupling:
@@ -130,6 +128,8 @@ class Coupling:
         self._tmp = make_temp_dir("cosim-")
         self.slaves: dict[str, Slave] = {}
         self._loops: list[_Loop] = []
+        #: while a failed loop is re-solved: the NaN/inf outputs seen (else None)
+        self._seen_nonfinite: list[tuple[int, float]] | None = None
         try:
             self._load(stop_time, logging_on)
             self._bind()
@@ -322,23 +322,39 @@ class Coupling:
         self.v[loop.u_idx] = u
         self._run_groups(loop.set_groups, self._set)
         self._run_ops(loop.ops)
-        if loop.nonfinite is None:
-            vals = self.v[loop.outputs]
-            if not np.isfinite(vals.sum()):
-                k = int(loop.outputs[np.flatnonzero(~np.isfinite(vals))[0]])
-                loop.nonfinite = (k, float(self.v[k]))
+        if self._seen_nonfinite is not None and not self._seen_nonfinite:
+            bad = self._loop_nonfinite(loop)
+            if bad is not None:
+                self._seen_nonfinite.append(bad)
         return loop.fac * self.v[loop.src_idx] + loop.off
+
+    def _loop_nonfinite(self, loop: _Loop) -> tuple[int, float] | None:
+        """(signal, value) of the first NaN/inf output of the loop in ``v``, or None."""
+        vals = self.v[loop.outputs]
+        if np.isfinite(vals.sum()):
+            return None
+        k = int(loop.outputs[np.flatnonzero(~np.isfinite(vals))[0]])
+        return k, float(self.v[k])
 
     def _solve_loop(self, loop: _Loop) -> None:
         """Solve the loop; a failure caused by a NaN/inf output names that output's FMU."""
-        loop.nonfinite = None
+        u0 = self.v[loop.u_idx].copy()
         try:
-            _loops.solve(loop.stats, lambda u: self._loop_eval(loop, u),
-                         self.v[loop.u_idx].copy(), self.loop_options, self.time)
+            _loops.solve(loop.stats, lambda u: self._loop_eval(loop, u), u0.copy(),
+                         self.loop_options, self.time)
         except AlgebraicLoopError as e:
-            if loop.nonfinite is None:
+            # the cause is looked for only after a failure (no cost per evaluation on
+            # the way): the same solve once more, watching every evaluation for NaN/inf
+            self._seen_nonfinite = []
+            try:
+                _loops.solve(loop.stats, lambda u: self._loop_eval(loop, u), u0.copy(),
+                             self.loop_options, self.time)
+            except AlgebraicLoopError:
+                pass
+            seen, self._seen_nonfinite = self._seen_nonfinite, None
+            if not seen:
                 raise
-            k, value = loop.nonfinite
+            k, value = seen[0]
             inst, var = self.plan.vars[k]
             raise self.slaves[inst].error(
                 call_name("get", var.type), f"output is {value!r} inside the algebraic loop "
