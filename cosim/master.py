@@ -43,10 +43,10 @@ from pathlib import Path
 
 import numpy as np
 
-from . import loops as _loops
 from .errors import AlgebraicLoopError, FMUError
 from .host import Slave
 from .loops import LoopOptions, LoopStats
+from .loops import solve as solve_loop
 from .plan import Batch, LoopPlan, Op, Plan, make_plan
 from .safefiles import make_temp_dir, safe_extract
 from .system import ResolvedSystem
@@ -340,15 +340,15 @@ class Coupling:
         """Solve the loop; a failure caused by a NaN/inf output names that output's FMU."""
         u0 = self.v[loop.u_idx].copy()
         try:
-            _loops.solve(loop.stats, lambda u: self._loop_eval(loop, u), u0.copy(),
-                         self.loop_options, self.time)
+            solve_loop(loop.stats, lambda u: self._loop_eval(loop, u), u0.copy(),
+                       self.loop_options, self.time)
         except AlgebraicLoopError as e:
             # the cause is looked for only after a failure (no cost per evaluation on
             # the way): the same solve once more, watching every evaluation for NaN/inf
             self._seen_nonfinite = []
             try:
-                _loops.solve(loop.stats, lambda u: self._loop_eval(loop, u), u0.copy(),
-                             self.loop_options, self.time)
+                solve_loop(loop.stats, lambda u: self._loop_eval(loop, u), u0.copy(),
+                           self.loop_options, self.time)
             except AlgebraicLoopError:
                 pass
             seen, self._seen_nonfinite = self._seen_nonfinite, None

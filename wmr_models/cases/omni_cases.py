@@ -37,18 +37,20 @@ import numpy as np
 
 from wmr_models import controllers as ctl
 from wmr_models.cases import register
-from wmr_models.errors import SimulationError
-from wmr_models.omni import OmniRobot, PlatformInertia
-from wmr_models.omni_sim import OmniResult, OmniScenario, simulate
+from wmr_models.errors import ParameterError, SimulationError
+from wmr_models.omni import OmniRobot, PlatformInertia, world_to_body_velocity
+from wmr_models.omni_sim import OmniResult, OmniScenario, initial_state, simulate
 from wmr_models.stability import force_angle_measure_series
 from wmr_models.traction import PeakedCurve, TractionModel
 from wmr_models.trajectory import Shape, Trajectory
 
+#: the lecture's robot: its numbers live in the library's records (wmr_models.omni)
+LECTURE_ROBOT = OmniRobot()
 ROBOT_DEFAULTS: dict[str, Any] = {
-    "M_p": 50.0,
-    "I_p": 5.0,
-    "I_w": 2.0,
-    "h_com": 0.2,
+    "M_p": LECTURE_ROBOT.inertia.M_p,
+    "I_p": LECTURE_ROBOT.inertia.I_p,
+    "I_w": LECTURE_ROBOT.inertia.I_w[0],
+    "h_com": LECTURE_ROBOT.h_com,
     "Kp": ctl.KP_LECTURE,
     "Kv": ctl.KV_LECTURE,
     "Ki": ctl.KI_LECTURE,
@@ -60,13 +62,20 @@ ROBOT_DEFAULTS: dict[str, Any] = {
 }
 
 
-def _scenario(
+def omni_scenario(
     p: Mapping[str, Any],
     trajectory: Trajectory,
-    controller: str,
-    t_end: float,
+    controller: str | None = None,
+    t_end: float | None = None,
     mu_peak: float | None = None,
+    **options: Any,
 ) -> OmniScenario:
+    """The monolithic scenario of the case parameters ``p`` (the one place they are assembled).
+
+    ``controller`` and ``t_end`` default to ``p["controller"]`` and ``p["t_end"]``;
+    ``mu_peak`` overrides ``p["mu_peak"]``; ``options`` go to :class:`OmniScenario`
+    (e.g. ``dt_out``).
+    """
     robot = OmniRobot(
         inertia=PlatformInertia(M_p=p["M_p"], I_p=p["I_p"], I_w=(p["I_w"],) * 3),
         h_com=p["h_com"],
@@ -80,16 +89,46 @@ def _scenario(
         robot=robot,
         traction=TractionModel(curve, r=robot.geometry.r, v_eps=p["v_eps"]),
         trajectory=trajectory,
-        controller=controller,
+        controller=p["controller"] if controller is None else controller,
         gains=ctl.Gains(Kp=p["Kp"], Kv=p["Kv"], Ki=p["Ki"], tau_max=p["tau_max"]),
-        t_end=t_end,
+        t_end=p["t_end"] if t_end is None else t_end,
+        **options,
     )
 
 
-def _run(sc: OmniScenario) -> tuple[OmniResult, str]:
+def case_trajectory(case: str, p: Mapping[str, Any]) -> Trajectory:
+    """The reference path of case ``"line"``, ``"circle"`` or ``"curve"`` (figure eight)."""
+    if case == "line":
+        return Trajectory(shape=Shape.LINE, speed=p["speed"],
+                          heading=math.radians(p["heading_deg"]))
+    shape = {"circle": Shape.CIRCLE, "curve": Shape.FIGURE_EIGHT}[case]
+    return Trajectory(shape=shape, speed=p["speed"], radius=p["radius"])
+
+
+#: Start options of the circle cases: ``rest`` (robot at rest on the reference's
+#: start, reference at full speed from t = 0: a velocity step that saturates the
+#: torques) or ``on_reference`` (robot on the reference with its velocity, wheels
+#: rolling without slip: consistent with the reference).
+STARTS = ("rest", "on_reference")
+
+
+def start_state(sc: OmniScenario, start: str) -> np.ndarray:
+    """Initial state of :func:`~wmr_models.omni_sim.simulate` for a ``start`` of STARTS."""
+    if start not in STARTS:
+        raise ParameterError("start", start, f"one of {STARTS}")
+    x = initial_state(sc)
+    if start == "on_reference":
+        ref = sc.trajectory.evaluate(0.0)
+        nu = world_to_body_velocity(ref.pose[2], ref.vel)
+        x[3:6] = nu
+        x[6:9] = sc.robot.geometry.rolling_speeds(nu) / sc.robot.geometry.r
+    return x
+
+
+def _run(sc: OmniScenario, x0: np.ndarray | None = None) -> tuple[OmniResult, str]:
     """Simulate; on solver failure keep the partial result and report the message."""
     try:
-        return simulate(sc), ""
+        return simulate(sc, x0), ""
     except SimulationError as exc:
         if isinstance(exc.partial, OmniResult) and len(exc.partial.t) > 1:
             return exc.partial, str(exc)
@@ -167,8 +206,8 @@ LINE_DEFAULTS = {
     LINE_DEFAULTS,
 )
 def run_line(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
-    traj = Trajectory(shape=Shape.LINE, speed=p["speed"], heading=math.radians(p["heading_deg"]))
-    res, msg = _run(_scenario(p, traj, p["controller"], p["t_end"]))
+    traj = case_trajectory("line", p)
+    res, msg = _run(omni_scenario(p, traj))
     files = plot_tracking(res, out, f"straight line, {p['controller']} (reconstruction)", "line")
     e = np.abs(res.error)
     return {
@@ -190,8 +229,9 @@ CIRCLE_DEFAULTS = {
 }
 
 
-def _circle(p: Mapping[str, Any]) -> tuple[Trajectory, float]:
-    traj = Trajectory(shape=Shape.CIRCLE, speed=p["speed"], radius=p["radius"])
+def circle_path(p: Mapping[str, Any]) -> tuple[Trajectory, float]:
+    """The circle of the circle cases and its duration (``revolutions`` turns)."""
+    traj = case_trajectory("circle", p)
     return traj, p["revolutions"] * 2.0 * math.pi * p["radius"] / p["speed"]
 
 
@@ -201,8 +241,8 @@ def _circle(p: Mapping[str, Any]) -> tuple[Trajectory, float]:
     CIRCLE_DEFAULTS,
 )
 def run_circle(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
-    traj, t_end = _circle(p)
-    res, msg = _run(_scenario(p, traj, p["controller"], t_end))
+    traj, t_end = circle_path(p)
+    res, msg = _run(omni_scenario(p, traj, t_end=t_end))
     files = plot_tracking(res, out, f"circle R={p['radius']} m, mu_peak={p['mu_peak']}", "circle")
     return {
         "max_radial_error_m": float(np.abs(radial_error(res, traj)).max()),
@@ -214,8 +254,9 @@ def run_circle(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
 
 def _sweep_point(args: tuple[dict[str, Any], float]) -> tuple[float, float, np.ndarray, np.ndarray]:
     p, mu = args
-    traj, t_end = _circle(p)
-    res, _ = _run(_scenario(p, traj, p["controller"], t_end, mu_peak=mu))
+    traj, t_end = circle_path(p)
+    sc = omni_scenario(p, traj, t_end=t_end, mu_peak=mu)
+    res, _ = _run(sc, start_state(sc, p["start"]))
     return (
         float(np.abs(radial_error(res, traj)).max()),
         float(np.abs(res.slip).max()),
@@ -224,15 +265,27 @@ def _sweep_point(args: tuple[dict[str, Any], float]) -> tuple[float, float, np.n
     )
 
 
-SWEEP_DEFAULTS = {**CIRCLE_DEFAULTS, "mu_peaks": [0.8, 0.6, 0.4, 0.2, 0.1, 0.08], "workers": 2}
+_MU_PEAKS = [0.8, 0.6, 0.4, 0.2, 0.1, 0.08]
+#: The lecture's sweep (Fig. 12) with a start consistent with the reference, so that
+#: the error measures tracking: 1 m/s (the centripetal 0.5 m/s2 needs mu_peak >= 2 a / g
+#: = 0.10 on the most loaded wheel direction, so 0.1 and 0.08 cannot hold the circle)
+#: and tau_max = 20 N m (the circle needs 11.7 N m with ideal rolling: spinning the
+#: lecture's I_w = 2 kg m2 wheels up and down takes I_w a / r = 10 N m alone).
+SWEEP_DEFAULTS = {
+    **CIRCLE_DEFAULTS,
+    "speed": 1.0,
+    "tau_max": 20.0,
+    "start": "on_reference",
+    "mu_peaks": _MU_PEAKS,
+    "workers": 2,
+}
+#: The saturation-start variant: the circle case's rest start, 0.75 m/s, 10 N m.
+REST_SWEEP_DEFAULTS = {**CIRCLE_DEFAULTS, "start": "rest", "mu_peaks": _MU_PEAKS, "workers": 2}
 
 
-@register(
-    "omni-mu-sweep",
-    "circle under the model-based law, mu_peak 0.8 -> 0.08 (process pool)",
-    SWEEP_DEFAULTS,
-)
-def run_sweep(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
+def _sweep(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
+    if p["start"] not in STARTS:
+        raise ParameterError("start", p["start"], f"one of {STARTS}")
     mus = [float(m) for m in p["mu_peaks"]]
     base = {k: v for k, v in p.items() if k not in ("mu_peaks",)}
     jobs = [(base, mu) for mu in mus]
@@ -241,7 +294,18 @@ def run_sweep(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
             results = list(pool.map(_sweep_point, jobs))
     else:
         results = [_sweep_point(j) for j in jobs]
-    traj, _ = _circle(p)
+    _plot_sweep(out / "mu_sweep.png", p, mus, results)
+    return {
+        "mu_peak": mus,
+        "max_radial_error_m": [r[0] for r in results],
+        "max_abs_slip": [r[1] for r in results],
+        "start": p["start"],
+        "plots": ["mu_sweep.png"],
+    }
+
+
+def _plot_sweep(path: Path, p: Mapping[str, Any], mus: list[float], results) -> None:
+    traj, _ = circle_path(p)
     plt = _plt()
     fig, axs = plt.subplots(1, 2, figsize=(11, 5))
     th = np.linspace(0, 2 * math.pi, 400)
@@ -255,21 +319,39 @@ def run_sweep(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
     axs[0].set_xlabel("x [m]")
     axs[0].set_ylabel("y [m]")
     axs[0].legend(fontsize=8)
-    axs[0].set_title("circle tracking vs adhesion (reconstruction)")
-    axs[1].plot(mus, [r[0] for r in results], "o-")
+    start = "start on the reference" if p["start"] == "on_reference" else "start at rest"
+    axs[0].set_title(
+        f"circle R = {p['radius']:g} m at {p['speed']:g} m/s, {start}, "
+        f"tau_max {p['tau_max']:g} N m\n(reconstruction)",
+        fontsize=10,
+    )
+    axs[1].semilogy(mus, [r[0] for r in results], "o-")
     axs[1].set_xlabel("mu_peak [1]")
     axs[1].set_ylabel("max radial error [m]")
     axs[1].invert_xaxis()
-    axs[1].grid(alpha=0.3)
+    axs[1].grid(alpha=0.3, which="both")
     fig.tight_layout()
-    fig.savefig(out / "mu_sweep.png", dpi=110)
+    fig.savefig(path, dpi=110)
     plt.close(fig)
-    return {
-        "mu_peak": mus,
-        "max_radial_error_m": [r[0] for r in results],
-        "max_abs_slip": [r[1] for r in results],
-        "plots": ["mu_sweep.png"],
-    }
+
+
+@register(
+    "omni-mu-sweep",
+    "circle under the model-based law, mu_peak 0.8 -> 0.08, start on the reference "
+    "(lecture Fig. 12, reconstruction; process pool)",
+    SWEEP_DEFAULTS,
+)
+def run_sweep(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
+    return _sweep(out, p)
+
+
+@register(
+    "omni-mu-sweep-rest-start",
+    "the mu sweep from rest with the reference at full speed from t = 0 (torque-saturated start)",
+    REST_SWEEP_DEFAULTS,
+)
+def run_sweep_rest(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
+    return _sweep(out, p)
 
 
 CURVE_DEFAULTS = {
@@ -288,9 +370,9 @@ CURVE_DEFAULTS = {
     CURVE_DEFAULTS,
 )
 def run_curve(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
-    traj = Trajectory(shape=Shape.FIGURE_EIGHT, speed=p["speed"], radius=p["radius"])
+    traj = case_trajectory("curve", p)
     t_end = p["t_end"] if p["t_end"] > 0 else 2.0 * math.pi * p["radius"] / p["speed"]
-    sc = _scenario(p, traj, p["controller"], t_end)
+    sc = omni_scenario(p, traj, t_end=t_end)
     res, msg = _run(sc)
     fa = force_angle_measure_series(res.contacts, res.com, res.f_r, res.n_r)
     xi = np.asarray(fa.xi)
