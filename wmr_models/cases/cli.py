@@ -2,6 +2,7 @@
 
     wmr-cases list
     wmr-cases run NAME --out DIR [--set key=value ...] [--animate [FILE]] [--rerun FILE.rrd]
+    wmr-cases sweep NAME --out DIR --grid key=v1,v2 ... [--random key=uniform:a:b ...]
 
 ``run`` writes plots into DIR and ``DIR/summary.json``: the case's metrics plus
 ``case``, ``params``, ``status`` ("ok", "failed" or "interrupted") and, on
@@ -128,6 +129,10 @@ def _parser() -> argparse.ArgumentParser:
     p_run.add_argument("--rerun", type=Path, metavar="FILE.rrd",
                        help="write a 3-D recording for the Rerun viewer (relative: inside OUT)")
     p_run.add_argument("--debug", action="store_true", help="print Python tracebacks")
+    from wmr_models.cases import studies, sweep
+
+    studies.add_run_arguments(p_run)  # executor options of the studies
+    sweep.add_parser(sub)  # wmr-cases sweep (wmr_models/cases/sweep.py)
     return parser
 
 
@@ -148,6 +153,18 @@ def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     if args.cmd == "list":
         return _list()
+    if args.cmd == "sweep":
+        from wmr_models.cases.sweep import cmd_sweep
+
+        try:
+            base = _parse_sets(args.set)
+        except ValueError as exc:
+            _error(exc)
+            return 2
+        return cmd_sweep(args, base)
+    from wmr_models.cases.studies import run_argument_sets
+
+    args.set = [*args.set, *run_argument_sets(args)]
     try:
         case = get_case(args.name)
         sets = _parse_sets(args.set)
