@@ -25,13 +25,13 @@ from wmr_models.wmr3 import (
     IX,
     N_STATE,
     WMR3Geometry,
+    chain_wheel_pose,
     consistent_state,
     contact_points,
     distance_residuals,
     holonomic_residuals,
     slip_velocities,
     state_rate,
-    wheel_contact_geometry,
 )
 from wmr_models.wmr3_dynamics import (
     DisturbanceFn,
@@ -45,13 +45,18 @@ from wmr_models.wmr3_dynamics import (
 
 __all__ = [
     "KinematicSample",
+    "LoadSample",
     "Sample",
+    "StateSample",
     "advance",
     "advance_kinematics",
     "check_on_terrain",
     "initial_state",
+    "combine",
     "kinematic_outputs",
+    "load_outputs",
     "sample_outputs",
+    "state_outputs",
 ]
 
 Vec = NDArray[np.float64]
@@ -96,6 +101,78 @@ class Sample(NamedTuple):
         )
 
 
+class StateSample(NamedTuple):
+    """The outputs that depend on the state alone (as in :class:`Sample`) and x' (27,)."""
+
+    contacts: Vec
+    centres: Vec
+    com: Vec
+    holonomic: Vec
+    distance: Vec
+    slip: Vec
+    xdot: Vec
+
+    @property
+    def holonomic_residual(self) -> float:
+        """Largest position residual (m): centre positions and wheel-centre distances."""
+        pos = self.holonomic.reshape(3, 6)[:, :3]
+        return float(max(np.max(np.abs(pos)), np.max(np.abs(self.distance))))
+
+
+def state_outputs(geom: WMR3Geometry, ground: Surface, inertia: WMR3Inertia,
+                  X: ArrayLike) -> StateSample:
+    """Contacts, centres, CoM, residuals, slip and x' at X (no torques needed)."""
+    X = np.asarray(X, dtype=float)
+    x, u = X[:N_STATE], X[N_STATE:]
+    P, C = contact_points(geom, ground, x)
+    ch = chain_wheel_pose(geom, x)
+    m = geom.wheel.mass
+    masses = np.array([inertia.platform_mass, m, m, m, 0.0])  # + massless steering link
+    pos = np.array([x[0:3]] + [g.C_chain for g in ch] + [ch[2].C_chain])
+    com = (masses @ pos) / masses.sum()
+    xdot = state_rate(geom, ground, x, u)
+    H = holonomic_residuals(geom, ground, x)
+    D = distance_residuals(geom, ground, x)
+    S = slip_velocities(geom, ground, x, xdot)
+    return StateSample(P, C, com, H, D, S, xdot)
+
+
+class LoadSample(NamedTuple):
+    """The outputs that depend on the torques and the disturbance too (as in :class:`Sample`)."""
+
+    f_r: Vec
+    n_r: Vec
+    contact_force: Vec
+    normal_load: Vec
+    traction_ratio: Vec
+    ev: Evaluation
+
+
+def load_outputs(
+    geom: WMR3Geometry,
+    ground: Surface,
+    inertia: WMR3Inertia,
+    t: float,
+    X: ArrayLike,
+    torques: TorqueFn,
+    disturbance: DisturbanceFn | None = None,
+) -> LoadSample:
+    """Net load at the CoM, contact forces, normal loads and traction ratios at (t, X)."""
+    X = np.asarray(X, dtype=float)
+    ev = evaluate(geom, ground, inertia, t, X, torques, disturbance)
+    fr, nr, _com, Fc, nrm = contact_loads(geom, ground, inertia, ev, X[:N_STATE])
+    Nl = np.einsum("ij,ij->i", Fc, nrm)
+    Ft = Fc - Nl[:, None] * nrm
+    Tr = np.linalg.norm(Ft, axis=1) / np.maximum(np.abs(Nl), 1e-12)
+    return LoadSample(fr, nr, Fc, Nl, Tr, ev)
+
+
+def combine(st: StateSample, ld: LoadSample) -> Sample:
+    """The :class:`Sample` of a state part and a load part at the same (t, X)."""
+    return Sample(st.contacts, st.centres, st.com, ld.f_r, ld.n_r, ld.contact_force,
+                  ld.normal_load, ld.traction_ratio, st.holonomic, st.distance, st.slip, ld.ev)
+
+
 def sample_outputs(
     geom: WMR3Geometry,
     ground: Surface,
@@ -105,22 +182,10 @@ def sample_outputs(
     torques: TorqueFn,
     disturbance: DisturbanceFn | None = None,
 ) -> Sample:
-    """The model's outputs at (t, X) (:class:`Sample`; what :class:`DynamicsRun` samples)."""
-    X = np.asarray(X, dtype=float)
-    x = X[:N_STATE]
-    ev = evaluate(geom, ground, inertia, t, X, torques, disturbance)
-    P, C = np.empty((3, 3)), np.empty((3, 3))
-    for i in range(3):
-        cg = wheel_contact_geometry(geom, ground, x[12 + 5 * i : 17 + 5 * i])
-        P[i], C[i] = cg.P, cg.C
-    fr, nr, com, Fc, nrm = contact_loads(geom, ground, inertia, ev, x)
-    Nl = np.einsum("ij,ij->i", Fc, nrm)
-    Ft = Fc - Nl[:, None] * nrm
-    Tr = np.linalg.norm(Ft, axis=1) / np.maximum(np.abs(Nl), 1e-12)
-    H = holonomic_residuals(geom, ground, x)
-    D = distance_residuals(geom, ground, x)
-    S = slip_velocities(geom, ground, x, ev.xdot)
-    return Sample(P, C, com, fr, nr, Fc, Nl, Tr, H, D, S, ev)
+    """The model's outputs at (t, X) (:class:`Sample`; what :class:`DynamicsRun` samples):
+    :func:`state_outputs` and :func:`load_outputs` together."""
+    return combine(state_outputs(geom, ground, inertia, X),
+                   load_outputs(geom, ground, inertia, t, X, torques, disturbance))
 
 
 def initial_state(

@@ -16,7 +16,14 @@ from wmr_fmu_base import (
 
 from wmr_models.wmr3 import IX
 from wmr_models.wmr3_dynamics import WMR3Inertia
-from wmr_models.wmr3_stepping import advance, check_on_terrain, initial_state, sample_outputs
+from wmr_models.wmr3_stepping import (
+    advance,
+    check_on_terrain,
+    combine,
+    initial_state,
+    load_outputs,
+    state_outputs,
+)
 
 XYZ = "xyz"
 WRENCH = tuple(f"F_dist.{c}" for c in XYZ) + tuple(f"M_dist.{c}" for c in XYZ)
@@ -108,34 +115,57 @@ class WMR3NoSlip(WmrSlave):
         w = np.array([self.p(n) for n in WRENCH])
         return w[:3], w[3:]
 
-    def _sample(self):
-        tau = self.vec("tau[{}]")
-        F, M = self._wrench()
-        return sample_outputs(self._geom, self._ground, self._inertia, self._time, self._X,
-                              lambda t, X: tau, lambda t, X: (F, M))
+    def _state_part(self):
+        """State-only outputs, computed once per state (a master reads them before it
+        sets this step's inputs; the load outputs wait for the inputs)."""
+        key = self._X.tobytes()
+        if getattr(self, "_memo_key", None) != key:
+            st = state_outputs(self._geom, self._ground, self._inertia, self._X)
+            self._memo = (st, self._state_dict(st))
+            self._memo_key = key
+        return self._memo
 
-    def _outputs(self):
-        s = self._sample()
-        X, xd = self._X, s.ev.xdot
+    def _state_dict(self, st):
+        X, xd = self._X, st.xdot
         out = dict(zip(("x_c", "y_c", "z_c", "gamma", "beta", "alpha"), map(float, X[0:6]),
                        strict=True))
         for i in range(3):
             out[f"theta[{i + 1}]"] = float(X[IX.theta][i])
             out[f"theta_dot[{i + 1}]"] = float(xd[IX.theta][i])
-            out[f"N[{i + 1}]"] = float(s.normal_load[i])
-            out[f"traction_ratio[{i + 1}]"] = float(s.traction_ratio[i])
             for k, c in enumerate(XYZ):
-                out[f"contact[{i + 1}].{c}"] = float(s.contacts[i, k])
-                out[f"centre[{i + 1}].{c}"] = float(s.centres[i, k])
+                out[f"contact[{i + 1}].{c}"] = float(st.contacts[i, k])
+                out[f"centre[{i + 1}].{c}"] = float(st.centres[i, k])
         out["delta[1]"], out["delta[2]"] = (float(v) for v in X[IX.delta])
         out["phi_3"], out["phi_3_dot"] = float(X[IX.phi3]), float(xd[IX.phi3])
         for k, c in enumerate(XYZ):
-            out[f"com.{c}"] = float(s.com[k])
+            out[f"com.{c}"] = float(st.com[k])
+        out["holonomic_residual"] = st.holonomic_residual
+        out["max_slip_speed"] = float(np.max(np.linalg.norm(st.slip, axis=1)))
+        return out
+
+    def _get_output(self, name):
+        if self._cache is None and self._initialized and not self._specs[name].depends:
+            try:
+                return self._state_part()[1][name]
+            except ValueError:
+                pass  # the full evaluation below reports it (NaN outputs, discard)
+        return super()._get_output(name)
+
+    def _outputs(self):
+        st, out = self._state_part()
+        tau = self.vec("tau[{}]")
+        F, M = self._wrench()
+        ld = load_outputs(self._geom, self._ground, self._inertia, self._time, self._X,
+                          lambda t, X: tau, lambda t, X: (F, M))
+        s = combine(st, ld)
+        out = dict(out)
+        for i in range(3):
+            out[f"N[{i + 1}]"] = float(s.normal_load[i])
+            out[f"traction_ratio[{i + 1}]"] = float(s.traction_ratio[i])
+        for k, c in enumerate(XYZ):
             out[f"f_r.{c}"] = float(s.f_r[k])
             out[f"n_r.{c}"] = float(s.n_r[k])
         out["valid"] = bool(self._valid and s.valid(self.p("mu"), self.p("slip_limit")))
-        out["holonomic_residual"] = s.holonomic_residual
-        out["max_slip_speed"] = float(np.max(np.linalg.norm(s.slip, axis=1)))
         return out
 
     def _advance(self, t, h):
