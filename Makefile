@@ -46,6 +46,7 @@ test-fast: lint $(FMU_STAMP)
 
 bench: $(FMU_STAMP)
 	$(BIN)/python -m bench
+	$(BIN)/python -m bench.wmr3
 
 clean:
 	rm -rf build results .pytest_cache
