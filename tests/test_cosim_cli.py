@@ -7,7 +7,8 @@ import math
 
 import numpy as np
 import pytest
-from cosim_fixtures.helpers import decay_system, fmus, loop_system
+from cosim_fixtures.helpers import decay_ssp as decay_ssp_file
+from cosim_fixtures.helpers import fmus, loop_system
 
 from cosim import ScenarioError, load_scenario
 from cosim.cli import main
@@ -18,10 +19,7 @@ from cosim.ssp import write_ssp
 
 @pytest.fixture()
 def decay_ssp(tmp_path):
-    s = decay_system()
-    s.experiment.step_size = 0.01
-    s.experiment.stop_time = 1.0
-    return write_ssp(s, tmp_path / "decay.ssp")
+    return decay_ssp_file(tmp_path / "decay.ssp", stop_time=1.0)
 
 
 def test_run_ssp_with_set_and_options(decay_ssp, tmp_path, capsys):

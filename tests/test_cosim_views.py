@@ -15,13 +15,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from cosim_fixtures.helpers import decay_system
+from cosim_fixtures.helpers import decay_ssp as decay_ssp_file
 
 from cosim.animation import animation_columns, check_spec, motion_from_results
 from cosim.cli import main
 from cosim.errors import ScenarioError
 from cosim.recording import read_results
-from cosim.ssp import write_ssp
 
 ROOT = Path(__file__).resolve().parents[1]
 FMUS = ROOT / "build" / "fmus"
@@ -67,10 +66,7 @@ def test_missing_column_is_named():
 
 @pytest.fixture()
 def decay_ssp(tmp_path):
-    s = decay_system()
-    s.experiment.step_size = 0.01
-    s.experiment.stop_time = 0.2
-    return write_ssp(s, tmp_path / "decay.ssp")
+    return decay_ssp_file(tmp_path / "decay.ssp", stop_time=0.2)
 
 
 def test_real_time_pacing_is_a_lower_bound_on_wall_time(decay_ssp, tmp_path, capsys):

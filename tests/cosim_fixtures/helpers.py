@@ -37,6 +37,16 @@ def decay_system(a: float = 2.0, y0: float = 1.0) -> System:
     return s
 
 
+def decay_ssp(path, step_size: float = 0.01, stop_time: float = 1.0):
+    """:func:`decay_system` written as an ``.ssp`` at ``path`` with the given experiment."""
+    from cosim.ssp import write_ssp
+
+    s = decay_system()
+    s.experiment.step_size = step_size
+    s.experiment.stop_time = stop_time
+    return write_ssp(s, path)
+
+
 def oscillator_system() -> System:
     """x1' = x2, x2' = -x1 from two integrators and a gain of -1."""
     f = fmus()
