@@ -400,3 +400,147 @@ def net_force_moment_planar(
     f = mass * g_vec + np.array([Fd[0], Fd[1], 0.0]) - mass * np.array([a[0], a[1], 0.0])
     n = np.array([0.0, 0.0, float(M_dist) - I_p * float(psi_ddot)])
     return f, n
+
+
+# --------------------------------------------------------------------------- scalar fast paths
+class ScalarSlipDynamics:
+    """:func:`slip_dynamics` and the frame maps in scalar ``math`` for one robot.
+
+    The per-step path of the OmniPlatform FMU: the coefficients are computed
+    once from ``robot``; every call works on Python floats (no numpy array is
+    built per call). Equal to the vector forms to rounding
+    (``tests/test_fast_paths.py``).
+    """
+
+    def __init__(self, robot: OmniRobot) -> None:
+        g, m = robot.geometry, robot.inertia
+        R = g.R
+        self.r = g.r
+        #: rows of [R] (theta_dot = [R] nu) and r [R] (rolling speeds)
+        self.R = tuple(tuple(float(v) for v in row) for row in R)
+        #: r [R]^T: generalized force of the three tractive forces
+        self.rRT = tuple(tuple(float(g.r * R[j, i]) for j in range(3)) for i in range(3))
+        a = g.a
+        self.cos_a = tuple(math.cos(v) for v in a)
+        self.sin_a = tuple(math.sin(v) for v in a)
+        self.M_p, self.I_p = m.M_p, m.I_p
+        self.I_w = tuple(m.I_w)
+
+    def rhs(self, psi: float, nu: tuple, tau: tuple, F: tuple, g_plane: tuple,
+            F_dist: tuple, M_dist: float) -> tuple[tuple, tuple]:
+        """``(nu_dot, theta_ddot)`` as tuples (see :func:`slip_dynamics`)."""
+        u, w, wz = nu
+        F1, F2, F3 = F
+        c, s = math.cos(psi), math.sin(psi)
+        Mp = self.M_p
+        # body-frame external force: Rot(psi)^T (M_p g + F_dist)
+        ex = Mp * g_plane[0] + F_dist[0]
+        ey = Mp * g_plane[1] + F_dist[1]
+        a0, a1, a2 = self.rRT
+        f0 = a0[0] * F1 + a0[1] * F2 + a0[2] * F3 + wz * Mp * w + (c * ex + s * ey)
+        f1 = a1[0] * F1 + a1[1] * F2 + a1[2] * F3 - wz * Mp * u + (-s * ex + c * ey)
+        f2 = a2[0] * F1 + a2[1] * F2 + a2[2] * F3 + M_dist
+        r, Iw = self.r, self.I_w
+        return ((f0 / Mp, f1 / Mp, f2 / self.I_p),
+                ((tau[0] - r * F1) / Iw[0], (tau[1] - r * F2) / Iw[1], (tau[2] - r * F3) / Iw[2]))
+
+    def state_rate(self, X, tau: tuple, F: tuple, g_plane: tuple, F_dist: tuple,
+                   M_dist: float) -> list:
+        """d/dt of the platform state ``(x, y, psi, nu, theta_dot)`` (9 values)."""
+        _, _, psi, u, w, wz = X[0], X[1], X[2], X[3], X[4], X[5]
+        nu_dot, th = self.rhs(psi, (u, w, wz), tau, F, g_plane, F_dist, M_dist)
+        c, s = math.cos(psi), math.sin(psi)
+        return [c * u - s * w, s * u + c * w, wz, *nu_dot, *th]
+
+    @staticmethod
+    def world_velocity(psi: float, nu: tuple) -> tuple[float, float, float]:
+        """:func:`body_to_world_velocity` in scalars."""
+        c, s = math.cos(psi), math.sin(psi)
+        return (c * nu[0] - s * nu[1], s * nu[0] + c * nu[1], nu[2])
+
+    @staticmethod
+    def world_acceleration(psi: float, nu: tuple, nu_dot: tuple) -> tuple[float, float, float]:
+        """:func:`body_to_world_acceleration` in scalars."""
+        c, s = math.cos(psi), math.sin(psi)
+        bx = nu_dot[0] - nu[2] * nu[1]
+        by = nu_dot[1] + nu[2] * nu[0]
+        return (c * bx - s * by, s * bx + c * by, nu_dot[2])
+
+    def net_force_moment(self, acc: tuple, g_plane: tuple, g_normal: float, F_dist: tuple,
+                         M_dist: float) -> tuple[tuple, tuple]:
+        """:func:`net_force_moment_planar` in scalars: ``(f_r, n_r)`` in {0}."""
+        Mp = self.M_p
+        f = (Mp * g_plane[0] + F_dist[0] - Mp * acc[0], Mp * g_plane[1] + F_dist[1] - Mp * acc[1],
+             Mp * -g_normal)
+        return f, (0.0, 0.0, M_dist - self.I_p * acc[2])
+
+    def rolling_speeds(self, nu: tuple) -> tuple[float, float, float]:
+        """:meth:`OmniGeometry.rolling_speeds` in scalars."""
+        r, R = self.r, self.R
+        return tuple(r * (row[0] * nu[0] + row[1] * nu[1] + row[2] * nu[2]) for row in R)
+
+    def sliding_speeds(self, nu: tuple) -> tuple[float, float, float]:
+        """:meth:`OmniGeometry.sliding_speeds` in scalars."""
+        return tuple(ci * nu[0] + si * nu[1] for ci, si in zip(self.cos_a, self.sin_a,
+                                                                  strict=True))
+
+
+class ScalarLoadTransfer:
+    """:func:`normal_loads` and contact points for fixed geometry, in scalar ``math``.
+
+    The load-transfer equations hold in any in-plane frame; written in the
+    body frame their matrix is constant, so it is inverted once here (the
+    vector form solves it in {0} at every call). ``geometry`` gives the contact
+    points; ``mass`` [kg] > 0; ``h_com`` [m]; ``gravity`` a :class:`PlaneGravity`.
+    Raises :class:`SingularGeometryError` for collinear contacts.
+    """
+
+    def __init__(self, geometry: OmniGeometry, mass: float, h_com: float,
+                 gravity: PlaneGravity) -> None:
+        p = geometry.wheel_positions
+        self.p = tuple((float(px), float(py)) for px, py in p)
+        Ainv = np.linalg.inv(load_transfer_matrix(p))
+        self.Ainv = tuple(tuple(float(v) for v in row) for row in Ainv)
+        self.mass, self.h_com = mass, h_com
+        self.gx, self.gy = (float(v) for v in gravity.in_plane)
+        self.b0 = mass * gravity.normal
+
+    def contacts(self, x: float, y: float, psi: float) -> tuple[tuple[float, float], ...]:
+        """The three contact points in {0} (:meth:`OmniGeometry.contact_points_world`)."""
+        c, s = math.cos(psi), math.sin(psi)
+        return tuple((x + c * px - s * py, y + s * px + c * py) for px, py in self.p)
+
+    def loads(self, psi: float, ax: float, ay: float) -> tuple[float, float, float]:
+        """Normal loads N_i [N] for CoM acceleration ``(ax, ay)`` in {0}."""
+        k = -self.h_com * self.mass
+        bx, by = k * (ax - self.gx), k * (ay - self.gy)
+        c, s = math.cos(psi), math.sin(psi)
+        b0, b1, b2 = self.b0, c * bx + s * by, -s * bx + c * by
+        return tuple(row[0] * b0 + row[1] * b1 + row[2] * b2 for row in self.Ainv)
+
+
+def rk4_scalar(rate, x0: list, h: float, n: int = 1) -> list:
+    """:func:`wmr_models.integrate.rk4_steps` on a list of floats, ``rate(x) -> list``.
+
+    Autonomous right-hand side (inputs held over the step); the same ``n``
+    classical RK4 sub-steps. Raises :class:`wmr_models.errors.SimulationError`
+    if the state becomes non-finite.
+    """
+    from wmr_models.errors import SimulationError
+
+    if n < 1:
+        raise ValueError(f"n = {n}: the number of RK4 sub-steps must be >= 1")
+    x = list(x0)
+    dt = h / n
+    hd = 0.5 * dt
+    w = dt / 6.0
+    for _ in range(n):
+        k1 = rate(x)
+        k2 = rate([a + hd * b for a, b in zip(x, k1, strict=True)])
+        k3 = rate([a + hd * b for a, b in zip(x, k2, strict=True)])
+        k4 = rate([a + dt * b for a, b in zip(x, k3, strict=True)])
+        x = [a + w * (b1 + 2.0 * b2 + 2.0 * b3 + b4)
+             for a, b1, b2, b3, b4 in zip(x, k1, k2, k3, k4, strict=True)]
+    if not all(math.isfinite(v) for v in x):
+        raise SimulationError(f"RK4 produced a non-finite state after h = {h!r}", partial=x)
+    return x

@@ -5,7 +5,10 @@ the same equations as the FMUs (trajectory -> controller -> platform with slip
 -> traction with load transfer), integrated as one ODE with a stiff solver.
 
 State (12): ``x, y, psi`` in {0}; body velocity ``u, w, psi_dot``; wheel spin
-rates ``theta_dot[1..3]``; controller integral ``int(X_d - X)`` (3).
+rates ``theta_dot[1..3]``; controller integral ``int(X_d - X)`` (3). With
+``relaxation_length > 0`` the slips are states too
+(:class:`wmr_models.traction.TransientTraction`, the WheelTraction FMU's
+``sigma``): three more, ``kappa[1..3]``, starting at 0 (robot at rest).
 
 The algebraic loop acceleration -> load transfer -> traction -> acceleration is
 solved exactly at every evaluation: with the slips fixed by the state, F_t is
@@ -36,7 +39,7 @@ from wmr_models.omni import (
     rot2,
     slip_dynamics,
 )
-from wmr_models.traction import PeakedCurve, TractionModel, slip_ratio
+from wmr_models.traction import PeakedCurve, TractionModel, TransientTraction, slip_ratio
 from wmr_models.trajectory import Trajectory
 
 ControllerKind = Literal["pid", "computed_torque", "lqr"]
@@ -61,6 +64,8 @@ class OmniScenario:
     rtol: float = 1e-8
     atol: float = 1e-9
     stop_on_liftoff: bool = True
+    #: relaxation length sigma [m] of the transient slip (0: the lecture's algebraic slip)
+    relaxation_length: float = 0.0
 
     def __post_init__(self) -> None:
         if self.controller not in CONTROLLERS:
@@ -74,6 +79,20 @@ class OmniScenario:
                 "traction.r [m]", self.traction.r,
                 f"equal to the wheel radius {self.robot.geometry.r}",
             )
+        if self.relaxation_length < 0.0 or not math.isfinite(self.relaxation_length):
+            raise ParameterError("relaxation_length [m]", self.relaxation_length,
+                                 ">= 0 (0: algebraic slip)")
+
+    @property
+    def transient(self) -> TransientTraction | None:
+        """The transient-slip model, or None for the algebraic slip."""
+        if self.relaxation_length == 0.0:
+            return None
+        return TransientTraction(self.traction, self.relaxation_length)
+
+    @property
+    def n_states(self) -> int:
+        return 12 if self.relaxation_length == 0.0 else 15
 
 
 @dataclass
@@ -118,11 +137,18 @@ def traction_loop(
     tau: np.ndarray,
     F_dist=(0.0, 0.0),
     M_dist: float = 0.0,
+    kappa: np.ndarray | None = None,
 ):
-    """Consistent ``(F_t, N, slip, mu, nu_dot, theta_ddot)`` at one instant (module docstring)."""
+    """Consistent ``(F_t, N, slip, mu, nu_dot, theta_ddot)`` at one instant (module docstring).
+
+    ``kappa``: slip states of the transient model (None: the algebraic slip).
+    """
     geo, m = robot.geometry, robot.inertia
-    v_roll = geo.rolling_speeds(nu)
-    lam = slip_ratio(omega, v_roll, traction.r, traction.v_eps)
+    if kappa is None:
+        v_roll = geo.rolling_speeds(nu)
+        lam = slip_ratio(omega, v_roll, traction.r, traction.v_eps)
+    else:
+        lam = np.clip(np.asarray(kappa, dtype=float), -1.0, 1.0)
     mu = np.asarray(traction.curve.mu(lam), dtype=float)
     rel = geo.wheel_positions @ rot2(psi).T
     S = load_sensitivity(rel, m.M_p, robot.h_com)  # dN/da (3, 2)
@@ -160,7 +186,7 @@ def _controller_torques(sc: OmniScenario, t: float, pose, vel, integral):
 def initial_state(sc: OmniScenario) -> np.ndarray:
     """Robot at rest at the trajectory's start pose (wheels not spinning)."""
     ref = sc.trajectory.evaluate(0.0)
-    x = np.zeros(12)
+    x = np.zeros(sc.n_states)
     x[0:3] = ref.pose
     return x
 
@@ -173,14 +199,17 @@ def rhs(sc: OmniScenario, t: float, x: np.ndarray) -> np.ndarray:
     pose = x[0:3]
     vel = body_to_world_velocity(psi, nu)
     tau, ref = _controller_torques(sc, t, pose, vel, x[9:12])
+    kappa = x[12:15] if sc.relaxation_length else None
     _, _, _, _, nu_dot, theta_ddot = traction_loop(
-        sc.robot, sc.traction, sc.gravity, psi, nu, omega, tau, sc.F_dist, sc.M_dist
+        sc.robot, sc.traction, sc.gravity, psi, nu, omega, tau, sc.F_dist, sc.M_dist, kappa
     )
-    dx = np.empty(12)
+    dx = np.empty(len(x))
     dx[0:3] = vel
     dx[3:6] = nu_dot
     dx[6:9] = theta_ddot
     dx[9:12] = ctl.integral_rate(ref.pose, pose)
+    if kappa is not None:
+        dx[12:15] = sc.transient.slip_rate(kappa, omega, sc.robot.geometry.rolling_speeds(nu))
     return dx
 
 
@@ -200,7 +229,8 @@ def outputs(sc: OmniScenario, t: np.ndarray, X: np.ndarray) -> OmniResult:
         vel = body_to_world_velocity(psi, nu)
         tau, ref = _controller_torques(sc, t[k], x[0:3], vel, x[9:12])
         F, N, lam, _, nu_dot, _ = traction_loop(
-            sc.robot, sc.traction, sc.gravity, psi, nu, x[6:9], tau, sc.F_dist, sc.M_dist
+            sc.robot, sc.traction, sc.gravity, psi, nu, x[6:9], tau, sc.F_dist, sc.M_dist,
+            x[12:15] if sc.relaxation_length else None,
         )
         acc = body_to_world_acceleration(psi, nu, nu_dot)
         res.vel[k], res.acc[k], res.tau[k] = vel, acc, tau
@@ -222,7 +252,7 @@ def min_normal_load(sc: OmniScenario, t: float, x: np.ndarray) -> float:
     vel = body_to_world_velocity(psi, nu)
     tau, _ = _controller_torques(sc, t, x[0:3], vel, x[9:12])
     _, N, *_ = traction_loop(sc.robot, sc.traction, sc.gravity, psi, nu, x[6:9], tau,
-                             sc.F_dist, sc.M_dist)
+                             sc.F_dist, sc.M_dist, x[12:15] if sc.relaxation_length else None)
     return float(np.min(N))
 
 

@@ -86,7 +86,13 @@ def slip_ratio(omega: ArrayLike, v: ArrayLike, r: float, v_eps: float = V_EPS_DE
         Wheel radius [m], > 0.
     v_eps:
         Regularisation speed [m/s], > 0.
+
+    Python floats take a scalar path with the same arithmetic (bit-identical).
     """
+    if type(omega) is float and type(v) is float:
+        sf = omega * r
+        den_f = max(abs(sf), abs(v), v_eps)
+        return min(max((sf - v) / den_f, -1.0), 1.0)
     s = np.asarray(omega, dtype=float) * r
     v = np.asarray(v, dtype=float)
     den = np.maximum(np.maximum(np.abs(s), np.abs(v)), v_eps)
@@ -102,7 +108,14 @@ class AdhesionCurve(Protocol):
     def dmu(self, slip: ArrayLike) -> np.ndarray | float: ...
 
 
+def _sign(x: float) -> float:
+    """``np.sign`` of a Python float (nan stays nan)."""
+    return 1.0 if x > 0.0 else (-1.0 if x < 0.0 else (0.0 if x == 0.0 else x))
+
+
 def _odd(fn, slip: ArrayLike):
+    if type(slip) is float:  # scalar path (fn takes floats too), same arithmetic
+        return _sign(slip) * float(fn(min(abs(slip), 1.0)))
     lam = np.asarray(slip, dtype=float)
     out = np.sign(lam) * fn(np.minimum(np.abs(lam), 1.0))
     return out if out.ndim else float(out)
@@ -132,6 +145,12 @@ class PeakedCurve:
         require_in_range("slide_ratio [1]", self.slide_ratio, 0.0, 1.0, lo_open=True)
 
     def _mu_pos(self, s: np.ndarray) -> np.ndarray:
+        if type(s) is float:  # scalar path: only the branch that is used
+            if s <= self.slip_peak:
+                x = s / self.slip_peak
+                return self.mu_peak * x * (2.0 - x)
+            y = (s - self.slip_peak) / (1.0 - self.slip_peak)
+            return self.mu_peak * (1.0 - (1.0 - self.slide_ratio) * y * y * (3.0 - 2.0 * y))
         x = s / self.slip_peak
         y = (s - self.slip_peak) / (1.0 - self.slip_peak)
         rise = self.mu_peak * x * (2.0 - x)
@@ -295,11 +314,69 @@ class TractionModel:
     def evaluate(self, omega: ArrayLike, v_roll: ArrayLike, N: ArrayLike):
         """Return ``(F_t [N], slip [1], mu [1])`` for spin rate, rolling speed and load.
 
-        A negative load (wheel lifted off) gives zero force.
+        A negative load (wheel lifted off) gives zero force. Python floats take
+        the scalar path of :func:`slip_ratio` and the curves (bit-identical).
         """
+        if type(omega) is float and type(v_roll) is float and type(N) is float:
+            lam_f = slip_ratio(omega, v_roll, self.r, self.v_eps)
+            mu_f = float(self.curve.mu(lam_f))
+            return mu_f * max(N, 0.0), lam_f, mu_f
         lam = slip_ratio(omega, v_roll, self.r, self.v_eps)
         mu = self.curve.mu(lam)
         force = mu * np.maximum(np.asarray(N, dtype=float), 0.0)
         if np.ndim(force) == 0:
             force = float(force)
         return force, lam, mu
+
+
+# --------------------------------------------------------------------------- transient slip
+@dataclass(frozen=True)
+class TransientTraction:
+    """Transient-slip (relaxation-length) traction: the slip is a state ``kappa``.
+
+    The lecture's slip is algebraic: ``F_t`` follows ``omega`` and ``v`` with
+    no lag, and where a wheel rolls slower than ``v_eps`` it is a stiff
+    viscous law (slope ``mu'(0) N / v_eps``) that an explicit co-simulation
+    step must resolve. Real contacts build the slip up over a rolling distance,
+    the relaxation length ``sigma`` [m] (Pacejka, *Tire and Vehicle Dynamics*,
+    ch. 7: ``sigma dkappa/dt + |V| kappa = V_slip``). Choice made here, so that the
+    steady state is the lecture's slip exactly::
+
+        sigma dkappa/dt = (s - v) - D kappa,   s = r omega,   D = max(|s|, |v|, v_eps)
+        F_t = mu(clip(kappa, -1, 1)) max(N, 0)
+
+    For constant ``omega`` and ``v``, ``kappa`` relaxes to
+    ``(s - v) / D`` (the unclipped slip of :func:`slip_ratio`) with the time
+    constant ``sigma / D``, i.e. over a rolling distance ``sigma``; as
+    ``sigma -> 0`` the model becomes the algebraic one. ``F_t`` no longer
+    feeds through from ``omega`` and ``v`` (only from ``N``), so the stiff
+    viscous mode is replaced by the contact's compliance ``mu'(0) N / sigma``
+    [N/m]. ``sigma`` [m] > 0 (no value in the notes; the cases state theirs).
+    """
+
+    traction: TractionModel
+    sigma: float
+
+    def __post_init__(self) -> None:
+        require_positive("sigma [m]", self.sigma)
+
+    def slip_rate(self, kappa: ArrayLike, omega: ArrayLike, v: ArrayLike):
+        """``dkappa/dt`` [1/s] (scalars or arrays of the same shape)."""
+        s = np.asarray(omega, dtype=float) * self.traction.r
+        v = np.asarray(v, dtype=float)
+        den = np.maximum(np.maximum(np.abs(s), np.abs(v)), self.traction.v_eps)
+        out = ((s - v) - den * np.asarray(kappa, dtype=float)) / self.sigma
+        return out if out.ndim else float(out)
+
+    def advance(self, kappa: float, omega: float, v: float, h: float) -> float:
+        """``kappa`` after ``h`` [s] with ``omega`` and ``v`` held (exact solution)."""
+        s = omega * self.traction.r
+        den = max(abs(s), abs(v), self.traction.v_eps)
+        target = (s - v) / den
+        return target + (kappa - target) * math.exp(-den * h / self.sigma)
+
+    def evaluate(self, kappa: float, N: float) -> tuple[float, float, float]:
+        """``(F_t [N], slip [1], mu [1])`` for slip state ``kappa`` and load ``N``."""
+        lam = min(max(kappa, -1.0), 1.0)
+        mu = float(self.traction.curve.mu(lam))
+        return mu * max(N, 0.0), lam, mu

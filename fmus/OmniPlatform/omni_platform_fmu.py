@@ -1,23 +1,21 @@
 """OmniPlatform FMU: the three-omni-wheel platform with wheel slip (lecture's six ODEs).
 
-Thin wrapper of :func:`wmr_models.omni.slip_dynamics`, integrated over each
-communication step with :func:`wmr_models.integrate.rk4_steps` (inputs held
+Thin wrapper of :func:`wmr_models.omni.slip_dynamics` (in its scalar form
+:class:`wmr_models.omni.ScalarSlipDynamics`), integrated over each
+communication step with :func:`wmr_models.omni.rk4_scalar` (inputs held
 constant: zero-order hold). See README.md.
 """
 
-import numpy as np
 from wmr_fmu_base import WmrSlave, declare_robot_parameters, robot_from_parameters
 
-from wmr_models.integrate import rk4_steps
-from wmr_models.omni import (
-    body_to_world_acceleration,
-    body_to_world_velocity,
-    net_force_moment_planar,
-    slip_dynamics,
-    world_to_body_velocity,
-)
+from wmr_models.omni import ScalarSlipDynamics, rk4_scalar, world_to_body_velocity
 
 FT = tuple(f"F_t[{i}]" for i in range(1, 4))
+OMEGA = tuple(f"omega[{i}]" for i in range(1, 4))
+V_ROLL = tuple(f"v_roll[{i}]" for i in range(1, 4))
+V_SLIDE = tuple(f"v_slide[{i}]" for i in range(1, 4))
+F_R = ("f_r.x", "f_r.y", "f_r.z")
+N_R = ("n_r.x", "n_r.y", "n_r.z")
 
 
 class OmniPlatform(WmrSlave):
@@ -75,47 +73,40 @@ class OmniPlatform(WmrSlave):
 
     def _build(self):
         self._robot = robot_from_parameters(self, h_com=self.p("h_com"))
+        self._dyn = ScalarSlipDynamics(self._robot)
 
     def _initial_state(self):
         psi0 = self.p("psi0")
         nu0 = world_to_body_velocity(psi0, (self.p("vx0"), self.p("vy0"), self.p("psi_dot0")))
-        self._X = np.concatenate([[self.p("x0"), self.p("y0"), psi0], nu0,
-                                  self.vec("omega0[{}]")])
+        self._X = [self.p("x0"), self.p("y0"), psi0, *(float(v) for v in nu0),
+                   *(float(v) for v in self.vec("omega0[{}]"))]
 
     def _inputs(self):
-        return (self.vec("tau[{}]"), self.vec("F_t[{}]"),
-                np.array([self.p("g_plane.x"), self.p("g_plane.y")]),
-                np.array([self.p("F_dist.x"), self.p("F_dist.y")]), self.p("M_dist.z"))
-
-    def _rhs(self, X, tau, F_t, g_plane, F_dist, M_dist):
-        psi, nu = X[2], X[3:6]
-        nu_dot, theta_ddot = slip_dynamics(self._robot, psi, nu, tau, F_t, g_plane, F_dist,
-                                           M_dist)
-        return np.concatenate([body_to_world_velocity(psi, nu), nu_dot, theta_ddot])
+        p = self._val
+        return ((p["tau[1]"], p["tau[2]"], p["tau[3]"]), (p["F_t[1]"], p["F_t[2]"], p["F_t[3]"]),
+                (p["g_plane.x"], p["g_plane.y"]), (p["F_dist.x"], p["F_dist.y"]), p["M_dist.z"])
 
     def _advance(self, t, h):
         u = self._inputs()
-        self._X = rk4_steps(lambda _t, X: self._rhs(X, *u), t, self._X, h, int(self.p("n_sub")))
+        rate = self._dyn.state_rate
+        self._X = rk4_scalar(lambda X: rate(X, *u), self._X, h, int(self.p("n_sub")))
 
     def _outputs(self):
-        X = self._X
-        psi, nu = X[2], X[3:6]
+        X, dyn = self._X, self._dyn
+        psi, nu = X[2], (X[3], X[4], X[5])
         tau, F_t, g_plane, F_dist, M_dist = self._inputs()
-        nu_dot, _ = slip_dynamics(self._robot, psi, nu, tau, F_t, g_plane, F_dist, M_dist)
-        vel = body_to_world_velocity(psi, nu)
-        acc = body_to_world_acceleration(psi, nu, nu_dot)
-        gravity = np.array([g_plane[0], g_plane[1], -self.p("g_normal")])
-        f_r, n_r = net_force_moment_planar(self._robot.inertia.M_p, self._robot.inertia.I_p,
-                                           gravity, acc[:2], acc[2], F_dist, M_dist)
-        geo = self._robot.geometry
-        v_roll, v_slide = geo.rolling_speeds(nu), geo.sliding_speeds(nu)
-        out = {"x": X[0], "y": X[1], "psi": X[2], "vx": vel[0], "vy": vel[1], "psi_dot": vel[2],
+        nu_dot, _ = dyn.rhs(psi, nu, tau, F_t, g_plane, F_dist, M_dist)
+        vel = dyn.world_velocity(psi, nu)
+        acc = dyn.world_acceleration(psi, nu, nu_dot)
+        f_r, n_r = dyn.net_force_moment(acc, g_plane, self.p("g_normal"), F_dist, M_dist)
+        out = {"x": X[0], "y": X[1], "psi": psi, "vx": vel[0], "vy": vel[1], "psi_dot": vel[2],
                "ax": acc[0], "ay": acc[1], "psi_ddot": acc[2]}
+        for k in range(3):
+            out[F_R[k]] = f_r[k]
+            out[N_R[k]] = n_r[k]
+        v_roll, v_slide = dyn.rolling_speeds(nu), dyn.sliding_speeds(nu)
         for i in range(3):
-            out[f"omega[{i + 1}]"] = X[6 + i]
-            out[f"v_roll[{i + 1}]"] = v_roll[i]
-            out[f"v_slide[{i + 1}]"] = v_slide[i]
-        for k, c in enumerate("xyz"):
-            out[f"f_r.{c}"] = f_r[k]
-            out[f"n_r.{c}"] = n_r[k]
-        return {k: float(v) for k, v in out.items()}
+            out[OMEGA[i]] = X[6 + i]
+            out[V_ROLL[i]] = v_roll[i]
+            out[V_SLIDE[i]] = v_slide[i]
+        return out

@@ -1,18 +1,22 @@
 """TerrainContact FMU: normal loads with load transfer on an inclined plane.
 
-Thin wrapper of :func:`wmr_models.omni.normal_loads` and
-:class:`wmr_models.omni.PlaneGravity` (see README.md).
+Thin wrapper of :func:`wmr_models.omni.normal_loads` (in its scalar form
+:class:`wmr_models.omni.ScalarLoadTransfer`) and :class:`wmr_models.omni.PlaneGravity`
+(see README.md).
 """
 
 import math
 
-import numpy as np
 from wmr_fmu_base import WmrSlave
 
-from wmr_models.omni import OmniGeometry, PlaneGravity, normal_loads
+from wmr_models.omni import OmniGeometry, PlaneGravity, ScalarLoadTransfer
 
 #: wheel radius used only to build the contact geometry (contact points do not depend on it)
 _R_GEOMETRY = 0.1
+N_NAMES = tuple(f"N[{i}]" for i in range(1, 4))
+CX = tuple(f"contact[{i}].x" for i in range(1, 4))
+CY = tuple(f"contact[{i}].y" for i in range(1, 4))
+CZ = tuple(f"contact[{i}].z" for i in range(1, 4))
 
 
 class TerrainContact(WmrSlave):
@@ -57,19 +61,21 @@ class TerrainContact(WmrSlave):
         if not self.p("M_total") > 0.0:
             raise ValueError(f"parameter M_total [kg] = {self.p('M_total')!r} is not allowed; "
                              "it must be > 0")
+        gx, gy = self._gravity.in_plane
+        self._g_out = {"g_plane.x": float(gx), "g_plane.y": float(gy),
+                       "g_normal": float(self._gravity.normal)}
+        self._loads = ScalarLoadTransfer(self._geometry, self.p("M_total"), self.p("h_com"),
+                                         self._gravity)
 
     def _outputs(self):
         x, y, psi = self.p("x"), self.p("y"), self.p("psi")
-        contacts = self._geometry.contact_points_world(x, y, psi)
-        N = normal_loads(contacts - np.array([x, y]), self.p("M_total"), self.p("h_com"),
-                         (self.p("ax"), self.p("ay")), self._gravity)
+        contacts = self._loads.contacts(x, y, psi)
+        N = self._loads.loads(psi, self.p("ax"), self.p("ay"))
         out = {}
         for i in range(3):
-            out[f"N[{i + 1}]"] = float(N[i])
-            out[f"contact[{i + 1}].x"] = float(contacts[i, 0])
-            out[f"contact[{i + 1}].y"] = float(contacts[i, 1])
-            out[f"contact[{i + 1}].z"] = 0.0
-        gx, gy = self._gravity.in_plane
-        out.update({"com.x": x, "com.y": y, "com.z": self.p("h_com"), "g_plane.x": float(gx),
-                    "g_plane.y": float(gy), "g_normal": float(self._gravity.normal)})
+            out[N_NAMES[i]] = N[i]
+            out[CX[i]], out[CY[i]] = contacts[i]
+            out[CZ[i]] = 0.0
+        out.update(self._g_out)
+        out.update({"com.x": x, "com.y": y, "com.z": self.p("h_com")})
         return out

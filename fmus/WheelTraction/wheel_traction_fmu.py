@@ -1,11 +1,14 @@
 """WheelTraction FMU: slip -> adhesion -> tractive force of one wheel.
 
-Thin wrapper of :class:`wmr_models.traction.TractionModel` (see README.md).
+Thin wrapper of :class:`wmr_models.traction.TractionModel` and, with a
+relaxation length ``sigma > 0``, of :class:`wmr_models.traction.TransientTraction`
+(the slip is then a state advanced exactly over each step with omega and v_roll
+held). See README.md.
 """
 
 from wmr_fmu_base import WmrSlave
 
-from wmr_models.traction import V_EPS_DEFAULT, TractionModel, make_curve
+from wmr_models.traction import V_EPS_DEFAULT, TractionModel, TransientTraction, make_curve
 
 #: model code -> the FMU parameters passed to its adhesion curve
 CURVE_PARAMETERS = {
@@ -19,6 +22,8 @@ CURVE_PARAMETERS = {
 class WheelTraction(WmrSlave):
     author = "wmr-fmi"
     description = "Longitudinal wheel traction F_t = mu(slip) * N (one wheel)"
+    #: transient slip state kappa (used when sigma > 0)
+    STATE = ("_kappa",)
 
     def _declare(self):
         par = self.parameter
@@ -38,6 +43,9 @@ class WheelTraction(WmrSlave):
         par("decay", 0.0, "1", 0.0, 1.0, "Dugoff friction decay with slip (model 3; in [0, 1))")
         par("v_eps", V_EPS_DEFAULT, "m/s", 0.0, 100.0,
             "slip regularisation speed (> 0): denominator max(|r omega|, |v|, v_eps)")
+        par("sigma", 0.0, "m", 0.0, 100.0,
+            "relaxation length of the transient slip (0: the lecture's algebraic slip; "
+            "> 0: slip is a state, F_t does not feed through from omega, v_roll)")
         self.input("omega", 0.0, "rad/s", "wheel spin rate")
         self.input("v_roll", 0.0, "m/s", "wheel-centre velocity along the rolling direction")
         self.input("N", 0.0, "N", "normal load (negative: lifted off, no force)")
@@ -53,7 +61,20 @@ class WheelTraction(WmrSlave):
                              f"{sorted(CURVE_PARAMETERS)}")
         curve = make_curve(model, **{k: self.p(k) for k in CURVE_PARAMETERS[model]})
         self._traction = TractionModel(curve, r=self.p("r"), v_eps=self.p("v_eps"))
+        sigma = self.p("sigma")
+        self._transient = TransientTraction(self._traction, sigma) if sigma > 0.0 else None
+
+    def _initial_state(self):
+        self._kappa = 0.0
+
+    def _advance(self, t, h):
+        if self._transient is not None:
+            self._kappa = self._transient.advance(self._kappa, self.p("omega"),
+                                                  self.p("v_roll"), h)
 
     def _outputs(self):
-        F, lam, mu = self._traction.evaluate(self.p("omega"), self.p("v_roll"), self.p("N"))
+        if self._transient is not None:
+            F, lam, mu = self._transient.evaluate(self._kappa, self.p("N"))
+        else:
+            F, lam, mu = self._traction.evaluate(self.p("omega"), self.p("v_roll"), self.p("N"))
         return {"F_t": F, "slip": lam, "mu": mu}

@@ -322,6 +322,54 @@ class WmrSlave(Fmi2Slave):
         self._cache = None
         return True
 
+    # ------------------------------------------------------------------ batched Real access
+    def _real_refs(self) -> dict[int, tuple[str, bool]]:
+        """value reference -> (name, is_output) of every Real (built once, after _declare)."""
+        refs = self.__dict__.get("_real_ref_map")
+        if refs is None:
+            refs = {vr: (v.name, self._specs[v.name].causality == "output")
+                    for vr, v in self.vars.items() if isinstance(v, Real)}
+            self._real_ref_map = refs
+        return refs
+
+    def get_real(self, vrs):  # noqa: ANN001, ANN201
+        """fmi2GetReal without one getter call per variable: outputs come from one cache fill.
+
+        Same values and errors as pythonfmu's per-variable path (a non-Real
+        reference raises TypeError).
+        """
+        refs = self._real_refs()
+        out = []
+        for vr in vrs:
+            ref = refs.get(vr)
+            if ref is None:
+                raise TypeError(f"Variable with valueReference={vr} is not of type Real!")
+            name, is_output = ref
+            if is_output:
+                cache = self._cache
+                out.append(float(cache[name] if cache is not None else self._get_output(name)))
+            else:
+                out.append(float(self._val[name]))
+        return out
+
+    def set_real(self, vrs, values) -> None:  # noqa: ANN001
+        """fmi2SetReal: finite inputs are stored directly; the rest goes through the setters."""
+        refs = self._real_refs()
+        specs = self._specs
+        for vr, value in zip(vrs, values, strict=True):
+            ref = refs.get(vr)
+            if ref is None:
+                raise TypeError(f"Variable with valueReference={vr} is not of type Real!")
+            name = ref[0]
+            value = float(value)
+            if specs[name].causality == "input" and value - value == 0.0:  # finite input
+                self._val[name] = value
+                self._cache = None
+                if self._bad_inputs:
+                    self._bad_inputs.discard(name)
+            else:
+                self.vars[vr].setter(value)
+
     # ------------------------------------------------------------------ hooks
     def _declare(self) -> None:
         raise NotImplementedError
