@@ -33,6 +33,24 @@ Choices made here:
   libcosim-style direct exchange, one step more lag in the loop, chatters at
   0.5 ms and is stable at 0.25 ms). ``tests/test_scenarios.py`` fails if the
   chatter returns. Libcosim annotation with ``numWorkerThreads="0"``.
+
+The fast variant ``omni3_flat_linearised.ssp`` (written next to the plain one
+by :func:`build_system`; ``linearised=True``) is the same model with three
+changes, measured in ``bench/`` and stated in the README:
+- **Linearised traction coupling** (interface Jacobian): each
+  ``WheelTraction{i}.dF_t_domega`` / ``dF_t_dv_roll`` is connected to
+  ``OmniPlatform.dF_t_domega[i]`` / ``dF_t_dv_roll[i]``; the platform then
+  integrates ``F_t`` to first order in its own state over the step, so the
+  stiff slip-traction mode is resolved by its RK4 sub-steps
+  (``n_sub`` = :data:`FAST_N_SUB`, sub-step 0.625 ms against a fastest rate of
+  about 3900 1/s at standstill; RK4's limit is 2.78/rate = 0.71 ms) instead of
+  being held over the step. Step :data:`FAST_STEP` = 5 ms.
+- **Sampled controller**: ``Controller`` and ``Trajectory`` step every
+  :data:`FAST_CONTROL_MULTIPLE` macro steps (a 100 Hz digital controller,
+  torques held in between); the monolithic reference of this model is
+  :func:`wmr_models.omni_sim.simulate_sampled` with the same period.
+- ``StabilityMonitor`` (recorded only, not in any loop) steps at the same
+  multiple.
 """
 
 from __future__ import annotations
@@ -58,18 +76,23 @@ CIRCLE = {"shape": 2, "radius": 2.0, "speed": 0.75}
 CIRCLE_STOP_TIME = 16.755
 #: default communication step [s] (module docstring: no traction chatter)
 DEFAULT_STEP = 2.5e-4
+#: the linearised variant: macro step [s], platform RK4 sub-steps, controller multiple
+FAST_STEP = 5.0e-3
+FAST_N_SUB = 8
+FAST_CONTROL_MULTIPLE = 2
 REF = ("x_ref", "y_ref", "psi_ref", "vx_ref", "vy_ref", "psi_dot_ref", "ax_ref", "ay_ref",
        "psi_ddot_ref")
 POSE_VEL = ("x", "y", "psi", "vx", "vy", "psi_dot")
 
 
-def omni3_flat_system(fmu_dir: Path, controller: str = "ComputedTorqueController") -> System:
+def omni3_flat_system(fmu_dir: Path, controller: str = "ComputedTorqueController",
+                      linearised: bool = False) -> System:
     """Assemble the system from ``fmu_dir/<Name>.fmu`` (see module docstring)."""
     fmu_dir = Path(fmu_dir)
     g = GEOMETRY
-    s = System("omni3_flat")
+    s = System("omni3_flat_linearised" if linearised else "omni3_flat")
     s.experiment.stop_time = CIRCLE_STOP_TIME
-    s.experiment.step_size = DEFAULT_STEP
+    s.experiment.step_size = FAST_STEP if linearised else DEFAULT_STEP
     s.experiment.algorithm = "jacobi"
     geo = {f"L[{i + 1}]": g["L"][i] for i in range(3)} | \
         {f"a[{i + 1}]": g["a"][i] for i in range(3)}
@@ -95,6 +118,9 @@ def omni3_flat_system(fmu_dir: Path, controller: str = "ComputedTorqueController
         s.connect(f"OmniPlatform.v_roll[{i}]", f"{w}.v_roll")
         s.connect(f"TerrainContact.N[{i}]", f"{w}.N")
         s.connect(f"{w}.F_t", f"OmniPlatform.F_t[{i}]")
+        if linearised:
+            s.connect(f"{w}.dF_t_domega", f"OmniPlatform.dF_t_domega[{i}]")
+            s.connect(f"{w}.dF_t_dv_roll", f"OmniPlatform.dF_t_dv_roll[{i}]")
     for name in ("x", "y", "psi", "ax", "ay"):
         s.connect(f"OmniPlatform.{name}", f"TerrainContact.{name}")
     for name in ("g_plane.x", "g_plane.y", "g_normal"):
@@ -106,17 +132,26 @@ def omni3_flat_system(fmu_dir: Path, controller: str = "ComputedTorqueController
         s.connect(f"TerrainContact.com.{c}", f"StabilityMonitor.com.{c}")
         s.connect(f"OmniPlatform.f_r.{c}", f"StabilityMonitor.f_r.{c}")
         s.connect(f"OmniPlatform.n_r.{c}", f"StabilityMonitor.n_r.{c}")
+    if linearised:
+        s.instances["OmniPlatform"].parameters["n_sub"] = FAST_N_SUB
+        for name in ("Trajectory", "Controller", "StabilityMonitor"):
+            s.instances[name].step_multiple = FAST_CONTROL_MULTIPLE
     return s
 
 
 def build_system(fmu_dir: Path, out_ssp: Path, controller: str = "ComputedTorqueController"
                  ) -> Path:
-    """Validate the system and write it to ``out_ssp`` (FMUs copied in)."""
-    s = omni3_flat_system(fmu_dir, controller)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", CosimWarning)  # F_dist/M_dist unconnected on purpose
-        s.validate()
-    return write_ssp(s, out_ssp)
+    """Validate the system and write it to ``out_ssp`` (FMUs copied in), and the
+    linearised variant to ``omni3_flat_linearised.ssp`` next to it (module docstring)."""
+    out_ssp = Path(out_ssp)
+    for linearised, path in ((True, out_ssp.with_name(f"{out_ssp.stem}_linearised.ssp")),
+                             (False, out_ssp)):
+        s = omni3_flat_system(fmu_dir, controller, linearised=linearised)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", CosimWarning)  # F_dist/M_dist unconnected on purpose
+            s.validate()
+        written = write_ssp(s, path)
+    return written
 
 
 if __name__ == "__main__":

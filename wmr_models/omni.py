@@ -452,6 +452,24 @@ class ScalarSlipDynamics:
         c, s = math.cos(psi), math.sin(psi)
         return [c * u - s * w, s * u + c * w, wz, *nu_dot, *th]
 
+    def linearised_forces(self, X0, F0: tuple, dF_domega: tuple, dF_dv: tuple):
+        """``F(X) = F0 + dF/domega (omega - omega0) + dF/dv (v_roll - v_roll0)`` about ``X0``.
+
+        The tractive forces to first order in the platform state over one
+        communication step (interface Jacobian coupling): the stiff
+        slip-traction feedback is then integrated inside the platform's RK4
+        instead of being held (zero-order hold) over the step.
+        """
+        w0 = (X0[6], X0[7], X0[8])
+        v0 = self.rolling_speeds((X0[3], X0[4], X0[5]))
+
+        def force(X) -> tuple[float, float, float]:
+            v = self.rolling_speeds((X[3], X[4], X[5]))
+            return tuple(F0[i] + dF_domega[i] * (X[6 + i] - w0[i]) + dF_dv[i] * (v[i] - v0[i])
+                         for i in range(3))
+
+        return force
+
     @staticmethod
     def world_velocity(psi: float, nu: tuple) -> tuple[float, float, float]:
         """:func:`body_to_world_velocity` in scalars."""

@@ -191,14 +191,21 @@ def initial_state(sc: OmniScenario) -> np.ndarray:
     return x
 
 
-def rhs(sc: OmniScenario, t: float, x: np.ndarray) -> np.ndarray:
-    """Right-hand side of the 12-state closed loop."""
+def rhs(sc: OmniScenario, t: float, x: np.ndarray, held: tuple | None = None) -> np.ndarray:
+    """Right-hand side of the 12-state closed loop.
+
+    ``held = (tau, integral_rate)``: a sampled controller's output and
+    integral-state rate, held over the sample period (see :func:`simulate_sampled`).
+    """
     psi = x[2]
     nu = x[3:6]
     omega = x[6:9]
     pose = x[0:3]
     vel = body_to_world_velocity(psi, nu)
-    tau, ref = _controller_torques(sc, t, pose, vel, x[9:12])
+    if held is None:
+        tau, ref = _controller_torques(sc, t, pose, vel, x[9:12])
+    else:
+        tau = held[0]
     kappa = x[12:15] if sc.relaxation_length else None
     _, _, _, _, nu_dot, theta_ddot = traction_loop(
         sc.robot, sc.traction, sc.gravity, psi, nu, omega, tau, sc.F_dist, sc.M_dist, kappa
@@ -207,14 +214,19 @@ def rhs(sc: OmniScenario, t: float, x: np.ndarray) -> np.ndarray:
     dx[0:3] = vel
     dx[3:6] = nu_dot
     dx[6:9] = theta_ddot
-    dx[9:12] = ctl.integral_rate(ref.pose, pose)
+    dx[9:12] = ctl.integral_rate(ref.pose, pose) if held is None else held[1]
     if kappa is not None:
         dx[12:15] = sc.transient.slip_rate(kappa, omega, sc.robot.geometry.rolling_speeds(nu))
     return dx
 
 
-def outputs(sc: OmniScenario, t: np.ndarray, X: np.ndarray) -> OmniResult:
-    """Evaluate every recorded quantity on the solution ``X`` (T, 12)."""
+def outputs(sc: OmniScenario, t: np.ndarray, X: np.ndarray,
+            taus: np.ndarray | None = None) -> OmniResult:
+    """Evaluate every recorded quantity on the solution ``X`` (T, 12).
+
+    ``taus`` (T, 3): the torques applied at each row (a sampled controller's
+    held output); None: the continuous controller at ``t``.
+    """
     T = len(t)
     z3 = lambda: np.zeros((T, 3))  # noqa: E731
     res = OmniResult(
@@ -228,6 +240,8 @@ def outputs(sc: OmniScenario, t: np.ndarray, X: np.ndarray) -> OmniResult:
         psi, nu = x[2], x[3:6]
         vel = body_to_world_velocity(psi, nu)
         tau, ref = _controller_torques(sc, t[k], x[0:3], vel, x[9:12])
+        if taus is not None:
+            tau = taus[k]
         F, N, lam, _, nu_dot, _ = traction_loop(
             sc.robot, sc.traction, sc.gravity, psi, nu, x[6:9], tau, sc.F_dist, sc.M_dist,
             x[12:15] if sc.relaxation_length else None,
@@ -301,4 +315,61 @@ def simulate(sc: OmniScenario, x0: np.ndarray | None = None) -> OmniResult:
         res.message = f"solve_ivp (LSODA) stopped at t = {res.t[-1] if len(res.t) else 0.0:.4g} s: "
         res.message += sol.message
         raise SimulationError(res.message, partial=res)
+    return res
+
+
+def simulate_sampled(sc: OmniScenario, period: float, x0: np.ndarray | None = None
+                     ) -> OmniResult:
+    """The closed loop with a **sampled** controller: evaluated at ``t_k = k period``, held.
+
+    The model of a digital controller (and of a co-simulation whose
+    controller steps every ``period``): at each ``t_k`` the controller reads
+    the reference and the state, its torques are held (zero-order hold) until
+    ``t_(k+1)`` and its integral state grows by ``period * e(t_k)`` (as in the
+    controller FMUs' ``doStep``). Between samples the plant (platform, wheels,
+    traction, load transfer) is integrated with LSODA like :func:`simulate`.
+    ``t_end`` must be a whole number of periods and ``dt_out`` of a period
+    divide into it (outputs land on samples). Lift-off is checked at the
+    samples only. Raises :class:`SimulationError` (with ``partial``) on a
+    solver failure.
+    """
+    require_positive("period [s]", period)
+    n = int(round(sc.t_end / period))
+    per_out = int(round(period / sc.dt_out)) if period >= sc.dt_out else 0
+    if abs(n * period - sc.t_end) > 1e-9 * sc.t_end or n < 1:
+        raise ParameterError("period [s]", period, f"a whole fraction of t_end = {sc.t_end}")
+    x = initial_state(sc) if x0 is None else np.asarray(x0, dtype=float)
+    ts, xs, taus = [0.0], [x], []  # taus[i]: the torque applied at row i
+    every = max(1, int(round(sc.dt_out / period)))
+    message, lift_t = "", None
+    for k in range(n + 1):
+        tk = k * period
+        vel = body_to_world_velocity(x[2], x[3:6])
+        tau, ref = _controller_torques(sc, tk, x[0:3], vel, x[9:12])
+        if len(taus) < len(ts):
+            taus.append(tau)
+        if k == n:
+            break
+        if sc.stop_on_liftoff and min_normal_load(sc, tk, x) <= 0.0:
+            lift_t, message = tk, f"wheel lift-off (a normal load reached 0) at t = {tk:.4g} s"
+            break
+        held = (tau, ctl.integral_rate(ref.pose, x[0:3]))
+        t_in = [tk + j * sc.dt_out for j in range(1, per_out)] if per_out > 1 else []
+        sol = solve_ivp(lambda t, y, held=held: rhs(sc, t, y, held), (tk, tk + period), x,
+                        method="LSODA", t_eval=[*t_in, tk + period], rtol=sc.rtol,
+                        atol=sc.atol, max_step=0.05)
+        if not sol.success or not np.all(np.isfinite(sol.y)):
+            message = f"solve_ivp (LSODA) failed in [{tk:.4g}, {tk + period:.4g}] s: {sol.message}"
+            break
+        x = sol.y[:, -1]
+        keep = len(sol.t) if (per_out > 1 or (k + 1) % every == 0 or k == n - 1) else 0
+        ts.extend(sol.t[:keep])
+        xs.extend(sol.y.T[:keep])
+        taus.extend([tau] * max(keep - 1, 0))
+    rows = len(taus)
+    res = outputs(sc, np.array(ts[:rows]), np.array(xs[:rows]), np.array(taus))
+    res.liftoff_time, res.message = lift_t, message
+    if message and lift_t is None:
+        res.success = False
+        raise SimulationError(message, partial=res)
     return res

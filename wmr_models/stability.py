@@ -466,3 +466,103 @@ def net_force_moment(
     n_r = md - (i_al + np.cross(om, i_om))
     f_r, n_r = np.broadcast_arrays(f_r, n_r)
     return np.array(f_r), np.array(n_r)
+
+
+# --------------------------------------------------------------------------- scalar fast path
+def _sub(a, b):
+    return (a[0] - b[0], a[1] - b[1], a[2] - b[2])
+
+
+def _dot(a, b) -> float:
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+def _cross(a, b):
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def _norm(a) -> float:
+    return math.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2])
+
+
+def force_angle_3(contacts, com, f_r, n_r=(0.0, 0.0, 0.0), weighted: bool = False
+                  ) -> tuple[tuple[float, float, float], float, int, bool]:
+    """:func:`force_angle_measure` for three contacts in scalar ``math``: the per-step path.
+
+    ``contacts``: three (x, y, z) points; ``com``, ``f_r``, ``n_r``: 3-tuples
+    (finite; not checked here). Returns ``(theta, xi, critical_axis, tipover)``
+    (``critical_axis`` 0-based), equal to the vector form to rounding
+    (``tests/test_fast_paths.py``). A triangle is always convex, so the order
+    check is not needed; collinear contacts (zero area), coincident contacts
+    and a CoM on an axis raise :class:`SingularGeometryError` like the vector form.
+    """
+    p = [tuple(float(v) for v in c) for c in contacts]
+    cen = tuple((p[0][k] + p[1][k] + p[2][k]) / 3.0 for k in range(3))
+    rel = [_sub(q, cen) for q in p]
+    size = max(_norm(q) for q in rel)
+    if size <= 0.0:
+        raise SingularGeometryError("all support points coincide; the support polygon is a point")
+    tol_len = _GEOM_RTOL * size
+    nrm = (0.0, 0.0, 0.0)
+    for i in range(3):
+        c = _cross(rel[i], rel[(i + 1) % 3])
+        nrm = (nrm[0] + c[0], nrm[1] + c[1], nrm[2] + c[2])
+    area2 = _norm(nrm)
+    a_hat, a_len = [], []
+    for i in range(3):
+        a = _sub(p[(i + 1) % 3], p[i])
+        la = _norm(a)
+        if la <= tol_len:
+            raise SingularGeometryError(
+                "two consecutive support points coincide, so a tip-over axis is undefined"
+                f" (axis {i}); drop the duplicate contact")
+        a_hat.append((a[0] / la, a[1] / la, a[2] / la))
+        a_len.append(la)
+    if area2 <= _GEOM_RTOL * size * size:
+        raise SingularGeometryError(
+            "the support points are collinear (support polygon of zero area); "
+            "the force-angle measure needs n >= 3 non-collinear contacts")
+    up_dir = _sub(com, cen)
+    up_dot = _dot(nrm, up_dir) / area2
+    if abs(up_dot) <= _GEOM_RTOL * _norm(up_dir):
+        raise SingularGeometryError("cannot tell which side is up: the CoM lies in the plane "
+                                    "of the support polygon; pass `up`")
+    s = 1.0 if up_dot > 0.0 else -1.0
+    ls, l_lens, fstars = [], [], []
+    for i in range(3):
+        ah = a_hat[i]
+        v = _sub(p[(i + 1) % 3], com)
+        k = _dot(v, ah)
+        lv = (v[0] - k * ah[0], v[1] - k * ah[1], v[2] - k * ah[2])
+        ll = _norm(lv)
+        if ll <= tol_len:
+            raise SingularGeometryError(f"the centre of mass lies on a tip-over axis (axis {i})")
+        ls.append(lv)
+        l_lens.append(ll)
+    f_norm = _norm(f_r)
+    load = f_norm + _norm(n_r) / min(l_lens)
+    theta, score = [], []
+    for i in range(3):
+        ah, lv, ll = a_hat[i], ls[i], l_lens[i]
+        lh = (lv[0] / ll, lv[1] / ll, lv[2] / ll)
+        kf = _dot(f_r, ah)
+        kn = _dot(ah, n_r)
+        cn = _cross(lh, (kn * ah[0], kn * ah[1], kn * ah[2]))
+        fs = (f_r[0] - kf * ah[0] + cn[0] / ll, f_r[1] - kf * ah[1] + cn[1] / ll,
+              f_r[2] - kf * ah[2] + cn[2] / ll)
+        fs_len = _norm(fs)
+        undefined = fs_len <= _FORCE_RTOL * load
+        th = 0.0 if undefined else math.atan2(s * _dot(_cross(lh, fs), ah), _dot(lh, fs))
+        theta.append(th)
+        fstars.append(fs)
+        if weighted:
+            fh = (0.0, 0.0, 0.0) if undefined else (fs[0] / fs_len, fs[1] / fs_len,
+                                                     fs[2] / fs_len)
+            kd = _dot(lv, fh)
+            d = (-lv[0] + kd * fh[0], -lv[1] + kd * fh[1], -lv[2] + kd * fh[2])
+            score.append(th * _norm(d))
+        else:
+            score.append(th)
+    crit = min(range(3), key=score.__getitem__)
+    xi = score[crit] * f_norm
+    return (theta[0], theta[1], theta[2]), xi, crit, xi <= 0.0

@@ -122,6 +122,8 @@ def _odd(fn, slip: ArrayLike):
 
 
 def _even(fn, slip: ArrayLike):
+    if type(slip) is float:  # scalar path, same arithmetic
+        return float(fn(min(abs(slip), 1.0)))
     lam = np.asarray(slip, dtype=float)
     out = fn(np.minimum(np.abs(lam), 1.0))
     return out if out.ndim else float(out)
@@ -158,6 +160,12 @@ class PeakedCurve:
         return np.where(s <= self.slip_peak, rise, fall)
 
     def _dmu_pos(self, s: np.ndarray) -> np.ndarray:
+        if type(s) is float:  # scalar path: only the branch that is used
+            if s <= self.slip_peak:
+                return self.mu_peak * (2.0 - 2.0 * (s / self.slip_peak)) / self.slip_peak
+            y = (s - self.slip_peak) / (1.0 - self.slip_peak)
+            return -self.mu_peak * (1.0 - self.slide_ratio) * 6.0 * y * (1.0 - y) / (
+                1.0 - self.slip_peak)
         x = s / self.slip_peak
         y = (s - self.slip_peak) / (1.0 - self.slip_peak)
         rise = self.mu_peak * (2.0 - 2.0 * x) / self.slip_peak
@@ -327,6 +335,34 @@ class TractionModel:
         if np.ndim(force) == 0:
             force = float(force)
         return force, lam, mu
+
+
+def traction_partials(model: TractionModel, omega: float, v: float, N: float
+                      ) -> tuple[float, float]:
+    """``(dF_t/domega [N s/rad], dF_t/dv [N s/m])`` of :meth:`TractionModel.evaluate` (scalars).
+
+    The interface Jacobian of the algebraic slip law, for a coupling that
+    linearises ``F_t`` over a communication step (OmniPlatform's
+    ``dF_t_domega``/``dF_t_dv_roll`` inputs). Where the slip is clipped or the
+    load negative both are 0. The denominator ``max(|s|, |v|, v_eps)`` is
+    differentiated on its active branch (at a tie: ``v_eps`` before ``|s|``
+    before ``|v|``).
+    """
+    r = model.r
+    s = omega * r
+    a_s, a_v, eps = abs(s), abs(v), model.v_eps
+    den = max(a_s, a_v, eps)
+    raw = (s - v) / den
+    if N <= 0.0 or abs(raw) >= 1.0:
+        return 0.0, 0.0
+    if den == eps:
+        dl_ds, dl_dv = 1.0 / den, -1.0 / den
+    elif den == a_s:  # lambda = (s - v) / |s|
+        dl_ds, dl_dv = math.copysign(1.0, s) * v / (s * s), -1.0 / den
+    else:  # lambda = (s - v) / |v|
+        dl_ds, dl_dv = 1.0 / den, -math.copysign(1.0, v) * s / (v * v)
+    k = float(model.curve.dmu(raw)) * N
+    return k * dl_ds * r, k * dl_dv
 
 
 # --------------------------------------------------------------------------- transient slip

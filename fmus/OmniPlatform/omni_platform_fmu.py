@@ -41,6 +41,12 @@ class OmniPlatform(WmrSlave):
         for i in range(1, 4):
             self.input(f"F_t[{i}]", 0.0, "N", f"tractive force of wheel {i} along its rolling "
                        "direction")
+        for i in range(1, 4):
+            self.input(f"dF_t_domega[{i}]", 0.0, "N.s/rad", f"dF_t[{i}]/domega[{i}] at the "
+                       "step start (0: F_t held over the step; else linearised, see README)")
+        for i in range(1, 4):
+            self.input(f"dF_t_dv_roll[{i}]", 0.0, "N.s/m", f"dF_t[{i}]/dv_roll[{i}] at the step "
+                       "start")
         self.input("g_plane.x", 0.0, "m/s2", "in-plane gravity x in {0}")
         self.input("g_plane.y", 0.0, "m/s2", "in-plane gravity y in {0}")
         self.input("g_normal", 9.81, "m/s2", "gravity into the plane (only enters f_r.z)")
@@ -87,9 +93,17 @@ class OmniPlatform(WmrSlave):
                 (p["g_plane.x"], p["g_plane.y"]), (p["F_dist.x"], p["F_dist.y"]), p["M_dist.z"])
 
     def _advance(self, t, h):
-        u = self._inputs()
-        rate = self._dyn.state_rate
-        self._X = rk4_scalar(lambda X: rate(X, *u), self._X, h, int(self.p("n_sub")))
+        tau, F_t, g_plane, F_dist, M_dist = self._inputs()
+        p = self._val
+        jw = (p["dF_t_domega[1]"], p["dF_t_domega[2]"], p["dF_t_domega[3]"])
+        jv = (p["dF_t_dv_roll[1]"], p["dF_t_dv_roll[2]"], p["dF_t_dv_roll[3]"])
+        dyn, n = self._dyn, int(self.p("n_sub"))
+        if any(jw) or any(jv):  # F_t linearised about the step start (interface Jacobian)
+            force = dyn.linearised_forces(self._X, F_t, jw, jv)
+            rate = lambda X: dyn.state_rate(X, tau, force(X), g_plane, F_dist, M_dist)  # noqa: E731
+        else:  # zero-order hold of F_t
+            rate = lambda X: dyn.state_rate(X, tau, F_t, g_plane, F_dist, M_dist)  # noqa: E731
+        self._X = rk4_scalar(rate, self._X, h, n)
 
     def _outputs(self):
         X, dyn = self._X, self._dyn

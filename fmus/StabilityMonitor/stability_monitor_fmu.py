@@ -1,14 +1,17 @@
 """StabilityMonitor FMU: force-angle tip-over measure (Papadopoulos & Rey 1996).
 
-Thin wrapper of :func:`wmr_models.stability.force_angle_measure` (see README.md).
+Thin wrapper of :func:`wmr_models.stability.force_angle_measure` (in its
+three-contact scalar form :func:`wmr_models.stability.force_angle_3`; see README.md).
 """
 
-import numpy as np
 from wmr_fmu_base import WmrSlave
 
-from wmr_models.stability import force_angle_measure
+from wmr_models.stability import force_angle_3
 
 XYZ = "xyz"
+CONTACTS = tuple(tuple(f"contact[{i}].{c}" for c in XYZ) for i in range(1, 4))
+COM, F_R, N_R = (tuple(f"{v}.{c}" for c in XYZ) for v in ("com", "f_r", "n_r"))
+THETA = tuple(f"theta[{i}]" for i in range(1, 4))
 
 
 class StabilityMonitor(WmrSlave):
@@ -52,13 +55,12 @@ class StabilityMonitor(WmrSlave):
                              "it must be > 0")
 
     def _outputs(self):
-        contacts = np.array([[self.p(f"contact[{i}].{c}") for c in XYZ] for i in range(1, 4)])
-        com = np.array([self.p(f"com.{c}") for c in XYZ])
-        f_r = np.array([self.p(f"f_r.{c}") for c in XYZ])
-        n_r = np.array([self.p(f"n_r.{c}") for c in XYZ])
-        res = force_angle_measure(contacts, com, f_r, n_r, weighted=bool(self.p("weighted")))
-        out = {f"theta[{i + 1}]": float(res.theta[i]) for i in range(3)}
-        out["xi"] = float(res.xi)
-        out["critical_axis"] = int(res.critical_axis) + 1
-        out["tipover"] = bool(res.tipover)
+        v = self._val
+        vals = [tuple(v[n] for n in names) for names in (*CONTACTS, COM, F_R, N_R)]
+        theta, xi, critical, tipover = force_angle_3(
+            vals[:3], vals[3], vals[4], vals[5], weighted=bool(v["weighted"]))
+        out = dict(zip(THETA, theta, strict=True))
+        out["xi"] = xi
+        out["critical_axis"] = critical + 1
+        out["tipover"] = tipover
         return out

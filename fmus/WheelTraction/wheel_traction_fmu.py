@@ -8,7 +8,13 @@ held). See README.md.
 
 from wmr_fmu_base import WmrSlave
 
-from wmr_models.traction import V_EPS_DEFAULT, TractionModel, TransientTraction, make_curve
+from wmr_models.traction import (
+    V_EPS_DEFAULT,
+    TractionModel,
+    TransientTraction,
+    make_curve,
+    traction_partials,
+)
 
 #: model code -> the FMU parameters passed to its adhesion curve
 CURVE_PARAMETERS = {
@@ -53,6 +59,10 @@ class WheelTraction(WmrSlave):
         self.output("F_t", "N", ins, "tractive force along the rolling direction")
         self.output("slip", "1", ("omega", "v_roll"), "slip ratio lambda in [-1, 1]")
         self.output("mu", "1", ("omega", "v_roll"), "adhesion coefficient used")
+        self.output("dF_t_domega", "N.s/rad", ins, "dF_t/domega at the current inputs (interface "
+                    "Jacobian for OmniPlatform's linearised coupling; 0 when sigma > 0)")
+        self.output("dF_t_dv_roll", "N.s/m", ins, "dF_t/dv_roll at the current inputs (0 when "
+                    "sigma > 0)")
 
     def _build(self):
         model = int(self.p("model"))
@@ -75,6 +85,8 @@ class WheelTraction(WmrSlave):
     def _outputs(self):
         if self._transient is not None:
             F, lam, mu = self._transient.evaluate(self._kappa, self.p("N"))
-        else:
-            F, lam, mu = self._traction.evaluate(self.p("omega"), self.p("v_roll"), self.p("N"))
-        return {"F_t": F, "slip": lam, "mu": mu}
+            return {"F_t": F, "slip": lam, "mu": mu, "dF_t_domega": 0.0, "dF_t_dv_roll": 0.0}
+        omega, v_roll, N = self.p("omega"), self.p("v_roll"), self.p("N")
+        F, lam, mu = self._traction.evaluate(omega, v_roll, N)
+        dw, dv = traction_partials(self._traction, omega, v_roll, N)
+        return {"F_t": F, "slip": lam, "mu": mu, "dF_t_domega": dw, "dF_t_dv_roll": dv}

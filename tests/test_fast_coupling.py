@@ -1,0 +1,143 @@
+"""Issue 11: the fast co-simulation of the reference circle vs its monolithic reference.
+
+The fast coupling (``omni3_flat_linearised.ssp``, ``scenarios/omni3_ct_circle_fast.toml``):
+traction linearised over the step through the WheelTraction interface
+Jacobians, h = 5 ms, platform RK4 at 8 sub-steps, controller and trajectory at
+step multiple 2 (a 100 Hz sampled controller). Its monolithic reference is the
+same model: :func:`wmr_models.omni_sim.simulate_sampled` with the controller
+sampled every 10 ms (LSODA, rtol 1e-8, between samples).
+
+Bounds (issue 11): F_t within 10 N and the platform position within 1 mm at
+every recorded time (every 5 ms step). Measured over one revolution: 0.001 mm
+and 0.36 N, so the bounds hold with a wide margin; they are what the issue
+asks for, not fitted to the measurement. The test can fail: the same step
+with F_t held over the step (no Jacobian connections) chatters (> 100 N).
+
+The relaxation-length option (WheelTraction ``sigma``) is checked against its
+own monolithic run (``relaxation_length``) at its accurate step, 0.25 ms
+(measured over 1.5 s: 0.09 mm, 4.8 N; at 0.5 ms already 11.6 N: it does not
+allow a larger step, see the README). The algebraic model with the plain
+coupling at 0.25 ms stays tested in tests/test_scenarios.py.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import tomllib
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+FMUS = ROOT / "build" / "fmus"
+NEEDED = ["Trajectory", "ComputedTorqueController", "OmniPlatform", "WheelTraction",
+          "TerrainContact", "StabilityMonitor"]
+pytestmark = [
+    pytest.mark.fmu,
+    pytest.mark.skipif(not all((FMUS / f"{n}.fmu").exists() for n in NEEDED),
+                       reason="robot FMUs missing: run `python build_fmus.py` first"),
+]
+NAMES = ["OmniPlatform.x", "OmniPlatform.y"] + [f"WheelTraction{i}.F_t" for i in (1, 2, 3)]
+FAST = tomllib.loads((ROOT / "scenarios" / "omni3_ct_circle_fast.toml").read_text())
+
+
+def _omni3():
+    spec = importlib.util.spec_from_file_location("omni3_flat_fast", ROOT / "systems" /
+                                                  "omni3_flat.py")
+    m = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(m)
+    return m
+
+
+@pytest.fixture(scope="module")
+def ssps(tmp_path_factory):
+    plain = _omni3().build_system(FMUS, tmp_path_factory.mktemp("sys") / "omni3_flat.ssp")
+    return plain, plain.with_name("omni3_flat_linearised.ssp")
+
+
+def _cosim(ssp: Path, T: float, h: float, params=None, multiples=None):
+    from cosim import read_ssp, simulate
+    from cosim.scenario import apply_overrides
+
+    s = read_ssp(ssp)
+    apply_overrides(s, {**FAST["parameters"], **(params or {})}, {})
+    for name, k in (multiples or {}).items():
+        s.instances[name].step_multiple = k
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return simulate(s, stop_time=T, step_size=h, algorithm="jacobi", keep_in_memory=True,
+                        record=NAMES).data
+
+
+def _reference(T: float, dt_out: float, period: float | None = None, sigma: float = 0.0):
+    from wmr_models import controllers as ctl
+    from wmr_models.cases.omni_cases import CIRCLE_DEFAULTS as P
+    from wmr_models.omni import OmniRobot, PlatformInertia
+    from wmr_models.omni_sim import OmniScenario, simulate, simulate_sampled
+    from wmr_models.traction import PeakedCurve, TractionModel
+    from wmr_models.trajectory import Trajectory
+
+    robot = OmniRobot(inertia=PlatformInertia(M_p=P["M_p"], I_p=P["I_p"], I_w=(P["I_w"],) * 3),
+                      h_com=P["h_com"])
+    curve = PeakedCurve(mu_peak=P["mu_peak"], slip_peak=P["slip_peak"],
+                        slide_ratio=P["slide_ratio"])
+    sc = OmniScenario(
+        robot=robot, traction=TractionModel(curve, r=robot.geometry.r, v_eps=P["v_eps"]),
+        controller="computed_torque", t_end=T, dt_out=dt_out, relaxation_length=sigma,
+        gains=ctl.Gains(Kp=P["Kp"], Kv=P["Kv"], Ki=P["Ki"], tau_max=P["tau_max"]),
+        trajectory=Trajectory(shape=2, radius=P["radius"], speed=P["speed"]))
+    return simulate_sampled(sc, period) if period else simulate(sc)
+
+
+def _errors(d, ref) -> tuple[float, float]:
+    """Max position [m] and F_t [N] differences at the co-simulation's recorded times
+    (which are reference output times: no interpolation error)."""
+    t = d["time"]
+    k = np.searchsorted(ref.t, t - 1e-9)
+    assert np.allclose(ref.t[k], t, atol=1e-9)
+    e_pos = np.max(np.hypot(d["OmniPlatform.x"] - ref.pose[k, 0],
+                            d["OmniPlatform.y"] - ref.pose[k, 1]))
+    e_f = max(np.max(np.abs(d[f"WheelTraction{i}.F_t"] - ref.F_t[k, i - 1])) for i in (1, 2, 3))
+    return float(e_pos), float(e_f)
+
+
+def _fast_setup():
+    m = _omni3()
+    h = FAST["scenario"]["step_size"]
+    assert h == m.FAST_STEP
+    return h, m.FAST_STEP * m.FAST_CONTROL_MULTIPLE
+
+
+def test_fast_coupling_start_from_rest(ssps):
+    """The stiffest phase (all wheels below v_eps at the start), 1 s."""
+    plain, fast = ssps
+    h, period = _fast_setup()
+    ref = _reference(1.0, h, period)
+    e_pos, e_f = _errors(_cosim(fast, 1.0, h), ref)
+    assert e_pos < 1e-3 and e_f < 10.0
+    held = {n: 2 for n in ("Trajectory", "Controller", "StabilityMonitor")}
+    _, e_f_held = _errors(_cosim(plain, 1.0, h, {"OmniPlatform.n_sub": 8}, held), ref)
+    assert e_f_held > 100.0  # F_t held over 5 ms chatters: the bound can fail
+
+
+@pytest.mark.slow
+def test_fast_coupling_one_revolution(ssps):
+    """The whole scenario: every recorded time of one revolution."""
+    _, fast = ssps
+    h, period = _fast_setup()
+    T = FAST["scenario"]["stop_time"]
+    e_pos, e_f = _errors(_cosim(fast, T, h), _reference(T, h, period))
+    assert e_pos < 1e-3 and e_f < 10.0
+
+
+@pytest.mark.slow
+def test_relaxation_option_matches_its_monolithic_run(ssps):
+    plain, _ = ssps
+    T, h, sigma = 1.5, 2.5e-4, 0.05
+    params = {f"WheelTraction{i}.sigma": sigma for i in (1, 2, 3)}
+    d = _cosim(plain, T, h, params)
+    ref = _reference(T, 2.5e-4, sigma=sigma)
+    e_pos, e_f = _errors(d, ref)
+    assert e_pos < 1e-3 and e_f < 10.0
