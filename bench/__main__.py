@@ -170,13 +170,18 @@ def _libcosim_dir(num_workers: int | None) -> str:
 
 
 def libcosim(T: float, h: float, num_workers: int | None = 0, names=()):
+    return libcosim_on(_libcosim_dir(num_workers), T, h, names)
+
+
+def libcosim_on(ssp_dir: str, T: float, h: float, names=()):
+    """Run an extracted SSP with libcosim; ``(series, wall of simulate_until)``."""
     from libcosimpy.CosimEnums import CosimVariableType
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
 
     log_output_level(CosimLogLevel.ERROR)
-    ex = CosimExecution.from_ssp_file(_libcosim_dir(num_workers), step_size=int(round(h * 1e9)))
+    ex = CosimExecution.from_ssp_file(ssp_dir, step_size=int(round(h * 1e9)))
     obs = CosimObserver.create_time_series(buffer_size=int(round(T / h)) + 10)
     ex.add_observer(obs)
     refs = []
@@ -209,8 +214,15 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m bench")
     ap.add_argument("--quick", action="store_true", help="short runs (about 4 minutes)")
     ap.add_argument("--speed-only", action="store_true", help="only part 3")
+    ap.add_argument("--fast", action="store_true",
+                    help="only part 0: the fast ct-circle co-simulation (bench/fast.py)")
     args = ap.parse_args(argv)
     OUT.mkdir(parents=True, exist_ok=True)
+    from bench import fast
+
+    fast.run(OUT)
+    if args.fast:
+        return 0
     T_acc = 1.0 if args.quick else 2.0
     T_speed = 0.25 if args.quick else 0.5
     h = H_DEFAULT

@@ -44,13 +44,15 @@ changes, measured in ``bench/`` and stated in the README:
   stiff slip-traction mode is resolved by its RK4 sub-steps
   (``n_sub`` = :data:`FAST_N_SUB`, sub-step 0.625 ms against a fastest rate of
   about 3900 1/s at standstill; RK4's limit is 2.78/rate = 0.71 ms) instead of
-  being held over the step. Step :data:`FAST_STEP` = 5 ms.
+  being held over the step. Step :data:`FAST_STEP` = 10 ms.
 - **Sampled controller**: ``Controller`` and ``Trajectory`` step every
-  :data:`FAST_CONTROL_MULTIPLE` macro steps (a 100 Hz digital controller,
-  torques held in between); the monolithic reference of this model is
-  :func:`wmr_models.omni_sim.simulate_sampled` with the same period.
-- ``StabilityMonitor`` (recorded only, not in any loop) steps at the same
-  multiple.
+  :data:`FAST_CONTROL_MULTIPLE` macro steps (1: every 10 ms, a 100 Hz digital
+  controller, torques held in between); the monolithic reference of this
+  model is :func:`wmr_models.omni_sim.simulate_sampled` with the same period.
+  (Measured on 9 s of the circle against that reference: h = 5 ms with the
+  controller at multiple 2 gives 0.001 mm / 0.36 N, h = 10 ms 0.012 mm /
+  0.41 N, h = 20 ms with a 50 Hz controller 0.037 mm / 1.1 N; 10 ms keeps the
+  100 Hz controller with the fewest exchanges.)
 """
 
 from __future__ import annotations
@@ -77,9 +79,9 @@ CIRCLE_STOP_TIME = 16.755
 #: default communication step [s] (module docstring: no traction chatter)
 DEFAULT_STEP = 2.5e-4
 #: the linearised variant: macro step [s], platform RK4 sub-steps, controller multiple
-FAST_STEP = 5.0e-3
-FAST_N_SUB = 8
-FAST_CONTROL_MULTIPLE = 2
+FAST_STEP = 1.0e-2
+FAST_N_SUB = 16
+FAST_CONTROL_MULTIPLE = 1
 REF = ("x_ref", "y_ref", "psi_ref", "vx_ref", "vy_ref", "psi_dot_ref", "ax_ref", "ay_ref",
        "psi_ddot_ref")
 POSE_VEL = ("x", "y", "psi", "vx", "vy", "psi_dot")
@@ -134,8 +136,9 @@ def omni3_flat_system(fmu_dir: Path, controller: str = "ComputedTorqueController
         s.connect(f"OmniPlatform.n_r.{c}", f"StabilityMonitor.n_r.{c}")
     if linearised:
         s.instances["OmniPlatform"].parameters["n_sub"] = FAST_N_SUB
-        for name in ("Trajectory", "Controller", "StabilityMonitor"):
-            s.instances[name].step_multiple = FAST_CONTROL_MULTIPLE
+        if FAST_CONTROL_MULTIPLE > 1:
+            for name in ("Trajectory", "Controller", "StabilityMonitor"):
+                s.instances[name].step_multiple = FAST_CONTROL_MULTIPLE
     return s
 
 

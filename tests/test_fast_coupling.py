@@ -2,14 +2,14 @@
 
 The fast coupling (``omni3_flat_linearised.ssp``, ``scenarios/omni3_ct_circle_fast.toml``):
 traction linearised over the step through the WheelTraction interface
-Jacobians, h = 5 ms, platform RK4 at 8 sub-steps, controller and trajectory at
-step multiple 2 (a 100 Hz sampled controller). Its monolithic reference is the
+Jacobians, h = 10 ms, platform RK4 at 16 sub-steps, so controller and
+trajectory are sampled at 100 Hz. Its monolithic reference is the
 same model: :func:`wmr_models.omni_sim.simulate_sampled` with the controller
 sampled every 10 ms (LSODA, rtol 1e-8, between samples).
 
 Bounds (issue 11): F_t within 10 N and the platform position within 1 mm at
-every recorded time (every 5 ms step). Measured over one revolution: 0.001 mm
-and 0.36 N, so the bounds hold with a wide margin; they are what the issue
+every recorded time (every 10 ms step). Measured over 9 s: 0.012 mm and
+0.41 N, so the bounds hold with a wide margin; they are what the issue
 asks for, not fitted to the measurement. The test can fail: the same step
 with F_t held over the step (no Jacobian connections) chatters (> 100 N).
 
@@ -117,9 +117,9 @@ def test_fast_coupling_start_from_rest(ssps):
     ref = _reference(1.0, h, period)
     e_pos, e_f = _errors(_cosim(fast, 1.0, h), ref)
     assert e_pos < 1e-3 and e_f < 10.0
-    held = {n: 2 for n in ("Trajectory", "Controller", "StabilityMonitor")}
-    _, e_f_held = _errors(_cosim(plain, 1.0, h, {"OmniPlatform.n_sub": 8}, held), ref)
-    assert e_f_held > 100.0  # F_t held over 5 ms chatters: the bound can fail
+    m = _omni3()
+    _, e_f_held = _errors(_cosim(plain, 1.0, h, {"OmniPlatform.n_sub": m.FAST_N_SUB}), ref)
+    assert e_f_held > 100.0  # F_t held over the step chatters: the bound can fail
 
 
 @pytest.mark.slow

@@ -210,3 +210,41 @@ def test_transient_slip_relaxes_to_the_algebraic_slip():
         fast = TransientTraction(m, 1e-9)
         assert fast.evaluate(fast.advance(0.0, om, v, 1e-3), 150.0)[0] == pytest.approx(
             m.evaluate(om, v, 150.0)[0], abs=1e-9)
+
+
+def test_linearised_state_rate_matches_unfused_form():
+    robot = _robot()
+    dyn = ScalarSlipDynamics(robot)
+    for _ in range(50):
+        X0 = RNG.normal(size=9).tolist()
+        X = (np.array(X0) + RNG.normal(size=9) * 0.1).tolist()
+        tau, F0, jw, jv = (tuple((RNG.normal(size=3) * s).tolist()) for s in (10, 100, 2e3, 2e4))
+        g, Fd, Mz = (0.3, -0.2), (1.0, 2.0), 0.5
+        fused = dyn.linearised_state_rate(X0, tau, F0, jw, jv, g, Fd, Mz)(X)
+        F = dyn.linearised_forces(X0, F0, jw, jv)(X)
+        np.testing.assert_allclose(fused, dyn.state_rate(X, tau, F, g, Fd, Mz), rtol=1e-10,
+                                   atol=1e-9)
+
+
+def test_rk4_linearised_equals_rk4_scalar_of_the_fused_rate():
+    """Same stages and weights, unrolled: equal to rounding (1e-13 relative)."""
+    dyn = ScalarSlipDynamics(_robot())
+    X0 = RNG.normal(size=9).tolist()
+    args = ((1.0, -2.0, 3.0), (50.0, -20.0, 10.0), (300.0, 200.0, 100.0),
+            (-3000.0, -2000.0, -1000.0), (0.1, -0.2), (1.0, 2.0), 0.5)
+    ref = rk4_scalar(dyn.linearised_state_rate(X0, *args), X0, 0.01, 16)
+    np.testing.assert_allclose(dyn.rk4_linearised(X0, 0.01, 16, *args), ref, rtol=1e-13,
+                               atol=1e-13)
+
+
+def test_scalar_computed_torque_matches_vector_form():
+    from wmr_models import controllers as ctl
+
+    robot = _robot()
+    for tau_max in (1e6, 10.0):
+        gains = ctl.Gains(Kp=15.0, Kv=7.7, Ki=0.1, tau_max=tau_max)
+        law = ctl.ScalarComputedTorque(robot, gains)
+        for _ in range(200):
+            a = [tuple(float(v) for v in RNG.normal(size=3) * s) for s in (2, 1, 1, 2, 1)]
+            ref = ctl.computed_torque(robot, gains, *a)
+            np.testing.assert_allclose(law(*a), ref, rtol=1e-11, atol=1e-10)

@@ -171,3 +171,36 @@ def lqr_torques(design: LQRDesign, ref_pose, ref_vel, ref_acc, pose, vel, integr
     z = np.concatenate([body(integral), body(e), body(e_dot)])
     tau_ff = inverse_dynamics_torques(design.robot, pose, vel, ref_acc)
     return saturate(tau_ff - design.K @ z, design.tau_max)
+
+
+class ScalarComputedTorque:
+    """:func:`computed_torque` for one robot and gain set in scalar ``math`` (per-step path).
+
+    ``[M*]`` and ``[R]^-T`` are formed once; each call works on Python floats.
+    Equal to the vector form to rounding (``tests/test_fast_paths.py``).
+    """
+
+    def __init__(self, robot: OmniRobot, gains: Gains) -> None:
+        self.Ms = tuple(tuple(float(v) for v in row) for row in robot.M_star)
+        self.RinvT = tuple(tuple(float(v) for v in row)
+                           for row in np.linalg.inv(robot.geometry.R.T))
+        self.M_p = robot.inertia.M_p
+        self.Kp, self.Kv, self.tau_max = gains.Kp, gains.Kv, gains.tau_max
+
+    def __call__(self, ref_pose, ref_vel, ref_acc, pose, vel) -> tuple[float, float, float]:
+        Kp, Kv = self.Kp, self.Kv
+        e2 = wrap_angle(ref_pose[2] - pose[2])
+        acc = [ref_acc[k] + Kv * (ref_vel[k] - vel[k]) + Kp * (ref_pose[k] - pose[k])
+               for k in range(2)]
+        acc.append(ref_acc[2] + Kv * (ref_vel[2] - vel[2]) + Kp * e2)
+        c, s = math.cos(pose[2]), math.sin(pose[2])
+        u, w, wz = c * vel[0] + s * vel[1], -s * vel[0] + c * vel[1], vel[2]
+        # body-frame nu_dot from the {0} acceleration (world_to_body_acceleration)
+        nd = (c * acc[0] + s * acc[1] + wz * w, -s * acc[0] + c * acc[1] - wz * u, acc[2])
+        Mp = self.M_p
+        q = (-Mp * w * wz, Mp * u * wz, 0.0)  # psi_dot [Q] nu
+        gen = [row[0] * nd[0] + row[1] * nd[1] + row[2] * nd[2] + q[k]
+               for k, row in enumerate(self.Ms)]
+        tm = self.tau_max
+        return tuple(min(max(row[0] * gen[0] + row[1] * gen[1] + row[2] * gen[2], -tm), tm)
+                     for row in self.RinvT)

@@ -470,6 +470,78 @@ class ScalarSlipDynamics:
 
         return force
 
+    def linearised_state_rate(self, X0, tau: tuple, F0: tuple, dF_domega: tuple, dF_dv: tuple,
+                              g_plane: tuple, F_dist: tuple, M_dist: float):
+        """``rate(X)``: :meth:`state_rate` with :meth:`linearised_forces` about ``X0``, fused.
+
+        The same arithmetic up to the order of the sums (constants folded once
+        per step), for the RK4 sub-steps of one communication step.
+        """
+        r, R = self.r, self.R
+        v0 = self.rolling_speeds((X0[3], X0[4], X0[5]))
+        # F_i = c_i + jw_i omega_i + (jv_i r R_i) . nu
+        c = [F0[i] - dF_domega[i] * X0[6 + i] - dF_dv[i] * v0[i] for i in range(3)]
+        k = [[dF_dv[i] * r * R[i][j] for j in range(3)] for i in range(3)]
+        jw1, jw2, jw3 = dF_domega
+        c1, c2, c3 = c
+        (k11, k12, k13), (k21, k22, k23), (k31, k32, k33) = k
+        (a00, a01, a02), (a10, a11, a12), (a20, a21, a22) = self.rRT
+        Mp, Ip = self.M_p, self.I_p
+        Iw1, Iw2, Iw3 = self.I_w
+        t1, t2, t3 = tau
+        ex = Mp * g_plane[0] + F_dist[0]
+        ey = Mp * g_plane[1] + F_dist[1]
+        cos, sin = math.cos, math.sin
+
+        def rate(X) -> list:
+            psi, u, w, wz = X[2], X[3], X[4], X[5]
+            F1 = c1 + jw1 * X[6] + k11 * u + k12 * w + k13 * wz
+            F2 = c2 + jw2 * X[7] + k21 * u + k22 * w + k23 * wz
+            F3 = c3 + jw3 * X[8] + k31 * u + k32 * w + k33 * wz
+            cp, sp = cos(psi), sin(psi)
+            f0 = a00 * F1 + a01 * F2 + a02 * F3 + wz * Mp * w + (cp * ex + sp * ey)
+            f1 = a10 * F1 + a11 * F2 + a12 * F3 - wz * Mp * u + (-sp * ex + cp * ey)
+            f2 = a20 * F1 + a21 * F2 + a22 * F3 + M_dist
+            return [cp * u - sp * w, sp * u + cp * w, wz, f0 / Mp, f1 / Mp, f2 / Ip,
+                    (t1 - r * F1) / Iw1, (t2 - r * F2) / Iw2, (t3 - r * F3) / Iw3]
+
+        return rate
+
+    def rk4_linearised(self, X0, h: float, n: int, tau: tuple, F0: tuple, dF_domega: tuple,
+                       dF_dv: tuple, g_plane: tuple, F_dist: tuple, M_dist: float) -> list:
+        """:func:`rk4_scalar` of :meth:`linearised_state_rate` with the stages unrolled.
+
+        The per-step path of the OmniPlatform FMU (16 sub-steps per 10 ms step):
+        the same RK4 arithmetic on nine local floats instead of lists.
+        """
+        rate = self.linearised_state_rate(X0, tau, F0, dF_domega, dF_dv, g_plane, F_dist, M_dist)
+        x, y, p, u, w, z, o1, o2, o3 = X0
+        dt = h / n
+        hd, w6 = 0.5 * dt, dt / 6.0
+        for _ in range(n):
+            a = rate((x, y, p, u, w, z, o1, o2, o3))
+            b = rate((x + hd * a[0], y + hd * a[1], p + hd * a[2], u + hd * a[3], w + hd * a[4],
+                      z + hd * a[5], o1 + hd * a[6], o2 + hd * a[7], o3 + hd * a[8]))
+            c = rate((x + hd * b[0], y + hd * b[1], p + hd * b[2], u + hd * b[3], w + hd * b[4],
+                      z + hd * b[5], o1 + hd * b[6], o2 + hd * b[7], o3 + hd * b[8]))
+            d = rate((x + dt * c[0], y + dt * c[1], p + dt * c[2], u + dt * c[3], w + dt * c[4],
+                      z + dt * c[5], o1 + dt * c[6], o2 + dt * c[7], o3 + dt * c[8]))
+            x += w6 * (a[0] + 2.0 * b[0] + 2.0 * c[0] + d[0])
+            y += w6 * (a[1] + 2.0 * b[1] + 2.0 * c[1] + d[1])
+            p += w6 * (a[2] + 2.0 * b[2] + 2.0 * c[2] + d[2])
+            u += w6 * (a[3] + 2.0 * b[3] + 2.0 * c[3] + d[3])
+            w += w6 * (a[4] + 2.0 * b[4] + 2.0 * c[4] + d[4])
+            z += w6 * (a[5] + 2.0 * b[5] + 2.0 * c[5] + d[5])
+            o1 += w6 * (a[6] + 2.0 * b[6] + 2.0 * c[6] + d[6])
+            o2 += w6 * (a[7] + 2.0 * b[7] + 2.0 * c[7] + d[7])
+            o3 += w6 * (a[8] + 2.0 * b[8] + 2.0 * c[8] + d[8])
+        out = [x, y, p, u, w, z, o1, o2, o3]
+        if not all(math.isfinite(v) for v in out):
+            from wmr_models.errors import SimulationError
+
+            raise SimulationError(f"RK4 produced a non-finite state after h = {h!r}", partial=out)
+        return out
+
     @staticmethod
     def world_velocity(psi: float, nu: tuple) -> tuple[float, float, float]:
         """:func:`body_to_world_velocity` in scalars."""

@@ -1,12 +1,12 @@
 """ComputedTorqueController FMU: the lecture's model-based law tau = [R]^-T ([M*] tau' + beta).
 
-Thin wrapper of :func:`wmr_models.controllers.computed_torque` (see README.md).
+Thin wrapper of :func:`wmr_models.controllers.computed_torque` (in its scalar form
+:class:`wmr_models.controllers.ScalarComputedTorque`; see README.md).
 """
 
 from wmr_fmu_base import (
     CONTROLLER_INPUTS,
     WmrSlave,
-    controller_measured,
     declare_controller_inputs,
     declare_gains,
     declare_robot_parameters,
@@ -15,6 +15,8 @@ from wmr_fmu_base import (
 )
 
 from wmr_models import controllers as ctl
+
+TAU = ("tau[1]", "tau[2]", "tau[3]")
 
 
 class ComputedTorqueController(WmrSlave):
@@ -31,8 +33,9 @@ class ComputedTorqueController(WmrSlave):
     def _build(self):
         self._robot = robot_from_parameters(self)
         self._gains = gains_from_parameters(self)
+        self._law = ctl.ScalarComputedTorque(self._robot, self._gains)
 
     def _outputs(self):
-        ref_pose, ref_vel, ref_acc, pose, vel = controller_measured(self)
-        tau = ctl.computed_torque(self._robot, self._gains, ref_pose, ref_vel, ref_acc, pose, vel)
-        return {f"tau[{i + 1}]": float(tau[i]) for i in range(3)}
+        v = [self._val[n] for n in CONTROLLER_INPUTS]
+        tau = self._law(v[0:3], v[3:6], v[6:9], v[9:12], v[12:15])
+        return dict(zip(TAU, tau, strict=True))

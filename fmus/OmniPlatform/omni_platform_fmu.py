@@ -99,11 +99,10 @@ class OmniPlatform(WmrSlave):
         jv = (p["dF_t_dv_roll[1]"], p["dF_t_dv_roll[2]"], p["dF_t_dv_roll[3]"])
         dyn, n = self._dyn, int(self.p("n_sub"))
         if any(jw) or any(jv):  # F_t linearised about the step start (interface Jacobian)
-            force = dyn.linearised_forces(self._X, F_t, jw, jv)
-            rate = lambda X: dyn.state_rate(X, tau, force(X), g_plane, F_dist, M_dist)  # noqa: E731
+            self._X = dyn.rk4_linearised(self._X, h, n, tau, F_t, jw, jv, g_plane, F_dist, M_dist)
         else:  # zero-order hold of F_t
             rate = lambda X: dyn.state_rate(X, tau, F_t, g_plane, F_dist, M_dist)  # noqa: E731
-        self._X = rk4_scalar(rate, self._X, h, n)
+            self._X = rk4_scalar(rate, self._X, h, n)
 
     def _outputs(self):
         X, dyn = self._X, self._dyn
