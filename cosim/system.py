@@ -37,10 +37,7 @@ from typing import Any
 from fmpy import read_model_description
 
 from .errors import CosimError, CosimWarning, Problem, SystemValidationError
-
-Value = float | int | bool | str
-
-_INT_TYPES = ("Integer", "Enumeration")
+from .values import INT_TYPES, Value, parse_start, value_fits
 
 
 @dataclass(frozen=True)
@@ -81,6 +78,8 @@ class FMUInfo:
     can_get_set_state: bool
     can_handle_variable_step: bool
     default_step: float | None
+    #: the log categories the FMU declares (``LogCategories``)
+    log_categories: tuple[str, ...] = ()
 
     @property
     def inputs(self) -> list[str]:
@@ -91,29 +90,51 @@ class FMUInfo:
         return [n for n, v in self.variables.items() if v.causality == "output"]
 
 
-def _parse_start(var: Any) -> Value | None:
-    s = var.start
-    if s is None:
-        return None
+#: the largest modelDescription.xml read (bytes); a larger one is refused
+MAX_MODEL_DESCRIPTION = 64 * 1024**2
+
+
+def _model_description(path: str):  # noqa: ANN202 - fmpy's ModelDescription
+    """fmpy's model description of the FMU ``path``, with errors that say what is wrong."""
+    import xml.etree.ElementTree as ET
+    import zipfile
+
+    from .safefiles import check_archive, open_archive
+
+    if Path(path).is_dir():
+        raise CosimError(f"FMU {path} is a folder; give the .fmu file")
+    with open_archive(path, f"FMU {path}", CosimError) as zf:
+        check_archive(zf, f"FMU {path}", CosimError)
+        try:
+            info = zf.getinfo("modelDescription.xml")
+        except KeyError:
+            raise CosimError(f"FMU {path}: no modelDescription.xml in the archive") from None
+        if info.file_size > MAX_MODEL_DESCRIPTION:
+            raise CosimError(f"FMU {path}: modelDescription.xml has {info.file_size} bytes, "
+                             f"more than the limit {MAX_MODEL_DESCRIPTION}")
+        try:
+            root = ET.fromstring(zf.read(info))
+        except (ET.ParseError, zipfile.BadZipFile) as e:
+            raise CosimError(f"FMU {path}: modelDescription.xml is not readable XML ({e})") \
+                from None
+    version = root.get("fmiVersion")
+    if version is None:
+        raise CosimError(f"FMU {path}: modelDescription.xml has no fmiVersion attribute "
+                         "(an FMI 2.0 FMU has fmiVersion=\"2.0\")")
+    if version != "2.0":
+        raise CosimError(f"FMU {path}: FMI version {version} is not supported (FMI 2.0 only)")
     try:
-        if var.type == "Real":
-            return float(s)
-        if var.type in _INT_TYPES:
-            return int(s)
-        if var.type == "Boolean":
-            return s in (True, "true", "1", 1)
-    except (TypeError, ValueError):
-        return None
-    return s
+        return read_model_description(path, validate=False)
+    except Exception as e:  # noqa: BLE001 - fmpy raises many types on malformed XML
+        raise CosimError(f"FMU {path}: modelDescription.xml is invalid "
+                         f"({type(e).__name__}: {e})") from None
 
 
 @lru_cache(maxsize=256)
 def _load_info(path: str, mtime: float) -> FMUInfo:
-    md = read_model_description(path, validate=False)
-    if md.fmiVersion != "2.0":
-        raise CosimError(f"{path}: FMI version {md.fmiVersion} is not supported (FMI 2.0 only)")
+    md = _model_description(path)
     if md.coSimulation is None:
-        raise CosimError(f"{path}: the FMU does not support co-simulation")
+        raise CosimError(f"FMU {path}: the FMU does not support co-simulation")
     variables: dict[str, VariableInfo] = {}
     for v in md.modelVariables:
         unit = v.unit
@@ -121,7 +142,7 @@ def _load_info(path: str, mtime: float) -> FMUInfo:
             unit = getattr(v.declaredType, "unit", None)
         variables[v.name] = VariableInfo(
             v.name, int(v.valueReference), v.type, v.causality, v.variability, unit or None,
-            _parse_start(v),
+            parse_start(v.type, v.start),
         )
     units = {}
     for u in md.unitDefinitions:
@@ -157,6 +178,7 @@ def _load_info(path: str, mtime: float) -> FMUInfo:
         can_get_set_state=bool(cs.canGetAndSetFMUstate),
         can_handle_variable_step=bool(cs.canHandleVariableCommunicationStepSize),
         default_step=float(de.stepSize) if de is not None and de.stepSize else None,
+        log_categories=tuple(c.name for c in (md.logCategories or [])),
     )
 
 
@@ -345,7 +367,7 @@ class System:
                     problems.append(Problem(
                         "parameter", f"{inst.name}.{pname}",
                         f"cannot set a value on a {v.causality} {v.variability} variable"))
-                elif not _value_fits(v.type, value):
+                elif not value_fits(v.type, value):
                     problems.append(Problem("parameter", f"{inst.name}.{pname}",
                                             f"value {value!r} does not fit type {v.type}"))
         resolved: list[ResolvedConnection] = []
@@ -385,7 +407,7 @@ class System:
             src, dst = ends
             if src is None or dst is None:
                 continue
-            same = src.type == dst.type or (src.type in _INT_TYPES and dst.type in _INT_TYPES)
+            same = src.type == dst.type or (src.type in INT_TYPES and dst.type in INT_TYPES)
             if not same:
                 problems.append(Problem("type", where, f"{src.type} cannot drive {dst.type}"))
                 continue
@@ -422,39 +444,3 @@ class System:
                 warnings.warn(f"input {key} is not connected; it keeps the value {start!r}",
                               CosimWarning, stacklevel=2)
         return ResolvedSystem(self, infos, tuple(resolved), unconnected)
-
-
-def _value_fits(type_: str, value: Value) -> bool:
-    if type_ == "Real":
-        return isinstance(value, int | float) and not isinstance(value, bool) or \
-            _is_number_text(value)
-    if type_ in _INT_TYPES:
-        return (isinstance(value, int) and not isinstance(value, bool)) or \
-            (isinstance(value, float) and value.is_integer()) or \
-            (isinstance(value, str) and value.strip().lstrip("+-").isdigit())
-    if type_ == "Boolean":
-        return isinstance(value, bool) or value in (0, 1, "true", "false", "0", "1")
-    return isinstance(value, str)
-
-
-def _is_number_text(value: object) -> bool:
-    if not isinstance(value, str):
-        return False
-    try:
-        float(value)
-    except ValueError:
-        return False
-    return True
-
-
-def coerce_value(type_: str, value: Value) -> Value:
-    """Convert a parameter value (possibly text from a file or CLI) to ``type_``."""
-    if type_ == "Real":
-        return float(value)
-    if type_ in _INT_TYPES:
-        return int(float(value))
-    if type_ == "Boolean":
-        if isinstance(value, str):
-            return value.strip().lower() in ("true", "1")
-        return bool(value)
-    return str(value)

@@ -11,12 +11,23 @@ hills) and the start poses are ours; the plots say so.
 * ``wmr3-inverse-kinematics``: x_c' = 0.03, y_c' = 0.15 m/s, gamma' = -0.005 t rad/s;
   the actuator rates found are fed back through the direct kinematics
   (``max_roundtrip_rate_error``: recovered minus requested planar twist, and
-  ``max_roundtrip_state_error_m``: direct minus inverse trajectory).
+  ``max_roundtrip_state_error_m``: direct minus inverse trajectory). The first
+  is the inverse law's own tracking error (``max_tracking_error``, about 4e-7
+  with the feed-forward law and k_stab = 5, see
+  :func:`~wmr_models.wmr3.inverse_state_rate`) plus the integrator's 1e-9.
 * ``wmr3-dynamics``: the robot released from rest on the uneven terrain with
   torques (-1, -1, 0) N m; energy balance and real-time factor.
+* Terrains come from :func:`wmr_models.terrain.load_terrain` (the same function
+  the FMUs use): the stability cases take ``--set terrain=NAME_OR_FILE``
+  (a built-in name or an elevation file, e.g. a hand-written grid CSV); empty
+  (default) means the case's own built-in terrain with its shape parameters.
 * ``wmr3-stability-plane`` (-0.5, -0.75, -0.004 t N m on a plane),
   ``-incline`` (-2.4, -4, -0.08 t on a plane rising along +y, the initial
-  heading; 0.1 rad; the robot turns right across the slope),
+  heading ``heading_deg`` = 90; 0.1 rad; the robot turns right across the slope;
+  ``weight_only_xi_*``/``_critical_axis_*``: the force-angle measure of the
+  weight alone on the same poses, ``speed_end_mps``, plot ``stability_split.png``:
+  the weight alone gives the lecture's rising margin, the full measure falls with
+  the robot's growing speed in the turn),
   ``-obstacle`` (-4, -4, 0 over a bump under the right wheels),
   ``-uneven`` (-4, -4, 0 towards two hills under the right wheels: the robot,
   accelerating under constant torque, tips over about the left side 2-3 while
@@ -53,12 +64,12 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from wmr_models.cases import register  # noqa: E402
-from wmr_models.surfaces import GraphSurface, Plane, Surface  # noqa: E402
-from wmr_models.terrain import (  # noqa: E402
-    BSplineTerrain,
-    ElevationData,
-    SinusoidTerrain,
-    synthetic_elevation,
+from wmr_models.stability import force_angle_measure_series  # noqa: E402
+from wmr_models.surfaces import GraphSurface, Surface  # noqa: E402
+from wmr_models.terrain import (  # noqa: E402, F401  (hills_terrain: re-exported, moved there)
+    hills_terrain,
+    lecture_like_terrain,
+    load_terrain,
 )
 from wmr_models.wmr3 import (  # noqa: E402
     ACTUATED,
@@ -74,26 +85,6 @@ from wmr_models.wmr3 import (  # noqa: E402
 from wmr_models.wmr3_dynamics import DynamicsRun, WMR3Inertia, simulate_dynamics  # noqa: E402
 
 _RECON = "reconstruction, not the lecture's data"
-
-
-def lecture_like_terrain(seed: int = 3) -> BSplineTerrain:
-    """Seeded smooth uneven terrain on [0, 8] x [-1, 8] m, base height 1.9 m, degree-5 B-spline."""
-    d = synthetic_elevation(
-        seed, extent=(0.0, 8.0, -1.0, 8.0), shape=(37, 37), amplitude=0.15, wavelength_min=3.0
-    )
-    return BSplineTerrain.fit(ElevationData(d.x, d.y, d.z + 1.9, gridded=True), degree=5)
-
-
-def hills_terrain(hills: list[tuple[float, float, float, float]]) -> BSplineTerrain:
-    """Flat ground with Gaussian hills (x0, y0, height, sigma) (m), degree-5 B-spline on
-    [-2, 4] x [-1, 12] m."""
-    x = np.linspace(-2.0, 4.0, 61)
-    y = np.linspace(-1.0, 12.0, 131)
-    X, Y = np.meshgrid(x, y, indexing="ij")
-    Z = np.zeros_like(X)
-    for x0, y0, h, s in hills:
-        Z += h * np.exp(-((X - x0) ** 2 + (Y - y0) ** 2) / (2 * s * s))
-    return BSplineTerrain.fit(ElevationData(x, y, Z, gridded=True), degree=5)
 
 
 # ----------------------------------------------------------------------------- plots
@@ -235,7 +226,7 @@ def run_direct(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
 @register(
     "wmr3-inverse-kinematics",
     "3-wheeled torus robot, inverse kinematics and round trip (lecture figs 35-38)",
-    defaults={"t_end": 8.0, "n_out": 161, "seed": 3, "k_stab": 2.0},
+    defaults={"t_end": 8.0, "n_out": 161, "seed": 3, "k_stab": 5.0},
 )
 def run_inverse(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
     geom = WMR3Geometry()
@@ -245,11 +236,11 @@ def run_inverse(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
         return (0.03, 0.15, -0.005 * t)
 
     gamma0 = math.atan2(0.15, 0.03)  # heading along the initial velocity
-    x0 = consistent_inverse_state(geom, ter, 3.0, 0.75, gamma0, w(0.0))
+    k_stab = float(params["k_stab"])
+    # start with zero twist error (E = 0), not only a producible twist (e0 = 0)
+    x0 = consistent_inverse_state(geom, ter, 3.0, 0.75, gamma0, w, k_stab=k_stab)
     t_end, n_out = float(params["t_end"]), int(params["n_out"])
-    inv = simulate_inverse_kinematics(
-        geom, ter, x0, w, t_end, n_out=n_out, k_stab=float(params["k_stab"])
-    )
+    inv = simulate_inverse_kinematics(geom, ter, x0, w, t_end, n_out=n_out, k_stab=k_stab)
     req = np.array([w(t) for t in inv.t])
     track = inv.xdot[:, list(PLANAR)] - req
     direct = simulate_direct_kinematics(geom, ter, x0, inv.actuator_rates, t_end, n_out=n_out)
@@ -259,9 +250,7 @@ def run_inverse(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
     # Actuator rates recovered from the direct run's states by the inverse map.
     rec = np.array(
         [
-            inverse_state_rate(
-                geom, ter, direct.t[k], direct.x[k], w, float(params["k_stab"])
-            ).xdot[list(ACTUATED)]
+            inverse_state_rate(geom, ter, direct.t[k], direct.x[k], w, k_stab).xdot[list(ACTUATED)]
             for k in range(n)
         ]
     )
@@ -376,7 +365,15 @@ def _dyn_plots(out: Path, ground: Surface, run: DynamicsRun, name: str, mu: floa
     )
 
 
-def _dyn_case(out: Path, params: Mapping[str, Any], ground: Surface, pose, torques, name: str):
+def case_terrain(params: Mapping[str, Any], name: str, shape: Mapping[str, float]) -> Surface:
+    """The case's terrain: ``params["terrain"]`` (a built-in name or an elevation file,
+    :func:`wmr_models.terrain.load_terrain`) when set, else the built-in ``name``
+    with the case's shape parameters ``shape`` (``terrain_*``)."""
+    spec = str(params.get("terrain", "") or name)
+    return load_terrain(spec, shape)
+
+
+def _dyn_run(out: Path, params: Mapping[str, Any], ground: Surface, pose, torques, name: str):
     geom = WMR3Geometry()
     inertia = WMR3Inertia()
     x0 = consistent_state(geom, ground, *pose)
@@ -385,7 +382,11 @@ def _dyn_case(out: Path, params: Mapping[str, Any], ground: Surface, pose, torqu
         geom, ground, inertia, x0, torques, float(params["t_end"]), n_out=int(params["n_out"])
     )
     _dyn_plots(out, ground, run, name, mu)
-    return _dyn_summary(run, mu)
+    return _dyn_summary(run, mu), run
+
+
+def _dyn_case(out: Path, params: Mapping[str, Any], ground: Surface, pose, torques, name: str):
+    return _dyn_run(out, params, ground, pose, torques, name)[0]
 
 
 @register(
@@ -402,13 +403,13 @@ def run_dynamics(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
 @register(
     "wmr3-stability-plane",
     "3-wheeled torus robot: curved path on a plane, force-angle stability (figs 47-48)",
-    defaults={"t_end": 10.0, "n_out": 201, "mu": 1.0},
+    defaults={"t_end": 10.0, "n_out": 201, "mu": 1.0, "terrain": ""},
 )
 def run_plane(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
     return _dyn_case(
         out_dir,
         params,
-        Plane(),
+        case_terrain(params, "plane", {}),
         (0.0, 0.0, math.pi / 2),
         lambda t, X: (-0.5, -0.75, -0.004 * t),
         "curved path on a plane",
@@ -418,30 +419,80 @@ def run_plane(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
 @register(
     "wmr3-stability-incline",
     "3-wheeled torus robot on an inclined plane, force-angle stability (figs 49-50)",
-    defaults={"t_end": 4.0, "n_out": 161, "mu": 1.0, "slope_rad": 0.1},
+    defaults={
+        "t_end": 4.0,
+        "n_out": 161,
+        "mu": 1.0,
+        "slope_rad": 0.1,
+        "terrain": "",
+        "heading_deg": 90.0,
+    },
 )
 def run_incline(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
-    # uphill along +y (the initial heading); the robot turns across the slope
-    ground = SinusoidTerrain(amplitude=0.0, slope_y=math.tan(float(params["slope_rad"])))
-    s = _dyn_case(
+    # uphill along +y (the initial heading 90 deg); the robot turns right across the slope
+    ground = case_terrain(params, "incline", {"terrain_slope": float(params["slope_rad"])})
+    heading = math.radians(float(params["heading_deg"]))
+    s, run = _dyn_run(
         out_dir,
         params,
         ground,
-        (0.0, 0.0, math.pi / 2),
+        (0.0, 0.0, heading),
         lambda t, X: (-2.4, -4.0, -0.08 * t),
         "inclined plane",
     )
     s["slope_rad"] = float(params["slope_rad"])
+    s["heading_deg"] = float(params["heading_deg"])
+    s.update(_quasi_static_split(out_dir, run))
     return s
+
+
+def _quasi_static_split(out: Path, run: DynamicsRun) -> dict[str, Any]:
+    """The force-angle measure with the weight alone (same contacts and CoM: what the
+    slope and the pose do) beside the full one (plus the inertial load: what the
+    acceleration and the turn do); the platform's speed. Plot ``stability_split.png``."""
+    geom, inertia = WMR3Geometry(), WMR3Inertia()
+    mass = inertia.platform_mass + 3 * geom.wheel.mass
+    weight = np.array([0.0, 0.0, -mass * inertia.gravity])
+    qs = force_angle_measure_series(run.contacts, run.com, weight, np.zeros(3))
+    xi_qs, ax_qs = np.asarray(qs.xi), np.asarray(qs.critical_axis)
+    speed = np.linalg.norm(np.gradient(run.com, run.t, axis=0)[:, :2], axis=1)
+    fig, axs = plt.subplots(2, 1, figsize=(7.5, 6.5), sharex=True)
+    names = ("axis 1 (1-2, rear)", "axis 2 (2-3, left)", "axis 3 (3-1, right)")
+    fr = np.linalg.norm(run.f_r, axis=1)
+    th_qs = np.asarray(qs.theta)
+    for i in range(3):
+        axs[0].plot(run.t, run.theta[:, i] * fr, f"C{i}", label=f"{names[i]}, full")
+        axs[0].plot(run.t, th_qs[:, i] * mass * inertia.gravity, f"C{i}--", label="weight only")
+    axs[0].plot(run.t, run.xi, "k", lw=2, label="xi, full")
+    axs[0].plot(run.t, xi_qs, "k--", lw=2, label="xi, weight only")
+    axs[0].set_ylabel("theta_i |f| [N]")
+    axs[0].legend(fontsize=7, ncol=2)
+    axs[0].set_title(f"inclined plane: full vs weight-only force-angle measure ({_RECON})")
+    axs[1].plot(run.t, speed, label="platform speed [m/s]")
+    axs[1].plot(run.t, run.X[:, 11], label="steering phi_3 [rad]")
+    axs[1].set_xlabel("t [s]")
+    axs[1].legend(fontsize=8)
+    for a in axs:
+        a.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out / "stability_split.png", dpi=110)
+    plt.close(fig)
+    return {
+        "weight_only_xi_start_N": float(xi_qs[0]),
+        "weight_only_xi_end_N": float(xi_qs[-1]),
+        "weight_only_critical_axis_start": int(ax_qs[0]) + 1,
+        "weight_only_critical_axis_end": int(ax_qs[-1]) + 1,
+        "speed_end_mps": float(speed[-1]),
+    }
 
 
 @register(
     "wmr3-stability-obstacle",
     "3-wheeled torus robot climbing a bump on a straight path (figs 51-52)",
-    defaults={"t_end": 2.0, "n_out": 101, "mu": 1.0, "bump_height": 0.1},
+    defaults={"t_end": 2.0, "n_out": 101, "mu": 1.0, "bump_height": 0.1, "terrain": ""},
 )
 def run_obstacle(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
-    ter = hills_terrain([(0.6, 1.5, float(params["bump_height"]), 0.35)])
+    ter = case_terrain(params, "bump", {"terrain_bump_height": float(params["bump_height"])})
     return _dyn_case(
         out_dir,
         params,
@@ -455,12 +506,18 @@ def run_obstacle(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
 @register(
     "wmr3-stability-uneven",
     "3-wheeled torus robot over two hills: tip-over (figs 53-54)",
-    defaults={"t_end": 2.5, "n_out": 126, "mu": 1.0, "hill1": 0.2, "hill2": 0.6},
+    defaults={
+        "t_end": 2.5,
+        "n_out": 126,
+        "mu": 1.0,
+        "hill1": 0.2,
+        "hill2": 0.6,
+        "terrain": "",
+    },
 )
 def run_uneven(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
-    ter = hills_terrain(
-        [(0.7, 3.0, float(params["hill1"]), 0.5), (0.7, 6.5, float(params["hill2"]), 0.6)]
-    )
+    shape = {"terrain_hill1": float(params["hill1"]), "terrain_hill2": float(params["hill2"])}
+    ter = case_terrain(params, "two-hills", shape)
     return _dyn_case(
         out_dir, params, ter, (1.0 / 3.0, 0.0, math.pi / 2), (-4.0, -4.0, 0.0), "uneven terrain"
     )
