@@ -7,6 +7,12 @@
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2" />
     </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1" />
+    </Unit>
+    <Unit name="N.s/rad">
+      <BaseUnit kg="1" m="1" rad="-1" s="-1" />
+    </Unit>
     <Unit name="m">
       <BaseUnit m="1" />
     </Unit>
@@ -67,35 +73,48 @@
     <ScalarVariable causality="parameter" description="slip regularisation speed (&gt; 0): denominator max(|r omega|, |v|, v_eps)" name="v_eps" valueReference="13" variability="fixed">
       <Real max="100.0" min="0.0" start="0.1" unit="m/s" />
     </ScalarVariable>
-    <ScalarVariable causality="input" description="wheel spin rate" name="omega" valueReference="14" variability="continuous">
+    <ScalarVariable causality="parameter" description="relaxation length of the transient slip (0: the lecture's algebraic slip; &gt; 0: slip is a state, F_t does not feed through from omega, v_roll)" name="sigma" valueReference="14" variability="fixed">
+      <Real max="100.0" min="0.0" start="0" unit="m" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel spin rate" name="omega" valueReference="15" variability="continuous">
       <Real start="0" unit="rad/s" />
     </ScalarVariable>
-    <ScalarVariable causality="input" description="wheel-centre velocity along the rolling direction" name="v_roll" valueReference="15" variability="continuous">
+    <ScalarVariable causality="input" description="wheel-centre velocity along the rolling direction" name="v_roll" valueReference="16" variability="continuous">
       <Real start="0" unit="m/s" />
     </ScalarVariable>
-    <ScalarVariable causality="input" description="normal load (negative: lifted off, no force)" name="N" valueReference="16" variability="continuous">
+    <ScalarVariable causality="input" description="normal load (negative: lifted off, no force)" name="N" valueReference="17" variability="continuous">
       <Real start="0" unit="N" />
     </ScalarVariable>
-    <ScalarVariable causality="output" description="tractive force along the rolling direction" name="F_t" valueReference="17" variability="continuous">
+    <ScalarVariable causality="output" description="tractive force along the rolling direction" name="F_t" valueReference="18" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable causality="output" description="slip ratio lambda in [-1, 1]" name="slip" valueReference="18" variability="continuous">
+    <ScalarVariable causality="output" description="slip ratio lambda in [-1, 1]" name="slip" valueReference="19" variability="continuous">
       <Real unit="1" />
     </ScalarVariable>
-    <ScalarVariable causality="output" description="adhesion coefficient used" name="mu" valueReference="19" variability="continuous">
+    <ScalarVariable causality="output" description="adhesion coefficient used" name="mu" valueReference="20" variability="continuous">
       <Real unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="output" description="dF_t/domega at the current inputs (interface Jacobian for OmniPlatform's linearised coupling; 0 when sigma &gt; 0)" name="dF_t_domega" valueReference="21" variability="continuous">
+      <Real unit="N.s/rad" />
+    </ScalarVariable>
+    <ScalarVariable causality="output" description="dF_t/dv_roll at the current inputs (0 when sigma &gt; 0)" name="dF_t_dv_roll" valueReference="22" variability="continuous">
+      <Real unit="N.s/m" />
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown dependencies="15 16 17" index="18" />
-      <Unknown dependencies="15 16" index="19" />
-      <Unknown dependencies="15 16" index="20" />
+      <Unknown dependencies="16 17 18" index="19" />
+      <Unknown dependencies="16 17" index="20" />
+      <Unknown dependencies="16 17" index="21" />
+      <Unknown dependencies="16 17 18" index="22" />
+      <Unknown dependencies="16 17 18" index="23" />
     </Outputs>
     <InitialUnknowns>
-      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17" index="18" />
-      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16" index="19" />
-      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16" index="20" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18" index="19" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17" index="20" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17" index="21" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18" index="22" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18" index="23" />
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
