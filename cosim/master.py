@@ -43,10 +43,10 @@ from pathlib import Path
 
 import numpy as np
 
-from . import loops as _loops
 from .errors import AlgebraicLoopError, FMUError
 from .host import Slave
 from .loops import LoopOptions, LoopStats
+from .loops import solve as solve_loop
 from .plan import Batch, LoopPlan, Op, Plan, make_plan
 from .safefiles import make_temp_dir, safe_extract
 from .system import ResolvedSystem
@@ -333,8 +333,8 @@ class Coupling:
         """Solve the loop; a failure caused by a NaN/inf output names that output's FMU."""
         loop.nonfinite = None
         try:
-            _loops.solve(loop.stats, lambda u: self._loop_eval(loop, u),
-                         self.v[loop.u_idx].copy(), self.loop_options, self.time)
+            solve_loop(loop.stats, lambda u: self._loop_eval(loop, u),
+                       self.v[loop.u_idx].copy(), self.loop_options, self.time)
         except AlgebraicLoopError as e:
             if loop.nonfinite is None:
                 raise

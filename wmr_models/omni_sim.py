@@ -38,10 +38,10 @@ from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from wmr_models import controllers as ctl
 from wmr_models.errors import ParameterError, SimulationError, require_positive
+from wmr_models.integrate import TimeResponse, integrate
 from wmr_models.omni import (
     OmniRobot,
     PlaneGravity,
@@ -113,10 +113,14 @@ class OmniScenario:
 
 
 @dataclass
-class OmniResult:
-    """Time series of a run (arrays over ``t``); all vectors in {0} unless stated."""
+class OmniResult(TimeResponse):
+    """Time series of a run (arrays over ``t``); all vectors in {0} unless stated.
 
-    t: np.ndarray
+    ``success``, ``message``, ``event`` (``"wheel_liftoff"``,
+    ``"traction_load_instability"`` or None) and ``event_time`` come from
+    :class:`wmr_models.integrate.TimeResponse`.
+    """
+
     pose: np.ndarray  # (T, 3) x, y, psi
     vel: np.ndarray  # (T, 3) vx, vy, psi_dot
     acc: np.ndarray  # (T, 3)
@@ -133,11 +137,7 @@ class OmniResult:
     f_r: np.ndarray  # (T, 3)
     n_r: np.ndarray  # (T, 3)
     loop_margin: np.ndarray | None = None  # (T,) det(I - K) of the traction/load loop
-    success: bool = True
-    message: str = ""
     liftoff_time: float | None = None  # a wheel's load reached zero (event "wheel_liftoff")
-    event: str | None = None  # "wheel_liftoff", "traction_load_instability" or None
-    event_time: float | None = None
 
     @property
     def error(self) -> np.ndarray:
@@ -364,33 +364,18 @@ def simulate(sc: OmniScenario, x0: np.ndarray | None = None) -> OmniResult:
     n_out = int(round(sc.t_end / sc.dt_out))
     t_eval = np.arange(n_out + 1) * sc.dt_out
     t_eval[-1] = min(t_eval[-1], sc.t_end)
-    events = _validity_events(sc) if sc.stop_on_liftoff else []
-    sol = solve_ivp(
-        lambda t, x: rhs(sc, t, x), (0.0, sc.t_end), x0, method="LSODA", t_eval=t_eval,
-        rtol=sc.rtol, atol=sc.atol, max_step=0.05, events=events or None,
-    )
-    t_out, X = sol.t, sol.y.T
-    event, ev_t = None, None
-    if sol.status == 1 and sol.t_events:
-        fired = [(float(te[0]), k) for k, te in enumerate(sol.t_events) if len(te)]
-        ev_t, k = min(fired)
-        event = events[k].__name__
-        t_out = np.append(t_out, ev_t)
-        X = np.vstack([X, sol.y_events[k][0]])
-    finite = np.all(np.isfinite(X), axis=1)
-    if not finite.all():
-        X = X[: int(np.argmin(finite))]
-    res = outputs(sc, t_out[: len(X)], X)
-    res.event, res.event_time = event, ev_t
-    res.liftoff_time = ev_t if event == "wheel_liftoff" else None
-    if event is not None:
-        text = EVENT_MESSAGES[event].format(m=sc.loop_margin_min)
-        res.message = f"{text} at t = {ev_t:.4g} s"
+    events = {ev.__name__: ev for ev in _validity_events(sc)} if sc.stop_on_liftoff else {}
+    sol = integrate(lambda t, x: rhs(sc, t, x), x0, t_eval, method="LSODA", rtol=sc.rtol,
+                    atol=sc.atol, max_step=0.05, events=events).with_event_point()
+    res = outputs(sc, sol.t, sol.x)
+    res.event, res.event_time = sol.event, sol.event_time
+    res.liftoff_time = sol.event_time if sol.event == "wheel_liftoff" else None
+    if sol.event is not None:
+        text = EVENT_MESSAGES[sol.event].format(m=sc.loop_margin_min)
+        res.message = f"{text} at t = {sol.event_time:.4g} s"
         return res
-    if not sol.success or len(X) < len(t_eval):
-        res.success = False
-        res.message = f"solve_ivp (LSODA) stopped at t = {res.t[-1] if len(res.t) else 0.0:.4g} s: "
-        res.message += sol.message
+    if not sol.success:
+        res.success, res.message = False, sol.message
         raise SimulationError(res.message, partial=res)
     return res
 
@@ -432,16 +417,17 @@ def simulate_sampled(sc: OmniScenario, period: float, x0: np.ndarray | None = No
             break
         held = (tau, ctl.integral_rate(ref.pose, x[0:3]))
         t_in = [tk + j * sc.dt_out for j in range(1, per_out)] if per_out > 1 else []
-        sol = solve_ivp(lambda t, y, held=held: rhs(sc, t, y, held), (tk, tk + period), x,
-                        method="LSODA", t_eval=[*t_in, tk + period], rtol=sc.rtol,
+        sol = integrate(lambda t, y, held=held: rhs(sc, t, y, held), x,
+                        np.array([tk, *t_in, tk + period]), method="LSODA", rtol=sc.rtol,
                         atol=sc.atol, max_step=0.05)
-        if not sol.success or not np.all(np.isfinite(sol.y)):
-            message = f"solve_ivp (LSODA) failed in [{tk:.4g}, {tk + period:.4g}] s: {sol.message}"
+        if not (sol.success and sol.complete):
+            message = f"in [{tk:.4g}, {tk + period:.4g}] s: {sol.message}"
             break
-        x = sol.y[:, -1]
-        keep = len(sol.t) if (per_out > 1 or (k + 1) % every == 0 or k == n - 1) else 0
-        ts.extend(sol.t[:keep])
-        xs.extend(sol.y.T[:keep])
+        t_new, x_new = sol.t[1:], sol.x[1:]
+        x = x_new[-1]
+        keep = len(t_new) if (per_out > 1 or (k + 1) % every == 0 or k == n - 1) else 0
+        ts.extend(t_new[:keep])
+        xs.extend(x_new[:keep])
         taus.extend([tau] * max(keep - 1, 0))
     rows = len(taus)
     res = outputs(sc, np.array(ts[:rows]), np.array(xs[:rows]), np.array(taus))

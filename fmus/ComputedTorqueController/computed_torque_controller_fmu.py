@@ -4,38 +4,23 @@ Thin wrapper of :func:`wmr_models.controllers.computed_torque` (in its scalar fo
 :class:`wmr_models.controllers.ScalarComputedTorque`; see README.md).
 """
 
-from wmr_fmu_base import (
-    CONTROLLER_INPUTS,
-    WmrSlave,
-    declare_controller_inputs,
-    declare_gains,
-    declare_robot_parameters,
-    gains_from_parameters,
-    robot_from_parameters,
-)
+from wmr_fmu_base import CONTROLLER_INPUTS, CONTROLLER_OUTPUTS, ControllerSlave
 
 from wmr_models import controllers as ctl
 
-TAU = ("tau[1]", "tau[2]", "tau[3]")
 
-
-class ComputedTorqueController(WmrSlave):
+class ComputedTorqueController(ControllerSlave):
     author = "wmr-fmi"
     description = "Computed-torque (model-based) controller of the omni robot (ideal rolling)"
 
-    def _declare(self):
-        declare_gains(self)
-        declare_robot_parameters(self, inertia=True)
-        declare_controller_inputs(self)
-        for i in range(1, 4):
-            self.output(f"tau[{i}]", "N.m", CONTROLLER_INPUTS, f"torque on wheel {i}")
-
     def _build(self):
-        self._robot = robot_from_parameters(self)
-        self._gains = gains_from_parameters(self)
+        super()._build()
         self._law = ctl.ScalarComputedTorque(self._robot, self._gains)
 
-    def _outputs(self):
+    def _torques(self, ref_pose, ref_vel, ref_acc, pose, vel):
+        return self._law(ref_pose, ref_vel, ref_acc, pose, vel)
+
+    def _outputs(self):  # the per-step path: the inputs as plain floats, no arrays
         v = [self._val[n] for n in CONTROLLER_INPUTS]
         tau = self._law(v[0:3], v[3:6], v[6:9], v[9:12], v[12:15])
-        return dict(zip(TAU, tau, strict=True))
+        return dict(zip(CONTROLLER_OUTPUTS, tau, strict=True))
