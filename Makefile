@@ -34,7 +34,7 @@ lint: $(STAMP)
 demo: $(FMU_STAMP)
 	mkdir -p results/demo
 	$(BIN)/wmr-cases run omni-mu-sweep --out results/demo/mu_sweep | tee results/demo/summary.txt
-	$(BIN)/wmr-cosim run scenarios/omni3_ct_circle.toml --out results/demo/cosim_circle \
+	$(BIN)/wmr-cosim run scenarios/omni3_ct_circle_fast.toml --out results/demo/cosim_circle \
 		| tee -a results/demo/summary.txt
 	@echo "plots and summaries in results/demo/ (summary.txt)"
 

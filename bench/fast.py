@@ -69,6 +69,22 @@ def cosim_run(ssp: Path, T: float, h: float, params: dict, profile: bool = False
     return r, time.process_time() - c0
 
 
+def loop_cpu_seconds(ssp: Path, T: float, h: float, params: dict) -> float:
+    """CPU seconds (this thread) of the stepping loop: the run's loop clock swapped for
+    ``time.thread_time`` (robust to other processes on the shared machine)."""
+    import types
+
+    import cosim.run as run_mod
+
+    saved = run_mod._time
+    run_mod._time = types.SimpleNamespace(perf_counter=time.thread_time)
+    try:
+        r, _ = cosim_run(ssp, T, h, params)
+    finally:
+        run_mod._time = saved
+    return r.summary["wall_time_loop_s"]
+
+
 def per_fmu_costs(ssp: Path, T: float, h: float, params: dict) -> dict:
     """us per macro step spent in each instance's FMU calls (do_step, get, set)."""
     from cosim import master as M
@@ -172,6 +188,8 @@ def run(out_dir: Path) -> dict:
         "wall_s": wall_lc, "over_ours": wall_lc / loop,
         "vs_monolithic_sampled": errors(t_lc, lc[NAMES[0]][1], lc[NAMES[1]][1],
                                         [lc[n][1] for n in NAMES[2:]], ref)}
+    res["loop_cpu_s"] = loop_cpu_seconds(SSP_FAST, T, h, params)
+    res["real_time_factor_cpu"] = T / res["loop_cpu_s"]
     rp, _ = cosim_run(SSP_FAST, T, h, params, profile=True)
     tm = rp.summary["timing"]
     res["master_overhead_share"] = 1.0 - (tm["fmu_do_step_s"] + tm["fmu_get_set_s"]) / \
@@ -180,10 +198,12 @@ def run(out_dir: Path) -> dict:
     res["per_fmu"] = per_fmu_costs(SSP_FAST, T, h, params)
     T_plain = 1.0
     rz, _ = cosim_run(SSP_PLAIN, T_plain, 2.5e-4, params)
+    cpu_plain = loop_cpu_seconds(SSP_PLAIN, T_plain, 2.5e-4, params)
     res["plain_coupling_h_0.25ms"] = {
-        "T_s": T_plain, "loop_wall_s": rz.summary["wall_time_loop_s"],
+        "T_s": T_plain, "loop_wall_s": rz.summary["wall_time_loop_s"], "loop_cpu_s": cpu_plain,
         "loop_per_simulated_s": rz.summary["wall_time_loop_s"] / T_plain,
-        "speedup_fast_over_plain": (rz.summary["wall_time_loop_s"] / T_plain) / (loop / T)}
+        "speedup_fast_over_plain": (rz.summary["wall_time_loop_s"] / T_plain) / (loop / T),
+        "speedup_fast_over_plain_cpu": (cpu_plain / T_plain) / (res["loop_cpu_s"] / T)}
     (out_dir / "fast.json").write_text(json.dumps(res, indent=2) + "\n")
     _print(res)
     return res
@@ -195,7 +215,7 @@ def _print(res: dict) -> None:
     print(f"ct-circle fast ({res['scenario']}, T = {res['T_s']} s, h = {res['h_s'] * 1e3:g} ms, "
           f"{res['steps']} steps)")
     print(f"  loop time        {res['loop_wall_s']:.3f} s wall  -> {res['real_time_factor']:.1f}x "
-          "real time")
+          f"real time; CPU {res['loop_cpu_s']:.3f} s -> {res['real_time_factor_cpu']:.1f}x")
     print(f"  libcosim (0 workers, same .ssp) {lc['wall_s']:.3f} s  ({lc['over_ours']:.2f}x ours;"
           f" its direct exchange: {lc['vs_monolithic_sampled']['max_position_m'] * 1e3:.3f} mm, "
           f"{lc['vs_monolithic_sampled']['max_F_t_N']:.2f} N)")
@@ -215,4 +235,5 @@ def _print(res: dict) -> None:
         print(f"    {name:18s} {v['us_per_step']:8.1f} us  ({v['calls_per_step']:.1f} calls)")
     z = res["plain_coupling_h_0.25ms"]
     print(f"  plain ZOH coupling at 0.25 ms: {z['loop_per_simulated_s']:.2f} s per simulated s "
-          f"-> fast/plain speed-up {z['speedup_fast_over_plain']:.1f}x")
+          f"-> fast/plain speed-up {z['speedup_fast_over_plain']:.1f}x wall, "
+          f"{z['speedup_fast_over_plain_cpu']:.1f}x CPU")

@@ -53,6 +53,9 @@ def _omni3():
 
 @pytest.fixture(scope="module")
 def ssps(tmp_path_factory):
+    from wmr_fmi_tools.host import ensure_built
+
+    ensure_built(FMUS)  # under the build lock: never read an FMU another worker is writing
     plain = _omni3().build_system(FMUS, tmp_path_factory.mktemp("sys") / "omni3_flat.ssp")
     return plain, plain.with_name("omni3_flat_linearised.ssp")
 
