@@ -141,6 +141,8 @@ def test_warnings_are_single_lines_without_source(tmp_path, quiet):
     if quiet:
         assert lines == []
     else:
-        assert len(lines) == 3 and all(ln.startswith("warning: input OmniPlatform.") for ln in
+        # F_dist.x/y, M_dist.z and the six traction Jacobian inputs, which the plain
+        # (zero-order-hold) system leaves at 0 (systems/omni3_flat.py)
+        assert len(lines) == 9 and all(ln.startswith("warning: input OmniPlatform.") for ln in
                                        lines)
     assert "CosimWarning" not in p.stderr and ".py:" not in p.stderr
