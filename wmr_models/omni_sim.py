@@ -5,7 +5,10 @@ the same equations as the FMUs (trajectory -> controller -> platform with slip
 -> traction with load transfer), integrated as one ODE with a stiff solver.
 
 State (12): ``x, y, psi`` in {0}; body velocity ``u, w, psi_dot``; wheel spin
-rates ``theta_dot[1..3]``; controller integral ``int(X_d - X)`` (3).
+rates ``theta_dot[1..3]``; controller integral ``int(X_d - X)`` (3). With
+``relaxation_length > 0`` the slips are states too
+(:class:`wmr_models.traction.TransientTraction`, the WheelTraction FMU's
+``sigma``): three more, ``kappa[1..3]``, starting at 0 (robot at rest).
 
 The algebraic loop acceleration -> load transfer -> traction -> acceleration is
 solved exactly at every evaluation: with the slips fixed by the state, F_t is
@@ -50,7 +53,7 @@ from wmr_models.omni import (
     rot2,
     slip_dynamics,
 )
-from wmr_models.traction import PeakedCurve, TractionModel, slip_ratio
+from wmr_models.traction import PeakedCurve, TractionModel, TransientTraction, slip_ratio
 from wmr_models.trajectory import Trajectory
 
 ControllerKind = Literal["pid", "computed_torque", "lqr"]
@@ -76,6 +79,8 @@ class OmniScenario:
     atol: float = 1e-9
     stop_on_liftoff: bool = True
     loop_margin_min: float = 0.01
+    #: relaxation length sigma [m] of the transient slip (0: the lecture's algebraic slip)
+    relaxation_length: float = 0.0
 
     def __post_init__(self) -> None:
         if not 0.0 < self.loop_margin_min < 1.0:
@@ -91,6 +96,20 @@ class OmniScenario:
                 "traction.r [m]", self.traction.r,
                 f"equal to the wheel radius {self.robot.geometry.r}",
             )
+        if self.relaxation_length < 0.0 or not math.isfinite(self.relaxation_length):
+            raise ParameterError("relaxation_length [m]", self.relaxation_length,
+                                 ">= 0 (0: algebraic slip)")
+
+    @property
+    def transient(self) -> TransientTraction | None:
+        """The transient-slip model, or None for the algebraic slip."""
+        if self.relaxation_length == 0.0:
+            return None
+        return TransientTraction(self.traction, self.relaxation_length)
+
+    @property
+    def n_states(self) -> int:
+        return 12 if self.relaxation_length == 0.0 else 15
 
 
 @dataclass
@@ -138,9 +157,14 @@ def traction_loop(
     tau: np.ndarray,
     F_dist=(0.0, 0.0),
     M_dist: float = 0.0,
+    kappa: np.ndarray | None = None,
 ):
-    """Consistent ``(F_t, N, slip, mu, nu_dot, theta_ddot)`` at one instant (module docstring)."""
-    return solve_traction_loop(robot, traction, gravity, psi, nu, omega, tau, F_dist, M_dist)[:6]
+    """Consistent ``(F_t, N, slip, mu, nu_dot, theta_ddot)`` at one instant (module docstring).
+
+    ``kappa``: slip states of the transient model (None: the algebraic slip).
+    """
+    return solve_traction_loop(robot, traction, gravity, psi, nu, omega, tau, F_dist, M_dist,
+                               kappa)[:6]
 
 
 def solve_traction_loop(
@@ -153,6 +177,7 @@ def solve_traction_loop(
     tau: np.ndarray,
     F_dist=(0.0, 0.0),
     M_dist: float = 0.0,
+    kappa: np.ndarray | None = None,
 ):
     """:func:`traction_loop` plus the loop margin ``det(I - K)`` with every wheel on the ground.
 
@@ -161,8 +186,11 @@ def solve_traction_loop(
     loads are an unstable equilibrium (the robot would pitch until a wheel unloads).
     """
     geo, m = robot.geometry, robot.inertia
-    v_roll = geo.rolling_speeds(nu)
-    lam = slip_ratio(omega, v_roll, traction.r, traction.v_eps)
+    if kappa is None:
+        v_roll = geo.rolling_speeds(nu)
+        lam = slip_ratio(omega, v_roll, traction.r, traction.v_eps)
+    else:
+        lam = np.clip(np.asarray(kappa, dtype=float), -1.0, 1.0)
     mu = np.asarray(traction.curve.mu(lam), dtype=float)
     rel = geo.wheel_positions @ rot2(psi).T
     S = load_sensitivity(rel, m.M_p, robot.h_com)  # dN/da (3, 2)
@@ -202,32 +230,47 @@ def _controller_torques(sc: OmniScenario, t: float, pose, vel, integral):
 def initial_state(sc: OmniScenario) -> np.ndarray:
     """Robot at rest at the trajectory's start pose (wheels not spinning)."""
     ref = sc.trajectory.evaluate(0.0)
-    x = np.zeros(12)
+    x = np.zeros(sc.n_states)
     x[0:3] = ref.pose
     return x
 
 
-def rhs(sc: OmniScenario, t: float, x: np.ndarray) -> np.ndarray:
-    """Right-hand side of the 12-state closed loop."""
+def rhs(sc: OmniScenario, t: float, x: np.ndarray, held: tuple | None = None) -> np.ndarray:
+    """Right-hand side of the 12-state closed loop.
+
+    ``held = (tau, integral_rate)``: a sampled controller's output and
+    integral-state rate, held over the sample period (see :func:`simulate_sampled`).
+    """
     psi = x[2]
     nu = x[3:6]
     omega = x[6:9]
     pose = x[0:3]
     vel = body_to_world_velocity(psi, nu)
-    tau, ref = _controller_torques(sc, t, pose, vel, x[9:12])
+    if held is None:
+        tau, ref = _controller_torques(sc, t, pose, vel, x[9:12])
+    else:
+        tau = held[0]
+    kappa = x[12:15] if sc.relaxation_length else None
     _, _, _, _, nu_dot, theta_ddot = traction_loop(
-        sc.robot, sc.traction, sc.gravity, psi, nu, omega, tau, sc.F_dist, sc.M_dist
+        sc.robot, sc.traction, sc.gravity, psi, nu, omega, tau, sc.F_dist, sc.M_dist, kappa
     )
-    dx = np.empty(12)
+    dx = np.empty(len(x))
     dx[0:3] = vel
     dx[3:6] = nu_dot
     dx[6:9] = theta_ddot
-    dx[9:12] = ctl.integral_rate(ref.pose, pose)
+    dx[9:12] = ctl.integral_rate(ref.pose, pose) if held is None else held[1]
+    if kappa is not None:
+        dx[12:15] = sc.transient.slip_rate(kappa, omega, sc.robot.geometry.rolling_speeds(nu))
     return dx
 
 
-def outputs(sc: OmniScenario, t: np.ndarray, X: np.ndarray) -> OmniResult:
-    """Evaluate every recorded quantity on the solution ``X`` (T, 12)."""
+def outputs(sc: OmniScenario, t: np.ndarray, X: np.ndarray,
+            taus: np.ndarray | None = None) -> OmniResult:
+    """Evaluate every recorded quantity on the solution ``X`` (T, 12).
+
+    ``taus`` (T, 3): the torques applied at each row (a sampled controller's
+    held output); None: the continuous controller at ``t``.
+    """
     T = len(t)
     z3 = lambda: np.zeros((T, 3))  # noqa: E731
     res = OmniResult(
@@ -241,8 +284,11 @@ def outputs(sc: OmniScenario, t: np.ndarray, X: np.ndarray) -> OmniResult:
         psi, nu = x[2], x[3:6]
         vel = body_to_world_velocity(psi, nu)
         tau, ref = _controller_torques(sc, t[k], x[0:3], vel, x[9:12])
+        if taus is not None:
+            tau = taus[k]
         F, N, lam, _, nu_dot, _, res.loop_margin[k] = solve_traction_loop(
-            sc.robot, sc.traction, sc.gravity, psi, nu, x[6:9], tau, sc.F_dist, sc.M_dist
+            sc.robot, sc.traction, sc.gravity, psi, nu, x[6:9], tau, sc.F_dist, sc.M_dist,
+            x[12:15] if sc.relaxation_length else None,
         )
         acc = body_to_world_acceleration(psi, nu, nu_dot)
         res.vel[k], res.acc[k], res.tau[k] = vel, acc, tau
@@ -264,7 +310,8 @@ def load_state(sc: OmniScenario, t: float, x: np.ndarray) -> tuple[float, float]
     vel = body_to_world_velocity(psi, nu)
     tau, _ = _controller_torques(sc, t, x[0:3], vel, x[9:12])
     _, N, *_, margin = solve_traction_loop(sc.robot, sc.traction, sc.gravity, psi, nu, x[6:9],
-                                           tau, sc.F_dist, sc.M_dist)
+                                           tau, sc.F_dist, sc.M_dist,
+                                           x[12:15] if sc.relaxation_length else None)
     return float(np.min(N)), margin
 
 
@@ -330,4 +377,64 @@ def simulate(sc: OmniScenario, x0: np.ndarray | None = None) -> OmniResult:
     if not sol.success:
         res.success, res.message = False, sol.message
         raise SimulationError(res.message, partial=res)
+    return res
+
+
+def simulate_sampled(sc: OmniScenario, period: float, x0: np.ndarray | None = None
+                     ) -> OmniResult:
+    """The closed loop with a **sampled** controller: evaluated at ``t_k = k period``, held.
+
+    The model of a digital controller (and of a co-simulation whose
+    controller steps every ``period``): at each ``t_k`` the controller reads
+    the reference and the state, its torques are held (zero-order hold) until
+    ``t_(k+1)`` and its integral state grows by ``period * e(t_k)`` (as in the
+    controller FMUs' ``doStep``). Between samples the plant (platform, wheels,
+    traction, load transfer) is integrated with LSODA like :func:`simulate`.
+    ``t_end`` must be a whole number of periods and ``dt_out`` of a period
+    divide into it (outputs land on samples). Lift-off is checked at the
+    samples only. Raises :class:`SimulationError` (with ``partial``) on a
+    solver failure.
+    """
+    require_positive("period [s]", period)
+    n = int(round(sc.t_end / period))
+    per_out = int(round(period / sc.dt_out)) if period >= sc.dt_out else 0
+    if abs(n * period - sc.t_end) > 1e-9 * sc.t_end or n < 1:
+        raise ParameterError("period [s]", period, f"a whole fraction of t_end = {sc.t_end}")
+    x = initial_state(sc) if x0 is None else np.asarray(x0, dtype=float)
+    ts, xs, taus = [0.0], [x], []  # taus[i]: the torque applied at row i
+    every = max(1, int(round(sc.dt_out / period)))
+    message, lift_t = "", None
+    for k in range(n + 1):
+        tk = k * period
+        vel = body_to_world_velocity(x[2], x[3:6])
+        tau, ref = _controller_torques(sc, tk, x[0:3], vel, x[9:12])
+        if len(taus) < len(ts):
+            taus.append(tau)
+        if k == n:
+            break
+        if sc.stop_on_liftoff and min_normal_load(sc, tk, x) <= 0.0:
+            lift_t, message = tk, f"wheel lift-off (a normal load reached 0) at t = {tk:.4g} s"
+            break
+        held = (tau, ctl.integral_rate(ref.pose, x[0:3]))
+        t_in = [tk + j * sc.dt_out for j in range(1, per_out)] if per_out > 1 else []
+        sol = integrate(lambda t, y, held=held: rhs(sc, t, y, held), x,
+                        np.array([tk, *t_in, tk + period]), method="LSODA", rtol=sc.rtol,
+                        atol=sc.atol, max_step=0.05)
+        if not (sol.success and sol.complete):
+            message = f"in [{tk:.4g}, {tk + period:.4g}] s: {sol.message}"
+            break
+        t_new, x_new = sol.t[1:], sol.x[1:]
+        x = x_new[-1]
+        keep = len(t_new) if (per_out > 1 or (k + 1) % every == 0 or k == n - 1) else 0
+        ts.extend(t_new[:keep])
+        xs.extend(x_new[:keep])
+        taus.extend([tau] * max(keep - 1, 0))
+    rows = len(taus)
+    res = outputs(sc, np.array(ts[:rows]), np.array(xs[:rows]), np.array(taus))
+    res.liftoff_time, res.message = lift_t, message
+    if lift_t is not None:
+        res.event, res.event_time = "wheel_liftoff", lift_t
+    if message and lift_t is None:
+        res.success = False
+        raise SimulationError(message, partial=res)
     return res
