@@ -34,7 +34,7 @@ lint: $(STAMP)
 demo: $(FMU_STAMP)
 	mkdir -p results/demo
 	$(BIN)/wmr-cases run omni-mu-sweep --out results/demo/mu_sweep | tee results/demo/summary.txt
-	$(BIN)/wmr-cosim run scenarios/omni3_ct_circle.toml --out results/demo/cosim_circle \
+	$(BIN)/wmr-cosim run scenarios/omni3_ct_circle_fast.toml --out results/demo/cosim_circle \
 		| tee -a results/demo/summary.txt
 	@echo "plots and summaries in results/demo/ (summary.txt)"
 
@@ -46,6 +46,7 @@ test-fast: lint $(FMU_STAMP)
 
 bench: $(FMU_STAMP)
 	$(BIN)/python -m bench
+	$(BIN)/python -m bench.wmr3
 
 clean:
 	rm -rf build results .pytest_cache
