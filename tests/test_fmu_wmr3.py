@@ -342,3 +342,23 @@ def test_ssp_in_libcosim_equals_our_jacobi(fmu_dir, tmp_path):
     for v in ("x_c", "y_c", "z_c"):
         np.testing.assert_allclose(ours[f"WMR3NoSlip.{v}"][:m], lc[v], rtol=0, atol=1e-9)
     assert lc["y_c"][-1] > 0.01
+
+
+def test_contact_leaving_the_terrain_fails_the_step_naming_the_wheel(fmu_dir):
+    """Driving towards the edge x = 4 m of the bump terrain's data: the step that
+    starts with a contact within edge_margin (5 cm) of it fails (not a crash), and the
+    log names the wheel and its position; the state before stays readable."""
+    params = {"terrain": "bump", "x_c0": 3.0, "y_c0": 1.5, "gamma0": 0.0}
+    inst = Instance(fmu_dir / "WMR3NoSlip.fmu", "edge", params)
+    try:
+        inst.set(**torque_inputs((-4.0, -4.0, 0.0), (0.0, 0.0, 0.0), 0.0))
+        status, k = 0, 0
+        while status <= 1 and k < 40:
+            status = inst.step(0.05)
+            k += 1
+        assert status > 1, "the robot never reached the terrain's edge"
+        text = " ".join(m for _, _, m in inst.messages)
+        assert "contact of wheel 3" in text and "left the terrain" in text, text
+        assert 3.9 < inst.get1("contact[3].x") < 4.0  # the front wheel, at the edge
+    finally:
+        inst.close()
