@@ -32,11 +32,12 @@ lint: $(STAMP)
 	$(BIN)/ruff check .
 
 demo: $(FMU_STAMP)
-	mkdir -p results/demo
-	$(BIN)/wmr-cases run omni-mu-sweep --out results/demo/mu_sweep | tee results/demo/summary.txt
+	rm -rf results/demo && mkdir -p results/demo
+	$(BIN)/wmr-cases run omni-mu-sweep --out results/demo/mu_sweep > results/demo/mu_sweep.log
 	$(BIN)/wmr-cosim run scenarios/omni3_ct_circle_fast.toml --out results/demo/cosim_circle \
-		| tee -a results/demo/summary.txt
-	@echo "plots and summaries in results/demo/ (summary.txt)"
+		--animate -q > results/demo/cosim_circle.log
+	$(BIN)/python -m cosim.report results/demo | tee results/demo/summary.txt
+	@echo "plots, animation and summaries in results/demo/ (the table above: summary.txt)"
 
 test: lint $(FMU_STAMP)
 	$(BIN)/python -m pytest -n 2 $(PYTEST_ARGS)

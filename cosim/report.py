@@ -24,7 +24,8 @@ from typing import Any
 _SKIP = {"params", "status", "error", "case", "wall_time_s", "plots", "scenario", "description",
          "solver_message", "solver_status", "partial", "timing", "loops", "algorithm_stats",
          "rows", "macro_steps", "final_time", "wall_time_loop_s", "wall_time_init_s", "passed",
-         "metrics", "metrics_error", "system", "animation", "recording"}
+         "metrics", "metrics_error", "system", "animation", "recording", "start_time",
+         "animation_frames"}
 _MAX_FIGURES = 4
 
 
