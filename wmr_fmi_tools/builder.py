@@ -12,12 +12,15 @@ After building, every FMU is checked with ``fmpy.validation.validate_fmu``.
 
 from __future__ import annotations
 
+import hashlib
 import json
+import os
 import shutil
 import subprocess
 import sys
 import tempfile
 import zipfile
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
@@ -40,6 +43,7 @@ class BuildSpec:
     extra: list[str] = field(default_factory=list)
     bundle: bool = True
     serialize: bool = True
+    state: bool = True
 
 
 def discover(fmus_dir: Path) -> dict[str, Path]:
@@ -91,7 +95,7 @@ def _build_here(spec: BuildSpec) -> Path:
             dest=Path(spec.dest) / f"{spec.name}.fmu",
             project_files=files,
             documentation_folder=doc,
-            canGetAndSetFMUstate=True,
+            canGetAndSetFMUstate=spec.state,
             canSerializeFMUstate=spec.serialize,
         )
     return Path(out)
@@ -118,19 +122,21 @@ def check_fmu(fmu: Path, name: str, bundled: bool = True) -> None:
 
 def build_fmu(name: str, script: Path, dest: Path, extra: list[Path] | tuple[Path, ...] = (),
               readme: Path | None = None, *, bundle: bool = True,
-              serialize: bool = True, check: bool = True, cwd: Path | None = None) -> Path:
+              serialize: bool = True, state: bool = True, check: bool = True,
+              cwd: Path | None = None) -> Path:
     """Build one FMU in a fresh interpreter, validate it (:func:`check_fmu`), return its path.
 
     ``readme`` defaults to ``README.md`` next to the script (left out when
     absent); ``bundle=False`` builds a plain pythonfmu slave (no project files
-    besides ``extra``); ``check=False`` leaves the check to the caller (an FMU
+    besides ``extra``); ``state``/``serialize``: canGetAndSetFMUstate /
+    canSerializeFMUstate; ``check=False`` leaves the check to the caller (an FMU
     whose model description is patched afterwards).
     """
     dest = Path(dest)
     dest.mkdir(parents=True, exist_ok=True)
     readme = readme if readme is not None else Path(script).parent / "README.md"
     spec = BuildSpec(name, str(Path(script).resolve()), str(dest.resolve()), str(readme),
-                     [str(e) for e in extra], bundle, serialize)
+                     [str(e) for e in extra], bundle, serialize, state)
     cmd = [sys.executable, "-m", "wmr_fmi_tools.builder", json.dumps(asdict(spec))]
     proc = subprocess.run(cmd, capture_output=True, text=True, cwd=cwd or dest)
     if proc.returncode != 0:
@@ -139,6 +145,55 @@ def build_fmu(name: str, script: Path, dest: Path, extra: list[Path] | tuple[Pat
     if check:
         check_fmu(fmu, name, bundle)
     return fmu
+
+
+def build_plain_fmus(scripts: Mapping[str, Path], dest: Path, *, state: bool = True,
+                     patch: Callable[[str, Path], None] | None = None,
+                     check: bool = True) -> dict[str, Path]:
+    """Build plain pythonfmu slaves (test fixtures: nothing bundled) into ``dest``.
+
+    Each script is copied into a fresh folder first (unique module names:
+    PITFALL 5); ``patch(name, fmu)`` may rewrite the model description
+    (:func:`wmr_fmi_tools.modeldesc.patch_fmu`) before :func:`check_fmu`.
+    """
+    out = {}
+    with tempfile.TemporaryDirectory() as work:
+        for name, script in scripts.items():
+            src = Path(work) / Path(script).name
+            shutil.copy(script, src)
+            fmu = build_fmu(name, src, dest, bundle=False, serialize=False, state=state,
+                            check=False, cwd=Path(work))
+            if patch is not None:
+                patch(name, fmu)
+            if check:
+                check_fmu(fmu, name, bundled=False)
+            out[name] = fmu
+    return out
+
+
+def cached(build: Callable[[Path], object], names: Iterable[str], cache_root: Path,
+           sources: Iterable[Path]) -> dict[str, Path]:
+    """``cache_root/<hash of sources and this toolchain>/<name>.fmu``, built once.
+
+    ``build(folder)`` writes the FMUs into a folder. Safe under pytest-xdist: each
+    builder works in its own folder and renames it into place; a loser of the
+    race uses the winner's folder.
+    """
+    names = list(names)
+    digest = hashlib.sha256()
+    here = Path(__file__).resolve().parent
+    for path in [*sources, here / "builder.py", here / "modeldesc.py"]:
+        digest.update(Path(path).read_bytes())
+    final = Path(cache_root) / digest.hexdigest()[:16]
+    if not all((final / f"{n}.fmu").exists() for n in names):
+        Path(cache_root).mkdir(parents=True, exist_ok=True)
+        work = Path(tempfile.mkdtemp(dir=cache_root, prefix=".tmp-"))
+        build(work)
+        try:
+            os.rename(work, final)
+        except OSError:
+            shutil.rmtree(work, ignore_errors=True)
+    return {n: final / f"{n}.fmu" for n in names}
 
 
 if __name__ == "__main__":

@@ -10,16 +10,11 @@ PITFALL 6).
 
 from __future__ import annotations
 
-import hashlib
-import os
-import shutil
 import sys
-import tempfile
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
-from wmr_fmi_tools import builder, modeldesc
-from wmr_fmi_tools.builder import build_fmu, check_fmu
+from wmr_fmi_tools.builder import build_plain_fmus, cached
 from wmr_fmi_tools.modeldesc import (
     add_unit_definitions,
     patch_fmu,
@@ -65,43 +60,18 @@ def patch_fixture(root: ET.Element, units: dict[str, str],
 
 def build_fixture_fmus(dest: Path) -> dict[str, Path]:
     """Build every fixture FMU into ``dest``; return ``{name: path}``."""
-    dest = Path(dest)
-    out = {}
-    with tempfile.TemporaryDirectory() as work:
-        for name, script in SCRIPTS.items():
-            src = Path(work) / script
-            shutil.copy(HERE / script, src)
-            fmu = build_fmu(name, src, dest, bundle=False, serialize=False, check=False,
-                            cwd=Path(work))
-            patch_fmu(fmu, lambda root, n=name: patch_fixture(root, UNITS.get(n, {}),
-                                                              DEPENDENCIES.get(n, {})))
-            check_fmu(fmu, name, bundled=False)
-            out[name] = fmu
-    return out
+    def patch(name: str, fmu: Path) -> None:
+        patch_fmu(fmu, lambda root: patch_fixture(root, UNITS.get(name, {}),
+                                                  DEPENDENCIES.get(name, {})))
+
+    return build_plain_fmus({n: HERE / s for n, s in SCRIPTS.items()}, Path(dest), patch=patch)
 
 
 def cached_fixture_fmus(cache_root: Path | None = None) -> dict[str, Path]:
-    """Build the fixtures once per source version into ``build/cosim_fixtures/<hash>``.
-
-    Safe under pytest-xdist: each builder works in its own folder and renames it
-    into place; a loser of the race uses the winner's folder.
-    """
-    digest = hashlib.sha256()
-    for script in sorted(SCRIPTS.values()) + ["build.py"]:
-        digest.update((HERE / script).read_bytes())
-    for module in (builder, modeldesc):  # the toolchain the fixtures are built with
-        digest.update(Path(module.__file__).read_bytes())
+    """Build the fixtures once per source version into ``build/cosim_fixtures/<hash>``."""
     root = Path(cache_root) if cache_root else HERE.parents[1] / "build" / "cosim_fixtures"
-    final = root / digest.hexdigest()[:16]
-    if not all((final / f"{n}.fmu").exists() for n in SCRIPTS):
-        root.mkdir(parents=True, exist_ok=True)
-        work = Path(tempfile.mkdtemp(dir=root, prefix=".tmp-"))
-        build_fixture_fmus(work)
-        try:
-            os.rename(work, final)
-        except OSError:
-            shutil.rmtree(work, ignore_errors=True)
-    return {n: final / f"{n}.fmu" for n in SCRIPTS}
+    return cached(build_fixture_fmus, SCRIPTS, root,
+                  [HERE / s for s in sorted(SCRIPTS.values())] + [HERE / "build.py"])
 
 
 if __name__ == "__main__":
