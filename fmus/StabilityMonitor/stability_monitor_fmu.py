@@ -4,7 +4,7 @@ Thin wrapper of :func:`wmr_models.stability.force_angle_measure` (see README.md)
 """
 
 import numpy as np
-from wmr_fmu_base import WmrSlave
+from wmr_fmu_base import LECTURE_ROBOT, WmrSlave
 
 from wmr_models.stability import force_angle_measure
 
@@ -16,7 +16,7 @@ class StabilityMonitor(WmrSlave):
     description = "Force-angle tip-over stability measure of a three-point support"
 
     def _declare(self):
-        self.parameter("mass", 50.0, "kg", 0.0, 1.0e6,
+        self.parameter("mass", LECTURE_ROBOT.inertia.M_p, "kg", 0.0, 1.0e6,
                        "robot mass (> 0; informational: f_r already carries it)")
         self.parameter("weighted", 0, None, 0, 1,
                        "1: CoM-height weighted measure min(theta_i |d_i|) |f_r| [N.m]",
@@ -28,10 +28,10 @@ class StabilityMonitor(WmrSlave):
             for c, v in zip(XYZ, (px, py, 0.0), strict=True):
                 self.input(f"contact[{i}].{c}", v, "m", f"support point {i}, {c} in {{0}}")
                 ins.append(f"contact[{i}].{c}")
-        for c, v in zip(XYZ, (0.0, 0.0, 0.2), strict=True):
+        for c, v in zip(XYZ, (0.0, 0.0, LECTURE_ROBOT.h_com), strict=True):
             self.input(f"com.{c}", v, "m", f"centre of mass, {c} in {{0}}")
             ins.append(f"com.{c}")
-        for c, v in zip(XYZ, (0.0, 0.0, -50.0 * 9.81), strict=True):
+        for c, v in zip(XYZ, (0.0, 0.0, -LECTURE_ROBOT.inertia.M_p * 9.81), strict=True):
             self.input(f"f_r.{c}", v, "N", f"net force at the CoM, {c}")
             ins.append(f"f_r.{c}")
         for c in XYZ:

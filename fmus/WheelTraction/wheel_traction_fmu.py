@@ -3,7 +3,7 @@
 Thin wrapper of :class:`wmr_models.traction.TractionModel` (see README.md).
 """
 
-from wmr_fmu_base import WmrSlave
+from wmr_fmu_base import LECTURE_ROBOT, WmrSlave
 
 from wmr_models.traction import V_EPS_DEFAULT, TractionModel, make_curve
 
@@ -22,7 +22,7 @@ class WheelTraction(WmrSlave):
 
     def _declare(self):
         par = self.parameter
-        par("r", 0.1, "m", 0.0, 10.0, "wheel radius (> 0)")
+        par("r", LECTURE_ROBOT.geometry.r, "m", 0.0, 10.0, "wheel radius (> 0)")
         par("model", 0, None, 0, 3, "adhesion model: 0 peaked (lecture), 1 Burckhardt, "
             "2 Pacejka, 3 Dugoff", kind="Integer")
         par("mu_peak", 0.8, "1", 0.0, 2.0, "peak adhesion (models 0, 2, 3; > 0)")
