@@ -6,7 +6,7 @@ relaxation length ``sigma > 0``, of :class:`wmr_models.traction.TransientTractio
 held). See README.md.
 """
 
-from wmr_fmu_base import WmrSlave
+from wmr_fmu_base import LECTURE_ROBOT, WmrSlave
 
 from wmr_models.traction import (
     V_EPS_DEFAULT,
@@ -33,7 +33,7 @@ class WheelTraction(WmrSlave):
 
     def _declare(self):
         par = self.parameter
-        par("r", 0.1, "m", 0.0, 10.0, "wheel radius (> 0)")
+        par("r", LECTURE_ROBOT.geometry.r, "m", 0.0, 10.0, "wheel radius (> 0)")
         par("model", 0, None, 0, 3, "adhesion model: 0 peaked (lecture), 1 Burckhardt, "
             "2 Pacejka, 3 Dugoff", kind="Integer")
         par("mu_peak", 0.8, "1", 0.0, 2.0, "peak adhesion (models 0, 2, 3; > 0)")
