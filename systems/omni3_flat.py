@@ -41,10 +41,11 @@ changes, measured in ``bench/`` and stated in the README:
   ``WheelTraction{i}.dF_t_domega`` / ``dF_t_dv_roll`` is connected to
   ``OmniPlatform.dF_t_domega[i]`` / ``dF_t_dv_roll[i]``; the platform then
   integrates ``F_t`` to first order in its own state over the step, so the
-  stiff slip-traction mode is resolved by its RK4 sub-steps
-  (``n_sub`` = :data:`FAST_N_SUB`, sub-step 0.625 ms against a fastest rate of
-  about 3900 1/s at standstill; RK4's limit is 2.78/rate = 0.71 ms) instead of
-  being held over the step. Step :data:`FAST_STEP` = 10 ms.
+  stiff slip-traction mode is resolved by its RK4 sub-steps instead of being
+  held over the step: at least ``n_sub`` = :data:`FAST_N_SUB`, more where the
+  platform's stability bound on the Jacobians asks
+  (:meth:`wmr_models.omni.ScalarSlipDynamics.stable_substeps`: about 30 at
+  standstill, where the fastest rate is 4055 1/s, a few while rolling). Step :data:`FAST_STEP` = 10 ms.
 - **Sampled controller**: ``Controller`` and ``Trajectory`` step every
   :data:`FAST_CONTROL_MULTIPLE` macro steps (1: every 10 ms, a 100 Hz digital
   controller, torques held in between); the monolithic reference of this
@@ -86,7 +87,7 @@ CIRCLE_STOP_TIME = 16.755
 DEFAULT_STEP = 2.5e-4
 #: the linearised variant: macro step [s], platform RK4 sub-steps, controller multiple
 FAST_STEP = 1.0e-2
-FAST_N_SUB = 16
+FAST_N_SUB = 2
 FAST_CONTROL_MULTIPLE = 1
 #: the controller face (wmr_fmi_tools.faces): reference and measured signals
 REF = tuple(name for name, _, _ in REFERENCE_SIGNALS)

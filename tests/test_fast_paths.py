@@ -248,3 +248,24 @@ def test_scalar_computed_torque_matches_vector_form():
             a = [tuple(float(v) for v in RNG.normal(size=3) * s) for s in (2, 1, 1, 2, 1)]
             ref = ctl.computed_torque(robot, gains, *a)
             np.testing.assert_allclose(law(*a), ref, rtol=1e-11, atol=1e-10)
+
+
+def test_stable_substeps_bound_covers_the_fastest_rate():
+    """The bound is >= the spectral radius of the linearised (nu, omega) dynamics
+    (eigenvalues computed with numpy) for damper-like traction Jacobians."""
+    robot = OmniRobot()
+    dyn = ScalarSlipDynamics(robot)
+    R, r, M, Iw = robot.geometry.R, robot.geometry.r, np.diag([50.0, 50.0, 5.0]), 2.0
+    for _ in range(100):
+        c = RNG.uniform(0.0, 3e4, size=3)  # damper coefficient on r omega - v [N s/m]
+        jv, jw = -c, c * r * RNG.uniform(0.5, 1.0, size=3)
+        A = np.zeros((6, 6))
+        rR = r * R
+        A[:3, :3] = np.linalg.solve(M, rR.T @ (jv[:, None] * rR))
+        A[:3, 3:] = np.linalg.solve(M, rR.T * jw)
+        A[3:, :3] = -(r / Iw) * jv[:, None] * rR
+        A[3:, 3:] = -(r / Iw) * np.diag(jw)
+        rate = np.max(np.abs(np.linalg.eigvals(A)))
+        n = dyn.stable_substeps(0.01, tuple(jw), tuple(jv), 1, limit=1.0)
+        assert n >= 0.01 * rate - 1e-9
+    assert dyn.stable_substeps(0.01, (0.0,) * 3, (0.0,) * 3, 4) == 4

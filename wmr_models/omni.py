@@ -440,6 +440,9 @@ class ScalarSlipDynamics:
         self.sin_a = tuple(math.sin(v) for v in a)
         self.M_p, self.I_p = m.M_p, m.I_p
         self.I_w = tuple(m.I_w)
+        #: (r R_i) M^-1 (r R_i)^T: a unit force along wheel i's rolling direction, seen there
+        self._g = tuple(float((g.r * R[i, 0]) ** 2 / m.M_p + (g.r * R[i, 1]) ** 2 / m.M_p
+                              + (g.r * R[i, 2]) ** 2 / m.I_p) for i in range(3))
 
     def rhs(self, psi: float, nu: tuple, tau: tuple, F: tuple, g_plane: tuple,
             F_dist: tuple, M_dist: float) -> tuple[tuple, tuple]:
@@ -484,6 +487,23 @@ class ScalarSlipDynamics:
                          for i in range(3))
 
         return force
+
+    def stable_substeps(self, h: float, dF_domega: tuple, dF_dv: tuple, n_min: int = 1,
+                        limit: float = 2.0) -> int:
+        """RK4 sub-steps over ``h`` for the linearised traction (``rk4_linearised``) to be stable.
+
+        Wheel ``i`` alone adds a rank-one term to the velocity dynamics whose
+        eigenvalue is ``dF_dv_i g_i - dF_domega_i r / I_w_i`` with
+        ``g_i = (r R_i) M^-1 (r R_i)^T``; the sum of their magnitudes bounds the
+        fastest rate (exact where the slip law is a damper on ``r omega - v``,
+        and 1.44x the true 4055 1/s of the lecture's robot at standstill).
+        Returns ``max(n_min, ceil(h * bound / limit))``; ``limit`` 2.0 leaves a
+        margin to RK4's real-axis bound 2.785.
+        """
+        r = self.r
+        bound = sum(abs(dF_dv[i] * self._g[i] - dF_domega[i] * r / self.I_w[i])
+                    for i in range(3))
+        return max(n_min, math.ceil(h * bound / limit))
 
     def linearised_state_rate(self, X0, tau: tuple, F0: tuple, dF_domega: tuple, dF_dv: tuple,
                               g_plane: tuple, F_dist: tuple, M_dist: float):

@@ -35,7 +35,9 @@ class OmniPlatform(WmrSlave):
             par(name, 0.0, unit, -1.0e6, 1.0e6, f"initial {name[:-1]} in {{0}}")
         for i in range(1, 4):
             par(f"omega0[{i}]", 0.0, "rad/s", -1.0e6, 1.0e6, f"initial spin rate of wheel {i}")
-        par("n_sub", 1, None, 1, 100000, "RK4 sub-steps per communication step", kind="Integer")
+        par("n_sub", 1, None, 1, 100000, "RK4 sub-steps per communication step (with the "
+            "traction Jacobian inputs: the minimum, more where stability needs them)",
+            kind="Integer")
         for i in range(1, 4):
             self.input(f"tau[{i}]", 0.0, "N.m", f"torque on wheel {i}")
         for i in range(1, 4):
@@ -99,6 +101,7 @@ class OmniPlatform(WmrSlave):
         jv = (p["dF_t_dv_roll[1]"], p["dF_t_dv_roll[2]"], p["dF_t_dv_roll[3]"])
         dyn, n = self._dyn, int(self.p("n_sub"))
         if any(jw) or any(jv):  # F_t linearised about the step start (interface Jacobian)
+            n = dyn.stable_substeps(h, jw, jv, n)  # n_sub is then the minimum
             self._X = dyn.rk4_linearised(self._X, h, n, tau, F_t, jw, jv, g_plane, F_dist, M_dist)
         else:  # zero-order hold of F_t
             rate = lambda X: dyn.state_rate(X, tau, F_t, g_plane, F_dist, M_dist)  # noqa: E731

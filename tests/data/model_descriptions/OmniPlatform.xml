@@ -106,7 +106,7 @@
     <ScalarVariable causality="parameter" description="initial spin rate of wheel 3" name="omega0[3]" valueReference="19" variability="fixed">
       <Real max="1000000.0" min="-1000000.0" start="0" unit="rad/s" />
     </ScalarVariable>
-    <ScalarVariable causality="parameter" description="RK4 sub-steps per communication step" name="n_sub" valueReference="20" variability="fixed">
+    <ScalarVariable causality="parameter" description="RK4 sub-steps per communication step (with the traction Jacobian inputs: the minimum, more where stability needs them)" name="n_sub" valueReference="20" variability="fixed">
       <Integer max="100000" min="1" start="1" />
     </ScalarVariable>
     <ScalarVariable causality="input" description="torque on wheel 1" name="tau[1]" valueReference="21" variability="continuous">
