@@ -15,9 +15,9 @@ writes ``bench/out/fast.json``:
 * the maximum F_t and position differences from the reference at every
   recorded time;
 * master overhead (time outside FMU calls / loop time, profiled run);
-* per-FMU cost in microseconds per macro step (do_step + get + set of each
-  instance, measured by timing the master's per-instance primitives; the
-  timer adds about 0.2 us per call);
+* per-FMU cost in CPU microseconds per macro step (do_step + get + set of
+  each instance, measured by timing the master's per-instance primitives with
+  the thread's CPU clock; the loop time of that run on the same clock);
 * the plain zero-order-hold coupling's run at its accurate step (0.25 ms),
   for the speed-up ratio.
 
@@ -103,13 +103,20 @@ def per_fmu_costs(ssp: Path, T: float, h: float, params: dict) -> dict:
             calls[name] += 1
         return wrapper
 
+    import types
+
+    import cosim.run as run_mod
+
     M.Coupling._get = timed(orig_get, lambda a: a[0].slave.name)
     M.Coupling._set = timed(orig_set, lambda a: a[0].slave.name)
     M.Coupling.do_step = timed(orig_step, lambda a: a[0].name)
+    saved = run_mod._time
+    run_mod._time = types.SimpleNamespace(perf_counter=clock)  # loop time on the same clock
     try:
         r, _ = cosim_run(ssp, T, h, params)
     finally:
         M.Coupling._get, M.Coupling._set, M.Coupling.do_step = orig_get, orig_set, orig_step
+        run_mod._time = saved
     steps = r.summary["macro_steps"]
     loop = r.summary["wall_time_loop_s"]
     table = {n: {"us_per_step": 1e6 * acc[n] / steps, "calls_per_step": calls[n] / steps}
@@ -229,8 +236,8 @@ def _print(res: dict) -> None:
     print(f"  master overhead  {100 * res['master_overhead_share']:.1f} % of the loop "
           f"({res['fmu_calls_per_step']:.1f} FMU calls per step)")
     p = res["per_fmu"]
-    print(f"  per-FMU cost (us per macro step; timed run {p['loop_s']:.3f} s, outside FMU calls "
-          f"{100 * p['outside_fmu_calls_share']:.1f} %):")
+    print(f"  per-FMU cost (CPU us per macro step; timed run {p['loop_s']:.3f} s CPU, outside FMU "
+          f"calls {100 * p['outside_fmu_calls_share']:.1f} %):")
     for name, v in p["table"].items():
         print(f"    {name:18s} {v['us_per_step']:8.1f} us  ({v['calls_per_step']:.1f} calls)")
     z = res["plain_coupling_h_0.25ms"]
