@@ -291,7 +291,7 @@ def main(argv: list[str] | None = None) -> int:
                 warnings.simplefilter("ignore", CosimWarning)
             return args.fn(args)
     except KeyboardInterrupt:
-        print("error: interrupted (Ctrl-C) before the run started; nothing was run",
+        print("error: interrupted (Ctrl-C)",
               file=sys.stderr)
         return EXIT_INTERRUPTED
     except CosimError as e:
