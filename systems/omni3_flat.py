@@ -45,7 +45,8 @@ changes, measured in ``bench/`` and stated in the README:
   held over the step: at least ``n_sub`` = :data:`FAST_N_SUB`, more where the
   platform's stability bound on the Jacobians asks
   (:meth:`wmr_models.omni.ScalarSlipDynamics.stable_substeps`: about 30 at
-  standstill, where the fastest rate is 4055 1/s, a few while rolling). Step :data:`FAST_STEP` = 10 ms.
+  standstill, where the fastest rate is 4055 1/s, a few while rolling).
+  Step :data:`FAST_STEP` = 10 ms.
 - **Sampled controller**: ``Controller`` and ``Trajectory`` step every
   :data:`FAST_CONTROL_MULTIPLE` macro steps (1: every 10 ms, a 100 Hz digital
   controller, torques held in between); the monolithic reference of this

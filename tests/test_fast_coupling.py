@@ -2,8 +2,8 @@
 
 The fast coupling (``omni3_flat_linearised.ssp``, ``scenarios/omni3_ct_circle_fast.toml``):
 traction linearised over the step through the WheelTraction interface
-Jacobians, h = 10 ms, platform RK4 sub-steps chosen by the stability bound (at least 2), so controller and
-trajectory are sampled at 100 Hz. Its monolithic reference is the
+Jacobians, h = 10 ms, platform RK4 sub-steps chosen by its stability bound
+(at least 2), so controller and trajectory are sampled at 100 Hz. Its monolithic reference is the
 same model: :func:`wmr_models.omni_sim.simulate_sampled` with the controller
 sampled every 10 ms (LSODA, rtol 1e-8, between samples).
 
