@@ -50,7 +50,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from wmr_models.errors import ParameterError
-from wmr_models.wmr3 import WMR3Geometry, chain_wheel_pose, platform_rotation
+from wmr_models.integrate import rk4_steps
+from wmr_models.wmr3 import WMR3Geometry, chain_wheel_pose, consistent_state, platform_rotation
 from wmr_models.wmr3_dynamics import WMR3Inertia
 
 __all__ = [
@@ -60,9 +61,11 @@ __all__ = [
     "WheelKinematics",
     "energy",
     "evaluate_platform",
+    "initial_platform_state",
     "platform_accelerations",
     "platform_kinematics",
     "power_balance",
+    "step",
     "wheel_kinematics",
 ]
 
@@ -299,3 +302,44 @@ def power_balance(
     )
     diss = inertia.tilt_damping * float(s[9:11] @ s[9:11]) + inertia.steering_damping * s[11] ** 2
     return act, con, float(diss)
+
+
+def initial_platform_state(
+    geom: WMR3Geometry,
+    ground,
+    x_c: float,
+    y_c: float,
+    gamma: float,
+    joints: ArrayLike = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+) -> Vec:
+    """Platform state X (24,) at rest with the three wheels touching ``ground`` (gap 0).
+
+    The pose is the no-slip model's consistent state
+    (:func:`wmr_models.wmr3.consistent_state`) for x_c, y_c (m), heading gamma
+    (rad) and the joint angles ``joints`` = (theta_1..3, delta_1, delta_2, phi_3).
+    """
+    x = consistent_state(geom, ground, x_c, y_c, gamma, joints)
+    return np.concatenate((x[:N_Q], np.zeros(N_Q)))
+
+
+def step(
+    geom: WMR3Geometry,
+    inertia: WMR3Inertia,
+    t: float,
+    X: ArrayLike,
+    h: float,
+    tau: ArrayLike,
+    F_c: ArrayLike,
+    p: ArrayLike,
+    n_sub: int = 1,
+) -> Vec:
+    """Advance X over [t, t + h] with tau, F_c, p held (zero-order hold): ``n_sub``
+    classical RK4 sub-steps (:func:`wmr_models.integrate.rk4_steps`)."""
+    tau = np.asarray(tau, dtype=float).reshape(3)
+    F = np.asarray(F_c, dtype=float).reshape(3, 3)
+    P = np.asarray(p, dtype=float).reshape(3, 3)
+
+    def f(_t: float, x: Vec) -> Vec:
+        return platform_accelerations(geom, inertia, x, tau, F, P)
+
+    return rk4_steps(f, t, np.asarray(X, dtype=float), h, int(n_sub))

@@ -1,0 +1,98 @@
+"""TorusContact FMU: compliant contact of one torus wheel on the terrain.
+
+Thin wrapper of :func:`wmr_models.compliant_contact.evaluate_contact` on the
+terrain of :func:`wmr_models.terrain.load_terrain` (see README.md).
+"""
+
+import numpy as np
+from wmr_fmu_base import WmrSlave, declare_terrain, terrain_from_parameters
+
+from wmr_models.compliant_contact import ContactLaw, evaluate_contact
+
+XYZ = "xyz"
+POSE = tuple(f"c.{c}" for c in XYZ) + tuple(f"axle.{c}" for c in XYZ)
+MOTION = POSE + tuple(f"v_c.{c}" for c in XYZ) + tuple(f"w.{c}" for c in XYZ)
+FORCE = ("F_t", "F_lat")
+
+
+class TorusContact(WmrSlave):
+    author = "wmr-fmi"
+    description = "Torus wheel on a terrain: contact point, gap, compliant normal force, slip"
+    STATE = ("_uv",)
+
+    def _declare(self):
+        declare_terrain(self)
+        par = self.parameter
+        par("r1", 0.05, "m", 0.0, 10.0, "torus tube radius (> 0, < r2)")
+        par("r2", 0.25, "m", 0.0, 10.0, "torus centre-circle radius (> r1)")
+        par("k_n", 1.0e5, "N/m", 0.0, 1.0e12, "contact stiffness (> 0)")
+        par("c_n", 300.0, "N.s/m", 0.0, 1.0e12, "contact damping (>= 0)")
+        for c in XYZ:
+            self.input(f"c.{c}", 0.0, "m", f"wheel centre, {c} in {{0}}")
+        for c, a in zip(XYZ, (1.0, 0.0, 0.0), strict=True):
+            self.input(f"axle.{c}", a, "1", f"axle direction (any length > 0), {c} in {{0}}")
+        for c in XYZ:
+            self.input(f"v_c.{c}", 0.0, "m/s", f"wheel centre velocity, {c} in {{0}}")
+        for c in XYZ:
+            self.input(f"w.{c}", 0.0, "rad/s", f"wheel angular velocity, {c} in {{0}}")
+        for n in FORCE:
+            self.input(n, 0.0, "N", f"traction force {n} from WheelTraction (for F)")
+        out = self.output
+        for c in XYZ:
+            out(f"p.{c}", "m", POSE, f"ground contact point, {c} in {{0}}")
+        for c in XYZ:
+            out(f"n.{c}", "1", POSE, f"ground normal at p (towards the wheel), {c}")
+        out("gap", "m", POSE, "signed distance wheel-ground (negative: penetration)")
+        out("N", "N", MOTION, "normal force max(0, k_n d + c_n d'), 0 off the ground")
+        for c in XYZ:
+            out(f"t.{c}", "1", POSE, f"rolling direction n x axle / |n x axle|, {c}")
+        for c in XYZ:
+            out(f"l.{c}", "1", POSE, f"lateral direction t x n, {c}")
+        out("v_long", "m/s", MOTION, "wheel-centre velocity along t (WheelTraction v_roll)")
+        out("v_surf", "m/s", MOTION, "tread surface speed along t, -(w x (p - c)) . t")
+        out("omega_roll", "rad/s", MOTION,
+            "v_surf / (r1 + r2): WheelTraction omega for its r = r1 + r2")
+        out("v_slip_long", "m/s", MOTION, "slip velocity of the wheel point at p along t")
+        out("v_slip_lat", "m/s", MOTION, "slip velocity of the wheel point at p along l "
+            "(WheelTraction v_lat)")
+        out("r_eff", "m", POSE, "distance of p from the axle line")
+        for c in XYZ:
+            out(f"F.{c}", "N", MOTION + FORCE,
+                f"contact force on the wheel N n + F_t t + F_lat l, {c} in {{0}}")
+
+    def _build(self):
+        self._law = ContactLaw(self.p("k_n"), self.p("c_n"))
+        if not 0.0 < self.p("r1") < self.p("r2"):
+            raise ValueError(f"parameters r1 = {self.p('r1')!r}, r2 = {self.p('r2')!r} m are "
+                             "not allowed: a torus needs 0 < r1 < r2")
+        self._ground = terrain_from_parameters(self)
+
+    def _initial_state(self):
+        self._uv = None
+
+    def _contact(self):
+        c = np.array([self.p(f"c.{k}") for k in XYZ])
+        return evaluate_contact(
+            self.p("r1"), self.p("r2"), self._ground, self._law, c,
+            [self.p(f"axle.{k}") for k in XYZ], [self.p(f"v_c.{k}") for k in XYZ],
+            [self.p(f"w.{k}") for k in XYZ], self._uv)
+
+    def _outputs(self):
+        res = self._contact()
+        cp, vel = res.point, res.vel
+        F = res.N * cp.n + self.p("F_t") * cp.t + self.p("F_lat") * cp.l
+        out = {"gap": cp.gap, "N": res.N, "v_long": vel.v_long, "v_surf": vel.v_surf,
+               "omega_roll": vel.v_surf / (self.p("r1") + self.p("r2")),
+               "v_slip_long": vel.v_slip_long, "v_slip_lat": vel.v_slip_lat,
+               "r_eff": cp.r_eff}
+        for k, c in enumerate(XYZ):
+            out[f"p.{c}"] = float(cp.p[k])
+            out[f"n.{c}"] = float(cp.n[k])
+            out[f"t.{c}"] = float(cp.t[k])
+            out[f"l.{c}"] = float(cp.l[k])
+            out[f"F.{c}"] = float(F[k])
+        return out
+
+    def _advance(self, t, h):
+        # warm start of the next contact search (the result does not depend on it)
+        self._uv = self._contact().point.uv

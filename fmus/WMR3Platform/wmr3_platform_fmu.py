@@ -1,0 +1,121 @@
+"""WMR3Platform FMU: the three-wheeled robot's bodies without contact constraints.
+
+Thin wrapper of :mod:`wmr_models.wmr3_platform` (platform 6 DOF, rear tilts
+with springs and dampers, steering, three wheel spins), driven by the torques
+and the contact forces F_c[i] at the points p[i] (see README.md).
+"""
+
+import numpy as np
+from wmr_fmu_base import (
+    WmrSlave,
+    declare_terrain,
+    declare_wmr3_geometry,
+    terrain_from_parameters,
+    wmr3_geometry_from_parameters,
+)
+
+from wmr_models.wmr3_dynamics import WMR3Inertia
+from wmr_models.wmr3_platform import evaluate_platform, initial_platform_state, step
+
+XYZ = "xyz"
+TAU = ("tau[1]", "tau[2]", "tau[3]")
+LOADS = TAU + tuple(f"{v}[{i}].{c}" for v in ("F_c", "p") for i in (1, 2, 3) for c in XYZ)
+POSE = (("x_c", "m", "platform centroid x"), ("y_c", "m", "platform centroid y"),
+        ("z_c", "m", "platform centroid z"), ("gamma", "rad", "yaw (Z)"),
+        ("beta", "rad", "pitch (Y)"), ("alpha", "rad", "roll (X)"))
+
+
+class WMR3Platform(WmrSlave):
+    author = "wmr-fmi"
+    description = "Three-wheeled torus robot bodies (no contact constraints), contact forces in"
+    STATE = ("_X",)
+
+    def _declare(self):
+        declare_terrain(self)
+        declare_wmr3_geometry(self)
+        par = self.parameter
+        par("platform_mass", 10.0, "kg", 0.0, 1.0e6, "platform mass (> 0)")
+        par("k_s", 16.24, "N.m/rad", 0.0, 1.0e9, "tilt spring stiffness")
+        par("c_s", 0.57, "N.m.s/rad", 0.0, 1.0e9, "tilt damper")
+        par("steering_inertia", 0.02, "kg.m2", 0.0, 1.0e6, "steering link about its axis")
+        par("steering_damping", 1.0, "N.m.s/rad", 0.0, 1.0e9, "steering joint viscous friction")
+        for i, j in enumerate((0.018, 0.018, 0.05), start=1):
+            par(f"rotor_inertia[{i}]", j, "kg.m2", 0.0, 1.0e6,
+                f"reflected rotor inertia of actuator {i} (theta_1, theta_2, phi_3)")
+        par("g", 9.81, "m/s2", 0.0, 1000.0, "gravity along -z of {0}")
+        par("n_sub", 1, None, 1, 10000, "RK4 sub-steps per communication step", kind="Integer")
+        for i, w in enumerate(("rear wheel 1", "rear wheel 2", "front steering"), start=1):
+            self.input(f"tau[{i}]", 0.0, "N.m", f"actuator torque on {w}")
+        for i in range(1, 4):
+            for c in XYZ:
+                self.input(f"F_c[{i}].{c}", 0.0, "N", f"contact force on wheel {i}, {c} in {{0}}")
+        for i in range(1, 4):
+            for c in XYZ:
+                self.input(f"p[{i}].{c}", 0.0, "m", f"point where F_c[{i}] acts, {c} in {{0}}")
+        out = self.output
+        for n, u, d in POSE:
+            out(n, u, (), f"{d} in {{0}} (state)")
+        for i in range(1, 4):
+            out(f"theta[{i}]", "rad", (), f"wheel {i} rotation (state)")
+        for i in range(1, 4):
+            out(f"theta_dot[{i}]", "rad/s", (), f"wheel {i} rotation rate (state)")
+        out("delta[1]", "rad", (), "lateral tilt of rear wheel 1 (state)")
+        out("delta[2]", "rad", (), "lateral tilt of rear wheel 2 (state)")
+        out("phi_3", "rad", (), "front steering angle (state)")
+        out("phi_3_dot", "rad/s", (), "front steering rate (state)")
+        for name, unit, what in (("c", "m", "centre"), ("axle", "1", "axle direction"),
+                                 ("v_c", "m/s", "centre velocity"),
+                                 ("w", "rad/s", "angular velocity")):
+            for i in range(1, 4):
+                for c in XYZ:
+                    out(f"{name}[{i}].{c}", unit, (), f"wheel {i} {what}, {c} in {{0}} (state)")
+        for c in XYZ:
+            out(f"com.{c}", "m", (), f"centre of mass of the robot, {c}")
+        for c in XYZ:
+            out(f"f_r.{c}", "N", LOADS, f"net force at the CoM (no support reactions), {c}")
+        for c in XYZ:
+            out(f"n_r.{c}", "N.m", LOADS, f"net moment about the CoM (no reactions), {c}")
+
+    def _build(self):
+        self._geom = wmr3_geometry_from_parameters(self)
+        self._inertia = WMR3Inertia(
+            platform_mass=self.p("platform_mass"), tilt_stiffness=self.p("k_s"),
+            tilt_damping=self.p("c_s"), gravity=self.p("g"),
+            steering_inertia=self.p("steering_inertia"),
+            steering_damping=self.p("steering_damping"),
+            rotor_inertias=tuple(self.vec("rotor_inertia[{}]")))
+        self._ground = terrain_from_parameters(self)
+
+    def _initial_state(self):
+        self._X = initial_platform_state(self._geom, self._ground, self.p("x_c0"),
+                                         self.p("y_c0"), self.p("gamma0"))
+
+    def _loads(self):
+        F = np.array([[self.p(f"F_c[{i}].{c}") for c in XYZ] for i in (1, 2, 3)])
+        P = np.array([[self.p(f"p[{i}].{c}") for c in XYZ] for i in (1, 2, 3)])
+        return self.vec("tau[{}]"), F, P
+
+    def _outputs(self):
+        X = self._X
+        ev = evaluate_platform(self._geom, self._inertia, X, *self._loads())
+        out = {n: float(X[k]) for k, (n, _, _) in enumerate(POSE)}
+        wk = ev.wheels
+        for i in range(3):
+            out[f"theta[{i + 1}]"] = float(X[6 + i])
+            out[f"theta_dot[{i + 1}]"] = float(X[18 + i])
+            for k, c in enumerate(XYZ):
+                out[f"c[{i + 1}].{c}"] = float(wk.centre[i, k])
+                out[f"axle[{i + 1}].{c}"] = float(wk.axle[i, k])
+                out[f"v_c[{i + 1}].{c}"] = float(wk.v_c[i, k])
+                out[f"w[{i + 1}].{c}"] = float(wk.w[i, k])
+        out["delta[1]"], out["delta[2]"] = float(X[9]), float(X[10])
+        out["phi_3"], out["phi_3_dot"] = float(X[11]), float(X[23])
+        for k, c in enumerate(XYZ):
+            out[f"com.{c}"] = float(ev.com[k])
+            out[f"f_r.{c}"] = float(ev.f_r[k])
+            out[f"n_r.{c}"] = float(ev.n_r[k])
+        return out
+
+    def _advance(self, t, h):
+        self._X = step(self._geom, self._inertia, t, self._X, h, *self._loads(),
+                       n_sub=self.p("n_sub"))

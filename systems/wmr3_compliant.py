@@ -1,0 +1,93 @@
+"""The compliant three-wheeled robot ``wmr3_compliant`` as an SSP system (INTERFACES.md).
+
+Instances: ``TorqueProfile`` (tau_i = a_i + b_i t) -> ``WMR3Platform`` (bodies
+without contact constraints) -> ``TorusContact1..3`` (contact point, gap,
+normal force, slip velocities per wheel) <-> ``WheelTraction1..3`` (combined
+slip on the peaked adhesion curve, mu_peak = 1) -> back to ``WMR3Platform``
+(contact force F_c[i] at p[i]); ``StabilityMonitor`` on the three contact
+points, the CoM and the net load.
+
+Choices made here:
+- Per wheel: TorusContact.omega_roll/v_long/N/v_slip_lat -> WheelTraction
+  omega/v_roll/N/v_lat (WheelTraction ``r`` = r1 + r2 = 0.3 m, so ``r omega`` is
+  the tread's surface speed); WheelTraction F_t/F_lat -> TorusContact F_t/F_lat;
+  TorusContact F, p -> WMR3Platform F_c[i], p[i]. WMR3Platform's wheel outputs
+  are states, so no algebraic loop closes through the platform; the
+  contact-traction exchange is feedthrough both ways but acyclic per variable
+  (F depends on F_t, F_t does not depend on F).
+- The compliant contact and the slip traction are stiff (contact about
+  300 rad/s per wheel, slip-force time constant about 0.1 ms at v_eps 0.1 m/s
+  and 43 N per wheel): an explicit coupling needs a small step. Default
+  h = 1e-4 s, Jacobi, the plane inputs, 1 s (the monolithic reference,
+  wmr_models.wmr3_compliant, integrates the same model implicitly).
+- Terrain: ``plane`` on WMR3Platform and the three TorusContacts; a scenario
+  sets ``terrain`` (and ``terrain_*``) on all four.
+"""
+
+from __future__ import annotations
+
+import warnings
+from pathlib import Path
+
+from cosim import CosimWarning, System
+from cosim.ssp import write_ssp
+
+TORQUES = {"a[1]": -0.5, "a[2]": -0.75, "a[3]": 0.0, "b[1]": 0.0, "b[2]": 0.0, "b[3]": -0.004}
+TRACTION = {"model": 0, "mu_peak": 1.0, "slip_peak": 0.1, "slide_ratio": 0.7, "r": 0.3,
+            "v_eps": 0.1}  # fmt: skip
+STOP_TIME = 1.0
+DEFAULT_STEP = 1e-4
+ROBOT_MASS = 13.0
+#: instances that carry the ``terrain`` parameter
+TERRAIN_INSTANCES = ("WMR3Platform", "TorusContact1", "TorusContact2", "TorusContact3")
+XYZ = "xyz"
+
+
+def wmr3_compliant_system(fmu_dir: Path) -> System:
+    """Assemble the system from ``fmu_dir/<Name>.fmu`` (see module docstring)."""
+    fmu_dir = Path(fmu_dir)
+    s = System("wmr3_compliant")
+    s.experiment.stop_time = STOP_TIME
+    s.experiment.step_size = DEFAULT_STEP
+    s.experiment.algorithm = "jacobi"
+    s.add_instance("TorqueProfile", fmu_dir / "TorqueProfile.fmu", dict(TORQUES))
+    s.add_instance("WMR3Platform", fmu_dir / "WMR3Platform.fmu", {"terrain": "plane"})
+    s.add_instance("StabilityMonitor", fmu_dir / "StabilityMonitor.fmu", {"mass": ROBOT_MASS})
+    for i in (1, 2, 3):
+        tc, wt = f"TorusContact{i}", f"WheelTraction{i}"
+        s.add_instance(tc, fmu_dir / "TorusContact.fmu", {"terrain": "plane"})
+        s.add_instance(wt, fmu_dir / "WheelTraction.fmu", dict(TRACTION))
+        s.connect(f"TorqueProfile.tau[{i}]", f"WMR3Platform.tau[{i}]")
+        for c in XYZ:
+            for out, inp in (("c", "c"), ("axle", "axle"), ("v_c", "v_c"), ("w", "w")):
+                s.connect(f"WMR3Platform.{out}[{i}].{c}", f"{tc}.{inp}.{c}")
+            s.connect(f"{tc}.F.{c}", f"WMR3Platform.F_c[{i}].{c}")
+            s.connect(f"{tc}.p.{c}", f"WMR3Platform.p[{i}].{c}")
+            s.connect(f"{tc}.p.{c}", f"StabilityMonitor.contact[{i}].{c}")
+        for out, inp in (("omega_roll", "omega"), ("v_long", "v_roll"), ("N", "N"),
+                         ("v_slip_lat", "v_lat")):  # fmt: skip
+            s.connect(f"{tc}.{out}", f"{wt}.{inp}")
+        s.connect(f"{wt}.F_t", f"{tc}.F_t")
+        s.connect(f"{wt}.F_lat", f"{tc}.F_lat")
+    for c in XYZ:
+        s.connect(f"WMR3Platform.com.{c}", f"StabilityMonitor.com.{c}")
+        s.connect(f"WMR3Platform.f_r.{c}", f"StabilityMonitor.f_r.{c}")
+        s.connect(f"WMR3Platform.n_r.{c}", f"StabilityMonitor.n_r.{c}")
+    return s
+
+
+def build_system(fmu_dir: Path, out_ssp: Path) -> Path:
+    """Validate the system and write it to ``out_ssp`` (FMUs copied in)."""
+    s = wmr3_compliant_system(fmu_dir)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CosimWarning)  # TorqueProfile.tau_rate unconnected
+        s.validate()
+    return write_ssp(s, out_ssp)
+
+
+if __name__ == "__main__":
+    import sys
+
+    root = Path(__file__).resolve().parents[1]
+    print(build_system(root / "build" / "fmus", Path(sys.argv[1]) if len(sys.argv) > 1 else
+                       root / "build" / "systems" / "wmr3_compliant.ssp"))
