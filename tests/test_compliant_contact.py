@@ -175,3 +175,25 @@ def test_bad_input_is_named():
         torus_contact_point(R1, R2, Plane(), [0, 0, 0.3], [0, 0, 1.0])
     with pytest.raises(ParameterError, match="k_n"):
         ContactLaw(k_n=0.0)
+
+
+def test_graph_frame_and_forms_equal_the_generic_ones():
+    from wmr_models.compliant_contact import graph_frame_and_forms
+
+    ter = lecture_like_terrain(3)
+    for x, y in [(2.0, 2.0), (3.6, 0.73), (5.5, 6.1)]:
+        P, E, F = graph_frame_and_forms(ter, x, y)
+        p, E0, F0 = ter.frame_and_forms(x, y)
+        assert np.allclose(P, p.f, atol=1e-15) and np.allclose(E, E0, atol=1e-14)
+        for a, b in zip(F, F0, strict=True):
+            assert np.allclose(a, b, atol=1e-12)
+
+
+def test_newton_converges_in_few_iterations():
+    """Exact Jacobian: quadratic convergence, at most 5 iterations from below the centre."""
+    ter = lecture_like_terrain(3)
+    wheel = TorusWheel()
+    x0 = initial_rolling_state(wheel, ter, 3.6, 0.73, 1.5, 0.5, 0.3)
+    st = wheel_state(wheel, ter, x0[:5])
+    cp = torus_contact_point(R1, R2, ter, st.centre, st.R[:, 0])
+    assert cp.iterations <= 5

@@ -19,8 +19,9 @@ n(u, v),
     x(u, v) . (Q(n) - P) = 0,   y(u, v) . (Q(n) - P) = 0
 
 with {x, y, n} the ground's contact frame (:meth:`Surface.frame`). The two
-equations are solved by Newton's method in (u, v) (finite-difference Jacobian;
-converged when the step is below 1e-13 m). Then
+equations are solved by Newton's method in (u, v) (exact Jacobian from the
+surface's metric, curvature and torsion forms; converged when the step is
+below 1e-13 m, typically 2-3 iterations from a warm start). Then
 
 * gap g = n . (Q - P) - r1 (m): signed distance, negative = penetration;
 * wheel point P_w = Q - r1 n (on the torus), ground point p = P;
@@ -75,7 +76,7 @@ from wmr_models.errors import (
     require_nonnegative,
     require_positive,
 )
-from wmr_models.surfaces import GraphSurface, Plane, Surface
+from wmr_models.surfaces import Forms, GraphSurface, Surface
 
 __all__ = [
     "ContactLaw",
@@ -84,6 +85,7 @@ __all__ = [
     "TorusContactResult",
     "contact_velocities",
     "evaluate_contact",
+    "graph_frame_and_forms",
     "torus_contact_point",
 ]
 
@@ -92,7 +94,6 @@ Vec = NDArray[np.float64]
 #: Newton stops when the parameter step (m for a terrain graph) is below this.
 NEWTON_TOL = 1e-13
 NEWTON_MAX_ITER = 40
-_FD_STEP = 1e-7
 
 
 class ContactPoint(NamedTuple):
@@ -138,46 +139,69 @@ def _cross(a: Vec, b: Vec) -> Vec:
     return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
 
 
-def _tube_point(c: Vec, a: Vec, n: Vec, r2: float) -> Vec:
-    """Q(n): point of the tube-centre circle nearest the ground (normal n)."""
-    e = n - float(n @ a) * a
-    ne = math.sqrt(float(e @ e))
+def graph_frame_and_forms(ground: GraphSurface, x: float, y: float) -> tuple[Vec, Vec, Forms]:
+    """(point, frame {x, y, n}, forms) of a terrain graph in closed form.
+
+    Equal to :meth:`Surface.frame_and_forms` (tested) with f_u = (1, 0, h_x),
+    f_v = (0, 1, h_y); about 10x cheaper (scalar arithmetic).
+    """
+    h, hx, hy, hxx, hxy, hyy = ground.height_partials(x, y)
+    A = math.sqrt(1.0 + hx * hx)
+    W = math.sqrt(1.0 + hx * hx + hy * hy)
+    n = (-hx / W, -hy / W, 1.0 / W)
+    ex = (1.0 / A, 0.0, hx / A)
+    ey = (n[1] * ex[2] - n[2] * ex[1], n[2] * ex[0] - n[0] * ex[2], n[0] * ex[1] - n[1] * ex[0])
+    E = np.array([[ex[0], ey[0], n[0]], [ex[1], ey[1], n[1]], [ex[2], ey[2], n[2]]])
+    m01, m11 = hx * hy / A, W / A
+    Minv = np.array([[1.0 / A, -m01 / (A * m11)], [0.0, 1.0 / m11]])
+    II = np.array([[hxx, hxy], [hxy, hyy]]) / W
+    K = -Minv.T @ II @ Minv
+    K = 0.5 * (K + K.T)
+    T = np.array([[ey[2] * hxx / A, ey[2] * hxy / A]]) @ Minv
+    return np.array([x, y, h]), E, Forms(np.array([[A, m01], [0.0, m11]]), K, T)
+
+
+def _residual_jacobian(
+    ground: Surface, c: Vec, a: Vec, r2: float, uv: Vec
+) -> tuple[Vec, Vec, Vec, Vec, Vec]:
+    """(r, J, E, P, d): residual r = E[:, :2]^T d, d = Q(n) - P, its exact Jacobian in (u, v).
+
+    From the surface's forms (:mod:`wmr_models.surfaces`): for a parameter step du
+    the point moves by E2 M du, the normal by dn = E2 K M du and the frame turns
+    with Omega = (-(K M du)_y, (K M du)_x, T M du) in {x, y, n}; Q moves by
+    dQ = -r2/|n_perp| (1 - e e^T)(1 - a a^T) dn.
+    """
+    if isinstance(ground, GraphSurface):
+        P, E, (M, K, T) = graph_frame_and_forms(ground, float(uv[0]), float(uv[1]))
+    else:
+        p, E, (M, K, T) = ground.frame_and_forms(float(uv[0]), float(uv[1]))
+        P = p.f
+    x, y, n = E[:, 0], E[:, 1], E[:, 2]
+    n_perp = n - float(n @ a) * a
+    ne = math.sqrt(float(n_perp @ n_perp))
     if ne < 1e-9:
         raise SingularGeometryError(
             "torus contact: the axle is normal to the ground (wheel lying flat), "
             "the contact is a circle, not a point"
         )
-    return c - (r2 / ne) * e
-
-
-def _graph_frame(ground: GraphSurface, x: float, y: float) -> tuple[Vec, Vec]:
-    """(frame, point) of a terrain graph: the same {x, y, n} as Surface.frame, in closed form."""
-    h, hx, hy = ground.height_partials(x, y)[:3]
-    kn = 1.0 / math.sqrt(1.0 + hx * hx + hy * hy)
-    kx = 1.0 / math.sqrt(1.0 + hx * hx)
-    n = np.array([-hx * kn, -hy * kn, kn])
-    ex = np.array([kx, 0.0, hx * kx])
-    return np.column_stack((ex, _cross(n, ex), n)), np.array([x, y, h])
-
-
-def _plane_frame(ground: Plane, u: float, v: float) -> tuple[Vec, Vec]:
-    """(frame, point) of a plane: the same {x, y, n} as Surface.frame, in closed form."""
-    n = _cross(ground.e1, ground.e2)
-    n = n / math.sqrt(float(n @ n))
-    ex = ground.e1 / math.sqrt(float(ground.e1 @ ground.e1))
-    return np.column_stack((ex, _cross(n, ex), n)), ground.origin + u * ground.e1 + v * ground.e2
-
-
-def _residual(ground: Surface, c: Vec, a: Vec, r2: float, uv: Vec) -> tuple[Vec, Vec, Vec, Vec]:
-    if isinstance(ground, GraphSurface):
-        E, P = _graph_frame(ground, float(uv[0]), float(uv[1]))
-    elif isinstance(ground, Plane):
-        E, P = _plane_frame(ground, float(uv[0]), float(uv[1]))
-    else:
-        E = ground.frame(uv[0], uv[1])
-        P = ground.point(uv[0], uv[1])
-    d = _tube_point(c, a, E[:, 2], r2) - P
-    return E[:, :2].T @ d, E, P, d
+    e = n_perp / ne
+    d = c - (r2 / ne) * n_perp - P
+    r = np.array([float(x @ d), float(y @ d)])
+    J = np.empty((2, 2))
+    E2 = E[:, :2]
+    for k in range(2):
+        Mdu = M[:, k]
+        ab = K @ Mdu
+        wz = float((T @ Mdu)[0])
+        dn = E2 @ ab
+        dn_perp = dn - float(dn @ a) * a
+        dQ = -(r2 / ne) * (dn_perp - float(e @ dn_perp) * e)
+        dd = dQ - E2 @ Mdu
+        dx = wz * y - ab[0] * n
+        dy = -wz * x - ab[1] * n
+        J[0, k] = float(dx @ d) + float(x @ dd)
+        J[1, k] = float(dy @ d) + float(y @ dd)
+    return r, J, E, P, d
 
 
 def torus_contact_point(
@@ -203,27 +227,21 @@ def torus_contact_point(
     iterations = 0
     for _ in range(NEWTON_MAX_ITER):
         iterations += 1
-        r, E, P, d = _residual(ground, c, a, r2, uv)
-        J = np.empty((2, 2))
-        for k in range(2):
-            du = np.zeros(2)
-            du[k] = _FD_STEP
-            J[:, k] = (_residual(ground, c, a, r2, uv + du)[0] - r) / _FD_STEP
+        r, J, E, P, d = _residual_jacobian(ground, c, a, r2, uv)
         try:
             step = np.linalg.solve(J, -r)
         except np.linalg.LinAlgError as exc:
             raise SingularGeometryError(
                 f"torus contact: singular Newton system at ground parameters {uv.tolist()}"
             ) from exc
-        uv = uv + step
         if float(np.max(np.abs(step))) <= NEWTON_TOL * max(1.0, float(np.max(np.abs(uv)))):
-            break
+            break  # the geometry of this evaluation is within the tolerance of the root
+        uv = uv + step
     else:
         raise SingularGeometryError(
             f"torus contact: Newton did not converge in {NEWTON_MAX_ITER} iterations near "
             f"ground parameters {uv.tolist()} (terrain curvature above the wheel's?)"
         )
-    r, E, P, d = _residual(ground, c, a, r2, uv)
     n = E[:, 2]
     gap = float(n @ d) - r1
     Q = P + d

@@ -18,7 +18,7 @@ FORCE = ("F_t", "F_lat")
 class TorusContact(WmrSlave):
     author = "wmr-fmi"
     description = "Torus wheel on a terrain: contact point, gap, compliant normal force, slip"
-    STATE = ("_uv",)
+    STATE = ("_uv", "_uv_next")
 
     def _declare(self):
         declare_terrain(self)
@@ -68,7 +68,8 @@ class TorusContact(WmrSlave):
         self._ground = terrain_from_parameters(self)
 
     def _initial_state(self):
-        self._uv = None
+        self._uv = None  # Newton's start for this step (None: below the wheel centre)
+        self._uv_next = None  # the contact found at the last output evaluation
 
     def _contact(self):
         c = np.array([self.p(f"c.{k}") for k in XYZ])
@@ -80,6 +81,7 @@ class TorusContact(WmrSlave):
     def _outputs(self):
         res = self._contact()
         cp, vel = res.point, res.vel
+        self._uv_next = cp.uv
         F = res.N * cp.n + self.p("F_t") * cp.t + self.p("F_lat") * cp.l
         out = {"gap": cp.gap, "N": res.N, "v_long": vel.v_long, "v_surf": vel.v_surf,
                "omega_roll": vel.v_surf / (self.p("r1") + self.p("r2")),
@@ -94,5 +96,6 @@ class TorusContact(WmrSlave):
         return out
 
     def _advance(self, t, h):
-        # warm start of the next contact search (the result does not depend on it)
-        self._uv = self._contact().point.uv
+        # warm start of the next contact search (the result does not depend on it
+        # beyond Newton's 1e-13 m)
+        self._uv = self._uv_next if self._uv_next is not None else self._contact().point.uv
