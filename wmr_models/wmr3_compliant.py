@@ -216,7 +216,7 @@ def simulate_compliant(
     n_out: int = 201,
     method: str = "LSODA",
     rtol: float = 1e-7,
-    atol: float = 1e-9,
+    atol: float = 1e-8,
     max_tilt: float = 1.2,
 ) -> CompliantRun:
     """Integrate from the platform state X0 (24,) = (q, s) (see :mod:`wmr_models.wmr3_platform`).

@@ -1,0 +1,80 @@
+"""TorusContact and WMR3Platform FMUs, and the wmr3_compliant system.
+
+Fast tier: fmpy validation with units and the contract names of INTERFACES.md;
+the library references (``fmus/_common/make_compliant_references.py``:
+TorusContact from the same library function, tolerance 1e-12 scaled;
+WMR3Platform integrated per step by DOP853 at rtol 1e-12 instead of the FMU's
+RK4 at h = 5 ms, whose error is O(h^4) ~ 1e-9 here: tolerance 1e-7 scaled);
+lift-off gives N = 0 exactly in the FMU.
+Slow tier: the .ssp co-simulated by our Jacobi against the monolithic
+compliant reference, and in libcosim against our Jacobi with libcosim's
+exchange (1e-9 m).
+"""
+
+from __future__ import annotations
+
+import sys
+import xml.etree.ElementTree as ET
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "fmus" / "_common"))
+
+from make_compliant_references import SCENARIOS, reference_path  # noqa: E402
+from wmr_fmu_host import ensure_built, read_csv, run_scenario  # noqa: E402
+
+pytestmark = pytest.mark.fmu
+
+NAMES = ("TorusContact", "WMR3Platform")
+CONTRACT = {
+    "TorusContact": ["r1", "r2", "k_n", "c_n", "terrain", "c.x", "c.z", "axle.y", "v_c.x",
+                     "w.z", "p.x", "p.z", "n.z", "gap", "N", "t.x", "t.z", "v_long",
+                     "v_slip_long", "v_slip_lat", "r_eff"],
+    "WMR3Platform": ["terrain", "tau[1]", "tau[3]", "F_c[1].x", "F_c[3].z", "p[2].y", "c[1].x",
+                     "axle[2].z", "v_c[3].y", "w[1].x", "x_c", "y_c", "z_c", "gamma", "beta",
+                     "alpha", "theta[1]", "theta_dot[3]", "delta[1]", "delta[2]", "phi_3",
+                     "com.x", "f_r.z", "n_r.x"],
+}  # fmt: skip
+RTOL = {"TorusContact": 1e-12, "WMR3Platform": 1e-7}
+
+
+@pytest.fixture(scope="module")
+def fmu_dir() -> Path:
+    return ensure_built()
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_validates_with_units_and_contract_names(fmu_dir, name):
+    from fmpy.validation import validate_fmu
+
+    path = fmu_dir / f"{name}.fmu"
+    assert validate_fmu(str(path)) == []
+    with zipfile.ZipFile(path) as zf:
+        root = ET.fromstring(zf.read("modelDescription.xml"))
+    units = {u.get("name") for u in root.iter("Unit")}
+    names = set()
+    for sv in root.iter("ScalarVariable"):
+        names.add(sv.get("name"))
+        if sv[0].tag == "Real":
+            assert sv[0].get("unit") in units, sv.get("name")
+    assert set(CONTRACT[name]) <= names, set(CONTRACT[name]) - names
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_matches_library_reference(fmu_dir, name):
+    t_ref, names, ref = read_csv(reference_path(name))
+    sc = SCENARIOS[name]
+    t, got_names, got = run_scenario(fmu_dir / f"{name}.fmu", sc)
+    assert got_names == names
+    np.testing.assert_allclose(t, t_ref, rtol=0, atol=1e-15)
+    err = np.max(np.abs(got - ref) / np.maximum(np.abs(ref), 1.0))
+    assert err <= RTOL[name], f"{name}: max scaled error {err:.3g}"
+    if name == "TorusContact":
+        k = names.index("N")
+        gap = got[:, names.index("gap")]
+        assert np.all(got[gap > 0, k] == 0.0) and np.any(gap > 0)  # lift-off: N = 0
+        assert np.all(got[gap < 0, k] > 0.0)
