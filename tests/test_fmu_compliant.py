@@ -1,7 +1,7 @@
 """TorusContact and WMR3Platform FMUs, and the wmr3_compliant system.
 
 Fast tier: fmpy validation with units and the contract names of INTERFACES.md;
-the library references (``fmus/_common/make_compliant_references.py``:
+the library references (``wmr_fmi_tools/compliant_references.py``:
 TorusContact from the same library function, tolerance 1e-12 scaled;
 WMR3Platform integrated per step by DOP853 at rtol 1e-12 instead of the FMU's
 RK4 at h = 5 ms, whose error is O(h^4) ~ 1e-9 here: tolerance 1e-7 scaled);
@@ -13,7 +13,6 @@ exchange (1e-9 m).
 
 from __future__ import annotations
 
-import sys
 import xml.etree.ElementTree as ET
 import zipfile
 from pathlib import Path
@@ -21,11 +20,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "fmus" / "_common"))
-
-from make_compliant_references import SCENARIOS, reference_path  # noqa: E402
-from wmr_fmu_host import ensure_built, read_csv, run_scenario  # noqa: E402
+from wmr_fmi_tools.compliant_references import SCENARIOS, reference_path
+from wmr_fmi_tools.host import ensure_built, read_csv, run_scenario
 
 pytestmark = pytest.mark.fmu
 

@@ -1,6 +1,6 @@
 """Reference results of TorusContact and WMR3Platform, computed from the library, not the FMU.
 
-    python fmus/_common/make_compliant_references.py   # rewrite their reference.csv
+    python -m wmr_fmi_tools.compliant_references   # rewrite their reference.csv
 
 * ``TorusContact``: :func:`wmr_models.compliant_contact.evaluate_contact` at
   each communication point, with a wheel moving over the ``bump`` terrain
@@ -14,15 +14,11 @@ Tests: ``tests/test_fmu_compliant.py``.
 from __future__ import annotations
 
 import math
-import sys
 from pathlib import Path
 
 import numpy as np
 
-HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE))
-
-from wmr_fmu_host import ROOT, Scenario, write_csv  # noqa: E402
+from .host import ROOT, Scenario, write_csv
 
 XYZ = "xyz"
 H = 0.01
