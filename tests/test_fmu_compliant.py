@@ -2,7 +2,9 @@
 
 Fast tier: fmpy validation with units and the contract names of INTERFACES.md;
 the library references (``wmr_fmi_tools/compliant_references.py``:
-TorusContact from the same library function, tolerance 1e-12 scaled;
+TorusContact from the same library function, tolerance 1e-10 scaled: the FMU warm-starts
+Newton from the last contact, the reference does not, both converge to 1e-13 m, times
+k_n = 1e5 N/m is 1e-8 N on forces of about 100 N;
 WMR3Platform integrated per step by DOP853 at rtol 1e-12 instead of the FMU's
 RK4 at h = 5 ms, whose error is O(h^4) ~ 1e-9 here: tolerance 1e-7 scaled);
 lift-off gives N = 0 exactly in the FMU.
@@ -35,7 +37,7 @@ CONTRACT = {
                      "alpha", "theta[1]", "theta_dot[3]", "delta[1]", "delta[2]", "phi_3",
                      "com.x", "f_r.z", "n_r.x"],
 }  # fmt: skip
-RTOL = {"TorusContact": 1e-12, "WMR3Platform": 1e-7}
+RTOL = {"TorusContact": 1e-10, "WMR3Platform": 1e-7}
 
 
 @pytest.fixture(scope="module")
