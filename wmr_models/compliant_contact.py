@@ -204,6 +204,32 @@ def _residual_jacobian(
     return r, J, E, P, d
 
 
+#: largest Newton step (m of the ground parameters; damped beyond it)
+MAX_STEP = 0.05
+
+
+def _newton(
+    ground: Surface, c: Vec, a: Vec, r2: float, uv: Vec
+) -> tuple[int, Vec, Vec, Vec, Vec]:
+    """Damped Newton on the common-normal residual: (iterations, uv, E, P, d) at the root."""
+    for it in range(1, NEWTON_MAX_ITER + 1):
+        r, J, E, P, d = _residual_jacobian(ground, c, a, r2, uv)
+        try:
+            step = np.linalg.solve(J, -r)
+        except np.linalg.LinAlgError as exc:
+            raise SingularGeometryError(
+                f"torus contact: singular Newton system at ground parameters {uv.tolist()}"
+            ) from exc
+        size = float(np.max(np.abs(step)))
+        if size <= NEWTON_TOL * max(1.0, float(np.max(np.abs(uv)))):
+            return it, uv, E, P, d  # this evaluation is within the tolerance of the root
+        uv = uv + (step if size <= MAX_STEP else step * (MAX_STEP / size))
+    raise SingularGeometryError(
+        f"torus contact: Newton did not converge in {NEWTON_MAX_ITER} iterations near "
+        f"ground parameters {uv.tolist()} (terrain curvature above the wheel's?)"
+    )
+
+
 def torus_contact_point(
     r1: float,
     r2: float,
@@ -214,8 +240,9 @@ def torus_contact_point(
 ) -> ContactPoint:
     """Contact point of the torus (r1, r2; centre, axle in {0}) on ``ground``.
 
-    ``guess``: ground parameters (u, v) to start Newton from; default the
-    centre's (x, y) (right for terrain graphs and the default ground plane).
+    ``guess``: ground parameters (u, v) to start Newton from (if it fails, Newton
+    restarts from the default: the centre's (x, y), right for terrain graphs
+    and the default ground plane). Steps longer than :data:`MAX_STEP` are damped.
     Raises :class:`~wmr_models.errors.SingularGeometryError` when Newton does
     not converge (the terrain curves more than the wheel, or the wheel lies flat).
     """
@@ -223,25 +250,16 @@ def torus_contact_point(
     r2 = require_positive("torus r2 [m]", r2)
     c = _vec3("wheel centre [m]", centre)
     a = _unit3("axle direction", axle)
-    uv = c[:2].copy() if guess is None else np.asarray(guess, dtype=float).reshape(2).copy()
-    iterations = 0
-    for _ in range(NEWTON_MAX_ITER):
-        iterations += 1
-        r, J, E, P, d = _residual_jacobian(ground, c, a, r2, uv)
+    starts = [c[:2].copy()]
+    if guess is not None:
+        starts.insert(0, np.asarray(guess, dtype=float).reshape(2).copy())
+    for k, uv0 in enumerate(starts):
         try:
-            step = np.linalg.solve(J, -r)
-        except np.linalg.LinAlgError as exc:
-            raise SingularGeometryError(
-                f"torus contact: singular Newton system at ground parameters {uv.tolist()}"
-            ) from exc
-        if float(np.max(np.abs(step))) <= NEWTON_TOL * max(1.0, float(np.max(np.abs(uv)))):
-            break  # the geometry of this evaluation is within the tolerance of the root
-        uv = uv + step
-    else:
-        raise SingularGeometryError(
-            f"torus contact: Newton did not converge in {NEWTON_MAX_ITER} iterations near "
-            f"ground parameters {uv.tolist()} (terrain curvature above the wheel's?)"
-        )
+            iterations, uv, E, P, d = _newton(ground, c, a, r2, uv0)
+            break
+        except SingularGeometryError:
+            if k == len(starts) - 1:
+                raise
     n = E[:, 2]
     gap = float(n @ d) - r1
     Q = P + d

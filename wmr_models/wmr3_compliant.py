@@ -39,7 +39,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.integrate import solve_ivp
 
 from wmr_models.compliant_contact import ContactLaw, contact_velocities, torus_contact_point
-from wmr_models.errors import ParameterError, SimulationError, require_positive
+from wmr_models.errors import ParameterError, require_positive
 from wmr_models.stability import force_angle_measure_series
 from wmr_models.surfaces import Surface
 from wmr_models.traction import V_EPS_DEFAULT, AdhesionCurve, PeakedCurve, combined_slip_traction
@@ -223,7 +223,9 @@ def simulate_compliant(
 
     ``torques``: 3 constants (N m) or a callable (t, X) -> 3. Stops early
     (status says so) when |beta| or |alpha| (platform pitch, roll) exceeds
-    ``max_tilt`` (rad): the robot has fallen over.
+    ``max_tilt`` (rad): the robot has fallen over; a failure of the contact
+    geometry or of the solver also stops the run, keeping the samples so far
+    (``status`` names the error). Integrated one output interval at a time.
     """
     X0 = np.asarray(X0, dtype=float).reshape(-1)
     if X0.shape != (N_X,):
@@ -245,18 +247,33 @@ def simulate_compliant(
 
     fallen.terminal = True  # type: ignore[attr-defined]
     t0 = time.perf_counter()
-    try:
-        sol = solve_ivp(rhs, (0.0, t_end), np.concatenate((X0, np.zeros(4))), method=method,
-                        t_eval=t_eval, rtol=rtol, atol=atol, events=[fallen])  # fmt: skip
-    except Exception as exc:
-        raise SimulationError(f"compliant wmr3 failed: {type(exc).__name__}: {exc}") from exc
+    T, Y, status = _integrate(rhs, np.concatenate((X0, np.zeros(4))), t_eval, fallen,
+                              method, rtol, atol)  # fmt: skip
     wall = time.perf_counter() - t0
-    if sol.status < 0:
-        raise SimulationError(f"compliant wmr3: {sol.message}", partial={"t": sol.t, "y": sol.y})
-    status = sol.message
-    if sol.status == 1:
-        status = f"stopped at t = {sol.t[-1]:.4g} s: the platform tilted past max_tilt (fallen)"
-    return _post(model, ground, tq, sol.t, sol.y.T, wall, status)
+    return _post(model, ground, tq, T, Y, wall, status)
+
+
+def _integrate(rhs, Y0: Vec, t_eval: Vec, fallen, method: str, rtol: float, atol: float):
+    """solve_ivp output interval by output interval, so that a failure (a contact the
+    geometry cannot resolve, a solver breakdown) keeps the samples already computed:
+    (times, states, status)."""
+    T, Y = [float(t_eval[0])], [Y0]
+    status = "The solver successfully reached the end of the integration interval."
+    for k in range(1, len(t_eval)):
+        try:
+            sol = solve_ivp(rhs, (t_eval[k - 1], t_eval[k]), Y[-1], method=method, rtol=rtol,
+                            atol=atol, events=[fallen])  # fmt: skip
+        except Exception as exc:
+            return np.array(T), np.array(Y), (
+                f"stopped after t = {T[-1]:.4g} s: {type(exc).__name__}: {exc}")
+        if sol.status < 0:
+            return np.array(T), np.array(Y), f"stopped after t = {T[-1]:.4g} s: {sol.message}"
+        T.append(float(sol.t[-1]))
+        Y.append(sol.y[:, -1])
+        if sol.status == 1:
+            status = f"stopped at t = {sol.t[-1]:.4g} s: the platform tilted past max_tilt (fallen)"
+            break
+    return np.array(T), np.array(Y), status
 
 
 def _post(model, ground, tq, T, Y, wall, status) -> CompliantRun:
