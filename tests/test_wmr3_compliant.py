@@ -91,3 +91,28 @@ def test_bad_state_is_named(bad):
 
     with pytest.raises(ParameterError, match="X0"):
         simulate_compliant(CompliantModel(), Plane(), bad, (0, 0, 0), 1.0)
+
+
+@pytest.mark.slow
+def test_plane_converges_to_noslip_as_stiffness_grows():
+    """Plane case, 3 s, mu_peak = 1, at three stiffness levels (k_n = 2.5e4, 1e5, 4e5 N/m
+    with c_n ~ sqrt(k_n), v_eps = 0.4, 0.1, 0.025 m/s): the path stays within 2 cm and xi
+    within 5 % of the no-slip model (the issue's bounds) and the path difference shrinks
+    monotonically as the contact and slip stiffness grow (the no-slip model is the limit).
+    The 10 s run is bench/compliant_wmr3.py."""
+    ground = Plane()
+    x, X0 = _start(ground)
+
+    def tq(t, X):
+        return (-0.5, -0.75, -0.004 * t)
+
+    ref = simulate_dynamics(GEOM, ground, WMR3Inertia(), x, tq, 3.0, n_out=31)
+    diffs = []
+    for k_n, v_eps in [(2.5e4, 0.4), (1e5, 0.1), (4e5, 0.025)]:
+        model = CompliantModel(law=ContactLaw(k_n, 300.0 * math.sqrt(k_n / 1e5)), v_eps=v_eps)
+        run = simulate_compliant(model, ground, X0, tq, 3.0, n_out=31)
+        d = float(np.max(np.linalg.norm(run.X[:, :2] - ref.X[:, :2], axis=1)))
+        dxi = float(np.max(np.abs(run.xi[2:] - ref.xi[2:]) / np.abs(ref.xi[2:])))
+        assert d < 0.02 and dxi < 0.05, (k_n, v_eps, d, dxi)
+        diffs.append(d)
+    assert diffs[0] > diffs[1] > diffs[2], diffs
