@@ -65,7 +65,7 @@ def update(name: str, check: bool = False) -> bool:
 
 NAMES = ("WheelTraction", "TerrainContact", "OmniPlatform", "Trajectory", "PIDController",
          "ComputedTorqueController", "LQRController", "StabilityMonitor", "TorqueProfile",
-         "WMR3NoSlip", "WMR3Kinematics")
+         "WMR3NoSlip", "WMR3Kinematics", "TorusContact", "WMR3Platform")
 
 if __name__ == "__main__":
     for n in NAMES:
