@@ -35,6 +35,8 @@ which ``build/systems/omni3_flat.ssp`` carries (systems/omni3_flat.py).
    h = 0.25 ms nothing chatters and the remaining difference between our
    consistent exchange and libcosim is the O(h) one-step lag of libcosim's
    direct exchange through the feedthrough loop.
+4. sweeps (``bench/sweeps.py``, alone with ``--sweeps-only``): the same
+   8-run sweep on 1 and 2 local processes and a 2-worker Dask LocalCluster.
 3. speed: wall time per simulated second, ours vs libcosim (numWorkerThreads
    0 from the SSP annotation, and libcosim's default threads) vs FMPy's
    ``fmpy.ssp.simulation.simulate_ssp``; share of our wall time outside FMU
@@ -160,13 +162,18 @@ def _libcosim_dir(num_workers: int | None) -> str:
 
 
 def libcosim(T: float, h: float, num_workers: int | None = 0, names=()):
+    return libcosim_on(_libcosim_dir(num_workers), T, h, names)
+
+
+def libcosim_on(ssp_dir: str, T: float, h: float, names=()):
+    """Run an extracted SSP with libcosim; ``(series, wall of simulate_until)``."""
     from libcosimpy.CosimEnums import CosimVariableType
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
 
     log_output_level(CosimLogLevel.ERROR)
-    ex = CosimExecution.from_ssp_file(_libcosim_dir(num_workers), step_size=int(round(h * 1e9)))
+    ex = CosimExecution.from_ssp_file(ssp_dir, step_size=int(round(h * 1e9)))
     obs = CosimObserver.create_time_series(buffer_size=int(round(T / h)) + 10)
     ex.add_observer(obs)
     refs = []
@@ -199,8 +206,19 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m bench")
     ap.add_argument("--quick", action="store_true", help="short runs (about 4 minutes)")
     ap.add_argument("--speed-only", action="store_true", help="only part 3")
+    ap.add_argument("--fast", action="store_true",
+                    help="only part 0: the fast ct-circle co-simulation (bench/fast.py)")
+    ap.add_argument("--sweeps-only", action="store_true",
+                    help="only the sweep engine speed-up (bench/sweeps.py)")
     args = ap.parse_args(argv)
     OUT.mkdir(parents=True, exist_ok=True)
+    from bench import fast, sweeps
+
+    if args.sweeps_only:
+        return sweeps.main([])
+    fast.run(OUT)
+    if args.fast:
+        return 0
     T_acc = 1.0 if args.quick else 2.0
     T_speed = 0.25 if args.quick else 0.5
     h = H_DEFAULT
@@ -209,6 +227,7 @@ def main(argv: list[str] | None = None) -> int:
     if not args.speed_only:
         _parts_1_2(res, T_acc, T_speed, h, names)
     _part_3(res, T_speed, h, names)
+    res["sweeps"] = sweeps.run()  # also bench/out/sweeps.json via python -m bench.sweeps
     (OUT / "results.json").write_text(json.dumps(res, indent=2) + "\n")
     print(f"written {OUT / 'results.json'}")
     return 0

@@ -28,8 +28,10 @@ import traceback
 import warnings
 from pathlib import Path
 
+from wmr_sweep.cli import add_executor_arguments, sweep_options
+
 from .algorithms import METHODS
-from .errors import CosimError, CosimWarning
+from .errors import CosimError, CosimWarning, ScenarioError
 from .plan import make_plan
 from .run import NONFINITE_MODES
 from .safefiles import temp_scope
@@ -136,11 +138,18 @@ def cmd_run(args: argparse.Namespace) -> int:
     if sc.sweep:
         from .scenario import run_sweep
 
+        try:
+            ex = sweep_options(args)
+        except ValueError as e:
+            raise ScenarioError(str(e)) from e
         sw = run_sweep(sc, out, parameters=params, swap=swap, algorithm=args.algorithm,
                        step_size=args.step, stop_time=args.stop_time, algorithm_options=opts,
-                       progress=not args.no_progress, workers=args.workers,
-                       nonfinite=args.nonfinite, fmu_log=args.fmu_log)
-        return _print_sweep(sw)
+                       progress=not args.no_progress, nonfinite=args.nonfinite,
+                       fmu_log=args.fmu_log, **ex)
+        rc = _print_sweep(sw)
+        print(f"table: {out / sw['table']} ({len(sw['runs'])} runs, {sw['skipped']} "
+              "already done)")
+        return rc
     res = run_scenario(sc, out, parameters=params, swap=swap, algorithm=args.algorithm,
                        step_size=args.step, stop_time=args.stop_time, algorithm_options=opts,
                        progress=not args.no_progress, profile=args.profile,
@@ -252,6 +261,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--workers", type=int, metavar="N",
                    help="sweep: processes in the pool (default: CPUs, at most one per run; "
                         "1 = serial)")
+    add_executor_arguments(r, workers=False)
     r.set_defaults(fn=cmd_run)
     v = sub.add_parser("validate", help="check connections, types, units")
     common(v)
