@@ -76,3 +76,30 @@ def test_matches_library_reference(fmu_dir, name):
         gap = got[:, names.index("gap")]
         assert np.all(got[gap > 0, k] == 0.0) and np.any(gap > 0)  # lift-off: N = 0
         assert np.all(got[gap < 0, k] > 0.0)
+
+
+def test_wheel_traction_v_lat_zero_is_bit_for_bit(fmu_dir):
+    """WheelTraction with v_lat = 0 (unconnected, as in omni3_flat) gives exactly (==) the
+    longitudinal library model's F_t, slip, mu, and F_lat = 0; with v_lat != 0 exactly
+    the library's combined_slip_traction."""
+    from wmr_fmi_tools.host import Instance
+    from wmr_models.traction import TractionModel, combined_slip_traction, make_curve
+
+    params = {"model": 0, "mu_peak": 0.9, "slip_peak": 0.15, "r": 0.1}
+    tm = TractionModel(make_curve(0, mu_peak=0.9, slip_peak=0.15, slide_ratio=0.7), r=0.1)
+    inst = Instance(fmu_dir / "WheelTraction.fmu", "wt", params)
+    try:
+        rng = np.random.default_rng(11)
+        for om, v, N in rng.normal([3.0, 0.3, 50.0], [10.0, 1.0, 20.0], (50, 3)):
+            inst.set(omega=float(om), v_roll=float(v), N=float(N))
+            got = inst.get("F_t", "slip", "mu", "F_lat")
+            F, lam, mu = tm.evaluate(float(om), float(v), float(N))
+            assert got == [F, lam, mu, 0.0]
+            inst.set(v_lat=0.2)
+            got = inst.get("F_t", "F_lat", "slip", "mu")
+            Fc, Fl, lc, _, muc = combined_slip_traction(tm.curve, float(om), float(v), 0.2,
+                                                        float(N), 0.1, tm.v_eps)  # fmt: skip
+            assert got == [Fc, Fl, lc, muc]
+            inst.set(v_lat=0.0)
+    finally:
+        inst.close()

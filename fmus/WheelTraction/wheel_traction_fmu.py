@@ -3,7 +3,9 @@
 Thin wrapper of :class:`wmr_models.traction.TractionModel` and, with a
 relaxation length ``sigma > 0``, of :class:`wmr_models.traction.TransientTraction`
 (the slip is then a state advanced exactly over each step with omega and v_roll
-held). See README.md.
+held). With a lateral sliding velocity ``v_lat`` != 0 (and sigma = 0):
+:func:`wmr_models.traction.combined_slip_traction` (friction circle); with
+``v_lat = 0`` the outputs are the longitudinal model's, bit for bit. See README.md.
 """
 
 from wmr_fmu_base import WmrSlave
@@ -12,6 +14,7 @@ from wmr_models.traction import (
     V_EPS_DEFAULT,
     TractionModel,
     TransientTraction,
+    combined_slip_traction,
     make_curve,
     traction_partials,
 )
@@ -55,10 +58,14 @@ class WheelTraction(WmrSlave):
         self.input("omega", 0.0, "rad/s", "wheel spin rate")
         self.input("v_roll", 0.0, "m/s", "wheel-centre velocity along the rolling direction")
         self.input("N", 0.0, "N", "normal load (negative: lifted off, no force)")
-        ins = ("omega", "v_roll", "N")
+        self.input("v_lat", 0.0, "m/s", "lateral sliding velocity of the contact point "
+                   "(combined slip on a friction circle; 0: the longitudinal model, bit for bit)")
+        ins = ("omega", "v_roll", "N", "v_lat")
         self.output("F_t", "N", ins, "tractive force along the rolling direction")
-        self.output("slip", "1", ("omega", "v_roll"), "slip ratio lambda in [-1, 1]")
-        self.output("mu", "1", ("omega", "v_roll"), "adhesion coefficient used")
+        self.output("slip", "1", ("omega", "v_roll", "v_lat"), "slip ratio lambda in [-1, 1]")
+        self.output("mu", "1", ("omega", "v_roll", "v_lat"), "adhesion coefficient used")
+        self.output("F_lat", "N", ins, "lateral force, opposing v_lat (0 when v_lat = 0 or "
+                    "sigma > 0)")
         self.output("dF_t_domega", "N.s/rad", ins, "dF_t/domega at the current inputs (interface "
                     "Jacobian for OmniPlatform's linearised coupling; 0 when sigma > 0)")
         self.output("dF_t_dv_roll", "N.s/m", ins, "dF_t/dv_roll at the current inputs (0 when "
@@ -85,8 +92,16 @@ class WheelTraction(WmrSlave):
     def _outputs(self):
         if self._transient is not None:
             F, lam, mu = self._transient.evaluate(self._kappa, self.p("N"))
-            return {"F_t": F, "slip": lam, "mu": mu, "dF_t_domega": 0.0, "dF_t_dv_roll": 0.0}
+            return {"F_t": F, "slip": lam, "mu": mu, "dF_t_domega": 0.0, "dF_t_dv_roll": 0.0,
+                    "F_lat": 0.0}
         omega, v_roll, N = self.p("omega"), self.p("v_roll"), self.p("N")
-        F, lam, mu = self._traction.evaluate(omega, v_roll, N)
         dw, dv = traction_partials(self._traction, omega, v_roll, N)
-        return {"F_t": F, "slip": lam, "mu": mu, "dF_t_domega": dw, "dF_t_dv_roll": dv}
+        if self.p("v_lat") == 0.0:
+            F, lam, mu = self._traction.evaluate(omega, v_roll, N)
+            F_lat = 0.0
+        else:
+            tm = self._traction
+            F, F_lat, lam, _, mu = combined_slip_traction(tm.curve, omega, v_roll,
+                                                          self.p("v_lat"), N, tm.r, tm.v_eps)
+        return {"F_t": F, "slip": lam, "mu": mu, "dF_t_domega": dw, "dF_t_dv_roll": dv,
+                "F_lat": F_lat}

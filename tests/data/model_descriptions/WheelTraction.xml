@@ -85,36 +85,44 @@
     <ScalarVariable causality="input" description="normal load (negative: lifted off, no force)" name="N" valueReference="17" variability="continuous">
       <Real start="0" unit="N" />
     </ScalarVariable>
-    <ScalarVariable causality="output" description="tractive force along the rolling direction" name="F_t" valueReference="18" variability="continuous">
+    <ScalarVariable causality="input" description="lateral sliding velocity of the contact point (combined slip on a friction circle; 0: the longitudinal model, bit for bit)" name="v_lat" valueReference="18" variability="continuous">
+      <Real start="0" unit="m/s" />
+    </ScalarVariable>
+    <ScalarVariable causality="output" description="tractive force along the rolling direction" name="F_t" valueReference="19" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable causality="output" description="slip ratio lambda in [-1, 1]" name="slip" valueReference="19" variability="continuous">
+    <ScalarVariable causality="output" description="slip ratio lambda in [-1, 1]" name="slip" valueReference="20" variability="continuous">
       <Real unit="1" />
     </ScalarVariable>
-    <ScalarVariable causality="output" description="adhesion coefficient used" name="mu" valueReference="20" variability="continuous">
+    <ScalarVariable causality="output" description="adhesion coefficient used" name="mu" valueReference="21" variability="continuous">
       <Real unit="1" />
     </ScalarVariable>
-    <ScalarVariable causality="output" description="dF_t/domega at the current inputs (interface Jacobian for OmniPlatform's linearised coupling; 0 when sigma &gt; 0)" name="dF_t_domega" valueReference="21" variability="continuous">
+    <ScalarVariable causality="output" description="lateral force, opposing v_lat (0 when v_lat = 0 or sigma &gt; 0)" name="F_lat" valueReference="22" variability="continuous">
+      <Real unit="N" />
+    </ScalarVariable>
+    <ScalarVariable causality="output" description="dF_t/domega at the current inputs (interface Jacobian for OmniPlatform's linearised coupling; 0 when sigma &gt; 0)" name="dF_t_domega" valueReference="23" variability="continuous">
       <Real unit="N.s/rad" />
     </ScalarVariable>
-    <ScalarVariable causality="output" description="dF_t/dv_roll at the current inputs (0 when sigma &gt; 0)" name="dF_t_dv_roll" valueReference="22" variability="continuous">
+    <ScalarVariable causality="output" description="dF_t/dv_roll at the current inputs (0 when sigma &gt; 0)" name="dF_t_dv_roll" valueReference="24" variability="continuous">
       <Real unit="N.s/m" />
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown dependencies="16 17 18" index="19" />
-      <Unknown dependencies="16 17" index="20" />
-      <Unknown dependencies="16 17" index="21" />
-      <Unknown dependencies="16 17 18" index="22" />
-      <Unknown dependencies="16 17 18" index="23" />
+      <Unknown dependencies="16 17 18 19" index="20" />
+      <Unknown dependencies="16 17 19" index="21" />
+      <Unknown dependencies="16 17 19" index="22" />
+      <Unknown dependencies="16 17 18 19" index="23" />
+      <Unknown dependencies="16 17 18 19" index="24" />
+      <Unknown dependencies="16 17 18 19" index="25" />
     </Outputs>
     <InitialUnknowns>
-      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18" index="19" />
-      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17" index="20" />
-      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17" index="21" />
-      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18" index="22" />
-      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18" index="23" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19" index="20" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 19" index="21" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 19" index="22" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19" index="23" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19" index="24" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19" index="25" />
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
