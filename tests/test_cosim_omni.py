@@ -39,8 +39,10 @@ def test_ssp_is_schema_valid_and_has_the_loop(ssp):
     # the traction Jacobian inputs stay 0 in the plain (zero-order-hold) system; the
     # linearised variant connects them (systems/omni3_flat.py)
     jac = {f"OmniPlatform.dF_t_{d}[{i}]" for d in ("domega", "dv_roll") for i in (1, 2, 3)}
+    # WheelTraction's lateral slip input (combined slip, issue 10) stays 0 on the omni robot
+    v_lat = {f"WheelTraction{i}.v_lat" for i in (1, 2, 3)}
     assert set(r.unconnected_inputs) == {"OmniPlatform.F_dist.x", "OmniPlatform.F_dist.y",
-                                         "OmniPlatform.M_dist.z"} | jac
+                                         "OmniPlatform.M_dist.z"} | jac | v_lat
     cs = Coupling(r, start_time=0.0, stop_time=1.0)
     try:
         (loop,) = cs.loops

@@ -138,7 +138,9 @@ def test_warnings_are_single_lines_without_source(tmp_path, quiet):
         assert lines == []
     else:
         # F_dist.x/y, M_dist.z and the six traction Jacobian inputs, which the plain
-        # (zero-order-hold) system leaves at 0 (systems/omni3_flat.py)
-        assert len(lines) == 9 and all(ln.startswith("warning: input OmniPlatform.") for ln in
-                                       lines)
+        # (zero-order-hold) system leaves at 0 (systems/omni3_flat.py), and the three
+        # WheelTraction v_lat inputs (lateral slip, 0 on the omni robot)
+        assert len(lines) == 12 and all(ln.startswith(("warning: input OmniPlatform.",
+                                                       "warning: input WheelTraction"))
+                                        for ln in lines)
     assert "CosimWarning" not in p.stderr and ".py:" not in p.stderr

@@ -97,9 +97,9 @@ def test_wheel_traction_v_lat_zero_is_bit_for_bit(fmu_dir):
             assert got == [F, lam, mu, 0.0]
             inst.set(v_lat=0.2)
             got = inst.get("F_t", "F_lat", "slip", "mu")
-            Fc, Fl, lc, _, muc = combined_slip_traction(tm.curve, float(om), float(v), 0.2,
-                                                        float(N), 0.1, tm.v_eps)  # fmt: skip
-            assert got == [Fc, Fl, lc, muc]
+            Fc, Fl, _, _, muc = combined_slip_traction(tm.curve, float(om), float(v), 0.2,
+                                                       float(N), 0.1, tm.v_eps)  # fmt: skip
+            assert got == [Fc, Fl, lam, muc]  # slip stays the longitudinal ratio
             inst.set(v_lat=0.0)
     finally:
         inst.close()

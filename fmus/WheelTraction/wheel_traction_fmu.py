@@ -16,6 +16,7 @@ from wmr_models.traction import (
     TransientTraction,
     combined_slip_traction,
     make_curve,
+    slip_ratio,
     traction_partials,
 )
 
@@ -62,7 +63,8 @@ class WheelTraction(WmrSlave):
                    "(combined slip on a friction circle; 0: the longitudinal model, bit for bit)")
         ins = ("omega", "v_roll", "N", "v_lat")
         self.output("F_t", "N", ins, "tractive force along the rolling direction")
-        self.output("slip", "1", ("omega", "v_roll", "v_lat"), "slip ratio lambda in [-1, 1]")
+        self.output("slip", "1", ("omega", "v_roll"), "slip ratio lambda in [-1, 1] "
+                    "(longitudinal, also with v_lat != 0)")
         self.output("mu", "1", ("omega", "v_roll", "v_lat"), "adhesion coefficient used")
         self.output("F_lat", "N", ins, "lateral force, opposing v_lat (0 when v_lat = 0 or "
                     "sigma > 0)")
@@ -101,7 +103,8 @@ class WheelTraction(WmrSlave):
             F_lat = 0.0
         else:
             tm = self._traction
-            F, F_lat, lam, _, mu = combined_slip_traction(tm.curve, omega, v_roll,
-                                                          self.p("v_lat"), N, tm.r, tm.v_eps)
+            F, F_lat, _, _, mu = combined_slip_traction(tm.curve, omega, v_roll,
+                                                        self.p("v_lat"), N, tm.r, tm.v_eps)
+            lam = slip_ratio(omega, v_roll, tm.r, tm.v_eps)
         return {"F_t": F, "slip": lam, "mu": mu, "dF_t_domega": dw, "dF_t_dv_roll": dv,
                 "F_lat": F_lat}

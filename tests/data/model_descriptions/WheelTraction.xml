@@ -91,7 +91,7 @@
     <ScalarVariable causality="output" description="tractive force along the rolling direction" name="F_t" valueReference="19" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable causality="output" description="slip ratio lambda in [-1, 1]" name="slip" valueReference="20" variability="continuous">
+    <ScalarVariable causality="output" description="slip ratio lambda in [-1, 1] (longitudinal, also with v_lat != 0)" name="slip" valueReference="20" variability="continuous">
       <Real unit="1" />
     </ScalarVariable>
     <ScalarVariable causality="output" description="adhesion coefficient used" name="mu" valueReference="21" variability="continuous">
@@ -110,7 +110,7 @@
   <ModelStructure>
     <Outputs>
       <Unknown dependencies="16 17 18 19" index="20" />
-      <Unknown dependencies="16 17 19" index="21" />
+      <Unknown dependencies="16 17" index="21" />
       <Unknown dependencies="16 17 19" index="22" />
       <Unknown dependencies="16 17 18 19" index="23" />
       <Unknown dependencies="16 17 18 19" index="24" />
@@ -118,7 +118,7 @@
     </Outputs>
     <InitialUnknowns>
       <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19" index="20" />
-      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 19" index="21" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17" index="21" />
       <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 19" index="22" />
       <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19" index="23" />
       <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19" index="24" />
