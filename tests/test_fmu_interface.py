@@ -91,7 +91,7 @@ def test_validates_and_has_units_ranges_variability(fmu_dir, name):
 
 #: generic operating points (no structural zeros) for the dependency test
 OPERATING = {
-    "WheelTraction": ({"model": 0}, {"omega": 9.0, "v_roll": 0.8, "N": 120.0}),
+    "WheelTraction": ({"model": 0}, {"omega": 9.0, "v_roll": 0.8, "N": 120.0, "v_lat": 0.05}),
     "TerrainContact": (SCENARIOS["TerrainContact"].params,
                        {"x": 0.3, "y": -0.2, "psi": 0.4, "ax": 0.5, "ay": -0.3}),
     "OmniPlatform": (SCENARIOS["OmniPlatform"].params,

@@ -68,9 +68,10 @@ class WheelTraction(WmrSlave):
         self.output("mu", "1", ("omega", "v_roll", "v_lat"), "adhesion coefficient used")
         self.output("F_lat", "N", ins, "lateral force, opposing v_lat (0 when v_lat = 0 or "
                     "sigma > 0)")
-        self.output("dF_t_domega", "N.s/rad", ins, "dF_t/domega at the current inputs (interface "
+        self.output("dF_t_domega", "N.s/rad", ins[:3], "dF_t/domega at the current inputs "
+                    "(interface "
                     "Jacobian for OmniPlatform's linearised coupling; 0 when sigma > 0)")
-        self.output("dF_t_dv_roll", "N.s/m", ins, "dF_t/dv_roll at the current inputs (0 when "
+        self.output("dF_t_dv_roll", "N.s/m", ins[:3], "dF_t/dv_roll at the current inputs (0 when "
                     "sigma > 0)")
 
     def _build(self):

@@ -113,16 +113,16 @@
       <Unknown dependencies="16 17" index="21" />
       <Unknown dependencies="16 17 19" index="22" />
       <Unknown dependencies="16 17 18 19" index="23" />
-      <Unknown dependencies="16 17 18 19" index="24" />
-      <Unknown dependencies="16 17 18 19" index="25" />
+      <Unknown dependencies="16 17 18" index="24" />
+      <Unknown dependencies="16 17 18" index="25" />
     </Outputs>
     <InitialUnknowns>
       <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19" index="20" />
       <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17" index="21" />
       <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 19" index="22" />
       <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19" index="23" />
-      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19" index="24" />
-      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19" index="25" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18" index="24" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18" index="25" />
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
