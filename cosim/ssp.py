@@ -20,7 +20,9 @@ Open Simulation Platform annotations libcosim understands
 
 What is written: the same subset; each FMU goes to ``resources/<name>.fmu``;
 connectors list every connected or parameterised variable with its type;
-the default experiment carries ``osp:FixedStepAlgorithm`` with
+each component's values go into one inline parameter set named
+:data:`PARAMETER_SET` (libcosim applies it without options, Ecos with
+``--parameterSet default``); the default experiment carries ``osp:FixedStepAlgorithm`` with
 ``numWorkerThreads="0"`` by default (libcosim then calls the FMUs on its own
 thread, about 11x faster for small FMUs, PITFALLS) and an annotation of this
 master (``org.wmr-fmi.cosim``) naming the algorithm.
@@ -47,6 +49,10 @@ NS = {
 }
 OSP_TYPE = "com.opensimulationplatform"
 OUR_TYPE = "org.wmr-fmi.cosim"
+#: the name of every component's (one) inline parameter set: libcosim applies a
+#: component's first set by default; Ecos merges the sets of one name over all
+#: components and applies the one named by ``--parameterSet`` (so one name, one flag)
+PARAMETER_SET = "default"
 for _p, _u in NS.items():
     ET.register_namespace(_p, _u)
 
@@ -334,7 +340,7 @@ def system_to_ssd(system: System, fmu_sources: dict[str, str], num_worker_thread
             pb = ET.SubElement(pbs, _q("ssd", "ParameterBinding"))
             pv = ET.SubElement(pb, _q("ssd", "ParameterValues"))
             ps = ET.SubElement(pv, _q("ssv", "ParameterSet"),
-                               {"version": "1.0", "name": f"{inst.name}-parameters"})
+                               {"version": "1.0", "name": PARAMETER_SET})
             params = ET.SubElement(ps, _q("ssv", "Parameters"))
             for n, value in inst.parameters.items():
                 v = info.variables[n]

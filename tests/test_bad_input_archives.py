@@ -40,11 +40,13 @@ def box(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Box:
     return make_box(tmp_path, monkeypatch)
 
 
-def _ssd_edit(old: str, new: str) -> Callable[[Box, Path], Path]:
+def _ssd_edit(old: str, new: str, after: str = "") -> Callable[[Box, Path], Path]:
+    """Replace the first ``old`` (after the first ``after``, if given) in the SSD."""
     def make(box: Box, base: Path) -> Path:
         def edit(text: str) -> str:
-            assert old in text, old
-            return text.replace(old, new, 1)
+            start = text.index(after) if after else 0
+            assert old in text[start:], old
+            return text[:start] + text[start:].replace(old, new, 1)
 
         return rezip(base, box.inp / "bad.ssp", ssd=edit)
 
@@ -133,7 +135,7 @@ _CONN = '<ssd:Connection startElement="A" startConnector="y" endElement="B" endC
 _COMP_B = '<ssd:Component name="B" type="application/x-fmu-sharedlibrary" ' \
           'source="resources/BadInputFault.fmu">'
 _BINDING_B = '<ssd:ParameterBinding>\n            <ssd:ParameterValues>\n' \
-             '              <ssv:ParameterSet version="1.0" name="B-parameters">'
+             '              <ssv:ParameterSet version="1.0" name="default">'
 
 # (id, make input, culprits named in the error line)
 CASES = [
@@ -201,10 +203,11 @@ CASES = [
     ("duplicate-component", _ssd_edit('<ssd:Component name="B"', '<ssd:Component name="A"'),
      ["bad.ssp", "two components are named 'A'"]),
     ("ssv-climbs-out", _ssd_edit(_BINDING_B, '<ssd:ParameterBinding source="../../x.ssv">'
-                                             '\n<ssd:ParameterValues>\n<ssv:ParameterSet>'),
+                                             '\n<ssd:ParameterValues>\n<ssv:ParameterSet>',
+                                 _COMP_B),
      ["bad.ssp", "component 'B'", "climbs out"]),
     ("ssv-missing", _ssd_edit(_BINDING_B, '<ssd:ParameterBinding source="B.ssv">'
-                                          '\n<ssd:ParameterValues>\n<ssv:ParameterSet>'),
+                                          '\n<ssd:ParameterValues>\n<ssv:ParameterSet>', _COMP_B),
      ["bad.ssp", "component 'B'", "'B.ssv' not found"]),
     ("fmu-not-a-zip", _inner_fmu(lambda entries: b"not a zip"),
      ["bad.ssp", "component 'A'", "resources/BadInputFault.fmu", "not a zip"]),
