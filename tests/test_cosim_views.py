@@ -15,13 +15,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from cosim_fixtures.helpers import decay_system
+from cosim_fixtures.helpers import decay_ssp as decay_ssp_file
 
 from cosim.animation import animation_columns, check_spec, motion_from_results
 from cosim.cli import main
 from cosim.errors import ScenarioError
 from cosim.recording import read_results
-from cosim.ssp import write_ssp
 
 ROOT = Path(__file__).resolve().parents[1]
 FMUS = ROOT / "build" / "fmus"
@@ -67,10 +66,7 @@ def test_missing_column_is_named():
 
 @pytest.fixture()
 def decay_ssp(tmp_path):
-    s = decay_system()
-    s.experiment.step_size = 0.01
-    s.experiment.stop_time = 0.2
-    return write_ssp(s, tmp_path / "decay.ssp")
+    return decay_ssp_file(tmp_path / "decay.ssp", stop_time=0.2)
 
 
 def test_real_time_pacing_is_a_lower_bound_on_wall_time(decay_ssp, tmp_path, capsys):
@@ -141,6 +137,8 @@ def test_warnings_are_single_lines_without_source(tmp_path, quiet):
     if quiet:
         assert lines == []
     else:
-        assert len(lines) == 3 and all(ln.startswith("warning: input OmniPlatform.") for ln in
+        # F_dist.x/y, M_dist.z and the six traction Jacobian inputs, which the plain
+        # (zero-order-hold) system leaves at 0 (systems/omni3_flat.py)
+        assert len(lines) == 9 and all(ln.startswith("warning: input OmniPlatform.") for ln in
                                        lines)
     assert "CosimWarning" not in p.stderr and ".py:" not in p.stderr
