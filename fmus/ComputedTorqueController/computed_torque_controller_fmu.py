@@ -6,12 +6,14 @@ Thin wrapper of :func:`wmr_models.controllers.computed_torque` (in its scalar fo
 
 from wmr_fmu_base import CONTROLLER_INPUTS, CONTROLLER_OUTPUTS, ControllerSlave
 
+from wmr_fmi_tools.experiments import OMNI3_FLAT
 from wmr_models import controllers as ctl
 
 
 class ComputedTorqueController(ControllerSlave):
     author = "wmr-fmi"
     description = "Computed-torque (model-based) controller of the omni robot (ideal rolling)"
+    default_experiment = OMNI3_FLAT  # wmr_fmi_tools.experiments
 
     def _build(self):
         super()._build()

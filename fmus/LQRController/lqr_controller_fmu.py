@@ -5,12 +5,14 @@ Thin wrapper of :func:`wmr_models.controllers.lqr_torques` (see README.md).
 
 from wmr_fmu_base import IntegralErrorController, robot_from_parameters
 
+from wmr_fmi_tools.experiments import OMNI3_FLAT
 from wmr_models import controllers as ctl
 
 
 class LQRController(IntegralErrorController):
     author = "wmr-fmi"
     description = "LQR controller of the omni robot (ideal-rolling design, feed-forward)"
+    default_experiment = OMNI3_FLAT  # wmr_fmi_tools.experiments
 
     def _declare_parameters(self):
         par = self.parameter

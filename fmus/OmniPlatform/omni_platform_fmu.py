@@ -8,6 +8,7 @@ constant: zero-order hold). See README.md.
 
 from wmr_fmu_base import WmrSlave, declare_robot_parameters, robot_from_parameters
 
+from wmr_fmi_tools.experiments import OMNI3_FLAT
 from wmr_models.omni import ScalarSlipDynamics, rk4_scalar, world_to_body_velocity
 
 FT = tuple(f"F_t[{i}]" for i in range(1, 4))
@@ -21,6 +22,7 @@ N_R = ("n_r.x", "n_r.y", "n_r.z")
 class OmniPlatform(WmrSlave):
     author = "wmr-fmi"
     description = "Three-omni-wheel platform with wheel slip (Balakrishna & Ghosal 1995)"
+    default_experiment = OMNI3_FLAT  # wmr_fmi_tools.experiments
     #: state: x, y, psi, body velocity (u, w, psi_dot), wheel spin rates (3)
     STATE = ("_X",)
 

@@ -5,6 +5,7 @@ Thin wrapper of :func:`wmr_models.controllers.pid_torques` (see README.md).
 
 from wmr_fmu_base import CONTROLLER_INPUTS, IntegralErrorController
 
+from wmr_fmi_tools.experiments import OMNI3_FLAT
 from wmr_models import controllers as ctl
 
 #: the PID law does not use the reference acceleration
@@ -14,6 +15,7 @@ PID_DEPS = tuple(n for n in CONTROLLER_INPUTS if n not in ("ax_ref", "ay_ref", "
 class PIDController(IntegralErrorController):
     author = "wmr-fmi"
     description = "Cartesian PID controller of the omni robot, torques tau = [R]^-T F"
+    default_experiment = OMNI3_FLAT  # wmr_fmi_tools.experiments
     INERTIA = False
     TORQUE_DEPENDS = PID_DEPS
 

@@ -6,6 +6,7 @@ three-contact scalar form :func:`wmr_models.stability.force_angle_3`; see README
 
 from wmr_fmu_base import LECTURE_ROBOT, WmrSlave
 
+from wmr_fmi_tools.experiments import OMNI3_FLAT
 from wmr_models.stability import force_angle_3
 
 XYZ = "xyz"
@@ -17,6 +18,7 @@ THETA = tuple(f"theta[{i}]" for i in range(1, 4))
 class StabilityMonitor(WmrSlave):
     author = "wmr-fmi"
     description = "Force-angle tip-over stability measure of a three-point support"
+    default_experiment = OMNI3_FLAT  # wmr_fmi_tools.experiments
 
     def _declare(self):
         self.parameter("mass", LECTURE_ROBOT.inertia.M_p, "kg", 0.0, 1.0e6,

@@ -9,6 +9,7 @@ import math
 
 from wmr_fmu_base import LECTURE_ROBOT, WmrSlave, declare_face, wheel_layout_face
 
+from wmr_fmi_tools.experiments import OMNI3_FLAT
 from wmr_models.omni import OmniGeometry, PlaneGravity, ScalarLoadTransfer
 
 #: wheel radius used only to build the contact geometry (contact points do not depend on it)
@@ -22,6 +23,7 @@ CZ = tuple(f"contact[{i}].z" for i in range(1, 4))
 class TerrainContact(WmrSlave):
     author = "wmr-fmi"
     description = "Plane terrain: wheel normal loads with load transfer, contact points, gravity"
+    default_experiment = OMNI3_FLAT  # wmr_fmi_tools.experiments
 
     def _declare(self):
         par = self.parameter

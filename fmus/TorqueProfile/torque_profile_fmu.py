@@ -5,6 +5,8 @@ No physics: a linear function of the FMU's time (see README.md).
 
 from wmr_fmu_base import WmrSlave
 
+from wmr_fmi_tools.experiments import WMR3_NOSLIP
+
 #: lecture, curved path on a plane: tau = (-0.5, -0.75, -0.004 t) N m
 A_LECTURE = (-0.5, -0.75, 0.0)
 B_LECTURE = (0.0, 0.0, -0.004)
@@ -13,6 +15,7 @@ B_LECTURE = (0.0, 0.0, -0.004)
 class TorqueProfile(WmrSlave):
     author = "wmr-fmi"
     description = "Open-loop actuator torques tau_i = a_i + b_i t (three-wheeled robot)"
+    default_experiment = WMR3_NOSLIP  # wmr_fmi_tools.experiments
 
     def _declare(self):
         for i, (a, b) in enumerate(zip(A_LECTURE, B_LECTURE, strict=True), start=1):

@@ -5,12 +5,14 @@ Thin wrapper of :class:`wmr_models.trajectory.Trajectory` (see README.md).
 
 from wmr_fmu_base import CONTROLLER_REFS, WmrSlave, declare_face, reference_outputs
 
+from wmr_fmi_tools.experiments import OMNI3_FLAT
 from wmr_models.trajectory import Trajectory as TrajectoryModel
 
 
 class Trajectory(WmrSlave):
     author = "wmr-fmi"
     description = "Reference trajectory: hold, straight line, circle, figure eight"
+    default_experiment = OMNI3_FLAT  # wmr_fmi_tools.experiments
 
     def _declare(self):
         par = self.parameter

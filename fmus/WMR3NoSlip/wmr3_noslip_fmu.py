@@ -14,6 +14,7 @@ from wmr_fmu_base import (
     wmr3_geometry_from_parameters,
 )
 
+from wmr_fmi_tools.experiments import WMR3_NOSLIP
 from wmr_models.wmr3 import IX
 from wmr_models.wmr3_dynamics import WMR3Inertia
 from wmr_models.wmr3_stepping import (
@@ -33,6 +34,7 @@ LOADED = ("tau[1]", "tau[2]", "tau[3]", *WRENCH)
 class WMR3NoSlip(WmrSlave):
     author = "wmr-fmi"
     description = "Three-wheeled torus robot on uneven terrain, no-slip dynamics (lecture 3)"
+    default_experiment = WMR3_NOSLIP  # wmr_fmi_tools.experiments
     STATE = ("_X", "_valid", "_h_next")
 
     def _declare(self):

@@ -8,6 +8,7 @@ held). See README.md.
 
 from wmr_fmu_base import LECTURE_ROBOT, WmrSlave
 
+from wmr_fmi_tools.experiments import OMNI3_FLAT
 from wmr_models.traction import (
     V_EPS_DEFAULT,
     TractionModel,
@@ -28,6 +29,7 @@ CURVE_PARAMETERS = {
 class WheelTraction(WmrSlave):
     author = "wmr-fmi"
     description = "Longitudinal wheel traction F_t = mu(slip) * N (one wheel)"
+    default_experiment = OMNI3_FLAT  # wmr_fmi_tools.experiments
     #: transient slip state kappa (used when sigma > 0)
     STATE = ("_kappa",)
 

@@ -11,6 +11,7 @@ import os
 import numpy as np
 from wmr_fmu_base import CONTROLLER_INPUTS, WmrSlave, declare_controller_inputs
 
+from wmr_fmi_tools.experiments import OMNI3_FLAT
 from wmr_models.controllers import saturate
 from wmr_models.lti import LtiModel
 
@@ -20,6 +21,7 @@ MODEL_FILE = "lti_model.json"
 class __CLASS__(WmrSlave):
     author = "wmr-fmi (generated)"
     description = "__DESCRIPTION__"
+    default_experiment = OMNI3_FLAT  # wmr_fmi_tools.experiments
     STATE = ("_x",)
 
     def _declare(self):

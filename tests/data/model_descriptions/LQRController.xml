@@ -48,6 +48,7 @@
     <Category description="Log messages with fmi2Fatal status." name="logStatusFatal" />
     <Category description="Log all messages." name="logAll" />
   </LogCategories>
+  <DefaultExperiment startTime="0.0" stepSize="0.00025" stopTime="16.755" />
   <ModelVariables>
     <ScalarVariable causality="parameter" description="proportional gain (N/m on x, y; the same number in N.m/rad on psi)" name="Kp" valueReference="0" variability="fixed">
       <Real max="1000000000.0" min="0.0" start="15" unit="N/m" />

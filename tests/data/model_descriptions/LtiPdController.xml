@@ -30,6 +30,7 @@
     <Category description="Log messages with fmi2Fatal status." name="logStatusFatal" />
     <Category description="Log all messages." name="logAll" />
   </LogCategories>
+  <DefaultExperiment startTime="0.0" stepSize="0.00025" stopTime="16.755" />
   <ModelVariables>
     <ScalarVariable causality="parameter" description="torque saturation (&gt; 0), applied to y = C x + D u" name="tau_max" valueReference="0" variability="fixed">
       <Real max="1000000000000.0" min="0.0" start="1000000" unit="N.m" />

@@ -24,6 +24,7 @@
     <Category description="Log messages with fmi2Fatal status." name="logStatusFatal" />
     <Category description="Log all messages." name="logAll" />
   </LogCategories>
+  <DefaultExperiment startTime="0.0" stepSize="0.00025" stopTime="16.755" />
   <ModelVariables>
     <ScalarVariable causality="parameter" description="robot mass (&gt; 0; informational: f_r already carries it)" name="mass" valueReference="0" variability="fixed">
       <Real max="1000000.0" min="0.0" start="50" unit="kg" />

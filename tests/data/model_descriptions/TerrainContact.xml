@@ -24,6 +24,7 @@
     <Category description="Log messages with fmi2Fatal status." name="logStatusFatal" />
     <Category description="Log all messages." name="logAll" />
   </LogCategories>
+  <DefaultExperiment startTime="0.0" stepSize="0.00025" stopTime="16.755" />
   <ModelVariables>
     <ScalarVariable causality="parameter" description="plane inclination (in [0, pi/2))" name="slope" valueReference="0" variability="fixed">
       <Real max="1.5707963267948966" min="0.0" start="0" unit="rad" />

@@ -15,6 +15,7 @@
     <Category description="Log messages with fmi2Fatal status." name="logStatusFatal" />
     <Category description="Log all messages." name="logAll" />
   </LogCategories>
+  <DefaultExperiment startTime="0.0" stepSize="0.05" stopTime="10.0" />
   <ModelVariables>
     <ScalarVariable causality="parameter" description="torque 1 at t = 0" name="a[1]" valueReference="0" variability="fixed">
       <Real max="1000000.0" min="-1000000.0" start="-0.5" unit="N.m" />

@@ -30,6 +30,7 @@
     <Category description="Log messages with fmi2Fatal status." name="logStatusFatal" />
     <Category description="Log all messages." name="logAll" />
   </LogCategories>
+  <DefaultExperiment startTime="0.0" stepSize="0.00025" stopTime="16.755" />
   <ModelVariables>
     <ScalarVariable causality="parameter" description="0 hold, 1 straight line, 2 circle, 3 figure eight" name="shape" valueReference="0" variability="fixed">
       <Integer max="3" min="0" start="1" />

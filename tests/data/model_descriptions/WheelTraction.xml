@@ -30,6 +30,7 @@
     <Category description="Log messages with fmi2Fatal status." name="logStatusFatal" />
     <Category description="Log all messages." name="logAll" />
   </LogCategories>
+  <DefaultExperiment startTime="0.0" stepSize="0.00025" stopTime="16.755" />
   <ModelVariables>
     <ScalarVariable causality="parameter" description="wheel radius (&gt; 0)" name="r" valueReference="0" variability="fixed">
       <Real max="10.0" min="0.0" start="0.1" unit="m" />
