@@ -10,6 +10,7 @@ held). With a lateral sliding velocity ``v_lat`` != 0 (and sigma = 0):
 
 from wmr_fmu_base import LECTURE_ROBOT, WmrSlave
 
+from wmr_fmi_tools.experiments import OMNI3_FLAT
 from wmr_models.traction import (
     V_EPS_DEFAULT,
     TractionModel,
@@ -32,6 +33,7 @@ CURVE_PARAMETERS = {
 class WheelTraction(WmrSlave):
     author = "wmr-fmi"
     description = "Longitudinal wheel traction F_t = mu(slip) * N (one wheel)"
+    default_experiment = OMNI3_FLAT  # wmr_fmi_tools.experiments
     #: transient slip state kappa (used when sigma > 0)
     STATE = ("_kappa",)
 
