@@ -12,7 +12,8 @@ contact points, the CoM and (optionally) the force-angle margin, in an
     critical_axis = "StabilityMonitor.critical_axis"   # optional, 1-based
     normal_load = ["TerrainContact.N[1]", ...]       # optional, one per contact
     slip = ["WheelTraction1.slip", ...]              # optional, one per contact
-    forces = ["WMR3NoSlip.F_c[1]", ...]              # optional, .x .y .z each
+    forces = ["Platform.F_c[1]", ...]                # optional, .x .y .z each
+    centres = ["WMR3NoSlip.centre[1]", ...]          # optional wheel centres, .x .y .z
     title = "omni robot on a circle"
 
 :func:`animation_columns` lists the columns this needs (the scenario records
@@ -30,9 +31,10 @@ import numpy as np
 
 from .errors import ScenarioError
 
-_VECTOR_LISTS = ("contacts", "forces")
+_VECTOR_LISTS = ("contacts", "forces", "centres")
 _SCALAR_LISTS = ("normal_load", "slip")
-_KEYS = {"contacts", "com", "xi", "critical_axis", "normal_load", "slip", "forces", "title"}
+_KEYS = {"contacts", "com", "xi", "critical_axis", "normal_load", "slip", "forces", "centres",
+         "title"}
 
 
 def check_spec(spec: Mapping[str, Any], where: str = "[animation]") -> dict[str, Any]:
@@ -51,7 +53,7 @@ def check_spec(spec: Mapping[str, Any], where: str = "[animation]") -> dict[str,
     for key in ("com", "xi", "critical_axis", "title"):
         if key in spec and not isinstance(spec[key], str):
             raise ScenarioError(f"{where}: {key!r} must be a string, got {spec[key]!r}")
-    for key in (*_SCALAR_LISTS, "forces"):
+    for key in (*_SCALAR_LISTS, "forces", "centres"):
         if key in spec and (not isinstance(spec[key], list) or len(spec[key]) != len(contacts)
                             or not all(isinstance(c, str) for c in spec[key])):
             raise ScenarioError(f"{where}: {key!r} must list one variable per contact "
@@ -95,8 +97,9 @@ def motion_from_results(data: Mapping[str, np.ndarray], spec: Mapping[str, Any])
         "com": vectors([spec["com"]])[:, 0],
         "name": spec.get("title", "co-simulation"),
     }
-    if "forces" in spec:
-        kw["forces"] = vectors(spec["forces"])
+    for key in ("forces", "centres"):
+        if key in spec:
+            kw[key] = vectors(spec[key])
     if "xi" in spec:
         kw["xi"] = np.asarray(data[spec["xi"]], float)
     if "critical_axis" in spec:

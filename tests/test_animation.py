@@ -150,6 +150,15 @@ def test_wmr_cases_animates_a_wmr3_run(tmp_path, capsys):
         assert "/world/terrain" not in ent  # the level Plane is not a graph: no height map
 
 
+def test_wmr_cases_animates_the_direct_kinematics(tmp_path, capsys):
+    from wmr_models.cases.cli import main
+
+    rc = main(["run", "wmr3-direct-kinematics", "--out", str(tmp_path), "--set", "t_end=0.5",
+               "--set", "n_out=7", "--animate"])
+    assert rc == 0, capsys.readouterr().err
+    assert len(_gif_frames(tmp_path / "animation.gif")) == 7
+
+
 def test_wmr_cases_animates_an_omni_run(tmp_path, capsys):
     """The omni line: one frame per output sample (fewer than max_frames here)."""
     from wmr_models.cases.cli import main

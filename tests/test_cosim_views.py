@@ -144,3 +144,36 @@ def test_warnings_are_single_lines_without_source(tmp_path, quiet):
                                                        "warning: input WheelTraction"))
                                         for ln in lines)
     assert "CosimWarning" not in p.stderr and ".py:" not in p.stderr
+
+
+SCENARIOS = sorted((ROOT / "scenarios").glob("*.toml"))
+
+
+@pytest.mark.fmu
+@pytest.mark.parametrize("path", SCENARIOS, ids=[p.stem for p in SCENARIOS])
+def test_every_scenario_animation_table_names_existing_outputs(path):
+    """Every robot scenario carries [animation]; its columns are outputs of its system."""
+    import warnings
+
+    from cosim.scenario import load_scenario
+    from cosim.ssp import read_ssp
+
+    sc = load_scenario(path)
+    assert sc.animation, f"{path.name} has no [animation] table"
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        resolved = read_ssp(sc.ssp).validate()
+    outputs = {f"{i}.{o}" for i, info in resolved.infos.items() for o in info.outputs}
+    assert set(animation_columns(sc.animation)) <= outputs
+
+
+@pytest.mark.fmu
+def test_wmr3_cosim_animation(tmp_path, capsys):
+    out = tmp_path / "plane"
+    rc = main(["run", str(ROOT / "scenarios" / "wmr3_plane.toml"), "--out", str(out),
+               "--stop-time", "0.2", "--animate", "--no-progress", "-q"])
+    assert rc == 0, capsys.readouterr().err
+    from PIL import Image
+
+    rows = len(read_results(out / "results.csv")["time"])
+    assert rows >= 3 and Image.open(out / "animation.gif").n_frames == rows

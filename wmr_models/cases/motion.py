@@ -42,6 +42,13 @@ def wmr3_motion(run: Any, name: str) -> RobotMotion:
     )
 
 
+def wmr3_kinematics_motion(run: Any, name: str) -> RobotMotion:
+    """Motion of a :class:`wmr_models.wmr3.KinematicsRun` (no forces: no xi; the platform
+    centroid stands in for the CoM)."""
+    return RobotMotion(t=run.t, contacts=run.contacts, com=run.x[:, 0:3], centres=run.centres,
+                       slip=np.linalg.norm(run.slip, axis=2), name=name)
+
+
 def surface_height(ground: Any) -> HeightFn | None:
     """z = f(x, y) on arrays for a graph terrain (NaN outside its domain); None otherwise.
 

@@ -64,7 +64,13 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from wmr_models.cases import register  # noqa: E402
-from wmr_models.cases.motion import HEIGHT_KEY, MOTION_KEY, surface_height, wmr3_motion  # noqa: E402
+from wmr_models.cases.motion import (  # noqa: E402
+    HEIGHT_KEY,
+    MOTION_KEY,
+    surface_height,
+    wmr3_kinematics_motion,
+    wmr3_motion,
+)
 from wmr_models.stability import force_angle_measure_series  # noqa: E402
 from wmr_models.surfaces import GraphSurface, Surface  # noqa: E402
 from wmr_models.terrain import (  # noqa: E402, F401  (hills_terrain: re-exported, moved there)
@@ -221,6 +227,8 @@ def run_direct(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
     )
     s = _kin_summary(run)
     s["final_platform_pose"] = run.x[-1, 0:6].tolist()
+    s[MOTION_KEY] = wmr3_kinematics_motion(run, "direct kinematics")
+    s[HEIGHT_KEY] = surface_height(ter)
     return s
 
 
@@ -294,6 +302,8 @@ def run_inverse(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
         direct_max_slip_speed_mps=direct.max_slip_speed,
         direct_max_holonomic_residual_m=direct.max_holonomic_residual,
     )
+    s[MOTION_KEY] = wmr3_kinematics_motion(inv, "inverse kinematics")
+    s[HEIGHT_KEY] = surface_height(ter)
     return s
 
 
