@@ -122,7 +122,8 @@ def _writer(path: Path, fps: float):
     raise AnimationError(f"{path}: unknown animation format {suffix!r}; use .gif or .mp4")
 
 
-def _extent(m: RobotMotion) -> tuple[float, float, float, float]:
+def view_extent(m: RobotMotion) -> tuple[float, float, float, float]:
+    """A square (x0, x1, y0, y1) around every point of the motion, with a margin (m)."""
     pts = [m.contacts.reshape(-1, 3), m.com]
     if m.centres is not None:
         pts.append(m.centres.reshape(-1, 3))
@@ -132,6 +133,79 @@ def _extent(m: RobotMotion) -> tuple[float, float, float, float]:
     cx, cy = (lo + hi) / 2
     half = float(max(hi - lo)) / 2 + pad
     return cx - half, cx + half, cy - half, cy + half
+
+
+class _TopView:
+    """The artists of one top-view figure: static parts drawn once, :meth:`show` per frame."""
+
+    def __init__(self, ax, motion: RobotMotion, height: HeightFn | None) -> None:
+        import matplotlib.pyplot as plt
+        from matplotlib.patches import Polygon
+
+        self.m, self.ax = motion, ax
+        fig = ax.figure
+        x0, x1, y0, y1 = view_extent(motion)
+        n = motion.n_contacts
+        if height is not None:
+            X, Y = np.meshgrid(np.linspace(x0, x1, 80), np.linspace(y0, y1, 80))
+            im = ax.imshow(height(X, Y), origin="lower", extent=(x0, x1, y0, y1),
+                           cmap="terrain", alpha=0.55, interpolation="bilinear")
+            fig.colorbar(im, ax=ax, shrink=0.6, pad=0.02, label="terrain height [m]")
+        ax.plot(motion.com[:, 0], motion.com[:, 1], color="0.5", lw=0.8, ls="--")
+        (self.trail,) = ax.plot([], [], "k-", lw=1.6, label="CoM path")
+        self.poly = Polygon(np.zeros((n, 2)), closed=True, fc="tab:blue", alpha=0.25,
+                            ec="tab:blue", label="support polygon")
+        ax.add_patch(self.poly)
+        (self.pts,) = ax.plot([], [], "o", color="tab:blue", ms=6, label="contacts")
+        (self.com,) = ax.plot([], [], "kx", ms=8, mew=2, label="CoM")
+        (self.ctr,) = ax.plot([], [], "s", color="tab:orange", ms=4,
+                              label="wheel centres" if motion.centres is not None else None)
+        (self.axis,) = ax.plot([], [], "-", lw=4, solid_capstyle="round",
+                               label="critical axis (colour: xi)")
+        self.cmap = plt.get_cmap("RdYlGn")
+        xi_max = float(np.nanmax(motion.xi)) if motion.xi is not None else 1.0
+        self.xi_max = xi_max if np.isfinite(xi_max) and xi_max > 0 else 1.0
+        if motion.xi is not None:
+            sm = plt.cm.ScalarMappable(cmap=self.cmap, norm=plt.Normalize(0.0, self.xi_max))
+            fig.colorbar(sm, ax=ax, shrink=0.6, pad=0.02, label="xi [N]")
+        self.quiv = None
+        if motion.forces is not None:
+            fmax = float(np.nanmax(np.linalg.norm(motion.forces[:, :, :2], axis=2))) or 1.0
+            zeros = np.zeros(n)
+            self.quiv = ax.quiver(zeros, zeros, zeros, zeros, angles="xy", scale_units="xy",
+                                  scale=fmax / (0.15 * (x1 - x0)), color="tab:red", width=0.006,
+                                  label="contact force (in-plane)")
+        self.text = ax.text(0.02, 0.97, "", transform=ax.transAxes, va="top", fontsize=9,
+                            bbox={"fc": "white", "alpha": 0.7, "ec": "none"})
+        ax.set(xlim=(x0, x1), ylim=(y0, y1), aspect="equal", xlabel="x [m]", ylabel="y [m]")
+        ax.set_title(motion.name, fontsize=10)
+        ax.legend(loc="lower right", fontsize=6, framealpha=0.8)
+        fig.tight_layout()
+
+    def show(self, k: int) -> None:
+        """Set every moving artist to sample ``k``."""
+        m = self.m
+        c = m.contacts[k]
+        self.trail.set_data(m.com[: k + 1, 0], m.com[: k + 1, 1])
+        self.poly.set_xy(c[:, :2])
+        self.pts.set_data(c[:, 0], c[:, 1])
+        self.com.set_data([m.com[k, 0]], [m.com[k, 1]])
+        if m.centres is not None:
+            self.ctr.set_data(m.centres[k, :, 0], m.centres[k, :, 1])
+        label = f"t = {m.t[k]:.2f} s"
+        if m.critical_axis is not None:
+            i = int(m.critical_axis[k])
+            j = (i + 1) % m.n_contacts
+            self.axis.set_data([c[i, 0], c[j, 0]], [c[i, 1], c[j, 1]])
+            xi = float(m.xi[k]) if m.xi is not None else self.xi_max
+            self.axis.set_color(self.cmap(np.clip(xi / self.xi_max, 0.0, 1.0)))
+            label += f"\ncritical axis {i + 1}"
+        if m.xi is not None:
+            label += f"\nxi = {float(m.xi[k]):.1f} N"
+        if self.quiv is not None:
+            self.quiv.set_offsets(c[:, :2])
+            self.quiv.set_UVC(m.forces[k, :, 0], m.forces[k, :, 1])
+        self.text.set_text(label)
 
 
 def animate(
@@ -152,78 +226,16 @@ def animate(
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from matplotlib.patches import Polygon
 
     path = Path(path)
     writer = _writer(path, fps)
     frames = motion.frame_indices(max_frames)
-    x0, x1, y0, y1 = _extent(motion)
     fig, ax = plt.subplots(figsize=(7.5, 6))
     try:
-        if height is not None:
-            X, Y = np.meshgrid(np.linspace(x0, x1, 80), np.linspace(y0, y1, 80))
-            im = ax.imshow(height(X, Y), origin="lower", extent=(x0, x1, y0, y1),
-                           cmap="terrain", alpha=0.55, interpolation="bilinear")
-            fig.colorbar(im, ax=ax, shrink=0.6, pad=0.02, label="terrain height [m]")
-        ax.plot(motion.com[:, 0], motion.com[:, 1], color="0.5", lw=0.8, ls="--")
-        (trail,) = ax.plot([], [], "k-", lw=1.6, label="CoM path")
-        poly = Polygon(np.zeros((motion.n_contacts, 2)), closed=True, fc="tab:blue", alpha=0.25,
-                       ec="tab:blue", label="support polygon")
-        ax.add_patch(poly)
-        (pts,) = ax.plot([], [], "o", color="tab:blue", ms=6, label="contacts")
-        (com,) = ax.plot([], [], "kx", ms=8, mew=2, label="CoM")
-        (ctr,) = ax.plot([], [], "s", color="tab:orange", ms=4,
-                         label="wheel centres" if motion.centres is not None else None)
-        (axis_line,) = ax.plot([], [], "-", lw=4, solid_capstyle="round",
-                               label="critical axis (colour: xi)")
-        cmap = plt.get_cmap("RdYlGn")
-        xi_max = float(np.nanmax(motion.xi)) if motion.xi is not None else 1.0
-        xi_max = xi_max if np.isfinite(xi_max) and xi_max > 0 else 1.0
-        if motion.xi is not None:
-            sm = plt.cm.ScalarMappable(cmap=cmap, norm=plt.Normalize(0.0, xi_max))
-            fig.colorbar(sm, ax=ax, shrink=0.6, pad=0.02, label="xi [N]")
-        quiv = None
-        if motion.forces is not None:
-            fmax = float(np.nanmax(np.linalg.norm(motion.forces[:, :, :2], axis=2))) or 1.0
-            scale = 0.15 * (x1 - x0) / fmax
-            quiv = ax.quiver(np.zeros(motion.n_contacts), np.zeros(motion.n_contacts),
-                             np.zeros(motion.n_contacts), np.zeros(motion.n_contacts),
-                             angles="xy", scale_units="xy", scale=1.0 / scale, color="tab:red",
-                             width=0.006, label="contact force (in-plane)")
-        text = ax.text(0.02, 0.97, "", transform=ax.transAxes, va="top", fontsize=9,
-                       bbox={"fc": "white", "alpha": 0.7, "ec": "none"})
-        ax.set_xlim(x0, x1)
-        ax.set_ylim(y0, y1)
-        ax.set_aspect("equal")
-        ax.set_xlabel("x [m]")
-        ax.set_ylabel("y [m]")
-        ax.set_title(motion.name, fontsize=10)
-        ax.legend(loc="lower right", fontsize=6, framealpha=0.8)
-        fig.tight_layout()
-        n_c = motion.n_contacts
+        view = _TopView(ax, motion, height)
         with writer.saving(fig, str(path), dpi):
             for k in frames:
-                c = motion.contacts[k]
-                trail.set_data(motion.com[: k + 1, 0], motion.com[: k + 1, 1])
-                poly.set_xy(c[:, :2])
-                pts.set_data(c[:, 0], c[:, 1])
-                com.set_data([motion.com[k, 0]], [motion.com[k, 1]])
-                if motion.centres is not None:
-                    ctr.set_data(motion.centres[k, :, 0], motion.centres[k, :, 1])
-                label = f"t = {motion.t[k]:.2f} s"
-                if motion.critical_axis is not None:
-                    i = int(motion.critical_axis[k])
-                    j = (i + 1) % n_c
-                    axis_line.set_data([c[i, 0], c[j, 0]], [c[i, 1], c[j, 1]])
-                    xi = float(motion.xi[k]) if motion.xi is not None else xi_max
-                    axis_line.set_color(cmap(np.clip(xi / xi_max, 0.0, 1.0)))
-                    label += f"\ncritical axis {i + 1}"
-                if motion.xi is not None:
-                    label += f"\nxi = {float(motion.xi[k]):.1f} N"
-                if quiv is not None:
-                    quiv.set_offsets(c[:, :2])
-                    quiv.set_UVC(motion.forces[k, :, 0], motion.forces[k, :, 1])
-                text.set_text(label)
+                view.show(int(k))
                 writer.grab_frame()
     finally:
         plt.close(fig)

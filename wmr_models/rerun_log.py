@@ -29,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-from wmr_models.animation import AnimationError, HeightFn, RobotMotion, _extent
+from wmr_models.animation import AnimationError, HeightFn, RobotMotion, view_extent
 
 
 def _rerun():
@@ -43,7 +43,7 @@ def _rerun():
 
 
 def _terrain_mesh(m: RobotMotion, height: HeightFn, n: int = 40):
-    x0, x1, y0, y1 = _extent(m)
+    x0, x1, y0, y1 = view_extent(m)
     X, Y = np.meshgrid(np.linspace(x0, x1, n), np.linspace(y0, y1, n), indexing="ij")
     Z = height(X, Y)
     verts = np.stack([X.ravel(), Y.ravel(), Z.ravel()], axis=1)
