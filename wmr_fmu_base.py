@@ -25,6 +25,8 @@ from wmr_fmi_tools.faces import (
     declare_robot_parameters,
     declare_terrain,
     declare_wmr3_geometry,
+    declare_wmr3_inertia,
+    declare_wmr3_torques,
     gains_face,
     gains_from_parameters,
     reference_outputs,
@@ -34,6 +36,7 @@ from wmr_fmi_tools.faces import (
     torque_outputs,
     wheel_layout_face,
     wmr3_geometry_from_parameters,
+    wmr3_inertia_from_parameters,
 )
 from wmr_fmi_tools.modeldesc import UNIT_DEFINITIONS
 from wmr_fmi_tools.slave import VarSpec, WmrSlave
@@ -46,5 +49,6 @@ __all__ = [
     "declare_face", "declare_gains", "declare_robot_parameters", "gains_face",
     "gains_from_parameters", "reference_outputs", "robot_face", "robot_from_parameters",
     "torque_outputs", "wheel_layout_face", "declare_terrain", "declare_wmr3_geometry",
-    "terrain_from_parameters", "wmr3_geometry_from_parameters",
+    "terrain_from_parameters", "wmr3_geometry_from_parameters", "declare_wmr3_inertia",
+    "declare_wmr3_torques", "wmr3_inertia_from_parameters",
 ]

@@ -296,3 +296,37 @@ def wmr3_geometry_from_parameters(slave: WmrSlave):
 
     wheel = TorusWheel(r1=slave.p("r1"), r2=slave.p("r2"), mass=slave.p("wheel_mass"))
     return WMR3Geometry(slave.p("axle_length"), slave.p("front_offset"), wheel)
+
+
+def declare_wmr3_inertia(slave: WmrSlave) -> None:
+    """Register the three-wheeled robot's mass, joint and actuator parameters (lecture
+    defaults; the steering link, damper and rotor inertias are ours, wmr_models.wmr3_dynamics)."""
+    par = slave.parameter
+    par("platform_mass", 10.0, "kg", 0.0, 1.0e6, "platform mass (> 0)")
+    par("k_s", 16.24, "N.m/rad", 0.0, 1.0e9, "tilt spring stiffness")
+    par("c_s", 0.57, "N.m.s/rad", 0.0, 1.0e9, "tilt damper")
+    par("steering_inertia", 0.02, "kg.m2", 0.0, 1.0e6, "steering link about its axis")
+    par("steering_damping", 1.0, "N.m.s/rad", 0.0, 1.0e9, "steering joint viscous friction")
+    for i, j in enumerate((0.018, 0.018, 0.05), start=1):
+        par(f"rotor_inertia[{i}]", j, "kg.m2", 0.0, 1.0e6,
+            f"reflected rotor inertia of actuator {i} (theta_1, theta_2, phi_3)")
+    par("g", 9.81, "m/s2", 0.0, 1000.0, "gravity along -z of {0}")
+
+
+def declare_wmr3_torques(slave: WmrSlave) -> None:
+    """Register the three actuator torque inputs ``tau[1..3]``."""
+    for i, w in enumerate(("rear wheel 1", "rear wheel 2", "front steering"), start=1):
+        slave.input(f"tau[{i}]", 0.0, "N.m", f"actuator torque on {w}")
+
+
+def wmr3_inertia_from_parameters(slave: WmrSlave):
+    """:class:`wmr_models.wmr3_dynamics.WMR3Inertia` from :func:`declare_wmr3_inertia`'s
+    parameters."""
+    from wmr_models.wmr3_dynamics import WMR3Inertia
+
+    return WMR3Inertia(
+        platform_mass=slave.p("platform_mass"), tilt_stiffness=slave.p("k_s"),
+        tilt_damping=slave.p("c_s"), gravity=slave.p("g"),
+        steering_inertia=slave.p("steering_inertia"),
+        steering_damping=slave.p("steering_damping"),
+        rotor_inertias=tuple(slave.vec("rotor_inertia[{}]")))

@@ -10,13 +10,15 @@ from wmr_fmu_base import (
     WmrSlave,
     declare_terrain,
     declare_wmr3_geometry,
+    declare_wmr3_inertia,
+    declare_wmr3_torques,
     terrain_from_parameters,
     wmr3_geometry_from_parameters,
+    wmr3_inertia_from_parameters,
 )
 
 from wmr_fmi_tools.experiments import WMR3_NOSLIP
 from wmr_models.wmr3 import IX
-from wmr_models.wmr3_dynamics import WMR3Inertia
 from wmr_models.wmr3_stepping import (
     advance,
     check_on_terrain,
@@ -40,23 +42,14 @@ class WMR3NoSlip(WmrSlave):
     def _declare(self):
         declare_terrain(self)
         declare_wmr3_geometry(self)
+        declare_wmr3_inertia(self)
         par = self.parameter
-        par("platform_mass", 10.0, "kg", 0.0, 1.0e6, "platform mass (> 0)")
-        par("k_s", 16.24, "N.m/rad", 0.0, 1.0e9, "tilt spring stiffness")
-        par("c_s", 0.57, "N.m.s/rad", 0.0, 1.0e9, "tilt damper")
-        par("steering_inertia", 0.02, "kg.m2", 0.0, 1.0e6, "steering link about its axis")
-        par("steering_damping", 1.0, "N.m.s/rad", 0.0, 1.0e9, "steering joint viscous friction")
-        for i, j in enumerate((0.018, 0.018, 0.05), start=1):
-            par(f"rotor_inertia[{i}]", j, "kg.m2", 0.0, 1.0e6,
-                f"reflected rotor inertia of actuator {i} (theta_1, theta_2, phi_3)")
-        par("g", 9.81, "m/s2", 0.0, 1000.0, "gravity along -z of {0}")
         par("mu", 1.0, "1", 0.0, 100.0, "friction coefficient for the validity test")
         par("slip_limit", 1.0e-3, "m/s", 0.0, 1.0e3, "largest contact slip speed deemed valid")
         par("edge_margin", 0.05, "m", 0.0, 100.0, "fail a step this close to a terrain edge")
         par("rtol", 1.0e-9, "1", 1.0e-14, 1.0e-2, "relative tolerance of the step solver")
         par("atol", 1.0e-11, "1", 1.0e-16, 1.0, "absolute tolerance of the step solver")
-        for i, w in enumerate(("rear wheel 1", "rear wheel 2", "front steering"), start=1):
-            self.input(f"tau[{i}]", 0.0, "N.m", f"actuator torque on {w}")
+        declare_wmr3_torques(self)
         for i in range(1, 4):
             self.input(f"tau_rate[{i}]", 0.0, "N.m/s",
                        f"d tau_{i}/dt over the step (first-order hold; 0: zero-order hold)")
@@ -99,12 +92,7 @@ class WMR3NoSlip(WmrSlave):
 
     def _build(self):
         self._geom = wmr3_geometry_from_parameters(self)
-        self._inertia = WMR3Inertia(
-            platform_mass=self.p("platform_mass"), tilt_stiffness=self.p("k_s"),
-            tilt_damping=self.p("c_s"), gravity=self.p("g"),
-            steering_inertia=self.p("steering_inertia"),
-            steering_damping=self.p("steering_damping"),
-            rotor_inertias=tuple(self.vec("rotor_inertia[{}]")))
+        self._inertia = wmr3_inertia_from_parameters(self)
         self._ground = terrain_from_parameters(self)
 
     def _initial_state(self):

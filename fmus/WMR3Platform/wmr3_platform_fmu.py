@@ -10,11 +10,13 @@ from wmr_fmu_base import (
     WmrSlave,
     declare_terrain,
     declare_wmr3_geometry,
+    declare_wmr3_inertia,
+    declare_wmr3_torques,
     terrain_from_parameters,
     wmr3_geometry_from_parameters,
+    wmr3_inertia_from_parameters,
 )
 
-from wmr_models.wmr3_dynamics import WMR3Inertia
 from wmr_models.wmr3_platform import evaluate_platform, initial_platform_state, step
 
 XYZ = "xyz"
@@ -33,19 +35,10 @@ class WMR3Platform(WmrSlave):
     def _declare(self):
         declare_terrain(self)
         declare_wmr3_geometry(self)
+        declare_wmr3_inertia(self)
         par = self.parameter
-        par("platform_mass", 10.0, "kg", 0.0, 1.0e6, "platform mass (> 0)")
-        par("k_s", 16.24, "N.m/rad", 0.0, 1.0e9, "tilt spring stiffness")
-        par("c_s", 0.57, "N.m.s/rad", 0.0, 1.0e9, "tilt damper")
-        par("steering_inertia", 0.02, "kg.m2", 0.0, 1.0e6, "steering link about its axis")
-        par("steering_damping", 1.0, "N.m.s/rad", 0.0, 1.0e9, "steering joint viscous friction")
-        for i, j in enumerate((0.018, 0.018, 0.05), start=1):
-            par(f"rotor_inertia[{i}]", j, "kg.m2", 0.0, 1.0e6,
-                f"reflected rotor inertia of actuator {i} (theta_1, theta_2, phi_3)")
-        par("g", 9.81, "m/s2", 0.0, 1000.0, "gravity along -z of {0}")
         par("n_sub", 1, None, 1, 10000, "RK4 sub-steps per communication step", kind="Integer")
-        for i, w in enumerate(("rear wheel 1", "rear wheel 2", "front steering"), start=1):
-            self.input(f"tau[{i}]", 0.0, "N.m", f"actuator torque on {w}")
+        declare_wmr3_torques(self)
         for i in range(1, 4):
             for c in XYZ:
                 self.input(f"F_c[{i}].{c}", 0.0, "N", f"contact force on wheel {i}, {c} in {{0}}")
@@ -78,12 +71,7 @@ class WMR3Platform(WmrSlave):
 
     def _build(self):
         self._geom = wmr3_geometry_from_parameters(self)
-        self._inertia = WMR3Inertia(
-            platform_mass=self.p("platform_mass"), tilt_stiffness=self.p("k_s"),
-            tilt_damping=self.p("c_s"), gravity=self.p("g"),
-            steering_inertia=self.p("steering_inertia"),
-            steering_damping=self.p("steering_damping"),
-            rotor_inertias=tuple(self.vec("rotor_inertia[{}]")))
+        self._inertia = wmr3_inertia_from_parameters(self)
         self._ground = terrain_from_parameters(self)
 
     def _initial_state(self):
