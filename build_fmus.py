@@ -6,12 +6,17 @@ Usage::
                                          # the example LTI controller, build/systems/*.ssp
     python build_fmus.py WheelTraction   # only the named FMU(s)
     python build_fmus.py lti --model my.py:sys --name MyController [--dest build/fmus]
+    python build_fmus.py container [--controller PIDController] [--out build/fmus/Omni3Flat.fmu]
 
 The work is done by the toolchain package :mod:`wmr_fmi_tools`: each FMU is
 built by pythonfmu in a fresh interpreter (:mod:`wmr_fmi_tools.builder`,
 PITFALL 6) with ``wmr_models`` and the FMU runtime bundled under
 ``resources/``, then checked with ``fmpy.validation.validate_fmu``; a problem
-fails the build.
+fails the build. The full build ends with the systems (``build/systems/*.ssp``)
+and the whole omni robot as one FMU, ``build/fmus/Omni3Flat.fmu``
+(fmu-manipulation-toolbox's container of the FMUs with the system's
+connections and parameters; ``container`` builds it alone, with another
+controller: :func:`systems.omni3_flat.build_container`).
 """
 
 from __future__ import annotations
@@ -67,8 +72,26 @@ def build_lti_from_spec(spec: str, name: str, dest: Path = BUILD_FMUS, **kw) -> 
     return build_lti_controller(load_system(spec), name, dest, **kw)
 
 
+def _container_main(argv: list[str]) -> int:
+    from systems.omni3_flat import CONTAINER_NAME, build_container
+
+    ap = argparse.ArgumentParser(prog="build_fmus.py container",
+                                 description="the omni robot (omni3_flat) as one FMU")
+    ap.add_argument("--controller", default="ComputedTorqueController",
+                    help="controller FMU: a name in --fmu-dir or the path of any FMU with the "
+                         "controller face (default: %(default)s)")
+    ap.add_argument("--fmu-dir", default=str(BUILD_FMUS), help="the component FMUs")
+    ap.add_argument("--out", default=None,
+                    help=f"output FMU (default: FMU_DIR/{CONTAINER_NAME}.fmu)")
+    a = ap.parse_args(argv)
+    print(build_container(Path(a.fmu_dir), Path(a.out) if a.out else None, a.controller))
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
+    if argv and argv[0] == "container":
+        return _container_main(argv[1:])
     if argv and argv[0] == "lti":
         ap = argparse.ArgumentParser(prog="build_fmus.py lti",
                                      description="controller FMU from a python-control model")
@@ -95,6 +118,10 @@ def main(argv: list[str] | None = None) -> int:
     if not a.no_systems and not a.names:
         for ssp in build_systems(dest, BUILD_SYSTEMS):
             print(f"built {ssp.relative_to(ROOT) if ssp.is_relative_to(ROOT) else ssp}")
+        from systems.omni3_flat import build_container
+
+        fmu = build_container(dest)
+        print(f"built {fmu.relative_to(ROOT) if fmu.is_relative_to(ROOT) else fmu}")
     return 0
 
 

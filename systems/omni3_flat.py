@@ -150,6 +150,42 @@ def omni3_flat_system(fmu_dir: Path, controller: str = "ComputedTorqueController
     return s
 
 
+#: the robot as one FMU (:func:`build_container`): container output -> instance output
+CONTAINER_OUTPUTS: dict[str, str] = {
+    **{name: f"OmniPlatform.{name}" for name in POSE_VEL},
+    **{f"tau[{i}]": f"Controller.tau[{i}]" for i in (1, 2, 3)},
+    **{f"F_t[{i}]": f"WheelTraction{i}.F_t" for i in (1, 2, 3)},
+    "xi": "StabilityMonitor.xi",
+}
+#: container input -> the instance inputs it drives (the platform's disturbance)
+CONTAINER_INPUTS: dict[str, tuple[str, ...]] = {
+    name: (f"OmniPlatform.{name}",) for name in ("F_dist.x", "F_dist.y", "M_dist.z")}
+#: model name of the container FMU
+CONTAINER_NAME = "Omni3Flat"
+
+
+def build_container(fmu_dir: Path, out_fmu: Path | None = None,
+                    controller: str | Path = "ComputedTorqueController") -> Path:
+    """``out_fmu`` (default ``fmu_dir/Omni3Flat.fmu``): the whole robot as one FMU.
+
+    The plain system (:func:`omni3_flat_system`, its parameters and step) in
+    fmu-manipulation-toolbox's container (:mod:`wmr_fmi_tools.container`:
+    Jacobi with the direct exchange at h = :data:`DEFAULT_STEP`), with
+    :data:`CONTAINER_OUTPUTS` and :data:`CONTAINER_INPUTS`. ``controller``: an
+    FMU name in ``fmu_dir`` or the path of any FMU with the controller face.
+    """
+    from wmr_fmi_tools.container import build_container as build
+
+    fmu_dir = Path(fmu_dir)
+    s = omni3_flat_system(fmu_dir)
+    ctl = Path(controller)
+    if ctl.suffix != ".fmu":
+        ctl = fmu_dir / f"{controller}.fmu"
+    s.swap("Controller", ctl)
+    out = Path(out_fmu) if out_fmu is not None else fmu_dir / f"{CONTAINER_NAME}.fmu"
+    return build(s, out, CONTAINER_OUTPUTS, CONTAINER_INPUTS, name=CONTAINER_NAME)
+
+
 def build_system(fmu_dir: Path, out_ssp: Path, controller: str = "ComputedTorqueController"
                  ) -> Path:
     """Validate the system and write it to ``out_ssp`` (FMUs copied in), and the
