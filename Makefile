@@ -10,7 +10,7 @@ STAMP  := $(VENV)/.installed-stamp
 FMU_STAMP := build/fmus/.built-stamp
 PYTEST_ARGS ?=
 
-.PHONY: all venv fmus demo test test-fast test-claims lint bench clean
+.PHONY: all venv fmus fmus3 demo test test-fast test-claims lint bench clean
 
 all: test
 
@@ -27,6 +27,11 @@ $(FMU_STAMP): $(STAMP) build_fmus.py wmr_fmu_base.py $(shell find fmus wmr_model
 	touch $(FMU_STAMP)
 
 fmus: $(FMU_STAMP)
+
+# FMI 3.0 builds of the same wrappers (pythonfmu3) into build/fmus3/ (not needed by make test:
+# the FMI 3.0 tests build their own copy)
+fmus3: $(STAMP)
+	$(BIN)/python build_fmus.py --fmi 3
 
 lint: $(STAMP)
 	$(BIN)/ruff check .

@@ -5,6 +5,7 @@ Usage::
     python build_fmus.py                 # every FMU in fmus/<Name>/ -> build/fmus/<Name>.fmu,
                                          # the example LTI controller, build/systems/*.ssp
     python build_fmus.py WheelTraction   # only the named FMU(s)
+    python build_fmus.py --fmi 3         # FMI 3.0 builds (pythonfmu3) -> build/fmus3/<Name>.fmu
     python build_fmus.py lti --model my.py:sys --name MyController [--dest build/fmus]
     python build_fmus.py container [--controller PIDController] [--out build/fmus/Omni3Flat.fmu]
 
@@ -35,6 +36,8 @@ ROOT = Path(__file__).resolve().parent
 FMUS = ROOT / "fmus"
 BUILD_FMUS = ROOT / "build" / "fmus"
 BUILD_SYSTEMS = ROOT / "build" / "systems"
+#: FMI 3.0 builds of the same wrappers (``--fmi 3``)
+BUILD_FMUS3 = ROOT / "build" / "fmus3"
 #: the example controller generated from a python-control model (fmus/lti_controller/)
 LTI_EXAMPLE = ("LtiPdController", FMUS / "lti_controller" / "example_pd.py", "sys")
 
@@ -47,8 +50,11 @@ def discover_fmus() -> dict[str, Path]:
 
 
 def build_all(names: list[str] | None = None, dest: Path = BUILD_FMUS, jobs: int | None = None,
-              with_lti_example: bool = True) -> list[Path]:
-    """Build the named FMUs (all by default) in parallel fresh processes."""
+              with_lti_example: bool = True, fmi: int = 2) -> list[Path]:
+    """Build the named FMUs (all by default) in parallel fresh processes.
+
+    ``fmi=3``: FMI 3.0 builds (pythonfmu3) of the same wrappers, without the LTI example.
+    """
     scripts = discover_fmus()
     unknown = sorted(set(names or []) - set(scripts) - {LTI_EXAMPLE[0]})
     if unknown:
@@ -56,9 +62,9 @@ def build_all(names: list[str] | None = None, dest: Path = BUILD_FMUS, jobs: int
     todo = {n: s for n, s in scripts.items() if not names or n in names}
     jobs = jobs or max(1, min(len(todo), os.cpu_count() or 1))
     with ThreadPoolExecutor(jobs) as pool:
-        futures = {n: pool.submit(build_fmu, n, s, dest) for n, s in todo.items()}
+        futures = {n: pool.submit(build_fmu, n, s, dest, fmi=fmi) for n, s in todo.items()}
         lti = None
-        if with_lti_example and (not names or LTI_EXAMPLE[0] in names):
+        if with_lti_example and fmi == 2 and (not names or LTI_EXAMPLE[0] in names):
             lti = pool.submit(build_lti_from_spec, f"{LTI_EXAMPLE[1]}:{LTI_EXAMPLE[2]}",
                               LTI_EXAMPLE[0], dest)
         out = [f.result() for f in futures.values()]
@@ -108,14 +114,17 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("names", nargs="*", help="FMU names (default: all)")
-    ap.add_argument("--dest", default=str(BUILD_FMUS))
+    ap.add_argument("--dest", default=None, help=f"output folder (default: {BUILD_FMUS.name}/)")
     ap.add_argument("-j", "--jobs", type=int, default=None)
     ap.add_argument("--no-systems", action="store_true", help="do not build build/systems/*.ssp")
+    ap.add_argument("--fmi", type=int, choices=(2, 3), default=2,
+                    help="FMI version: 3 builds the same wrappers with pythonfmu3 into "
+                         f"{BUILD_FMUS3.relative_to(ROOT)}/ (no systems, no LTI example)")
     a = ap.parse_args(argv)
-    dest = Path(a.dest)
-    for fmu in build_all(a.names or None, dest, a.jobs):
+    dest = Path(a.dest) if a.dest else BUILD_FMUS3 if a.fmi == 3 else BUILD_FMUS
+    for fmu in build_all(a.names or None, dest, a.jobs, fmi=a.fmi):
         print(f"built {fmu.relative_to(ROOT) if fmu.is_relative_to(ROOT) else fmu}")
-    if not a.no_systems and not a.names:
+    if not a.no_systems and not a.names and a.fmi == 2:
         for ssp in build_systems(dest, BUILD_SYSTEMS):
             print(f"built {ssp.relative_to(ROOT) if ssp.is_relative_to(ROOT) else ssp}")
         from systems.omni3_flat import build_container

@@ -44,7 +44,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import AlgebraicLoopError, FMUError
-from .host import Slave
+from .host import Slave, make_slave
 from .loops import LoopOptions, LoopStats
 from .loops import solve as solve_loop
 from .plan import Batch, LoopPlan, Op, Plan, make_plan
@@ -146,8 +146,8 @@ class Coupling:
                 d = Path(self._tmp) / f"{len(unzipped)}_{info.model_identifier}"
                 unzipped[info.path] = str(safe_extract(info.path, d, f"FMU {info.path}"))
             try:
-                slave = Slave(inst.name, info, unzipped[info.path], inst.step_multiple,
-                              logging_on)
+                slave = make_slave(inst.name, info, unzipped[info.path], inst.step_multiple,
+                                   logging_on)
             except Exception as e:  # noqa: BLE001
                 raise FMUError(inst.name, "fmi2Instantiate", str(e)) from e
             self.slaves[inst.name] = slave

@@ -80,6 +80,8 @@ class FMUInfo:
     default_step: float | None
     #: the log categories the FMU declares (``LogCategories``)
     log_categories: tuple[str, ...] = ()
+    #: ``fmiVersion`` of the model description ("2.0" or "3.0"; cosim.host.make_slave)
+    fmi_version: str = "2.0"
 
     @property
     def inputs(self) -> list[str]:
@@ -92,6 +94,10 @@ class FMUInfo:
 
 #: the largest modelDescription.xml read (bytes); a larger one is refused
 MAX_MODEL_DESCRIPTION = 64 * 1024**2
+
+
+#: FMI 3.0 type -> the FMI 2.0 type name the master uses for it (others are refused)
+FMI3_TYPES = {"Float64": "Real", "Int32": "Integer", "Boolean": "Boolean", "String": "String"}
 
 
 def _model_description(path: str):  # noqa: ANN202 - fmpy's ModelDescription
@@ -121,8 +127,9 @@ def _model_description(path: str):  # noqa: ANN202 - fmpy's ModelDescription
     if version is None:
         raise CosimError(f"FMU {path}: modelDescription.xml has no fmiVersion attribute "
                          "(an FMI 2.0 FMU has fmiVersion=\"2.0\")")
-    if version != "2.0":
-        raise CosimError(f"FMU {path}: FMI version {version} is not supported (FMI 2.0 only)")
+    if version not in ("2.0", "3.0"):
+        raise CosimError(f"FMU {path}: FMI version {version} is not supported (FMI 2.0 and "
+                         "3.0 co-simulation)")
     try:
         return read_model_description(path, validate=False)
     except Exception as e:  # noqa: BLE001 - fmpy raises many types on malformed XML
@@ -136,13 +143,20 @@ def _load_info(path: str, mtime: float) -> FMUInfo:
     if md.coSimulation is None:
         raise CosimError(f"FMU {path}: the FMU does not support co-simulation")
     variables: dict[str, VariableInfo] = {}
+    fmi3 = md.fmiVersion.startswith("3")
     for v in md.modelVariables:
+        if fmi3 and v.causality == "independent":
+            continue  # FMI 3.0's time variable: the master's clock
+        type_ = FMI3_TYPES.get(v.type) if fmi3 else v.type
+        if type_ is None:
+            raise CosimError(f"FMU {path}: variable {v.name} has the FMI 3.0 type {v.type}; "
+                             f"this master exchanges {', '.join(FMI3_TYPES)} only")
         unit = v.unit
         if unit is None and v.declaredType is not None:
             unit = getattr(v.declaredType, "unit", None)
         variables[v.name] = VariableInfo(
-            v.name, int(v.valueReference), v.type, v.causality, v.variability, unit or None,
-            parse_start(v.type, v.start),
+            v.name, int(v.valueReference), type_, v.causality, v.variability, unit or None,
+            parse_start(type_, v.start),
         )
     units = {}
     for u in md.unitDefinitions:
@@ -179,6 +193,7 @@ def _load_info(path: str, mtime: float) -> FMUInfo:
         can_handle_variable_step=bool(cs.canHandleVariableCommunicationStepSize),
         default_step=float(de.stepSize) if de is not None and de.stepSize else None,
         log_categories=tuple(c.name for c in (md.logCategories or [])),
+        fmi_version=md.fmiVersion,
     )
 
 

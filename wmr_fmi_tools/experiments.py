@@ -22,7 +22,7 @@ the smallest FMU default step only when a system states no step
 
 from __future__ import annotations
 
-from pythonfmu import DefaultExperiment
+from .fmi import DefaultExperiment
 
 #: systems/omni3_flat.py: CIRCLE_STOP_TIME, DEFAULT_STEP
 OMNI3_FLAT = DefaultExperiment(start_time=0.0, stop_time=16.755, step_size=2.5e-4)

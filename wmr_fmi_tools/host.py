@@ -138,14 +138,14 @@ class Instance:
     def __post_init__(self) -> None:
         from fmpy import extract, read_model_description
 
-        from cosim.host import Slave
+        from cosim.host import make_slave
         from cosim.system import load_fmu_info
 
         self.md = read_model_description(str(self.path))
         self.info = load_fmu_info(self.path)
         self.vars = self.info.variables
         self.unzip = extract(str(self.path))
-        self.slave = Slave(self.name, self.info, self.unzip, logging_on=True, log_size=None)
+        self.slave = make_slave(self.name, self.info, self.unzip, logging_on=True, log_size=None)
         self.fmu = self.slave.fmu
         self.t = self.t0
         if self.initialize:
@@ -175,8 +175,9 @@ class Instance:
         return self.get(name)[0]
 
     def getv(self, names: list[str]) -> np.ndarray:
-        """Real values of ``names`` in one fmi2GetReal call."""
-        return np.array(self.fmu.getReal([self.vars[n].vr for n in names]))
+        """Real values of ``names`` in one fmi2GetReal (FMI 3.0: fmi3GetFloat64) call."""
+        get = self.fmu.getFloat64 if self.info.fmi_version.startswith("3") else self.fmu.getReal
+        return np.array(get([self.vars[n].vr for n in names]))
 
     def step(self, h: float, n: int = 1) -> int:
         """``n`` steps of ``h`` with integer step counting; returns the fmi2Status of the last."""

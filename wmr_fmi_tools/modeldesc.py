@@ -1,6 +1,6 @@
 """The modelDescription.xml patch every pythonfmu FMU needs, and its normal form.
 
-pythonfmu 0.7 writes no ``unit`` attributes, no ``UnitDefinitions``, no
+pythonfmu 0.7 (and pythonfmu3 for FMI 3.0) writes no ``unit`` attributes, no ``UnitDefinitions``, no
 ``min``/``max`` and no output ``dependencies`` (``shared/design/PITFALLS.md``
 1-3). :func:`annotate_variables`, :func:`add_unit_definitions` and
 :func:`replace_model_structure` add them to the element tree pythonfmu builds
@@ -68,9 +68,11 @@ def annotate_variables(root: ET.Element, specs: Mapping[str, VariableLike]) -> s
     assert variables is not None
     used: set[str] = set()
     for sv in variables:
-        spec = specs[sv.get("name", "")]
+        spec = specs.get(sv.get("name", ""))
+        if spec is None:  # FMI 3.0's independent variable "time"
+            continue
         sv.set("variability", spec.variability)
-        typ = sv[0]
+        typ = _type_element(sv)
         if spec.unit is not None:
             typ.set("unit", spec.unit)
             used.add(spec.unit)
@@ -81,6 +83,22 @@ def annotate_variables(root: ET.Element, specs: Mapping[str, VariableLike]) -> s
         if spec.kind == "Boolean" and "start" in typ.attrib:
             typ.set("start", "true" if typ.get("start") in ("True", "true", "1") else "false")
     return used
+
+
+def _type_element(sv: ET.Element) -> ET.Element:
+    """Where a variable's type attributes go: FMI 2.0 ``ScalarVariable/<Real>``, FMI 3.0
+    the variable element itself (``<Float64 name=...>``)."""
+    return sv[0] if sv.tag == "ScalarVariable" else sv
+
+
+def exact_float_starts(root: ET.Element, values: Mapping[str, float]) -> None:
+    """FMI 3.0: write the ``start`` of the named Float64 variables as ``repr`` (exact)."""
+    variables = root.find("ModelVariables")
+    assert variables is not None
+    for el in variables:
+        name = el.get("name", "")
+        if el.tag == "Float64" and "start" in el.attrib and name in values:
+            el.set("start", repr(float(values[name])))
 
 
 def set_units(root: ET.Element, units: Mapping[str, str]) -> set[str]:
@@ -124,6 +142,9 @@ def replace_model_structure(root: ET.Element, outputs: Sequence[tuple[str, Seque
     """
     variables = root.find("ModelVariables")
     assert variables is not None
+    if root.get("fmiVersion", "").startswith("3"):
+        _model_structure_fmi3(root, variables, outputs, initial)
+        return
     index = {sv.get("name"): i + 1 for i, sv in enumerate(variables)}
     old = root.find("ModelStructure")
     if old is not None:
@@ -142,6 +163,23 @@ def replace_model_structure(root: ET.Element, outputs: Sequence[tuple[str, Seque
 
     unknowns("Outputs", outputs)
     unknowns("InitialUnknowns", initial)
+
+
+def _model_structure_fmi3(root: ET.Element, variables: ET.Element,
+                          outputs: Sequence[tuple[str, Sequence[str] | None]],
+                          initial: Sequence[tuple[str, Sequence[str] | None]]) -> None:
+    """FMI 3.0 ``ModelStructure``: ``Output`` and ``InitialUnknown`` elements by value reference."""
+    vr = {el.get("name"): el.get("valueReference") for el in variables}
+    old = root.find("ModelStructure")
+    if old is not None:
+        root.remove(old)
+    ms = ET.SubElement(root, "ModelStructure")
+    for tag, rows in (("Output", outputs), ("InitialUnknown", initial)):
+        for name, deps in rows:
+            attrs = {"valueReference": str(vr[name])}
+            if deps is not None:
+                attrs["dependencies"] = " ".join(str(vr[d]) for d in dict.fromkeys(deps))
+            ET.SubElement(ms, tag, attrs)
 
 
 def patch_fmu(fmu: Path, patch: Callable[[ET.Element], Any]) -> None:

@@ -1,4 +1,4 @@
-"""Shared runtime of the WMR FMUs (pythonfmu 0.7.0, FMI 2.0 co-simulation).
+"""Shared runtime of the WMR FMUs (pythonfmu 0.7.0, FMI 2.0 co-simulation; FMI 3.0 with pythonfmu3).
 
 Every FMU script subclasses :class:`WmrSlave`, declares its variables with
 :meth:`WmrSlave.parameter`, :meth:`WmrSlave.input` and :meth:`WmrSlave.output`
@@ -34,6 +34,13 @@ and fills four hooks; everything pythonfmu gets wrong for us lives here once
   evaluating outputs (e.g. a singular support polygon) is logged, the outputs
   become NaN and ``do_step`` discards.
 
+**FMI 3.0** (pythonfmu3 0.3.4; the binding in :mod:`wmr_fmi_tools.fmi`): the
+same class, the same declarations (Real -> Float64, Integer -> Int32), plus
+the ``time`` variable (causality ``independent``) FMI 3.0 requires, the
+``get_float64``/``set_float64`` names of the batched Real access, exact
+(``repr``) Float64 start values and the FMI 3.0 ``ModelStructure`` (by value
+reference). ``do_step`` returning False is ``fmi3Discard`` there too.
+
 This module is bundled into every FMU (``resources/wmr_fmi_tools/``, imported
 through ``resources/wmr_fmu_base.py``); all FMUs loaded into one Python
 process share the first copy imported.
@@ -47,28 +54,18 @@ from typing import Any, ClassVar
 from xml.etree.ElementTree import Element
 
 import numpy as np
-from pythonfmu import Boolean, Fmi2Causality, Fmi2Slave, Fmi2Variability, Integer, Real, String
-from pythonfmu.enums import Fmi2Status
 
+from .fmi import CAUSALITY, FMI_VERSION, TYPES, VARIABILITY, Causality, SlaveBase, Status
 from .modeldesc import (
     UNIT_DEFINITIONS,
     add_unit_definitions,
     annotate_variables,
+    exact_float_starts,
     replace_model_structure,
 )
 
-_CAUSALITY = {
-    "parameter": Fmi2Causality.parameter,
-    "input": Fmi2Causality.input,
-    "output": Fmi2Causality.output,
-}
-_VARIABILITY = {
-    "fixed": Fmi2Variability.fixed,
-    "tunable": Fmi2Variability.tunable,
-    "continuous": Fmi2Variability.continuous,
-    "discrete": Fmi2Variability.discrete,
-}
-_TYPES = {"Real": Real, "Integer": Integer, "Boolean": Boolean, "String": String}
+#: the variable class of our Reals (FMI 2.0 Real, FMI 3.0 Float64)
+_REAL = TYPES["Real"]
 
 
 @dataclass(frozen=True)
@@ -114,7 +111,7 @@ def _decode(value: Any) -> Any:
     return value
 
 
-class WmrSlave(Fmi2Slave):
+class WmrSlave(SlaveBase):
     """Base class of the WMR FMUs: declarative variables, cached feedthrough, full state.
 
     Subclasses implement:
@@ -143,6 +140,14 @@ class WmrSlave(Fmi2Slave):
         self._bad_inputs: set[str] = set()
         self._eval_error = ""
         self._declare()
+        if FMI_VERSION == 3:  # FMI 3.0 wants exactly one independent variable
+            self.register_variable(_REAL("time", causality=Causality.independent,
+                                         variability=VARIABILITY["continuous"],
+                                         description="simulation time",
+                                         getter=lambda: self._time), nested=False)
+            # pythonfmu3 sets the instance attribute to None; the wrapper's class attribute
+            # is the FMU's default experiment (pythonfmu reads the class attribute)
+            self.default_experiment = getattr(type(self), "default_experiment", None)
 
     # ------------------------------------------------------------------ declaration
     def _add(self, spec: VarSpec, getter, setter) -> None:
@@ -151,11 +156,11 @@ class WmrSlave(Fmi2Slave):
         if spec.kind == "Real" and spec.unit not in UNIT_DEFINITIONS:
             raise ValueError(f"variable {spec.name!r}: unit {spec.unit!r} not in UNIT_DEFINITIONS")
         self._specs[spec.name] = spec
-        cls = _TYPES[spec.kind]
+        cls = TYPES[spec.kind]
         var = cls(
             spec.name,
-            causality=_CAUSALITY[spec.causality],
-            variability=_VARIABILITY[spec.variability],
+            causality=CAUSALITY[spec.causality],
+            variability=VARIABILITY[spec.variability],
             description=spec.description or None,
             getter=getter,
             setter=setter,
@@ -215,7 +220,7 @@ class WmrSlave(Fmi2Slave):
 
     # ------------------------------------------------------------------ setters/getters
     def _fail(self, message: str) -> None:
-        self.log(message, Fmi2Status.error)
+        self.log(message, Status.error)
         raise ValueError(message)
 
     def _set_parameter(self, name: str, value: Any) -> None:
@@ -258,7 +263,7 @@ class WmrSlave(Fmi2Slave):
             self._bad_inputs.add(name)
             self.log(f"input {name} = {value!r} at t = {self._time!r} is not finite; outputs "
                      f"that depend on it are NaN and the next doStep is discarded",
-                     Fmi2Status.error)
+                     Status.error)
 
     def _ensure_built(self) -> None:
         if self._built:
@@ -279,7 +284,7 @@ class WmrSlave(Fmi2Slave):
                 self._eval_error = ""
             except ValueError as e:  # library errors: a documented stop, not a crash
                 self._eval_error = str(e)
-                self.log(f"t = {self._time!r}: outputs undefined: {e}", Fmi2Status.error)
+                self.log(f"t = {self._time!r}: outputs undefined: {e}", Status.error)
                 cache = {n: self._undefined(s) for n, s in self._specs.items()
                          if s.causality == "output"}
             self._cache = cache
@@ -303,17 +308,17 @@ class WmrSlave(Fmi2Slave):
     def do_step(self, current_time: float, step_size: float) -> bool:
         if self._bad_inputs:
             self.log(f"doStep at t = {current_time!r} discarded: non-finite input(s) "
-                     f"{sorted(self._bad_inputs)}", Fmi2Status.error)
+                     f"{sorted(self._bad_inputs)}", Status.error)
             return False
         if self._eval_error:
             self.log(f"doStep at t = {current_time!r} discarded: {self._eval_error}",
-                     Fmi2Status.error)
+                     Status.error)
             return False
         try:
             self._advance(float(current_time), float(step_size))
         except (ValueError, ArithmeticError, RuntimeError) as e:
             self.log(f"doStep at t = {current_time!r}, h = {step_size!r} failed: {e}",
-                     Fmi2Status.error)
+                     Status.error)
             return False
         self._time = float(current_time) + float(step_size)
         self._cache = None
@@ -325,7 +330,8 @@ class WmrSlave(Fmi2Slave):
         refs = self.__dict__.get("_real_ref_map")
         if refs is None:
             refs = {vr: (v.name, self._specs[v.name].causality == "output")
-                    for vr, v in self.vars.items() if isinstance(v, Real)}
+                    for vr, v in self.vars.items()
+                    if isinstance(v, _REAL) and v.name in self._specs}
             self._real_ref_map = refs
         return refs
 
@@ -366,6 +372,10 @@ class WmrSlave(Fmi2Slave):
                     self._bad_inputs.discard(name)
             else:
                 self.vars[vr].setter(value)
+
+    #: the FMI 3.0 names of the same calls (pythonfmu3)
+    get_float64 = get_real
+    set_float64 = set_real
 
     # ------------------------------------------------------------------ hooks
     def _declare(self) -> None:
@@ -412,6 +422,9 @@ class WmrSlave(Fmi2Slave):
         root = super().to_xml(model_options or {})
         used = annotate_variables(root, self._specs)
         add_unit_definitions(root, used)
+        if FMI_VERSION == 3:  # pythonfmu3 writes 16 significant digits; a double needs 17
+            exact_float_starts(root, {n: v for n, v in self._val.items()
+                                      if self._specs[n].kind == "Real"})
         specs = list(self._specs.values())
         params = {s.name for s in specs if s.causality == "parameter"}
         outputs, initial = [], []
