@@ -17,8 +17,11 @@ Choices made here:
   (F depends on F_t, F_t does not depend on F).
 - The compliant contact and the slip traction are stiff (contact about
   300 rad/s per wheel, slip-force time constant about 0.1 ms at v_eps 0.1 m/s
-  and 43 N per wheel): an explicit coupling needs a small step. Default
-  h = 1e-4 s, Jacobi, the plane inputs, 1 s (the monolithic reference,
+  and 43 N per wheel): an explicit coupling needs a small step. The forces
+  held over a step are explicit Euler on the lateral slip mode: at h = 1e-4 s
+  it is at its stability limit (the lateral force flips sign every step at the
+  friction limit, tests/test_cosim_compliant.py), at 5e-5 s smooth. Default
+  h = 5e-5 s, Jacobi, the plane inputs, 1 s (the monolithic reference,
   wmr_models.wmr3_compliant, integrates the same model implicitly).
 - Terrain: ``plane`` on WMR3Platform and the three TorusContacts; a scenario
   sets ``terrain`` (and ``terrain_*``) on all four.
@@ -36,7 +39,7 @@ TORQUES = {"a[1]": -0.5, "a[2]": -0.75, "a[3]": 0.0, "b[1]": 0.0, "b[2]": 0.0, "
 TRACTION = {"model": 0, "mu_peak": 1.0, "slip_peak": 0.1, "slide_ratio": 0.7, "r": 0.3,
             "v_eps": 0.1}  # fmt: skip
 STOP_TIME = 1.0
-DEFAULT_STEP = 1e-4
+DEFAULT_STEP = 5e-5
 ROBOT_MASS = 13.0
 #: instances that carry the ``terrain`` parameter
 TERRAIN_INSTANCES = ("WMR3Platform", "TorusContact1", "TorusContact2", "TorusContact3")

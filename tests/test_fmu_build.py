@@ -96,6 +96,7 @@ def test_build_systems_writes_a_readable_ssp(fmu_dir, tmp_path):
     assert outs["omni3_flat"] == tmp_path / "systems" / "omni3_flat.ssp"
     assert len(read_ssp(outs["omni3_flat"]).instances) == 8
     assert len(read_ssp(outs["wmr3_noslip"]).instances) == 3
+    assert len(read_ssp(outs["wmr3_compliant"]).instances) == 9
 
 
 def test_readme_variable_tables_are_current():

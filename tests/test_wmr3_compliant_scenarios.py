@@ -1,0 +1,74 @@
+"""The four ``scenarios/wmr3_compliant_*.toml`` run on the compliant system (slow).
+
+Each scenario is the no-slip one (``scenarios/wmr3_*.toml``) with the same
+inputs, terrain and start pose on the compliant system: checked here are that
+the parameters carry over (the same values in both files, the terrain on all
+four terrain-carrying instances) and a short run of each (0.15 s = 3000 macro
+steps) through ``wmr-cosim``: status ok, and the vertical force balance of
+Newton's law once the drop onto the contact springs has settled: the mean of
+sum F_i.z over 0.1-0.15 s equals the weight m g = 13 kg x 9.81 m/s2 within 2 %
+(the body's bounce on the contacts, 150 rad/s at damping ratio 0.23, has
+decayed to about 1 % of its initial amplitude there, and the vertical
+acceleration of the driving is below 0.1 m/s2 on these slopes).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import subprocess
+import sys
+import tomllib
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from wmr_fmi_tools.host import ensure_built
+
+pytestmark = [pytest.mark.fmu]
+
+ROOT = Path(__file__).resolve().parents[1]
+KEYS = ("plane", "incline", "obstacle", "uneven")
+TERRAIN_INSTANCES = ("WMR3Platform", "TorusContact1", "TorusContact2", "TorusContact3")
+WEIGHT = 13.0 * 9.81
+
+
+def _params(name: str) -> dict:
+    return tomllib.loads((ROOT / "scenarios" / name).read_text())["parameters"]
+
+
+@pytest.mark.parametrize("key", KEYS)
+def test_compliant_scenario_has_the_noslip_scenarios_inputs(key):
+    noslip, comp = _params(f"wmr3_{key}.toml"), _params(f"wmr3_compliant_{key}.toml")
+    for name, value in noslip.items():
+        inst, var = name.split(".", 1)
+        if inst == "WMR3NoSlip":
+            targets = TERRAIN_INSTANCES if var.startswith("terrain") else ("WMR3Platform",)
+        else:
+            targets = (inst,)
+        for t in targets:
+            assert comp[f"{t}.{var}"] == value, (t, var)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("key", KEYS)
+def test_compliant_scenario_runs_and_carries_the_weight(key, tmp_path):
+    ensure_built()
+    out = tmp_path / key
+    proc = subprocess.run([sys.executable, "-m", "cosim.cli", "run",
+                           str(ROOT / "scenarios" / f"wmr3_compliant_{key}.toml"),
+                           "--stop-time", "0.15", "--out", str(out), "--no-progress", "-q"],
+                          cwd=ROOT, capture_output=True, text=True, timeout=900)  # fmt: skip
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["status"] == "ok", summary
+    with open(out / "results.csv", encoding="utf-8") as fh:
+        rows = list(csv.reader(fh))
+    data = np.array(rows[1:], dtype=float)
+    col = {h: k for k, h in enumerate(rows[0])}
+    t = data[:, col["time"]]
+    Fz = sum(data[:, col[f"TorusContact{i}.F.z"]] for i in (1, 2, 3))
+    late = t >= 0.1
+    assert abs(float(np.mean(Fz[late])) / WEIGHT - 1.0) < 0.02, float(np.mean(Fz[late]))
+    assert (out / "normal_loads.png").exists() and (out / "slip_speeds.png").exists()
