@@ -37,7 +37,7 @@ from __future__ import annotations
 import ctypes
 import shutil
 import time as _time
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -67,11 +67,12 @@ class Timing:
 class _Group:
     """One batched get or set of same-typed variables of one instance."""
 
-    __slots__ = ("slave", "type", "idx", "names", "n", "vr", "buf", "view", "fn", "call")
+    __slots__ = ("slave", "comp", "type", "idx", "names", "n", "vr", "buf", "view", "fn", "call")
 
     def __init__(self, slave: Slave, kind: str, type_: str, plan: Plan, idx: list[int]) -> None:
         vars_ = [plan.vars[k][1] for k in idx]
         self.slave = slave
+        self.comp = slave.comp
         self.type = type_
         self.idx = np.asarray(idx, dtype=np.intp)
         self.names = [v.name for v in vars_]
@@ -218,16 +219,31 @@ class Coupling:
     def _get(self, g: _Group) -> None:
         if g.slave.busy:
             return
-        s = g.fn(g.slave.comp, g.vr, g.n, g.buf)
+        if self.profile:
+            s = self._timed_call(g)
+        else:
+            s = g.fn(g.comp, g.vr, g.n, g.buf)
         if s > 1:
             g.slave.check(g.call, s, self.time, ", ".join(g.names))
         self.v[g.idx] = g.view
 
     def _set(self, g: _Group) -> None:
         g.view[:] = self.v[g.idx]
-        s = g.fn(g.slave.comp, g.vr, g.n, g.buf)
+        if self.profile:
+            s = self._timed_call(g)
+        else:
+            s = g.fn(g.comp, g.vr, g.n, g.buf)
         if s > 1:
             g.slave.check(g.call, s, self.time, ", ".join(g.names))
+
+    def _timed_call(self, g: _Group) -> int:
+        """The raw get/set call of ``g``, its wall time added to :attr:`timing` (profiling:
+        only the C call is timed, so the master's own work counts as master overhead)."""
+        t_a = _time.perf_counter()
+        s = g.fn(g.comp, g.vr, g.n, g.buf)
+        self.timing.get_set += _time.perf_counter() - t_a
+        self.timing.calls += 1
+        return s
 
     def do_step(self, slave: Slave, t: float, h: float) -> None:
         """``fmi2DoStep(t, h)`` on one instance; raises :class:`FMUError` on failure."""
@@ -247,37 +263,29 @@ class Coupling:
         """Read every output signal of ``slaves`` (default: all) into ``v``."""
         groups = self.all_out_groups if slaves is None else \
             [g for s in slaves for g in self.out_groups[s.name]]
-        self._run_groups(groups, self._get)
+        for g in groups:
+            self._get(g)
 
     def set_inputs(self, slaves: Iterable[Slave] | None = None) -> None:
         """Compute the inputs of ``slaves`` from the connections and write them."""
         if slaves is None:
             self._gather_all()
-            self._run_groups(self.all_in_groups, self._set)
+            for g in self.all_in_groups:
+                self._set(g)
             return
         for s in slaves:
             groups = self.in_groups[s.name]
             for g in groups:
                 ks = [self.source_of[int(i)] for i in g.idx]
                 self.v[g.idx] = self.c_fac[ks] * self.v[self.c_src[ks]] + self.c_off[ks]
-            self._run_groups(groups, self._set)
+            for g in groups:
+                self._set(g)
 
     def _gather_all(self) -> None:
         if self.c_identity:
             self.v[self.c_dst] = self.v[self.c_src]
         else:
             self.v[self.c_dst] = self.c_fac * self.v[self.c_src] + self.c_off
-
-    def _run_groups(self, groups: Sequence[_Group], fn: Callable[[_Group], None]) -> None:
-        if self.profile:
-            t_a = _time.perf_counter()
-            for g in groups:
-                fn(g)
-            self.timing.get_set += _time.perf_counter() - t_a
-            self.timing.calls += len(groups)
-        else:
-            for g in groups:
-                fn(g)
 
     def exchange(self, direct: bool = False) -> None:
         """Make inputs and feedthrough outputs consistent at ``self.time``.
@@ -312,15 +320,18 @@ class Coupling:
                 else:
                     self.v[op.dst] = op.fac * self.v[op.src] + op.off
             elif op.kind == "set":
-                self._run_groups(op.groups, self._set)
+                for g in op.groups:
+                    self._set(g)
             elif op.kind == "get":
-                self._run_groups(op.groups, self._get)
+                for g in op.groups:
+                    self._get(g)
             else:
                 self._solve_loop(op.loop)
 
     def _loop_eval(self, loop: _Loop, u: np.ndarray) -> np.ndarray:
         self.v[loop.u_idx] = u
-        self._run_groups(loop.set_groups, self._set)
+        for g in loop.set_groups:
+            self._set(g)
         self._run_ops(loop.ops)
         if self._seen_nonfinite is not None and not self._seen_nonfinite:
             bad = self._loop_nonfinite(loop)
