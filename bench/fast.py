@@ -59,13 +59,15 @@ def _system(ssp: Path, params: dict):
 def cosim_run(ssp: Path, T: float, h: float, params: dict, profile: bool = False):
     """One run; returns (RunResult, cpu seconds of the whole simulate call)."""
     from cosim import simulate
+    from cosim.loops import LoopOptions
 
+    loop = LoopOptions(**_scenario()["scenario"].get("loop", {}))
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         s = _system(ssp, params)
         c0 = time.process_time()
         r = simulate(s, stop_time=T, step_size=h, algorithm="jacobi", keep_in_memory=True,
-                     record=NAMES, profile=profile)
+                     record=NAMES, profile=profile, loop=loop)
     return r, time.process_time() - c0
 
 

@@ -8,8 +8,9 @@ same model: :func:`wmr_models.omni_sim.simulate_sampled` with the controller
 sampled every 10 ms (LSODA, rtol 1e-8, between samples).
 
 Bounds (issue 11): F_t within 10 N and the platform position within 1 mm at
-every recorded time (every 10 ms step). Measured over 9 s: 0.012 mm and
-0.41 N, so the bounds hold with a wide margin; they are what the issue
+every recorded time (every 10 ms step), with the scenario's loop tolerance
+(1e-6 m/s^2 on the torn accelerations). Measured over 9 s: 0.012 mm and
+0.41 N (the same to 4 digits with the default 1e-9), so the bounds hold with a wide margin; they are what the issue
 asks for, not fitted to the measurement. The test can fail: the same step
 with F_t held over the step (no Jacobian connections) chatters (> 100 N).
 
@@ -41,6 +42,8 @@ pytestmark = [
 ]
 NAMES = ["OmniPlatform.x", "OmniPlatform.y"] + [f"WheelTraction{i}.F_t" for i in (1, 2, 3)]
 FAST = tomllib.loads((ROOT / "scenarios" / "omni3_ct_circle_fast.toml").read_text())
+#: the scenario's load-transfer loop tolerance (its comment says why it is enough)
+FAST_LOOP = FAST["scenario"].get("loop", {})
 
 
 def _omni3():
@@ -60,8 +63,10 @@ def ssps(tmp_path_factory):
     return plain, plain.with_name("omni3_flat_linearised.ssp")
 
 
-def _cosim(ssp: Path, T: float, h: float, params=None, multiples=None):
+def _cosim(ssp: Path, T: float, h: float, params=None, multiples=None, loop=None):
+    """Co-simulate; ``loop``: the loop-solver options (a dict; None: the defaults)."""
     from cosim import read_ssp, simulate
+    from cosim.loops import LoopOptions
     from cosim.scenario import apply_overrides
 
     s = read_ssp(ssp)
@@ -71,7 +76,7 @@ def _cosim(ssp: Path, T: float, h: float, params=None, multiples=None):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         return simulate(s, stop_time=T, step_size=h, algorithm="jacobi", keep_in_memory=True,
-                        record=NAMES).data
+                        record=NAMES, loop=LoopOptions(**(loop or {}))).data
 
 
 def _reference(T: float, dt_out: float, period: float | None = None, sigma: float = 0.0):
@@ -118,7 +123,7 @@ def test_fast_coupling_start_from_rest(ssps):
     plain, fast = ssps
     h, period = _fast_setup()
     ref = _reference(1.0, h, period)
-    e_pos, e_f = _errors(_cosim(fast, 1.0, h), ref)
+    e_pos, e_f = _errors(_cosim(fast, 1.0, h, loop=FAST_LOOP), ref)
     assert e_pos < 1e-3 and e_f < 10.0
     m = _omni3()
     _, e_f_held = _errors(_cosim(plain, 1.0, h, {"OmniPlatform.n_sub": m.FAST_N_SUB}), ref)
@@ -131,7 +136,7 @@ def test_fast_coupling_one_revolution(ssps):
     _, fast = ssps
     h, period = _fast_setup()
     T = FAST["scenario"]["stop_time"]
-    e_pos, e_f = _errors(_cosim(fast, T, h), _reference(T, h, period))
+    e_pos, e_f = _errors(_cosim(fast, T, h, loop=FAST_LOOP), _reference(T, h, period))
     assert e_pos < 1e-3 and e_f < 10.0
 
 
