@@ -192,6 +192,11 @@ class Coupling:
         self.extra_groups = [g for n in self.slaves
                              for g in self._groups("get", plan.batches(plan.extra_idx[n]))]
         self.all_out_groups = [g for gs in self.out_groups.values() for g in gs]
+        #: the outputs that depend on no connected input: the consistent exchange reads
+        #: these first and each feedthrough output once, at its level of the plan
+        fed = set(plan.feedthrough_outputs)
+        self.state_out_groups = self._groups(
+            "get", plan.batches(k for ks in plan.out_idx.values() for k in ks if k not in fed))
         self.all_in_groups = [g for gs in self.in_groups.values() for g in gs]
         self.check_idx = plan.check_idx
         self.record_idx = plan.record_idx
@@ -290,14 +295,17 @@ class Coupling:
     def exchange(self, direct: bool = False) -> None:
         """Make inputs and feedthrough outputs consistent at ``self.time``.
 
-        Reads all outputs, then follows the plan (feedthrough chains in
-        topological order, algebraic loops iterated). ``direct=True``: read all
-        outputs once and write all inputs (no feedthrough propagation).
+        Reads the outputs that depend on no connected input, then follows the
+        plan (feedthrough chains in topological order, each feedthrough output
+        read once at its level, algebraic loops iterated). ``direct=True``: read
+        all outputs once and write all inputs (no feedthrough propagation).
         """
-        self.get_outputs()
         if direct:
+            self.get_outputs()
             self.set_inputs()
         else:
+            for g in self.state_out_groups:
+                self._get(g)
             self._run_ops(self.ops)
         self.check_finite()
 
