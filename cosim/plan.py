@@ -24,6 +24,13 @@ Choices made here:
   the lowest number)); the rest of the loop is evaluated in topological
   order, so one evaluation is one Gauss-Seidel sweep (solver:
   :mod:`cosim.loops`).
+- Sets are deferred (:func:`defer_sets`): an input set at one level is written
+  only just before the first later get (or loop) that reads an output of its
+  instance depending on it (``ModelStructure``), else at the end of the
+  exchange; the deferred sets of one instance are merged into one call. Values
+  are the same (an output that does not depend on an input is not changed by
+  it), with fewer calls: in omni3_flat one call for each of the
+  StabilityMonitor's and OmniPlatform's later-level inputs instead of two or three.
 - Gauss-Seidel instance order: a topological order of the instance graph (an
   edge A -> B per connection of an output of A to an input of B); instances
   of one cycle keep their declaration order, and among instances ready at the
@@ -271,6 +278,10 @@ def _plan_exchange(plan: Plan, resolved: ResolvedSystem, inputs: set[int],
                 edges.append((j, k))
     fed = {b for _, b in edges}
     plan.feedthrough_outputs = sorted(k for k in outputs if k in fed)
+    depends: dict[int, set[int]] = {}  # input -> the outputs of its instance depending on it
+    for a, b in edges:
+        if a in inputs and b not in inputs:
+            depends.setdefault(a, set()).add(b)
     comps = strong_components(sorted(set(outputs) | inputs), edges)
     level = levels(comps, edges)
     for lv in range(max(level, default=-1) + 1):
@@ -282,6 +293,42 @@ def _plan_exchange(plan: Plan, resolved: ResolvedSystem, inputs: set[int],
             lp = _make_loop(plan, comp, inputs, edges)
             plan.loops.append(lp)
             plan.ops.append(Op("loop", loop=lp))
+    plan.ops = defer_sets(plan, plan.ops, depends)
+
+
+def _reads(op: Op) -> set[int]:
+    """The signals a get op (or every get op inside a loop) reads."""
+    if op.kind == "get":
+        return {k for _, _, ks in op.batches for k in ks}
+    if op.kind == "loop":
+        return set().union(*(_reads(o) for o in op.loop.ops))
+    return set()
+
+
+def defer_sets(plan: Plan, ops: list[Op], depends: dict[int, set[int]]) -> list[Op]:
+    """``ops`` with each set moved to just before the first op that reads an output
+    depending on it (or to the end), merged per instance (module docstring)."""
+    out: list[Op] = []
+    pending: dict[str, list[int]] = {}  # instance -> deferred inputs
+
+    def flush(insts: Iterable[str]) -> None:
+        ks = [k for i in insts for k in pending.pop(i)]
+        if ks:
+            out.append(Op("set", batches=plan.batches(ks)))
+
+    for op in ops:
+        if op.kind == "set":
+            for inst, _, ks in op.batches:
+                pending.setdefault(inst, []).extend(ks)
+            continue
+        if op.kind in ("get", "loop"):
+            read = _reads(op)
+            due = [i for i, ks in pending.items()
+                   if any(depends.get(k, set()) & read for k in ks)]
+            flush(due)
+        out.append(op)
+    flush(list(pending))
+    return out
 
 
 def _level_ops(plan: Plan, ins: list[int], outs: list[int]) -> list[Op]:
