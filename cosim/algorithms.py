@@ -119,6 +119,8 @@ class FixedStep(Algorithm):
     """Shared multi-rate bookkeeping of the fixed-step schemes."""
 
     def due(self, cs: Coupling, n: int) -> list[tuple[Slave, int]]:
+        if not self.multi:  # single rate: every instance, one macro step
+            return self.every
         out = []
         for s in self.order:
             k = s.step_multiple
@@ -148,6 +150,7 @@ class Jacobi(FixedStep):
         self.direct = self.opts["exchange"] == "direct"
         self.order = list(cs.slaves.values())
         self.multi = [s for s in self.order if s.step_multiple > 1]
+        self.every = [(s, 1) for s in self.order]
         return tick
 
     def initialize(self, cs: Coupling) -> None:
@@ -186,6 +189,7 @@ class GaussSeidel(FixedStep):
         tick = super().setup(cs, h, t_stop)
         self.order = gauss_seidel_order(cs, self.opts["order"])
         self.multi = [s for s in self.order if s.step_multiple > 1]
+        self.every = [(s, 1) for s in self.order]
         self.stats["order"] = [s.name for s in self.order]
         return tick
 

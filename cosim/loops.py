@@ -65,8 +65,26 @@ class LoopStats:
     J_inv: np.ndarray | None = None
 
 
+#: loops up to this many torn inputs use the scalar paths below (numpy calls on a
+#: few elements cost more than the arithmetic); the same formulas either way
+_SMALL = 8
+
+
 def scaled_error(r: np.ndarray, g: np.ndarray, opt: LoopOptions) -> float:
-    return float(np.max(np.abs(r) / (opt.atol + opt.rtol * np.abs(g))))
+    """``max |r| / (atol + rtol |g|)``; NaN if any term is NaN."""
+    if len(r) > _SMALL:
+        return float(np.max(np.abs(r) / (opt.atol + opt.rtol * np.abs(g))))
+    a, t = opt.atol, opt.rtol
+    es = [abs(x) / (a + t * abs(y)) for x, y in zip(r.tolist(), g.tolist(), strict=True)]
+    return math.nan if math.isnan(sum(es)) else max(es)  # the terms are >= 0 or NaN
+
+
+def _bounded(du: np.ndarray, u: np.ndarray) -> bool:
+    """Every |du_i| <= 1e6 (|u_i| + 1) (False for NaN)."""
+    if len(du) > _SMALL:
+        return bool(np.all(np.abs(du) <= 1e6 * (np.abs(u) + 1.0)))
+    return all(abs(d) <= 1e6 * (abs(x) + 1.0) for d, x in zip(du.tolist(), u.tolist(),
+                                                             strict=True))
 
 
 def _jacobian_inverse(st: LoopStats, evaluate: Evaluate, u: np.ndarray,
@@ -116,7 +134,7 @@ def newton(st: LoopStats, evaluate: Evaluate, u: np.ndarray,
                 return False, err
             g = evaluate(u)  # the FMUs hold the last perturbed point
         du = -st.J_inv @ r
-        if not np.all(np.abs(du) <= 1e6 * (np.abs(u) + 1.0)):
+        if not _bounded(du, u):
             return False, err  # a near-singular Jacobian: no trustworthy solution
         u_new = u + du
         g_new = evaluate(u_new)

@@ -37,8 +37,9 @@ from __future__ import annotations
 import ctypes
 import shutil
 import time as _time
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -110,6 +111,10 @@ class _Loop:
     stats: LoopStats
     #: the loop's output signals (checked for NaN/inf when the loop fails)
     outputs: np.ndarray
+    #: the torn inputs are plain copies of their sources (no unit conversion)
+    identity: bool = False
+    #: ``u -> g(u)``: one evaluation of the loop (bound once, not per step)
+    evaluate: Callable[[np.ndarray], np.ndarray] | None = None
 
 
 class Coupling:
@@ -175,6 +180,8 @@ class Coupling:
                      self._groups("set", lp.set_batches), self._bind_ops(lp.ops),
                      LoopStats([names[k] for k in lp.torn], [names[k] for k in lp.members]),
                      np.array(outs, dtype=np.intp))
+        loop.identity = bool(np.all(loop.fac == 1.0) and np.all(loop.off == 0.0))
+        loop.evaluate = partial(self._loop_eval, loop)
         self._loops.append(loop)
         return loop
 
@@ -345,6 +352,8 @@ class Coupling:
             bad = self._loop_nonfinite(loop)
             if bad is not None:
                 self._seen_nonfinite.append(bad)
+        if loop.identity:
+            return self.v[loop.src_idx]
         return loop.fac * self.v[loop.src_idx] + loop.off
 
     def _loop_nonfinite(self, loop: _Loop) -> tuple[int, float] | None:
@@ -357,17 +366,15 @@ class Coupling:
 
     def _solve_loop(self, loop: _Loop) -> None:
         """Solve the loop; a failure caused by a NaN/inf output names that output's FMU."""
-        u0 = self.v[loop.u_idx].copy()
+        u0 = self.v[loop.u_idx]  # a copy (fancy indexing)
         try:
-            solve_loop(loop.stats, lambda u: self._loop_eval(loop, u), u0.copy(),
-                       self.loop_options, self.time)
+            solve_loop(loop.stats, loop.evaluate, u0, self.loop_options, self.time)
         except AlgebraicLoopError as e:
             # the cause is looked for only after a failure (no cost per evaluation on
             # the way): the same solve once more, watching every evaluation for NaN/inf
             self._seen_nonfinite = []
             try:
-                solve_loop(loop.stats, lambda u: self._loop_eval(loop, u), u0.copy(),
-                           self.loop_options, self.time)
+                solve_loop(loop.stats, loop.evaluate, u0, self.loop_options, self.time)
             except AlgebraicLoopError:
                 pass
             seen, self._seen_nonfinite = self._seen_nonfinite, None
