@@ -10,8 +10,9 @@ sampled every 10 ms (LSODA, rtol 1e-8, between samples).
 Bounds (issue 11): F_t within 10 N and the platform position within 1 mm at
 every recorded time (every 10 ms step), with the scenario's loop tolerance
 (1e-6 m/s^2 on the torn accelerations). Measured over 9 s: 0.012 mm and
-0.41 N (the same to 4 digits with the default 1e-9), so the bounds hold with a wide margin; they are what the issue
-asks for, not fitted to the measurement. The test can fail: the same step
+0.41 N (the same to 4 digits with the default 1e-9), so the bounds hold with
+a wide margin; they are what the issue asks for, not fitted to the
+measurement. The test can fail: the same step
 with F_t held over the step (no Jacobian connections) chatters (> 100 N).
 
 The relaxation-length option (WheelTraction ``sigma``) is checked against its
