@@ -37,9 +37,8 @@ from wmr_models.compliant_contact import ContactLaw  # noqa: E402
 from wmr_models.surfaces import Plane  # noqa: E402
 from wmr_models.terrain import builtin_terrain  # noqa: E402
 from wmr_models.traction import PeakedCurve  # noqa: E402
-from wmr_models.wmr3 import WMR3Geometry, consistent_state  # noqa: E402
+from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia, consistent_state, simulate_dynamics  # noqa: E402
 from wmr_models.wmr3_compliant import CompliantModel, simulate_compliant  # noqa: E402
-from wmr_models.wmr3_dynamics import WMR3Inertia, simulate_dynamics  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "bench" / "out"

@@ -4,7 +4,7 @@ For each scenario ``scenarios/wmr3_{plane,incline,obstacle,uneven}.toml``, in
 one process and one after the other on the same machine:
 
 * monolithic: the ``wmr3-stability-*`` case's computation without its plots
-  (:func:`wmr_models.wmr3_dynamics.simulate_dynamics`, one DOP853 run over the
+  (:func:`wmr_models.wmr3.simulate_dynamics`, one DOP853 run over the
   whole interval, plus the sampled outputs at the recorded times);
 * co-simulation: :func:`cosim.simulate` of the scenario's system (TorqueProfile ->
   WMR3NoSlip -> StabilityMonitor, Jacobi, consistent exchange), recording every
@@ -44,8 +44,7 @@ def monolithic(key: str, T: float, h: float):
     import numpy as np
 
     from wmr_models.terrain import load_terrain
-    from wmr_models.wmr3 import WMR3Geometry, consistent_state
-    from wmr_models.wmr3_dynamics import WMR3Inertia, simulate_dynamics
+    from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia, consistent_state, simulate_dynamics
 
     ter_name, shape, (x0, y0), a, b = SETUPS[key]
     a, b = np.array(a), np.array(b)

@@ -21,26 +21,24 @@ from wmr_models.wmr3 import (
     ACTUATED,
     PLANAR,
     WMR3Geometry,
-    _inverse_residual,
-    _torus_frame_forms,
+    WMR3Inertia,
     body_rates,
     consistent_inverse_state,
     consistent_state,
     distance_residuals,
+    dynamics_rhs,
     holonomic_residuals,
     inverse_state_rate,
     project_state,
     simulate_direct_kinematics,
+    simulate_dynamics,
     simulate_inverse_kinematics,
     slip_velocities,
     state_rate,
 )
-from wmr_models.wmr3_dynamics import (
-    WMR3Inertia,
-    dynamics_rhs,
-    energy,
-    simulate_dynamics,
-)
+from wmr_models.wmr3.dynamics import energy
+from wmr_models.wmr3.geometry import torus_frame_forms
+from wmr_models.wmr3.inverse import inverse_residual
 
 G = WMR3Geometry()
 R = G.wheel.r1 + G.wheel.r2
@@ -99,7 +97,7 @@ def test_bad_wheel_and_inertia_rejected():
 
 @pytest.mark.parametrize("u,v", [(1.5, 4.7), (1.2, 0.3), (2.0, 3.0)])
 def test_closed_form_torus_frame_matches_surfaces(u, v):
-    f, E, F = _torus_frame_forms(G, u, v)
+    f, E, F = torus_frame_forms(G, u, v)
     p, E2, F2 = G.wheel.surface.frame_and_forms(u, v)
     np.testing.assert_allclose(f, p.f, atol=1e-15)
     np.testing.assert_allclose(E, E2, atol=1e-14)
@@ -179,7 +177,7 @@ def test_inverse_then_direct_pointwise(terrain, x_terrain):
         return (0.03, 0.15, -0.005 * t)
 
     x0 = consistent_inverse_state(G, terrain, 3.0, 0.75, math.atan2(0.15, 0.03), w(0.0))
-    assert abs(_inverse_residual(G, terrain, x0, np.array(w(0.0)), None)[0]) < 1e-12
+    assert abs(inverse_residual(G, terrain, x0, np.array(w(0.0)), None)[0]) < 1e-12
     ir = inverse_state_rate(G, terrain, 0.0, x0, w)
     xd = state_rate(G, terrain, x0, ir.xdot[list(ACTUATED)])
     np.testing.assert_allclose(xd, ir.xdot, atol=1e-12)

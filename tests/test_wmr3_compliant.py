@@ -23,9 +23,8 @@ import pytest
 from wmr_models.compliant_contact import ContactLaw
 from wmr_models.surfaces import Plane
 from wmr_models.terrain import SinusoidTerrain
-from wmr_models.wmr3 import WMR3Geometry, consistent_state
+from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia, consistent_state, simulate_dynamics
 from wmr_models.wmr3_compliant import CompliantModel, simulate_compliant
-from wmr_models.wmr3_dynamics import WMR3Inertia, simulate_dynamics
 
 GEOM = WMR3Geometry()
 

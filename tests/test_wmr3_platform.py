@@ -1,10 +1,10 @@
 """WMR3Platform bodies without contact constraints (wmr_models.wmr3_platform).
 
 Two independent checks:
-* the no-slip model's motion (wmr_models.wmr3_dynamics, a different
+* the no-slip model's motion (wmr_models.wmr3.dynamics, a different
   formulation: Kane projection on 3 DOF, finite-difference bias terms) with its
   contact forces applied at its contact points must satisfy these 12 free-body
-  equations: same body-rate accelerations (1e-6 relative: wmr3_dynamics' bias
+  equations: same body-rate accelerations (1e-6 relative: wmr3.dynamics' bias
   terms are central differences with h = 1e-5, error ~1e-10, and the contact
   forces come from a least-squares solve; the observed agreement is 1e-8) and
   the same net load f_r, n_r at the CoM;
@@ -22,8 +22,14 @@ from scipy.integrate import solve_ivp
 
 from wmr_models.surfaces import Plane
 from wmr_models.terrain import SinusoidTerrain
-from wmr_models.wmr3 import WMR3Geometry, body_rates, consistent_state, contact_points
-from wmr_models.wmr3_dynamics import WMR3Inertia, dynamics_rhs
+from wmr_models.wmr3 import (
+    WMR3Geometry,
+    WMR3Inertia,
+    body_rates,
+    consistent_state,
+    contact_points,
+    dynamics_rhs,
+)
 from wmr_models.wmr3_platform import (
     energy,
     evaluate_platform,
@@ -38,7 +44,7 @@ INERTIA = WMR3Inertia()
 
 def _noslip_contact_forces(ground, X27, tau):
     """Contact forces of the no-slip model from its public DynamicsRun at one instant."""
-    from wmr_models.wmr3_dynamics import simulate_dynamics
+    from wmr_models.wmr3 import simulate_dynamics
 
     run = simulate_dynamics(GEOM, ground, INERTIA, X27[:27], tau, 1e-6, u0=X27[27:], n_out=2)
     return run.contact_force[0], run.contacts[0], run.f_r[0], run.n_r[0]

@@ -96,8 +96,7 @@ def ref_wmr3_platform(sc: Scenario) -> np.ndarray:
     from scipy.integrate import solve_ivp
 
     from wmr_models.terrain import load_terrain
-    from wmr_models.wmr3 import WMR3Geometry
-    from wmr_models.wmr3_dynamics import WMR3Inertia
+    from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia
     from wmr_models.wmr3_platform import (
         evaluate_platform,
         initial_platform_state,

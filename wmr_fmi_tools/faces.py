@@ -300,7 +300,7 @@ def wmr3_geometry_from_parameters(slave: WmrSlave):
 
 def declare_wmr3_inertia(slave: WmrSlave) -> None:
     """Register the three-wheeled robot's mass, joint and actuator parameters (lecture
-    defaults; the steering link, damper and rotor inertias are ours, wmr_models.wmr3_dynamics)."""
+    defaults; the steering link, damper and rotor inertias are ours, wmr_models.wmr3.dynamics)."""
     par = slave.parameter
     par("platform_mass", 10.0, "kg", 0.0, 1.0e6, "platform mass (> 0)")
     par("k_s", 16.24, "N.m/rad", 0.0, 1.0e9, "tilt spring stiffness")
@@ -320,9 +320,9 @@ def declare_wmr3_torques(slave: WmrSlave) -> None:
 
 
 def wmr3_inertia_from_parameters(slave: WmrSlave):
-    """:class:`wmr_models.wmr3_dynamics.WMR3Inertia` from :func:`declare_wmr3_inertia`'s
+    """:class:`wmr_models.wmr3.WMR3Inertia` from :func:`declare_wmr3_inertia`'s
     parameters."""
-    from wmr_models.wmr3_dynamics import WMR3Inertia
+    from wmr_models.wmr3 import WMR3Inertia
 
     return WMR3Inertia(
         platform_mass=slave.p("platform_mass"), tilt_stiffness=slave.p("k_s"),

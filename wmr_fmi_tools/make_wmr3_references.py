@@ -3,7 +3,7 @@
     python -m wmr_fmi_tools.make_wmr3_references   # rewrite their reference.csv
 
 * ``TorqueProfile``: the closed form a_i + b_i t.
-* ``WMR3NoSlip``: :func:`wmr_models.wmr3_dynamics.simulate_dynamics` over the whole
+* ``WMR3NoSlip``: :func:`wmr_models.wmr3.simulate_dynamics` over the whole
   interval in one ``solve_ivp`` call (the monolithic path), sampled at t_k = k h,
   with the torques a + b t that TorqueProfile feeds the FMU (value and rate);
   the FMU integrates step by step, so the two agree to the solvers' tolerance.
@@ -53,8 +53,7 @@ REFERENCES = {"WMR3NoSlip": NOSLIP, "WMR3Kinematics": KINEMATICS, "TorqueProfile
 
 def ref_noslip(r: Wmr3Reference) -> np.ndarray:
     from wmr_models.terrain import load_terrain
-    from wmr_models.wmr3 import WMR3Geometry, consistent_state
-    from wmr_models.wmr3_dynamics import WMR3Inertia, simulate_dynamics
+    from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia, consistent_state, simulate_dynamics
 
     g, inertia = WMR3Geometry(), WMR3Inertia()
     ter = load_terrain(r.params["terrain"])

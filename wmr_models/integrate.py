@@ -6,7 +6,10 @@
   raised inside the right-hand side turned into :class:`SimulationError`, and
   one result type, :class:`TimeResponse` (the base of the simulations' own
   result types).
-* :func:`output_times`: output grids by integer counting (``k * dt``).
+* :func:`output_times`, :func:`sample_times`: output grids by integer counting
+  (``k * dt``; ``n_out`` samples over ``[0, t_end]``).
+* :func:`dop853_step`: one error-controlled step (DOP853) for the FMUs that
+  keep the reference's solver.
 * :func:`rk4_steps`: the FMU wrappers hold no physics; they call it with the
   model's right-hand side and the inputs held constant over the step
   (zero-order hold, the FMI 2.0 co-simulation default).
@@ -19,9 +22,9 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.integrate import solve_ivp
+from scipy.integrate import DOP853, solve_ivp
 
-from wmr_models.errors import SimulationError
+from wmr_models.errors import ParameterError, SimulationError, require_positive
 
 Event = Callable[[float, np.ndarray], float]
 
@@ -52,6 +55,8 @@ class Solution(TimeResponse):
     x: np.ndarray = field(default_factory=lambda: np.empty((0, 0)))
     event_state: np.ndarray | None = field(default=None, kw_only=True)
     complete: bool = field(default=True, kw_only=True)  #: every requested sample reached
+    #: the solver's continuous solution t -> x (with ``dense_output=True``), else None
+    dense: Callable[[float], np.ndarray] | None = field(default=None, kw_only=True)
 
     def with_event_point(self) -> Solution:
         """The samples plus the state at the terminal event (if one ended the run)."""
@@ -70,6 +75,15 @@ def output_times(t_end: float, dt: float, include_end: bool = True) -> np.ndarra
     if include_end and t_end - t[-1] > 1e-9 * dt:
         t = np.append(t, t_end)
     return t
+
+
+def sample_times(t_end: float, n_out: int) -> np.ndarray:
+    """``n_out`` (>= 2) equally spaced times ``t_end * k / (n_out - 1)`` over ``[0, t_end]``."""
+    t_end = require_positive("t_end [s]", t_end)
+    n = int(n_out)
+    if n < 2:
+        raise ParameterError("n_out", n_out, ">= 2")
+    return t_end * np.arange(n) / (n - 1)
 
 
 def integrate(
@@ -95,7 +109,8 @@ def integrate(
     status is reported, not raised: ``success`` False when it failed;
     ``message`` is ``"solve_ivp (<method>) stopped at t = ... s: ..."`` for a
     failed or incomplete run, the event's name when one fired, the solver's
-    message otherwise.
+    message otherwise. ``dense_output=True`` (an option of ``solve_ivp``) fills
+    :attr:`Solution.dense`.
     """
     names = list(events or {})
     evs = []
@@ -114,7 +129,7 @@ def integrate(
     if not finite.all():
         X = X[: int(np.argmin(finite))]
     out = Solution(sol.t[: len(X)], X, success=sol.status >= 0,
-                   complete=len(X) == len(t_eval))
+                   complete=len(X) == len(t_eval), dense=sol.sol)
     if sol.status == 1 and sol.t_events:
         fired = [(float(te[0]), k) for k, te in enumerate(sol.t_events) if len(te)]
         out.event_time, k = min(fired)
@@ -151,3 +166,25 @@ def rk4_steps(f: Rhs, t0: float, x0: np.ndarray, h: float, n: int = 1) -> np.nda
     if not np.all(np.isfinite(x)):
         raise SimulationError(f"RK4 produced a non-finite state at t = {t0 + h!r}", partial=x)
     return x
+
+
+def dop853_step(rhs: Rhs, t0: float, X0: np.ndarray, h: float, rtol: float, atol: float,
+                first_step: float | None, what: str) -> tuple[np.ndarray, float]:
+    """Error-controlled DOP853 from t0 to t0 + h (one communication step of an FMU):
+    (X at t0 + h, the solver's proposed next internal step). ``first_step``: the
+    first internal step (e.g. the one proposed at the end of the previous call; None
+    or <= 0: scipy's own choice). Failures become :class:`SimulationError` naming ``what``."""
+    if first_step is not None and not (0.0 < first_step):
+        first_step = None
+    try:
+        solver = DOP853(rhs, t0, X0, t0 + h, rtol=rtol, atol=atol,
+                        first_step=None if first_step is None else min(first_step, (t0 + h) - t0))
+        while solver.status == "running":
+            msg = solver.step()
+            if solver.status == "failed":
+                raise SimulationError(f"{what} at t = {t0!r} failed: {msg}")
+    except SimulationError:
+        raise
+    except Exception as exc:
+        raise SimulationError(f"{what} at t = {t0!r} failed: {type(exc).__name__}: {exc}") from exc
+    return solver.y.copy(), float(solver.h_abs)

@@ -65,7 +65,7 @@ from wmr_models.contact import (
     twist_from_pose_rate,
 )
 from wmr_models.errors import ParameterError, SimulationError, require_positive
-from wmr_models.integrate import Solution, integrate
+from wmr_models.integrate import Solution, integrate, sample_times
 from wmr_models.surfaces import GraphSurface, Surface, Torus
 
 __all__ = [
@@ -389,14 +389,6 @@ def _stop_reason(sol: Solution) -> str:
     return sol.message
 
 
-def _times(t_end: float, n_out: int) -> Vec:
-    t_end = require_positive("t_end [s]", t_end)
-    n = int(n_out)
-    if n < 2:
-        raise ParameterError("n_out", n_out, ">= 2")
-    return t_end * np.arange(n) / (n - 1)
-
-
 def _integrate(rhs: Callable[[float, Vec], Vec], x0: Vec, t_eval: Vec,
                events: dict[str, Callable[[float, Vec], float]], rtol: float, atol: float,
                what: str) -> Solution:
@@ -442,7 +434,7 @@ def simulate_kinematics(
     (u_min, u_max, v_min, v_max) (default: a terrain graph's ``bounds``), or
     when |u_w - pi/2| (the tilt, rad) exceeds ``max_tilt``.
     """
-    t_eval = _times(t_end, n_out)
+    t_eval = sample_times(t_end, n_out)
     rhs = kinematics_rhs(wheel, ground, omega)
     ev = _events(ground, edge_margin, ground_domain, max_tilt)
     sol = _integrate(rhs, np.asarray(q0, float), t_eval, ev, rtol, atol, "torus kinematics")
@@ -472,7 +464,7 @@ def simulate_dynamics(
     makes the contact singular (line contact): use ``max_tilt`` (e.g. 1.2 rad)
     to stop before that.
     """
-    t_eval = _times(t_end, n_out)
+    t_eval = sample_times(t_end, n_out)
     rhs = dynamics_rhs(wheel, ground)
     ev = _events(ground, edge_margin, ground_domain, max_tilt)
     sol = _integrate(rhs, np.asarray(x0, float), t_eval, ev, rtol, atol, "torus dynamics")

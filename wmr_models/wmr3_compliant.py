@@ -43,8 +43,7 @@ from wmr_models.errors import ParameterError, require_positive
 from wmr_models.stability import force_angle_measure_series
 from wmr_models.surfaces import Surface
 from wmr_models.traction import V_EPS_DEFAULT, AdhesionCurve, PeakedCurve, combined_slip_traction
-from wmr_models.wmr3 import WMR3Geometry
-from wmr_models.wmr3_dynamics import WMR3Inertia
+from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia
 from wmr_models.wmr3_platform import energy, evaluate_platform, platform_kinematics
 
 __all__ = ["CompliantModel", "CompliantRun", "WheelLoads", "simulate_compliant", "wheel_loads"]

@@ -1,11 +1,11 @@
 """The three-wheeled robot's bodies without contact constraints (for compliant contact).
 
-The bodies, joints and mass model of :mod:`wmr_models.wmr3_dynamics`
+The bodies, joints and mass model of :mod:`wmr_models.wmr3.dynamics`
 (platform, two rear wheels on passive tilt joints with the lecture's springs
 and dampers, the front wheel on the steering joint with its steering link,
 three wheel spins, reflected rotor inertias, steering damper; the same
 :class:`~wmr_models.wmr3.WMR3Geometry` and
-:class:`~wmr_models.wmr3_dynamics.WMR3Inertia` records), but *no* contact
+:class:`~wmr_models.wmr3.WMR3Inertia` records), but *no* contact
 coordinates and no contact constraints: the ground acts only through the
 contact forces F_c[i] applied at given points p[i] of wheel i.
 
@@ -51,8 +51,13 @@ from numpy.typing import ArrayLike, NDArray
 
 from wmr_models.errors import ParameterError
 from wmr_models.integrate import rk4_steps
-from wmr_models.wmr3 import WMR3Geometry, chain_wheel_pose, consistent_state, platform_rotation
-from wmr_models.wmr3_dynamics import WMR3Inertia
+from wmr_models.wmr3 import (
+    WMR3Geometry,
+    WMR3Inertia,
+    chain_wheel_pose,
+    consistent_state,
+    platform_rotation,
+)
 
 __all__ = [
     "N_Q",
@@ -193,7 +198,7 @@ def wheel_kinematics(geom: WMR3Geometry, inertia: WMR3Inertia, X: ArrayLike) -> 
 class PlatformEval(NamedTuple):
     """One evaluation: sdot (12,) (rad/s^2, m/s^2); wheels (kinematics); com (3,) m;
     f_r (3,) N and n_r (3,) N m (net load at the CoM, contact forces excluded,
-    gravity - inertial, as :mod:`wmr_models.wmr3_dynamics`); Qj (12,) joint forces."""
+    gravity - inertial, as :mod:`wmr_models.wmr3.dynamics`); Qj (12,) joint forces."""
 
     sdot: Vec
     wheels: WheelKinematics

@@ -1,6 +1,6 @@
 """WMR3Kinematics FMU: direct kinematics of the three-wheeled torus robot on uneven terrain.
 
-Thin wrapper of :func:`wmr_models.wmr3_stepping.advance_kinematics` and
+Thin wrapper of :func:`wmr_models.wmr3.stepping.advance_kinematics` and
 :func:`wmr_models.wmr3.contact_points` (see README.md).
 """
 
@@ -13,7 +13,8 @@ from wmr_fmu_base import (
 )
 
 from wmr_models.wmr3 import IX, consistent_state
-from wmr_models.wmr3_stepping import advance_kinematics, check_on_terrain, kinematic_outputs
+from wmr_models.wmr3.outputs import kinematic_outputs
+from wmr_models.wmr3.stepping import advance_kinematics, check_on_terrain
 
 XYZ = "xyz"
 RATES = ("theta_dot[1]", "theta_dot[2]", "phi_3_dot")

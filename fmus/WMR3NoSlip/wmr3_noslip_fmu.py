@@ -1,6 +1,6 @@
 """WMR3NoSlip FMU: the three-wheeled torus robot's no-slip dynamics (27 coordinates).
 
-Thin wrapper of :mod:`wmr_models.wmr3_stepping` (integration over a step,
+Thin wrapper of :mod:`wmr_models.wmr3.stepping` (integration over a step,
 outputs at a communication point) on the terrain of
 :func:`wmr_models.terrain.load_terrain` (see README.md).
 """
@@ -19,14 +19,8 @@ from wmr_fmu_base import (
 
 from wmr_fmi_tools.experiments import WMR3_NOSLIP
 from wmr_models.wmr3 import IX
-from wmr_models.wmr3_stepping import (
-    advance,
-    check_on_terrain,
-    combine,
-    initial_state,
-    load_outputs,
-    state_outputs,
-)
+from wmr_models.wmr3.outputs import combine, load_outputs, state_outputs
+from wmr_models.wmr3.stepping import advance, check_on_terrain, initial_state
 
 XYZ = "xyz"
 WRENCH = tuple(f"F_dist.{c}" for c in XYZ) + tuple(f"M_dist.{c}" for c in XYZ)

@@ -33,7 +33,7 @@ def omni_motion(res: Any, name: str) -> RobotMotion:
 
 
 def wmr3_motion(run: Any, name: str) -> RobotMotion:
-    """Motion of a :class:`wmr_models.wmr3_dynamics.DynamicsRun` (slip speed as ``slip``)."""
+    """Motion of a :class:`wmr_models.wmr3.DynamicsRun` (slip speed as ``slip``)."""
     return RobotMotion(
         t=run.t, contacts=run.contacts, com=run.com, centres=run.centres,
         forces=run.contact_force, xi=run.xi,

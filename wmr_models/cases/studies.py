@@ -88,8 +88,7 @@ POINT_DEFAULTS = {"roughness": 0.2, "torque": 3.0, "seed": 7, "wavelength_min": 
           "3-wheeled robot on a seeded random terrain: min force-angle margin, tip-over",
           POINT_DEFAULTS)
 def run_tipover_point(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
-    from wmr_models.wmr3 import WMR3Geometry, consistent_state
-    from wmr_models.wmr3_dynamics import WMR3Inertia, simulate_dynamics
+    from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia, consistent_state, simulate_dynamics
 
     ter = tipover_terrain(p["roughness"], p["seed"], p["wavelength_min"])
     geom = WMR3Geometry()

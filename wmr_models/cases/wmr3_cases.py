@@ -34,7 +34,7 @@ hills) and the start poses are ours; the plots say so.
   its right rear wheel runs over the first hill (the second dip of xi, after
   the front wheel's), before it reaches the second hill).
 
-All dynamics cases use :class:`~wmr_models.wmr3_dynamics.WMR3Inertia`'s defaults,
+All dynamics cases use :class:`~wmr_models.wmr3.WMR3Inertia`'s defaults,
 including our steering link, actuator rotor inertias and steering damper
 (without them the incline's steering torque spins the front wheel to the
 90 degree singularity within 2 s). Summaries also give ``phi3_range_rad``,
@@ -81,15 +81,17 @@ from wmr_models.terrain import (  # noqa: E402, F401  (hills_terrain: re-exporte
 from wmr_models.wmr3 import (  # noqa: E402
     ACTUATED,
     PLANAR,
+    DynamicsRun,
     KinematicsRun,
     WMR3Geometry,
+    WMR3Inertia,
     consistent_inverse_state,
     consistent_state,
     inverse_state_rate,
     simulate_direct_kinematics,
+    simulate_dynamics,
     simulate_inverse_kinematics,
 )
-from wmr_models.wmr3_dynamics import DynamicsRun, WMR3Inertia, simulate_dynamics  # noqa: E402
 
 _RECON = "reconstruction, not the lecture's data"
 

@@ -52,18 +52,8 @@ Modelling choices the notes leave open
 * Contacts are bilateral (no lift-off model): a negative normal load or a
   traction ratio above ``mu`` marks the instant from which the no-slip model
   is no longer valid (reported, the run continues to its end).
-* Stability (force-angle, :func:`wmr_models.stability.force_angle_measure`):
-  support points = the three ground contact points in the order wheel 1, 2, 3
-  (axis 0 = rear axle 1-2, axis 1 = left side 2-3, axis 2 = right side 3-1,
-  0-based); the CoM is the whole robot's; f_r = sum_b m_b g + F_dist -
-  sum_b m_b a_b and n_r = M_dist + (p_c - r_G) x F_dist - sum_b [I_b alpha_b +
-  omega_b x I_b omega_b + (r_b - r_G) x m_b a_b] about the CoM r_G
-  (d'Alembert for several bodies; support reactions excluded; joint torques
-  are internal). Tip-over time: first sample with xi <= 0.
 
-Real-time factor (measured on the development machine, 2 cores, Python 3.11):
-see :data:`MEASURED_RTF` (simulated seconds per wall-clock second of
-:func:`simulate_dynamics`, including the output post-processing).
+Stability and runs: :mod:`wmr_models.wmr3.dynamics_run`.
 """
 
 from __future__ import annotations
@@ -73,49 +63,42 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
-from scipy.integrate import solve_ivp
+from numpy.typing import ArrayLike
 
-from wmr_models.errors import ParameterError, SimulationError, require_nonnegative, require_positive
-from wmr_models.stability import force_angle_measure_series
+from wmr_models.errors import ParameterError, require_nonnegative, require_positive
 from wmr_models.surfaces import Surface
-from wmr_models.wmr3 import (
+from wmr_models.wmr3.constraints import constraint_matrix, contact_rates, null_space_rates
+from wmr_models.wmr3.geometry import (
     ACTUATED,
+    IX,
     N_STATE,
+    Vec,
     WMR3Geometry,
-    _check_state,
-    _constraint_matrix,
-    _contact_rates,
-    _edge_event,
-    _euler_rate_matrix,
-    _null_space_rates,
-    _skew,
     chain_wheel_pose,
+    euler_rate_matrix,
+    ground_points,
     platform_rotation,
+    skew,
     wheel_contact_geometry,
 )
 
 __all__ = [
     "GRAVITY",
-    "MEASURED_RTF",
-    "DynamicsRun",
+    "N_BODIES",
+    "DisturbanceFn",
+    "Evaluation",
+    "TorqueFn",
     "WMR3Inertia",
+    "body_masses",
+    "contact_loads",
     "dynamics_rhs",
     "energy",
     "evaluate",
-    "contact_loads",
-    "simulate_dynamics",
 ]
 
-Vec = NDArray[np.float64]
 GRAVITY = 9.81
 #: Bodies: platform, wheels 1-3, steering link.
 N_BODIES = 5
-#: Real-time factor (simulated s per wall s, integration only) measured on the development
-#: machine (2 cores, Python 3.11, one process, with the steering link, rotor inertias and
-#: steering damper): ``wmr3-dynamics`` 3.4 (4 s in 1.18 s), ``wmr3-stability-plane`` 4.4,
-#: ``-incline`` 4.2; fast runs over bumps (obstacle, uneven) about 1.0.
-MEASURED_RTF: float = 3.4
 
 
 @dataclass(frozen=True)
@@ -190,11 +173,11 @@ class _Kin:
     def __init__(self, geom: WMR3Geometry, ground: Surface, x: Vec, P=None) -> None:
         ch = chain_wheel_pose(geom, x)
         if P is None:
-            P = [ground.point(x[14 + 5 * i], x[15 + 5 * i]) for i in range(3)]
-        A = _constraint_matrix(x, ch, P)
+            P = ground_points(ground, x)
+        A = constraint_matrix(x, ch, P)
         self.A = A
-        self.N = _null_space_rates(A)
-        E = _euler_rate_matrix(x[3], x[4])
+        self.N = null_space_rates(A)
+        E = euler_rate_matrix(x[3], x[4])
         Rp = platform_rotation(x[3], x[4], x[5])
         # bodies: 0 platform, 1-3 wheels, 4 steering link (rotates with phi_3 about the
         # steering axis through C3)
@@ -203,8 +186,8 @@ class _Kin:
         J[:, :, 0:3] = np.eye(3)
         W[:, :, 3:6] = E
         for i in range(3):
-            J[1 + i, :, 3:6] = -_skew(ch[i].C_chain - x[0:3]) @ E
-            c0, c1 = (9 + i, 6 + i) if i < 2 else (11, 8)
+            J[1 + i, :, 3:6] = -skew(ch[i].C_chain - x[0:3]) @ E
+            c0, c1 = IX.joints(i)
             W[1 + i, :, c0] = ch[i].axes[0]
             W[1 + i, :, c1] = ch[i].axes[1]
         J[4] = J[3]
@@ -217,7 +200,8 @@ class _Kin:
         return self.J @ s, self.W @ s
 
 
-def _masses(geom: WMR3Geometry, inertia: WMR3Inertia) -> Vec:
+def body_masses(geom: WMR3Geometry, inertia: WMR3Inertia) -> Vec:
+    """Masses (kg) of the five bodies: platform, wheels 1-3, steering link (massless)."""
     m = geom.wheel.mass
     return np.array([inertia.platform_mass, m, m, m, 0.0])
 
@@ -270,10 +254,10 @@ def evaluate(
     """Rates and body accelerations at (t, X) (see module docstring)."""
     X = np.asarray(X, dtype=float)
     x, u = X[:N_STATE], X[N_STATE:]
-    cgs = [wheel_contact_geometry(geom, ground, x[12 + 5 * i : 17 + 5 * i]) for i in range(3)]
+    cgs = [wheel_contact_geometry(geom, ground, x[IX.q(i)]) for i in range(3)]
     kin = _Kin(geom, ground, x, [c.P for c in cgs])
     s = kin.N @ u
-    xdot = np.concatenate((s, _contact_rates(geom, ground, x, s, kin.ch, cgs)))
+    xdot = np.concatenate((s, contact_rates(geom, ground, x, s, kin.ch, cgs)))
     v, w = kin.J @ s, kin.W @ s
     # Bias accelerations: d/dt of (v_b, omega_b) at fixed u, central differences.
     h = fd_step
@@ -283,7 +267,7 @@ def evaluate(
     vm, wm = km.velocities(u)
     a0 = (vp - vm) / (2 * h)
     al0 = (wp - wm) / (2 * h)
-    m = _masses(geom, inertia)
+    m = body_masses(geom, inertia)
     I0 = _body_inertias(geom, inertia, kin)
     V = kin.J @ kin.N  # (4, 3, 3)
     Om = kin.W @ kin.N
@@ -339,7 +323,7 @@ def energy(geom: WMR3Geometry, ground: Surface, inertia: WMR3Inertia, X: ArrayLi
     x, u = X[:N_STATE], X[N_STATE:]
     kin = _Kin(geom, ground, x)
     v, w = kin.velocities(u)
-    m = _masses(geom, inertia)
+    m = body_masses(geom, inertia)
     I0 = _body_inertias(geom, inertia, kin)
     ke = 0.5 * sum(m[b] * v[b] @ v[b] + w[b] @ I0[b] @ w[b] for b in range(N_BODIES))
     ke += 0.5 * float(np.asarray(inertia.rotor_inertias) @ (u * u))
@@ -369,198 +353,6 @@ def contact_loads(geom, ground, inertia, ev: Evaluation, x: Vec) -> tuple[Vec, V
         r += kin.W[b].T @ (I0[b] @ al[b] + np.cross(w[b], I0[b] @ w[b]) - Mb)
     F, *_ = np.linalg.lstsq(kin.A.T, r, rcond=None)
     normals = np.array(
-        [wheel_contact_geometry(geom, ground, x[12 + 5 * i : 17 + 5 * i]).n_g for i in range(3)]
+        [wheel_contact_geometry(geom, ground, x[IX.q(i)]).n_g for i in range(3)]
     )
     return f_r, n_r, com, F.reshape(3, 3), normals
-
-
-@dataclass(frozen=True)
-class DynamicsRun:
-    """Sampled dynamics run with stability (all in {0}).
-
-    t (N,) s; X (N, 30) states; contacts, centres (N, 3, 3) m (wheel index
-    second); com (N, 3) m; f_r (N, 3) N, n_r (N, 3) N m (net load at the CoM);
-    contact_force (N, 3, 3) N (on wheel i from the ground); normal_load (N, 3)
-    N; traction_ratio (N, 3); holonomic (N, 18), distance (N, 3) residuals;
-    slip (N, 3, 3) m/s (independent chain check); theta (N, 3) rad and xi (N,)
-    N (force-angle measure), critical_axis (N,) 0-based; energy (N, 2) J
-    (kinetic, potential); wall_s: integration wall time (s); status.
-    """
-
-    t: Vec
-    X: Vec
-    contacts: Vec
-    centres: Vec
-    com: Vec
-    f_r: Vec
-    n_r: Vec
-    contact_force: Vec
-    normal_load: Vec
-    traction_ratio: Vec
-    holonomic: Vec
-    distance: Vec
-    slip: Vec
-    theta: Vec
-    xi: Vec
-    critical_axis: NDArray[np.int64]
-    energy: Vec
-    wall_s: float
-    status: str
-
-    @property
-    def max_holonomic_residual(self) -> float:
-        """Largest position residual (m): centre positions and wheel-centre distances."""
-        pos = self.holonomic.reshape(-1, 3, 6)[:, :, :3]
-        return float(max(np.max(np.abs(pos)), np.max(np.abs(self.distance))))
-
-    @property
-    def max_slip_speed(self) -> float:
-        """max |slip| (m/s)."""
-        return float(np.max(np.linalg.norm(self.slip, axis=2)))
-
-    @property
-    def tipover_time(self) -> float | None:
-        """First sample time with xi <= 0 (s), None when there is none."""
-        k = np.flatnonzero(self.xi <= 0)
-        return float(self.t[k[0]]) if k.size else None
-
-    def invalid_from(self, mu: float = 1.0, slip_limit: float = 1e-3) -> float | None:
-        """First time (s) where the no-slip model is not valid: a normal load <= 0, a
-        traction ratio > mu or a slip speed > slip_limit (m/s); None when none."""
-        bad = (
-            np.any(self.normal_load <= 0, axis=1)
-            | np.any(self.traction_ratio > mu, axis=1)
-            | (np.max(np.linalg.norm(self.slip, axis=2), axis=1) > slip_limit)
-        )
-        k = np.flatnonzero(bad)
-        return float(self.t[k[0]]) if k.size else None
-
-
-def simulate_dynamics(
-    geom: WMR3Geometry,
-    ground: Surface,
-    inertia: WMR3Inertia,
-    x0: ArrayLike,
-    torques: TorqueFn | ArrayLike,
-    t_end: float,
-    u0: ArrayLike = (0.0, 0.0, 0.0),
-    n_out: int = 201,
-    disturbance: DisturbanceFn | None = None,
-    rtol: float = 1e-9,
-    atol: float = 1e-11,
-    edge_margin: float = 0.05,
-    max_tilt: float = 1.2,
-    stop_load: float | None = -0.25,
-) -> DynamicsRun:
-    """Integrate the dynamics from a consistent state x0 (27,) and actuated rates u0.
-
-    ``torques`` is (tau_1, tau_2, tau_3) (N m) or a callable (t, X) -> 3 torques.
-    Stops early (status says so) at a bounded terrain's edge (``edge_margin``, m),
-    when a tilt exceeds ``max_tilt`` (rad), or, unless ``stop_load`` is None,
-    when a normal load falls below ``stop_load`` times the robot's weight (the
-    robot is then tipping over and the bilateral no-slip model is far outside
-    its validity).
-    """
-    import time
-
-    x0 = _check_state(x0)
-    u0 = np.asarray(u0, dtype=float).reshape(-1)
-    if u0.shape != (3,):
-        raise ParameterError("u0 [rad/s]", u0, "3 rates (theta_1', theta_2', phi_3')")
-    if callable(torques):
-        tq = torques
-    else:
-        c = np.asarray(torques, dtype=float).reshape(-1)
-        if c.shape != (3,) or not np.all(np.isfinite(c)):
-            raise ParameterError("torques [N m]", torques, "3 finite torques or a callable")
-
-        def tq(t: float, X: Vec) -> Vec:
-            return c
-
-    t_end = require_positive("t_end [s]", t_end)
-    max_tilt = require_positive("max_tilt [rad]", max_tilt)
-    n = int(n_out)
-    if n < 2:
-        raise ParameterError("n_out", n_out, ">= 2")
-    t_eval = t_end * np.arange(n) / (n - 1)
-    rhs = dynamics_rhs(geom, ground, inertia, tq, disturbance)
-    events = []
-    ev_edge = _edge_event(ground, edge_margin)
-    if ev_edge is not None:
-        events.append(ev_edge)
-
-    def tilt(t: float, X: Vec) -> float:
-        return max_tilt - float(np.max(np.abs(X[9:11])))
-
-    tilt.terminal = True  # type: ignore[attr-defined]
-    events.append(tilt)
-    names = (["terrain edge"] if ev_edge is not None else []) + ["tilt limit"]
-    if stop_load is not None:
-        weight = inertia.gravity * float(_masses(geom, inertia).sum())
-
-        def lift(t: float, X: Vec) -> float:
-            ev = evaluate(geom, ground, inertia, t, X, tq, disturbance)
-            _, _, _, F, nrm = contact_loads(geom, ground, inertia, ev, X[:N_STATE])
-            return float(np.min(np.einsum("ij,ij->i", F, nrm))) - stop_load * weight
-
-        lift.terminal = True  # type: ignore[attr-defined]
-        events.append(lift)
-        names.append("lift-off")
-    X0 = np.concatenate((x0, u0))
-    t0 = time.perf_counter()
-    try:
-        sol = solve_ivp(
-            rhs,
-            (0.0, t_end),
-            X0,
-            method="DOP853",
-            t_eval=t_eval,
-            rtol=rtol,
-            atol=atol,
-            events=events,
-        )
-    except Exception as exc:
-        raise SimulationError(f"wmr3 dynamics failed: {type(exc).__name__}: {exc}") from exc
-    wall = time.perf_counter() - t0
-    if sol.status < 0:
-        raise SimulationError(f"wmr3 dynamics: {sol.message}", partial={"t": sol.t, "y": sol.y})
-    status = sol.message
-    if sol.status == 1:
-        which = [k for k, te in enumerate(sol.t_events) if len(te)]
-        status = f"stopped by the {names[which[0]]} event at t = {sol.t[-1]:.4g} s"
-    return _post(geom, ground, inertia, sol.t, sol.y.T, tq, disturbance, wall, status)
-
-
-def _post(geom, ground, inertia, T, X, tq, disturbance, wall, status) -> DynamicsRun:
-    from wmr_models.wmr3_stepping import sample_outputs  # it builds on this module
-
-    n = len(T)
-    smp = [sample_outputs(geom, ground, inertia, T[k], X[k], tq, disturbance) for k in range(n)]
-
-    def stack(name: str) -> Vec:
-        return np.array([getattr(s, name) for s in smp])
-
-    En = np.array([energy(geom, ground, inertia, X[k]) for k in range(n)])
-    P, com, fr, nr = stack("contacts"), stack("com"), stack("f_r"), stack("n_r")
-    fa = force_angle_measure_series(P, com, fr, nr)
-    return DynamicsRun(
-        T,
-        X,
-        P,
-        stack("centres"),
-        com,
-        fr,
-        nr,
-        stack("contact_force"),
-        stack("normal_load"),
-        stack("traction_ratio"),
-        stack("holonomic"),
-        stack("distance"),
-        stack("slip"),
-        fa.theta,
-        fa.xi,
-        fa.critical_axis,
-        En,
-        wall,
-        status,
-    )

@@ -1,0 +1,361 @@
+"""Constraints of the three-wheeled robot and the motions they allow.
+
+* Holonomic (18): each wheel's chain pose equals its pose from the contact
+  coordinates (:func:`holonomic_residuals`); the lecture's three distance
+  constraints follow (:func:`distance_residuals`).
+* No slip (9): A(x) s = 0 (:func:`constraint_matrix`), solved for the body
+  rates (:func:`body_rates`, :func:`null_space_rates`); the contact rates follow
+  from Montana's rolling equations (:func:`contact_rates`, :func:`state_rate`).
+* Consistent states: :func:`consistent_state` (initial conditions) and
+  :func:`project_state` (back onto the holonomic constraints).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+from numpy.typing import ArrayLike
+from scipy.optimize import least_squares
+
+from wmr_models.contact import pose_rate, rolling_rates, twist_from_pose_rate
+from wmr_models.errors import ParameterError, SimulationError, SingularGeometryError
+from wmr_models.surfaces import GraphSurface, Surface
+from wmr_models.wmr3.geometry import (
+    ACTUATED,
+    IX,
+    N_STATE,
+    ContactGeometry,
+    Vec,
+    WheelGeometry,
+    WMR3Geometry,
+    chain_wheel_pose,
+    check_state,
+    euler_rate_matrix,
+    ground_points,
+    skew,
+    torus_frame_forms,
+    vee_skew,
+    wheel_contact_geometry,
+)
+
+__all__ = [
+    "body_rates",
+    "consistent_state",
+    "constraint_matrix",
+    "contact_rates",
+    "distance_residuals",
+    "holonomic_residuals",
+    "max_position_residual",
+    "null_space_rates",
+    "project_state",
+    "slip_velocities",
+    "state_rate",
+    "wheel_omegas",
+]
+
+#: Rates larger than this times the inputs flag a near-singular no-slip system.
+_RATE_LIMIT = 1e6
+
+
+def holonomic_residuals(geom: WMR3Geometry, ground: Surface, x: ArrayLike) -> Vec:
+    """The 18 holonomic residuals: per wheel C(q) - C(chain) (m) and the
+    skew part of R(q)^T R(chain) (rad, small-angle), in that order.
+    """
+    x = check_state(x)
+    ch = chain_wheel_pose(geom, x)
+    r = np.empty(18)
+    for i in range(3):
+        cg = wheel_contact_geometry(geom, ground, x[IX.q(i)])
+        r[6 * i : 6 * i + 3] = cg.C - ch[i].C_chain
+        r[6 * i + 3 : 6 * i + 6] = vee_skew(cg.R.T @ ch[i].R_chain)
+    return r
+
+
+def distance_residuals(geom: WMR3Geometry, ground: Surface, x: ArrayLike) -> Vec:
+    """The lecture's constraints |C_i - C_j| - l_ij (m), C_i from contact coordinates only."""
+    x = check_state(x)
+    C = [wheel_contact_geometry(geom, ground, x[IX.q(i)]).C for i in range(3)]
+    d = np.array(
+        [np.linalg.norm(C[0] - C[1]), np.linalg.norm(C[1] - C[2]), np.linalg.norm(C[2] - C[0])]
+    )
+    return d - geom.distances
+
+
+def max_position_residual(holonomic: ArrayLike, distance: ArrayLike) -> float:
+    """Largest position residual (m) of one or more samples: the wheel-centre position
+    residuals of :func:`holonomic_residuals` (18 a sample) and the distance residuals."""
+    pos = np.asarray(holonomic, dtype=float).reshape(-1, 3, 6)[:, :, :3]
+    return float(max(np.max(np.abs(pos)), np.max(np.abs(distance))))
+
+
+# ----------------------------------------------------------------------------- rates
+
+
+def constraint_matrix(x: Vec, ch: list[WheelGeometry], P: Sequence[Vec]) -> Vec:
+    """A (9 x 12): velocity of each wheel's material point at P_i, linear in s."""
+    E = euler_rate_matrix(x[3], x[4])
+    p = x[0:3]
+    A = np.zeros((9, 12))
+    for i in range(3):
+        r0 = 3 * i
+        A[r0 : r0 + 3, 0:3] = np.eye(3)
+        # omega x d = -[d]x omega
+        A[r0 : r0 + 3, 3:6] = -skew(P[i] - p) @ E
+        Jr = -skew(P[i] - ch[i].C_chain) @ ch[i].axes.T
+        c0, c1 = IX.joints(i)
+        A[r0 : r0 + 3, c0] = Jr[:, 0]
+        A[r0 : r0 + 3, c1] = Jr[:, 1]
+    return A
+
+
+def _solve_rates(A: Vec, known: Sequence[int], values: ArrayLike) -> Vec:
+    known = list(known)
+    unk = [j for j in range(12) if j not in known]
+    s = np.zeros(12)
+    s[known] = np.asarray(values, dtype=float)
+    Au = A[:, unk]
+    rhs = -A[:, known] @ s[known]
+    try:
+        sol = np.linalg.solve(Au, rhs)
+    except np.linalg.LinAlgError as exc:
+        raise SingularGeometryError(
+            "no-slip rate system is singular (the wheel configuration does not determine "
+            "the motion, e.g. the front wheel steered by 90 degrees)"
+        ) from exc
+    if not np.all(np.isfinite(sol)) or float(np.max(np.abs(sol))) > _RATE_LIMIT * max(
+        1.0, float(np.max(np.abs(rhs)))
+    ):
+        raise SingularGeometryError(
+            f"no-slip rate system is near-singular (rates up to {np.max(np.abs(sol)):.3g}); "
+            "e.g. the front wheel steered near 90 degrees or a wheel lying on its side"
+        )
+    s[unk] = sol
+    return s
+
+
+def body_rates(
+    geom: WMR3Geometry,
+    ground: Surface,
+    x: ArrayLike,
+    values: ArrayLike,
+    known: Sequence[int] = ACTUATED,
+) -> Vec:
+    """Body rates s (12,) satisfying the no-slip constraints with s[known] = values.
+
+    ``known = ACTUATED`` (default): direct kinematics, values = (theta_1',
+    theta_2', phi_3') (rad/s). ``known = PLANAR``: inverse kinematics,
+    values = (x_c', y_c', gamma') (m/s, m/s, rad/s).
+    """
+    x = check_state(x)
+    ch = chain_wheel_pose(geom, x)
+    P = ground_points(ground, x)
+    return _solve_rates(constraint_matrix(x, ch, P), known, values)
+
+
+def null_space_rates(A: Vec) -> Vec:
+    """N (12 x 3): body rates s = N u for unit actuated rates u (no slip, A N = 0)."""
+    unk = [j for j in range(12) if j not in ACTUATED]
+    N = np.zeros((12, 3))
+    N[list(ACTUATED), :] = np.eye(3)
+    try:
+        N[unk, :] = np.linalg.solve(A[:, unk], -A[:, list(ACTUATED)])
+    except np.linalg.LinAlgError as exc:
+        raise SingularGeometryError(
+            "no-slip rate system is singular (e.g. the front wheel steered by 90 degrees)"
+        ) from exc
+    return N
+
+
+def wheel_omegas(x: Vec, s: Vec, ch: list[WheelGeometry]) -> list[Vec]:
+    """Angular velocity (rad/s, {0}) of each wheel for body rates s."""
+    E = euler_rate_matrix(x[3], x[4])
+    wp = E @ s[3:6]
+    out = []
+    for i in range(3):
+        cols = IX.joints(i)
+        w = wp + ch[i].axes[0] * s[cols[0]] + ch[i].axes[1] * s[cols[1]]
+        out.append(w)
+    return out
+
+
+def contact_rates(
+    geom: WMR3Geometry, ground: Surface, x: Vec, s: Vec, ch: list[WheelGeometry],
+    cgs: Sequence[ContactGeometry],
+) -> Vec:
+    """The 15 contact-coordinate rates (Montana's pure rolling) for body rates s."""
+    om = wheel_omegas(x, s, ch)
+    qd = np.empty(15)
+    for i in range(3):
+        cg = cgs[i]
+        rates = rolling_rates(cg.forms_w, cg.forms_g, x[IX.psi(i)], cg.R02.T @ om[i])
+        qd[5 * i : 5 * i + 5] = rates.as_array()
+    return qd
+
+
+def state_rate(
+    geom: WMR3Geometry,
+    ground: Surface,
+    x: ArrayLike,
+    values: ArrayLike,
+    known: Sequence[int] = ACTUATED,
+) -> Vec:
+    """x' (27,) for given driven rates (see :func:`body_rates`)."""
+    x = check_state(x)
+    ch = chain_wheel_pose(geom, x)
+    cgs = [wheel_contact_geometry(geom, ground, x[IX.q(i)]) for i in range(3)]
+    s = _solve_rates(constraint_matrix(x, ch, [c.P for c in cgs]), known, values)
+    return np.concatenate((s, contact_rates(geom, ground, x, s, ch, cgs)))
+
+
+def slip_velocities(geom: WMR3Geometry, ground: Surface, x: ArrayLike, xdot: ArrayLike) -> Vec:
+    """(3, 3) velocity (m/s, {0}) of each wheel's material point at its ground contact point.
+
+    Independent check: the chain pose (platform + joints) is differentiated
+    numerically along x' and evaluated at f_g(u_gi, v_gi).
+    """
+    x = check_state(x)
+    xd = np.asarray(xdot, dtype=float)
+    out = np.empty((3, 3))
+    for i in range(3):
+
+        def pose(z: Vec, i: int = i) -> Vec:
+            g = chain_wheel_pose(geom, z)[i]
+            T = np.eye(4)
+            T[:3, :3] = g.R_chain
+            T[:3, 3] = g.C_chain
+            return T
+
+        # Only the body coordinates enter the chain; differentiate along them.
+        T = pose(x)
+        Td = pose_rate(pose, x, xd)
+        P = ground.point(*x[IX.ground(i)])
+        out[i], _ = twist_from_pose_rate(T, Td, P)
+    return out
+
+
+# ----------------------------------------------------------------------------- consistent states
+
+
+
+def _initial_guess(geom: WMR3Geometry, ground: Surface, x_body: Vec) -> Vec:
+    """Contact coordinates near the chain pose of x_body (platform z, beta, alpha guessed)."""
+    x = np.zeros(N_STATE)
+    x[:12] = x_body
+    ch = chain_wheel_pose(geom, x)
+    for i in range(3):
+        u, v = _ground_params_below(ground, ch[i].C_chain)
+        # The wheel spun by theta about x_w: its lowest point is at v_w = 3 pi/2 - theta.
+        v_w = 1.5 * math.pi - x[6 + i]
+        _, Ew, _ = torus_frame_forms(geom, math.pi / 2, v_w)
+        M = ground.frame(u, v).T @ ch[i].R_chain @ Ew
+        psi = math.atan2(-M[1, 0], M[0, 0])
+        x[IX.q(i)] = (math.pi / 2, v_w, u, v, psi)
+    return x
+
+
+def _ground_params_below(ground: Surface, C: Vec) -> tuple[float, float]:
+    if isinstance(ground, GraphSurface):
+        return float(C[0]), float(C[1])
+    # Generic surface: Newton on the tangential offset from the wheel centre.
+    u, v = 0.0, 0.0
+    for _ in range(50):
+        p = ground.partials(u, v)
+        J = np.column_stack((p.f_u, p.f_v))
+        duv, *_ = np.linalg.lstsq(J, C - p.f, rcond=None)
+        u, v = u + duv[0], v + duv[1]
+        if np.linalg.norm(duv) < 1e-13:
+            break
+    return float(u), float(v)
+
+
+def consistent_state(
+    geom: WMR3Geometry,
+    ground: Surface,
+    x_c: float,
+    y_c: float,
+    gamma: float,
+    joints: ArrayLike = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+    tol: float = 1e-12,
+) -> Vec:
+    """A state satisfying the 18 holonomic constraints (the consistent-initial-conditions solver).
+
+    Chosen: the platform centre's x_c, y_c (m) and heading gamma (rad), and the
+    joint angles ``joints`` = (theta_1, theta_2, theta_3, delta_1, delta_2,
+    phi_3) (rad). Solved (``scipy.optimize.least_squares``): z_c, beta, alpha
+    and the 15 contact coordinates. Raises :class:`SimulationError` if the
+    residual does not reach ``tol`` (m / rad).
+    """
+    j = np.asarray(joints, dtype=float).reshape(-1)
+    if j.shape != (6,) or not np.all(np.isfinite(j)):
+        raise ParameterError("joints [rad]", joints, "6 finite angles")
+    if np.any(np.abs(j[3:5]) >= 1.2):
+        raise ParameterError("delta_1, delta_2 [rad]", j[3:5], "|delta| < 1.2")
+    body = np.zeros(12)
+    body[0], body[1], body[3] = float(x_c), float(y_c), float(gamma)
+    body[6:12] = j
+    r = geom.wheel.r1 + geom.wheel.r2
+    # Platform height/tilt guess from the terrain plane under the three centres.
+    ch = chain_wheel_pose(geom, np.concatenate((body, np.zeros(15))))
+    try:
+        pts = np.array([ground.point(*_ground_params_below(ground, g.C_chain)) for g in ch])
+        body[2] = float(np.mean(pts[:, 2])) + r
+        x0 = _initial_guess(geom, ground, body)
+    except Exception as exc:  # e.g. a wheel outside the terrain's data
+        raise SimulationError(f"consistent_state failed: {type(exc).__name__}: {exc}") from exc
+    free = [2, 4, 5] + list(range(12, 27))
+
+    def fun(z: Vec) -> Vec:
+        xx = x0.copy()
+        xx[free] = z
+        return holonomic_residuals(geom, ground, xx)
+
+    try:
+        sol = least_squares(fun, x0[free], method="lm", xtol=1e-15, ftol=1e-15, gtol=1e-15)
+    except Exception as exc:  # geometry errors (off terrain, degenerate)
+        raise SimulationError(f"consistent_state failed: {type(exc).__name__}: {exc}") from exc
+    x = x0.copy()
+    x[free] = sol.x
+    res = float(np.max(np.abs(holonomic_residuals(geom, ground, x))))
+    if res > tol:
+        raise SimulationError(
+            f"consistent_state: holonomic residual {res:.3g} > tol {tol:g} (no contact "
+            "configuration found near the chosen pose)",
+            partial=x,
+        )
+    # Wrap psi and v_w into (-pi, pi] / [0, 2 pi) for readability.
+    for i in range(3):
+        k = IX.psi(i)
+        x[k] = math.atan2(math.sin(x[k]), math.cos(x[k]))
+    return x
+
+
+def project_state(
+    geom: WMR3Geometry,
+    ground: Surface,
+    x: ArrayLike,
+    fixed: Sequence[int] = ACTUATED,
+    tol: float = 1e-13,
+    max_iter: int = 8,
+) -> Vec:
+    """Minimum-norm Gauss-Newton projection onto the 18 holonomic constraints.
+
+    ``fixed`` coordinates (default the driven joints) are kept; the Jacobian is
+    a forward difference (step 1e-7).
+    """
+    x = check_state(x).copy()
+    free = [k for k in range(N_STATE) if k not in set(fixed)]
+    for _ in range(max_iter):
+        r = holonomic_residuals(geom, ground, x)
+        if float(np.max(np.abs(r))) <= tol:
+            break
+        h = 1e-7
+        J = np.empty((18, len(free)))
+        for c, k in enumerate(free):
+            xp = x.copy()
+            xp[k] += h
+            J[:, c] = (holonomic_residuals(geom, ground, xp) - r) / h
+        dx, *_ = np.linalg.lstsq(J, -r, rcond=None)
+        x[free] += dx
+    return x

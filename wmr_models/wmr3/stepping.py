@@ -1,0 +1,123 @@
+"""The three-wheeled robot's no-slip dynamics and kinematics stepped in time (for co-simulation).
+
+:func:`initial_state` builds the consistent 30-entry state X (27
+coordinates + the actuated rates) from a planar pose; :func:`advance`
+integrates :func:`wmr_models.wmr3.dynamics.dynamics_rhs` over one
+communication step with an error-controlled solver
+(:func:`wmr_models.integrate.dop853_step`: DOP853, the solver and tolerances
+of :func:`~wmr_models.wmr3.dynamics_run.simulate_dynamics`), the torques
+linear in time over the step (``tau + tau_rate (t - t0)``: a first-order hold
+that is exact for the lecture's ``a + b t`` profiles) and the disturbance
+wrench held; :func:`advance_kinematics` does the same for the direct
+kinematics. The outputs at a communication point:
+:mod:`wmr_models.wmr3.outputs`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from wmr_models.errors import ParameterError
+from wmr_models.integrate import dop853_step
+from wmr_models.surfaces import GraphSurface, Surface
+from wmr_models.wmr3.constraints import consistent_state, state_rate
+from wmr_models.wmr3.dynamics import DisturbanceFn, WMR3Inertia, dynamics_rhs
+from wmr_models.wmr3.geometry import IX, Vec, WMR3Geometry
+
+__all__ = ["advance", "advance_kinematics", "check_on_terrain", "initial_state"]
+
+
+def initial_state(
+    geom: WMR3Geometry,
+    ground: Surface,
+    x_c: float,
+    y_c: float,
+    gamma: float,
+    u0: ArrayLike = (0.0, 0.0, 0.0),
+) -> Vec:
+    """X (30,): the consistent coordinates at planar pose (x_c, y_c, gamma) (m, m, rad),
+    then the actuated rates u0 (theta_1', theta_2', phi_3') (rad/s)."""
+    u = np.asarray(u0, dtype=float).reshape(-1)
+    if u.shape != (3,):
+        raise ParameterError("u0 [rad/s]", u0, "3 rates (theta_1', theta_2', phi_3')")
+    return np.concatenate((consistent_state(geom, ground, x_c, y_c, gamma), u))
+
+
+def check_on_terrain(ground: Surface, X: ArrayLike, margin: float = 0.0) -> None:
+    """Raise ``ValueError`` naming the wheel and its position when a contact point is
+    closer than ``margin`` (m) to the edge of a bounded terrain's domain."""
+    if not isinstance(ground, GraphSurface):
+        return
+    x = np.asarray(X, dtype=float)
+    for i in range(3):
+        q = x[IX.q(i)]
+        if not ground.contains(q[2], q[3], margin):
+            x0, x1, y0, y1 = ground.bounds
+            raise ValueError(
+                f"the contact of wheel {i + 1} at (x, y) = ({q[2]:.6g}, {q[3]:.6g}) m left the "
+                f"terrain's domain [{x0:g}, {x1:g}] x [{y0:g}, {y1:g}] m (margin {margin:g} m)"
+            )
+
+
+def advance(
+    geom: WMR3Geometry,
+    ground: Surface,
+    inertia: WMR3Inertia,
+    t0: float,
+    X: ArrayLike,
+    h: float,
+    tau: ArrayLike,
+    tau_rate: ArrayLike = (0.0, 0.0, 0.0),
+    wrench: tuple[ArrayLike, ArrayLike] | None = None,
+    rtol: float = 1e-9,
+    atol: float = 1e-11,
+    first_step: float | None = None,
+) -> tuple[Vec, float]:
+    """(X at t0 + h, next internal step) (s): torques tau + tau_rate (t - t0) (N m),
+    disturbance ``wrench`` = (F_dist (N), M_dist (N m)) in {0} held over the step
+    (module docstring). ``first_step``: the solver's first internal step (s), e.g. the
+    step proposed at the end of the previous call (None: scipy's own choice); passing
+    it on saves the step-size search at every communication point.
+
+    Raises :class:`~wmr_models.errors.SimulationError` when the solver fails.
+    """
+    tau0 = np.asarray(tau, dtype=float).reshape(3)
+    rate = np.asarray(tau_rate, dtype=float).reshape(3)
+
+    def torques(t: float, _X: Vec) -> Vec:
+        return tau0 + rate * (t - t0)
+
+    dist: DisturbanceFn | None = None
+    if wrench is not None:
+        F, M = (np.asarray(w, dtype=float).reshape(3) for w in wrench)
+        if np.any(F) or np.any(M):
+
+            def dist(t: float, _X: Vec) -> tuple[Vec, Vec]:
+                return F, M
+
+    rhs = dynamics_rhs(geom, ground, inertia, torques, dist)
+    X0 = np.asarray(X, dtype=float)
+    return dop853_step(rhs, t0, X0, h, rtol, atol, first_step, "wmr3 no-slip step")
+
+
+def advance_kinematics(
+    geom: WMR3Geometry,
+    ground: Surface,
+    t0: float,
+    x: ArrayLike,
+    h: float,
+    rates: ArrayLike,
+    rtol: float = 1e-10,
+    atol: float = 1e-12,
+) -> Vec:
+    """x (27,) at t0 + h (s) under constant driven rates (theta_1', theta_2', phi_3')
+    (rad/s), DOP853 as :func:`wmr_models.wmr3.kinematics.simulate_direct_kinematics`."""
+    u = np.asarray(rates, dtype=float).reshape(3)
+
+    def rhs(t: float, z: Vec) -> Vec:
+        return state_rate(geom, ground, z, u)
+
+    X, _ = dop853_step(rhs, t0, np.asarray(x, dtype=float), h, rtol, atol, None,
+                       "wmr3 kinematics step")
+    return X
