@@ -33,6 +33,7 @@ import tomllib
 import warnings
 from collections import defaultdict
 from pathlib import Path
+from unittest import mock
 
 import numpy as np
 
@@ -70,18 +71,11 @@ def cosim_run(ssp: Path, T: float, h: float, params: dict, profile: bool = False
 
 
 def loop_cpu_seconds(ssp: Path, T: float, h: float, params: dict) -> float:
-    """CPU seconds (this thread) of the stepping loop: the run's loop clock swapped for
-    ``time.thread_time`` (robust to other processes on the shared machine)."""
-    import types
-
-    import cosim.run as run_mod
-
-    saved = run_mod._time
-    run_mod._time = types.SimpleNamespace(perf_counter=time.thread_time)
-    try:
+    """CPU seconds (this thread) of the stepping loop: ``time.perf_counter``, the clock of
+    the run's timings, swapped for ``time.thread_time`` during the run (robust to other
+    processes on the shared machine)."""
+    with mock.patch("time.perf_counter", time.thread_time):
         r, _ = cosim_run(ssp, T, h, params)
-    finally:
-        run_mod._time = saved
     return r.summary["wall_time_loop_s"]
 
 
@@ -103,20 +97,14 @@ def per_fmu_costs(ssp: Path, T: float, h: float, params: dict) -> dict:
             calls[name] += 1
         return wrapper
 
-    import types
-
-    import cosim.run as run_mod
-
     M.Coupling._get = timed(orig_get, lambda a: a[0].slave.name)
     M.Coupling._set = timed(orig_set, lambda a: a[0].slave.name)
     M.Coupling.do_step = timed(orig_step, lambda a: a[0].name)
-    saved = run_mod._time
-    run_mod._time = types.SimpleNamespace(perf_counter=clock)  # loop time on the same clock
     try:
-        r, _ = cosim_run(ssp, T, h, params)
+        with mock.patch("time.perf_counter", clock):  # loop time on the same clock
+            r, _ = cosim_run(ssp, T, h, params)
     finally:
         M.Coupling._get, M.Coupling._set, M.Coupling.do_step = orig_get, orig_set, orig_step
-        run_mod._time = saved
     steps = r.summary["macro_steps"]
     loop = r.summary["wall_time_loop_s"]
     table = {n: {"us_per_step": 1e6 * acc[n] / steps, "calls_per_step": calls[n] / steps}

@@ -44,7 +44,7 @@ changes, measured in ``bench/`` and stated in the README:
   stiff slip-traction mode is resolved by its RK4 sub-steps instead of being
   held over the step: at least ``n_sub`` = :data:`FAST_N_SUB`, more where the
   platform's stability bound on the Jacobians asks
-  (:meth:`wmr_models.omni.ScalarSlipDynamics.stable_substeps`: about 30 at
+  (:meth:`wmr_models.omni_scalar.ScalarSlipDynamics.stable_substeps`: about 30 at
   standstill, where the fastest rate is 4055 1/s, a few while rolling).
   Step :data:`FAST_STEP` = 10 ms.
 - **Sampled controller**: ``Controller`` and ``Trajectory`` step every

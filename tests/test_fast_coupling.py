@@ -22,13 +22,14 @@ coupling at 0.25 ms stays tested in tests/test_scenarios.py.
 
 from __future__ import annotations
 
-import importlib.util
 import tomllib
 import warnings
 from pathlib import Path
 
 import numpy as np
 import pytest
+
+from systems import omni3_flat
 
 ROOT = Path(__file__).resolve().parents[1]
 FMUS = ROOT / "build" / "fmus"
@@ -43,20 +44,12 @@ NAMES = ["OmniPlatform.x", "OmniPlatform.y"] + [f"WheelTraction{i}.F_t" for i in
 FAST = tomllib.loads((ROOT / "scenarios" / "omni3_ct_circle_fast.toml").read_text())
 
 
-def _omni3():
-    spec = importlib.util.spec_from_file_location("omni3_flat_fast", ROOT / "systems" /
-                                                  "omni3_flat.py")
-    m = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(m)
-    return m
-
-
 @pytest.fixture(scope="module")
 def ssps(tmp_path_factory):
     from wmr_fmi_tools.host import ensure_built
 
     ensure_built(FMUS)  # under the build lock: never read an FMU another worker is writing
-    plain = _omni3().build_system(FMUS, tmp_path_factory.mktemp("sys") / "omni3_flat.ssp")
+    plain = omni3_flat.build_system(FMUS, tmp_path_factory.mktemp("sys") / "omni3_flat.ssp")
     return plain, plain.with_name("omni3_flat_linearised.ssp")
 
 
@@ -107,7 +100,7 @@ def _errors(d, ref) -> tuple[float, float]:
 
 
 def _fast_setup():
-    m = _omni3()
+    m = omni3_flat
     h = FAST["scenario"]["step_size"]
     assert h == m.FAST_STEP
     return h, m.FAST_STEP * m.FAST_CONTROL_MULTIPLE
@@ -120,7 +113,7 @@ def test_fast_coupling_start_from_rest(ssps):
     ref = _reference(1.0, h, period)
     e_pos, e_f = _errors(_cosim(fast, 1.0, h), ref)
     assert e_pos < 1e-3 and e_f < 10.0
-    m = _omni3()
+    m = omni3_flat
     _, e_f_held = _errors(_cosim(plain, 1.0, h, {"OmniPlatform.n_sub": m.FAST_N_SUB}), ref)
     assert e_f_held > 100.0  # F_t held over the step chatters: the bound can fail
 

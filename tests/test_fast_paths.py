@@ -26,15 +26,13 @@ from wmr_models.omni import (
     OmniRobot,
     PlaneGravity,
     PlatformInertia,
-    ScalarLoadTransfer,
-    ScalarSlipDynamics,
     body_to_world_acceleration,
     body_to_world_velocity,
     net_force_moment_planar,
     normal_loads,
-    rk4_scalar,
     slip_dynamics,
 )
+from wmr_models.omni_scalar import ScalarLoadTransfer, ScalarSlipDynamics, rk4_scalar
 from wmr_models.stability import force_angle_3, force_angle_measure
 from wmr_models.traction import (
     Burckhardt,

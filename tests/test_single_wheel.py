@@ -12,15 +12,13 @@ from scipy.optimize import brentq
 from wmr_models.errors import ParameterError
 from wmr_models.single_wheel import (
     SingleWheel,
+    SteadySlip,
     curve_regions,
     ideal_rolling_acceleration,
     ideal_rolling_traction,
     rhs,
     simulate,
-    slip_eigenvalue,
     speed_ratio,
-    steady_slips,
-    steady_torque,
 )
 from wmr_models.traction import Burckhardt, Dugoff, Pacejka, PeakedCurve, TractionModel
 
@@ -109,7 +107,7 @@ def test_steady_slip_on_an_incline_with_low_adhesion(curve, beta_deg: float) -> 
     assert res.slip[-1] > 0 and res.F_t[-1] > 0
     assert res.slip[-1] == pytest.approx(-lam_ref, abs=1e-5)
     # the library's steady-slip solver (mirrored frame: travel in +x, slope -beta)
-    roots = steady_slips(DISC, curve, 0.0, beta=-beta, g=G)
+    roots = SteadySlip(DISC, curve, beta=-beta, g=G).slips(0.0)
     assert min(abs(r - lam_ref) for r in roots) < 1e-10
 
 
@@ -121,7 +119,7 @@ def test_free_wheel_steady_slip_on_the_falling_branch_is_stable_but_slow() -> No
     beta = math.radians(20.0)
     lam_ref = _steady_slip_brief(curve, beta, DISC.inertia_ratio)
     assert -lam_ref > 0.1 and curve.dmu(-lam_ref) < 0  # falling branch
-    assert slip_eigenvalue(DISC, curve, lam_ref, 5.0, beta=-beta, g=G) < 0.0
+    assert SteadySlip(DISC, curve, beta=-beta, g=G).eigenvalue(lam_ref, 5.0) < 0.0
     res = simulate(DISC, TractionModel(curve, r=DISC.r), 0.0, t_end=4.0, beta=beta, g=G)
     dev = np.abs(res.slip + lam_ref)
     half = len(res.t) // 2
@@ -176,16 +174,17 @@ def _slip_rate(wheel: SingleWheel, curve, lam: float, v: float, tau: float) -> f
 def test_eigenvalue_matches_the_full_model_and_the_torque_slope(wheel, lam) -> None:
     curve = PeakedCurve()
     v = 8.0
-    tau = steady_torque(wheel, curve, lam, g=G)
+    steady = SteadySlip(wheel, curve, g=G)
+    tau = steady.torque(lam)
     assert abs(_slip_rate(wheel, curve, lam, v, tau)) < 1e-9  # it is a steady slip
     h = 1e-6
     num = (_slip_rate(wheel, curve, lam + h, v, tau) - _slip_rate(wheel, curve, lam - h, v, tau))
     num /= 2 * h
-    sig = slip_eigenvalue(wheel, curve, lam, v, g=G)
+    sig = steady.eigenvalue(lam, v)
     assert sig == pytest.approx(num, rel=1e-5, abs=1e-6)
     # sigma = -(r / (J v)) d tau*/d rho
     rho_p, rho_m = speed_ratio(lam + h)[0], speed_ratio(lam - h)[0]
-    dtau = steady_torque(wheel, curve, lam + h, g=G) - steady_torque(wheel, curve, lam - h, g=G)
+    dtau = steady.torque(lam + h) - steady.torque(lam - h)
     assert sig == pytest.approx(-wheel.r / (wheel.J_w * v) * dtau / (rho_p - rho_m), rel=1e-5)
 
 
@@ -194,7 +193,7 @@ def test_eigenvalue_matches_the_full_model_and_the_torque_slope(wheel, lam) -> N
 def test_rising_branch_is_stable(curve, wheel) -> None:
     (lo, hi), = curve_regions(curve).stable
     for lam in np.linspace(lo + 1e-3, hi - 1e-3, 25):
-        assert slip_eigenvalue(wheel, curve, lam, 5.0, g=G) < 0.0
+        assert SteadySlip(wheel, curve, g=G).eigenvalue(lam, 5.0) < 0.0
 
 
 @pytest.mark.parametrize("curve", [PeakedCurve(), Burckhardt(), Pacejka(), Dugoff(decay=0.3)])
@@ -209,7 +208,7 @@ def test_falling_branch_is_unstable_for_a_loaded_wheel(curve) -> None:
         threshold = (float(curve.mu(lam)) * G) / (
             drho * N * (LOADED.r**2 / LOADED.J_w + rho / LOADED.M_w)
         )
-        sig = slip_eigenvalue(LOADED, curve, lam, 5.0, g=G)
+        sig = SteadySlip(LOADED, curve, g=G).eigenvalue(lam, 5.0)
         assert (sig > 0.0) == (-float(curve.dmu(lam)) > threshold)
         checked += sig > 0.0
     assert checked >= 40  # most of the falling branch (Pacejka E=0.97 has a flat tail)
@@ -218,7 +217,7 @@ def test_falling_branch_is_unstable_for_a_loaded_wheel(curve) -> None:
 def test_heavy_spin_inertia_can_stabilise_a_gentle_falling_branch() -> None:
     """Documented caveat: with J_w >> M_w r^2 the sign of mu' alone does not decide."""
     heavy = SingleWheel(M_w=16.7, J_w=2.0, r=0.1)  # the lecture robot's wheel, k = 12
-    assert slip_eigenvalue(heavy, PeakedCurve(), 0.3, 5.0, g=G) < 0.0
+    assert SteadySlip(heavy, PeakedCurve(), g=G).eigenvalue(0.3, 5.0) < 0.0
 
 
 def test_fixed_torque_simulation_runs_away_from_the_falling_branch() -> None:
@@ -227,11 +226,12 @@ def test_fixed_torque_simulation_runs_away_from_the_falling_branch() -> None:
     down it returns to the rising-branch one."""
     curve = PeakedCurve()
     tau = 220.0
-    lo, mid, hi = steady_slips(LOADED, curve, tau, g=G)
+    steady = SteadySlip(LOADED, curve, g=G)
+    lo, mid, hi = steady.slips(tau)
     assert lo < 0.1 < mid < hi
-    assert slip_eigenvalue(LOADED, curve, lo, 10.0, g=G) < 0
-    assert slip_eigenvalue(LOADED, curve, mid, 10.0, g=G) > 0
-    assert slip_eigenvalue(LOADED, curve, hi, 10.0, g=G) < 0
+    assert steady.eigenvalue(lo, 10.0) < 0
+    assert steady.eigenvalue(mid, 10.0) > 0
+    assert steady.eigenvalue(hi, 10.0) < 0
     tm = TractionModel(curve, r=LOADED.r)
     ends = []
     for d in (+0.01, -0.01):

@@ -1,7 +1,7 @@
 """Time integration of the library: one ``solve_ivp`` helper and the fixed-step RK4 of the FMUs.
 
 * :func:`integrate` runs :func:`scipy.integrate.solve_ivp` for the library's
-  reference simulations (``omni_sim``, ``single_wheel``, ``torus_wheel``):
+  reference simulations (``omni_sim``, ``single_wheel``, ``torus_wheel``, ``wmr3``):
   named terminal events, the samples where the state is still finite, errors
   raised inside the right-hand side turned into :class:`SimulationError`, and
   one result type, :class:`TimeResponse` (the base of the simulations' own
@@ -35,10 +35,13 @@ class TimeResponse:
 
     ``success`` is False when the solver failed; ``event`` names the terminal
     event that ended the run (``event_time`` when), ``message`` says why it
-    stopped ("" for a run to the end). The simulations' result types
-    (:class:`wmr_models.omni_sim.OmniResult`,
-    :class:`wmr_models.single_wheel.SingleWheelResult`) extend it with their
-    signals; :func:`integrate` returns it with the states ``x`` (N, n).
+    stopped (the solver's message for a run to the end). The simulations' result
+    types (:class:`wmr_models.omni_sim.OmniResult`,
+    :class:`wmr_models.single_wheel.SingleWheelResult`,
+    :class:`wmr_models.torus_wheel.WheelTrajectory`,
+    :class:`wmr_models.wmr3.KinematicsRun`, :class:`wmr_models.wmr3.DynamicsRun`)
+    extend it with their signals; :func:`integrate` returns it with the states
+    ``x`` (N, n).
     """
 
     t: np.ndarray

@@ -147,26 +147,6 @@ class OmniResult(TimeResponse):
         return e
 
 
-def traction_loop(
-    robot: OmniRobot,
-    traction: TractionModel,
-    gravity: PlaneGravity,
-    psi: float,
-    nu: np.ndarray,
-    omega: np.ndarray,
-    tau: np.ndarray,
-    F_dist=(0.0, 0.0),
-    M_dist: float = 0.0,
-    kappa: np.ndarray | None = None,
-):
-    """Consistent ``(F_t, N, slip, mu, nu_dot, theta_ddot)`` at one instant (module docstring).
-
-    ``kappa``: slip states of the transient model (None: the algebraic slip).
-    """
-    return solve_traction_loop(robot, traction, gravity, psi, nu, omega, tau, F_dist, M_dist,
-                               kappa)[:6]
-
-
 def solve_traction_loop(
     robot: OmniRobot,
     traction: TractionModel,
@@ -179,7 +159,10 @@ def solve_traction_loop(
     M_dist: float = 0.0,
     kappa: np.ndarray | None = None,
 ):
-    """:func:`traction_loop` plus the loop margin ``det(I - K)`` with every wheel on the ground.
+    """Consistent ``(F_t, N, slip, mu, nu_dot, theta_ddot)`` at one instant (module docstring)
+    and the loop margin ``det(I - K)`` with every wheel on the ground.
+
+    ``kappa``: slip states of the transient model (None: the algebraic slip).
 
     The margin (wmr_models.omni, "Traction-load feedback") is 1 at zero slip; at
     0 the loop gain is 1 and the loads are undetermined, below 0 the consistent
@@ -213,6 +196,12 @@ def solve_traction_loop(
         active &= ~lifted
     nu_dot, theta_ddot = slip_dynamics(robot, psi, nu, tau, F, gravity.in_plane, F_dist, M_dist)
     return F, N, lam, mu, nu_dot, theta_ddot, margin
+
+
+def traction_loop(*args, **kwargs):
+    """:func:`solve_traction_loop` (same arguments) without the loop margin:
+    ``(F_t, N, slip, mu, nu_dot, theta_ddot)``."""
+    return solve_traction_loop(*args, **kwargs)[:6]
 
 
 def _controller_torques(sc: OmniScenario, t: float, pose, vel, integral):

@@ -55,7 +55,7 @@ so ``rho`` obeys::
 A *steady slip* ``lambda*`` (speeds growing in proportion) is a zero of
 ``s_dot - rho v_dot``; it needs the torque::
 
-    tau*(lambda) = r F_t + (J_w rho / r) v_dot                 (steady_torque)
+    tau*(lambda) = r F_t + (J_w rho / r) v_dot                 (SteadySlip.torque)
 
 Linearising ``rho_dot`` about ``lambda*`` at that fixed torque gives the
 eigenvalue of the slip dynamics (the same for ``lambda`` and ``rho``, which are
@@ -328,78 +328,57 @@ def speed_ratio(lam: float) -> tuple[float, float]:
     return 1.0 + lam, 1.0
 
 
-def steady_acceleration(
-    wheel: SingleWheel,
-    curve: AdhesionCurve,
-    lam: float,
-    beta: float = 0.0,
-    g: float = G_EARTH,
-    F_ext: float = 0.0,
-) -> float:
-    """Wheel-centre acceleration ``v_dot`` [m/s2] at slip ``lam``."""
-    N = normal_load(wheel, beta, g)
-    return (float(curve.mu(lam)) * N + F_ext) / wheel.M_w - g * math.sin(beta)
+@dataclass(frozen=True)
+class SteadySlip:
+    """Steady slips of ``wheel`` with adhesion ``curve`` on a slope ``beta`` [rad] under
+    gravity ``g`` [m/s2] and an external force ``F_ext`` [N] on the centre (module
+    docstring: travel in +x, torque constant)."""
 
+    wheel: SingleWheel
+    curve: AdhesionCurve
+    beta: float = 0.0
+    g: float = G_EARTH
+    F_ext: float = 0.0
 
-def steady_torque(
-    wheel: SingleWheel,
-    curve: AdhesionCurve,
-    lam: float,
-    beta: float = 0.0,
-    g: float = G_EARTH,
-    F_ext: float = 0.0,
-) -> float:
-    """Constant torque [N m] under which slip ``lam`` is steady (travel in +x)."""
-    rho, _ = speed_ratio(lam)
-    F = float(curve.mu(lam)) * normal_load(wheel, beta, g)
-    v_dot = steady_acceleration(wheel, curve, lam, beta, g, F_ext)
-    return wheel.r * F + wheel.J_w * rho * v_dot / wheel.r
+    def acceleration(self, lam: float) -> float:
+        """Wheel-centre acceleration ``v_dot`` [m/s2] at slip ``lam``."""
+        N = normal_load(self.wheel, self.beta, self.g)
+        return (float(self.curve.mu(lam)) * N + self.F_ext) / self.wheel.M_w - self.g * math.sin(
+            self.beta)
 
+    def torque(self, lam: float) -> float:
+        """Constant torque [N m] under which slip ``lam`` is steady (travel in +x)."""
+        rho, _ = speed_ratio(lam)
+        F = float(self.curve.mu(lam)) * normal_load(self.wheel, self.beta, self.g)
+        return self.wheel.r * F + self.wheel.J_w * rho * self.acceleration(lam) / self.wheel.r
 
-def steady_slips(
-    wheel: SingleWheel,
-    curve: AdhesionCurve,
-    tau: float,
-    beta: float = 0.0,
-    g: float = G_EARTH,
-    F_ext: float = 0.0,
-    n: int = 4001,
-) -> list[float]:
-    """All steady slips in (-1, 1) at constant torque ``tau`` (sign changes of
-    ``steady_torque - tau`` on ``n`` samples, refined with ``brentq``), ascending."""
-    lam = np.linspace(-1.0, 1.0, n)[:-1]
-    lam[-1] = min(lam[-1], 1.0 - 1e-9)
+    def slips(self, tau: float, n: int = 4001) -> list[float]:
+        """All steady slips in (-1, 1) at constant torque ``tau`` (sign changes of
+        ``torque - tau`` on ``n`` samples, refined with ``brentq``), ascending."""
+        lam = np.linspace(-1.0, 1.0, n)[:-1]
+        lam[-1] = min(lam[-1], 1.0 - 1e-9)
 
-    def f(u: float) -> float:
-        return steady_torque(wheel, curve, u, beta, g, F_ext) - tau
+        def f(u: float) -> float:
+            return self.torque(u) - tau
 
-    vals = np.array([f(u) for u in lam])
-    roots: list[float] = []
-    for i in range(len(lam) - 1):
-        if vals[i] == 0.0:
-            roots.append(float(lam[i]))
-        elif vals[i] * vals[i + 1] < 0.0:
-            roots.append(float(brentq(f, lam[i], lam[i + 1], xtol=1e-14)))
-    return roots
+        vals = np.array([f(u) for u in lam])
+        roots: list[float] = []
+        for i in range(len(lam) - 1):
+            if vals[i] == 0.0:
+                roots.append(float(lam[i]))
+            elif vals[i] * vals[i + 1] < 0.0:
+                roots.append(float(brentq(f, lam[i], lam[i + 1], xtol=1e-14)))
+        return roots
 
+    def eigenvalue(self, lam: float, v: float) -> float:
+        """Eigenvalue ``sigma`` [1/s] of the slip dynamics about the steady slip ``lam``
+        at its own constant torque ``torque(lam)`` and wheel-centre speed ``v`` > 0.
 
-def slip_eigenvalue(
-    wheel: SingleWheel,
-    curve: AdhesionCurve,
-    lam: float,
-    v: float,
-    beta: float = 0.0,
-    g: float = G_EARTH,
-    F_ext: float = 0.0,
-) -> float:
-    """Eigenvalue ``sigma`` [1/s] of the slip dynamics about the steady slip ``lam``
-    at its own constant torque ``steady_torque(lam)`` and wheel-centre speed ``v`` > 0.
-
-    ``sigma < 0``: a perturbed slip returns; ``sigma > 0``: it runs away.
-    """
-    require_positive("v [m/s]", v)
-    rho, dlam_drho = speed_ratio(lam)
-    N = normal_load(wheel, beta, g)
-    F_rho = float(curve.dmu(lam)) * dlam_drho * N
-    v_dot = steady_acceleration(wheel, curve, lam, beta, g, F_ext)
-    return -(v_dot + F_rho * (wheel.r**2 / wheel.J_w + rho / wheel.M_w)) / v
+        ``sigma < 0``: a perturbed slip returns; ``sigma > 0``: it runs away.
+        """
+        require_positive("v [m/s]", v)
+        rho, dlam_drho = speed_ratio(lam)
+        N = normal_load(self.wheel, self.beta, self.g)
+        F_rho = float(self.curve.dmu(lam)) * dlam_drho * N
+        w = self.wheel
+        return -(self.acceleration(lam) + F_rho * (w.r**2 / w.J_w + rho / w.M_w)) / v

@@ -176,26 +176,17 @@ def _where(bad: NDArray[np.bool_], batched: bool) -> str:
     return f" (axis {int(idx[-1])})"
 
 
-def _core(
-    contacts: NDArray[np.float64],
-    com: NDArray[np.float64],
-    f_r: NDArray[np.float64],
-    n_r: NDArray[np.float64],
-    up: NDArray[np.float64] | None,
-    weighted: bool,
-    batched: bool,
-) -> dict[str, Any]:
-    """Vectorised computation; ``contacts`` (T, n, 3), the others (T, 3)."""
+def _support_polygon(contacts: NDArray[np.float64], batched: bool):
+    """Checked support polygon of ``contacts`` (T, n, 3): (next points, centroid (T, 3),
+    size (T,), unit axes a_hat (T, n, 3), unit Newell normal n_hat (T, 3))."""
     nxt = np.roll(contacts, -1, axis=-2)  # p_{i+1}
     centroid = contacts.mean(axis=-2)  # (T, 3)
     size = np.max(np.linalg.norm(contacts - centroid[:, None, :], axis=-1), axis=-1)  # (T,)
     if np.any(size <= 0.0):
         raise SingularGeometryError("all support points coincide; the support polygon is a point")
-    tol_len = _GEOM_RTOL * size  # (T,)
-
     a = nxt - contacts
     a_len = np.linalg.norm(a, axis=-1)  # (T, n)
-    bad = a_len <= tol_len[:, None]
+    bad = a_len <= (_GEOM_RTOL * size)[:, None]
     if np.any(bad):
         raise SingularGeometryError(
             "two consecutive support points coincide, so a tip-over axis is undefined"
@@ -233,21 +224,16 @@ def _core(
             "ordered around a convex support polygon (CW or CCW)",
             hint="pass the convex hull of the loaded contacts, in order",
         )
+    return nxt, centroid, size, a_hat, n_hat
 
-    def perp(v: NDArray[np.float64]) -> NDArray[np.float64]:
-        """(I - â â^T) v for v of shape (T, n, 3)."""
-        return v - np.einsum("tni,tni->tn", v, a_hat)[..., None] * a_hat
 
-    l_vec = perp(nxt - com[:, None, :])
-    l_len = np.linalg.norm(l_vec, axis=-1)
-    bad = l_len <= tol_len[:, None]
-    if np.any(bad):
-        raise SingularGeometryError(
-            "the centre of mass lies on a tip-over axis" + _where(bad, batched)
-        )
-    l_hat = l_vec / l_len[..., None]
+def _perp(v: NDArray[np.float64], a_hat: NDArray[np.float64]) -> NDArray[np.float64]:
+    """(I - â â^T) v for v of shape (T, n, 3)."""
+    return v - np.einsum("tni,tni->tn", v, a_hat)[..., None] * a_hat
 
-    # Orientation relative to "up".
+
+def _up_sign(n_hat, com, centroid, up) -> NDArray[np.float64]:
+    """+1 where the polygon is counter-clockwise seen from up, else -1 (T,)."""
     if up is None:
         up_dir = com - centroid
         up_what = "the CoM lies in the plane of the support polygon; pass `up`"
@@ -258,9 +244,31 @@ def _core(
     up_len = np.linalg.norm(up_dir, axis=-1)
     if np.any(np.abs(up_dot) <= _GEOM_RTOL * up_len):
         raise SingularGeometryError(f"cannot tell which side is up: {up_what}")
-    s = np.sign(up_dot)  # +1: counter-clockwise seen from up
+    return np.sign(up_dot)
 
-    f_i = perp(np.broadcast_to(f_r[:, None, :], a_hat.shape))
+
+def _core(
+    contacts: NDArray[np.float64],
+    com: NDArray[np.float64],
+    f_r: NDArray[np.float64],
+    n_r: NDArray[np.float64],
+    up: NDArray[np.float64] | None,
+    weighted: bool,
+    batched: bool,
+) -> dict[str, Any]:
+    """Vectorised computation; ``contacts`` (T, n, 3), the others (T, 3)."""
+    nxt, centroid, size, a_hat, n_hat = _support_polygon(contacts, batched)
+    l_vec = _perp(nxt - com[:, None, :], a_hat)
+    l_len = np.linalg.norm(l_vec, axis=-1)
+    bad = l_len <= (_GEOM_RTOL * size)[:, None]
+    if np.any(bad):
+        raise SingularGeometryError(
+            "the centre of mass lies on a tip-over axis" + _where(bad, batched)
+        )
+    l_hat = l_vec / l_len[..., None]
+    s = _up_sign(n_hat, com, centroid, up)
+
+    f_i = _perp(np.broadcast_to(f_r[:, None, :], a_hat.shape), a_hat)
     n_i = np.einsum("tni,ti->tn", a_hat, n_r)[..., None] * a_hat
     f_star = f_i + np.cross(l_hat, n_i) / l_len[..., None]
 
@@ -485,17 +493,9 @@ def _norm(a) -> float:
     return math.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2])
 
 
-def force_angle_3(contacts, com, f_r, n_r=(0.0, 0.0, 0.0), weighted: bool = False
-                  ) -> tuple[tuple[float, float, float], float, int, bool]:
-    """:func:`force_angle_measure` for three contacts in scalar ``math``: the per-step path.
-
-    ``contacts``: three (x, y, z) points; ``com``, ``f_r``, ``n_r``: 3-tuples
-    (finite; not checked here). Returns ``(theta, xi, critical_axis, tipover)``
-    (``critical_axis`` 0-based), equal to the vector form to rounding
-    (``tests/test_fast_paths.py``). A triangle is always convex, so the order
-    check is not needed; collinear contacts (zero area), coincident contacts
-    and a CoM on an axis raise :class:`SingularGeometryError` like the vector form.
-    """
+def _triangle_axes(contacts, com):
+    """The checked tip-over axes of three contacts in scalars: (unit axes a_hat, axis
+    normals l through the CoM, their lengths, +1 / -1 for a CCW / CW order seen from up)."""
     p = [tuple(float(v) for v in c) for c in contacts]
     cen = tuple((p[0][k] + p[1][k] + p[2][k]) / 3.0 for k in range(3))
     rel = [_sub(q, cen) for q in p]
@@ -528,7 +528,7 @@ def force_angle_3(contacts, com, f_r, n_r=(0.0, 0.0, 0.0), weighted: bool = Fals
         raise SingularGeometryError("cannot tell which side is up: the CoM lies in the plane "
                                     "of the support polygon; pass `up`")
     s = 1.0 if up_dot > 0.0 else -1.0
-    ls, l_lens, fstars = [], [], []
+    ls, l_lens = [], []
     for i in range(3):
         ah = a_hat[i]
         v = _sub(p[(i + 1) % 3], com)
@@ -539,6 +539,21 @@ def force_angle_3(contacts, com, f_r, n_r=(0.0, 0.0, 0.0), weighted: bool = Fals
             raise SingularGeometryError(f"the centre of mass lies on a tip-over axis (axis {i})")
         ls.append(lv)
         l_lens.append(ll)
+    return a_hat, ls, l_lens, s
+
+
+def force_angle_3(contacts, com, f_r, n_r=(0.0, 0.0, 0.0), weighted: bool = False
+                  ) -> tuple[tuple[float, float, float], float, int, bool]:
+    """:func:`force_angle_measure` for three contacts in scalar ``math``: the per-step path.
+
+    ``contacts``: three (x, y, z) points; ``com``, ``f_r``, ``n_r``: 3-tuples
+    (finite; not checked here). Returns ``(theta, xi, critical_axis, tipover)``
+    (``critical_axis`` 0-based), equal to the vector form to rounding
+    (``tests/test_fast_paths.py``). A triangle is always convex, so the order
+    check is not needed; collinear contacts (zero area), coincident contacts
+    and a CoM on an axis raise :class:`SingularGeometryError` like the vector form.
+    """
+    a_hat, ls, l_lens, s = _triangle_axes(contacts, com)
     f_norm = _norm(f_r)
     load = f_norm + _norm(n_r) / min(l_lens)
     theta, score = [], []
@@ -554,7 +569,6 @@ def force_angle_3(contacts, com, f_r, n_r=(0.0, 0.0, 0.0), weighted: bool = Fals
         undefined = fs_len <= _FORCE_RTOL * load
         th = 0.0 if undefined else math.atan2(s * _dot(_cross(lh, fs), ah), _dot(lh, fs))
         theta.append(th)
-        fstars.append(fs)
         if weighted:
             fh = (0.0, 0.0, 0.0) if undefined else (fs[0] / fs_len, fs[1] / fs_len,
                                                      fs[2] / fs_len)

@@ -65,7 +65,7 @@ from wmr_models.contact import (
     twist_from_pose_rate,
 )
 from wmr_models.errors import ParameterError, SimulationError, require_positive
-from wmr_models.integrate import Solution, integrate, sample_times
+from wmr_models.integrate import Solution, TimeResponse, integrate, sample_times
 from wmr_models.surfaces import GraphSurface, Surface, Torus
 
 __all__ = [
@@ -326,16 +326,15 @@ def initial_rolling_state(
     return np.concatenate((q0, st.R02 @ w2))
 
 
-@dataclass(frozen=True)
-class WheelTrajectory:
-    """Sampled single-wheel run (all in {0}).
+@dataclass
+class WheelTrajectory(TimeResponse):
+    """Sampled single-wheel run (all in {0}; how it ended: :class:`TimeResponse`).
 
     t (N,) s; q (N, 5); omega (N, 3) rad/s, wheel angular velocity in {0};
     centre, contact (N, 3) m; slip (N, 3) m/s (independent chain check);
-    kinetic, potential (N,) J (dynamics only, else NaN); status: solver message.
+    kinetic, potential (N,) J (dynamics only, else NaN); ``status``: why it stopped.
     """
 
-    t: Vec
     q: Vec
     omega: Vec
     centre: Vec
@@ -343,7 +342,11 @@ class WheelTrajectory:
     slip: Vec
     kinetic: Vec
     potential: Vec
-    status: str
+
+    @property
+    def status(self) -> str:
+        """The solver's message, or ``stopped early at t = ... s: <event>``."""
+        return self.message
 
     @property
     def max_slip_speed(self) -> float:
@@ -383,10 +386,12 @@ def _events(
     return evs
 
 
-def _stop_reason(sol: Solution) -> str:
+def _ending(sol: Solution) -> dict:
+    """How the run ended, as :class:`TimeResponse` keywords."""
+    msg = sol.message
     if sol.event is not None:
-        return f"stopped early at t = {sol.event_time:.6g} s: {sol.event}"
-    return sol.message
+        msg = f"stopped early at t = {sol.event_time:.6g} s: {sol.event}"
+    return {"message": msg, "event": sol.event, "event_time": sol.event_time}
 
 
 def _integrate(rhs: Callable[[float, Vec], Vec], x0: Vec, t_eval: Vec,
@@ -443,7 +448,7 @@ def simulate_kinematics(
     W = np.array([wheel_state(wheel, ground, q).R02 @ np.asarray(omega(t, q), float)
                   for t, q in zip(sol.t, Q, strict=True)]).reshape(-1, 3)
     nan = np.full(len(sol.t), np.nan)
-    return WheelTrajectory(sol.t, Q, W, C, P, S, nan, nan.copy(), _stop_reason(sol))
+    return WheelTrajectory(sol.t, Q, W, C, P, S, nan, nan.copy(), **_ending(sol))
 
 
 def simulate_dynamics(
@@ -472,4 +477,4 @@ def simulate_dynamics(
     C, P, S = _contact_samples(wheel, ground, rhs, sol)
     E = np.array([energy(wheel, ground, x) for x in X], dtype=float).reshape(-1, 2)
     KE, PE = E[:, 0].copy(), E[:, 1].copy()
-    return WheelTrajectory(sol.t, X[:, :5], X[:, 5:8], C, P, S, KE, PE, _stop_reason(sol))
+    return WheelTrajectory(sol.t, X[:, :5], X[:, 5:8], C, P, S, KE, PE, **_ending(sol))

@@ -1,15 +1,16 @@
 """OmniPlatform FMU: the three-omni-wheel platform with wheel slip (lecture's six ODEs).
 
 Thin wrapper of :func:`wmr_models.omni.slip_dynamics` (in its scalar form
-:class:`wmr_models.omni.ScalarSlipDynamics`), integrated over each
-communication step with :func:`wmr_models.omni.rk4_scalar` (inputs held
+:class:`wmr_models.omni_scalar.ScalarSlipDynamics`), integrated over each
+communication step with :func:`wmr_models.omni_scalar.rk4_scalar` (inputs held
 constant: zero-order hold). See README.md.
 """
 
 from wmr_fmu_base import WmrSlave, declare_robot_parameters, robot_from_parameters
 
 from wmr_fmi_tools.experiments import OMNI3_FLAT
-from wmr_models.omni import ScalarSlipDynamics, rk4_scalar, world_to_body_velocity
+from wmr_models.omni import world_to_body_velocity
+from wmr_models.omni_scalar import ScalarSlipDynamics, rk4_scalar
 
 FT = tuple(f"F_t[{i}]" for i in range(1, 4))
 OMEGA = tuple(f"omega[{i}]" for i in range(1, 4))

@@ -1,7 +1,7 @@
 """TerrainContact FMU: normal loads with load transfer on an inclined plane.
 
 Thin wrapper of :func:`wmr_models.omni.normal_loads` (in its scalar form
-:class:`wmr_models.omni.ScalarLoadTransfer`) and :class:`wmr_models.omni.PlaneGravity`
+:class:`wmr_models.omni_scalar.ScalarLoadTransfer`) and :class:`wmr_models.omni.PlaneGravity`
 (see README.md).
 """
 
@@ -10,7 +10,8 @@ import math
 from wmr_fmu_base import LECTURE_ROBOT, WmrSlave, declare_face, wheel_layout_face
 
 from wmr_fmi_tools.experiments import OMNI3_FLAT
-from wmr_models.omni import OmniGeometry, PlaneGravity, ScalarLoadTransfer
+from wmr_models.omni import OmniGeometry, PlaneGravity
+from wmr_models.omni_scalar import ScalarLoadTransfer
 
 #: wheel radius used only to build the contact geometry (contact points do not depend on it)
 _R_GEOMETRY = LECTURE_ROBOT.geometry.r

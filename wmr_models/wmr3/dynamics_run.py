@@ -29,7 +29,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from wmr_models.errors import ParameterError, SimulationError, require_positive
-from wmr_models.integrate import integrate, sample_times
+from wmr_models.integrate import TimeResponse, integrate, sample_times
 from wmr_models.stability import force_angle_measure_series
 from wmr_models.surfaces import Surface
 from wmr_models.wmr3.constraints import max_position_residual
@@ -56,8 +56,8 @@ __all__ = ["MEASURED_RTF", "DynamicsRun", "simulate_dynamics"]
 MEASURED_RTF: float = 3.4
 
 
-@dataclass(frozen=True)
-class DynamicsRun:
+@dataclass
+class DynamicsRun(TimeResponse):
     """Sampled dynamics run with stability (all in {0}).
 
     t (N,) s; X (N, 30) states; contacts, centres (N, 3, 3) m (wheel index
@@ -66,10 +66,11 @@ class DynamicsRun:
     N; traction_ratio (N, 3); holonomic (N, 18), distance (N, 3) residuals;
     slip (N, 3, 3) m/s (independent chain check); theta (N, 3) rad and xi (N,)
     N (force-angle measure), critical_axis (N,) 0-based; energy (N, 2) J
-    (kinetic, potential); wall_s: integration wall time (s); status.
+    (kinetic, potential); wall_s: integration wall time (s); ``status``: the solver's
+    message or the stop (event ``"terrain edge"``, ``"tilt limit"`` or ``"lift-off"``;
+    how it ended: :class:`TimeResponse`).
     """
 
-    t: Vec
     X: Vec
     contacts: Vec
     centres: Vec
@@ -87,7 +88,11 @@ class DynamicsRun:
     critical_axis: NDArray[np.int64]
     energy: Vec
     wall_s: float
-    status: str
+
+    @property
+    def status(self) -> str:
+        """The solver's message, or ``stopped by the <event> event at t = ... s``."""
+        return self.message
 
     @property
     def max_holonomic_residual(self) -> float:
@@ -191,13 +196,13 @@ def simulate_dynamics(
     wall = time.perf_counter() - t0
     if not sol.success:
         raise SimulationError(f"wmr3 dynamics: {sol.message}", partial={"t": sol.t, "y": sol.x.T})
-    status = sol.message
+    ending = {"message": sol.message, "event": sol.event, "event_time": sol.event_time}
     if sol.event is not None:
-        status = f"stopped by the {sol.event} event at t = {sol.t[-1]:.4g} s"
-    return _post(geom, ground, inertia, sol.t, sol.x, tq, disturbance, wall, status)
+        ending["message"] = f"stopped by the {sol.event} event at t = {sol.t[-1]:.4g} s"
+    return _post(geom, ground, inertia, sol.t, sol.x, tq, disturbance, wall, ending)
 
 
-def _post(geom, ground, inertia, T, X, tq, disturbance, wall, status) -> DynamicsRun:
+def _post(geom, ground, inertia, T, X, tq, disturbance, wall, ending: dict) -> DynamicsRun:
     n = len(T)
     smp = [sample_outputs(geom, ground, inertia, T[k], X[k], tq, disturbance) for k in range(n)]
 
@@ -226,5 +231,5 @@ def _post(geom, ground, inertia, T, X, tq, disturbance, wall, status) -> Dynamic
         fa.critical_axis,
         En,
         wall,
-        status,
+        **ending,
     )

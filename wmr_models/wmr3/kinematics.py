@@ -18,7 +18,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from wmr_models.errors import ParameterError, SimulationError
-from wmr_models.integrate import integrate, sample_times
+from wmr_models.integrate import TimeResponse, integrate, sample_times
 from wmr_models.surfaces import GraphSurface, Surface
 from wmr_models.wmr3.constraints import (
     distance_residuals,
@@ -49,17 +49,17 @@ __all__ = [
 RateFn = Callable[[float, Vec], Vec]
 
 
-@dataclass(frozen=True)
-class KinematicsRun:
-    """Sampled kinematics run.
+@dataclass
+class KinematicsRun(TimeResponse):
+    """Sampled kinematics run (how it ended: :class:`TimeResponse`).
 
     t (N,) s; x (N, 27) states; xdot (N, 27) rates; contacts, centres (N, 3, 3)
     m (contact points and wheel centres from contact coordinates, wheel index
     second); holonomic (N, 18) residuals (m / rad); distance (N, 3) residuals
-    of |C_i - C_j| (m); slip (N, 3, 3) m/s; status: solver message.
+    of |C_i - C_j| (m); slip (N, 3, 3) m/s; ``status``: the solver's message or
+    the terrain-edge stop (event ``"terrain edge"``).
     """
 
-    t: Vec
     x: Vec
     xdot: Vec
     contacts: Vec
@@ -67,8 +67,12 @@ class KinematicsRun:
     holonomic: Vec
     distance: Vec
     slip: Vec
-    status: str
     dense: Callable[[float], Vec] | None = None
+
+    @property
+    def status(self) -> str:
+        """The solver's message, or ``stopped by the terrain-edge event at t = ... s``."""
+        return self.message
 
     def actuator_rates(self, t: float) -> Vec:
         """(theta_1', theta_2', phi_3') at time t from the dense solution (rad/s)."""
@@ -115,7 +119,7 @@ def edge_event(ground: Surface, margin: float) -> Callable[[float, Vec], float] 
     return edge
 
 
-def _sampled(geom, ground, T, X, rate_fn: RateFn, status: str, dense=None) -> KinematicsRun:
+def _sampled(geom, ground, T, X, rate_fn: RateFn, ending: dict, dense=None) -> KinematicsRun:
     n = len(T)
     Xd = np.empty_like(X)
     Pc, Cc = np.empty((n, 3, 3)), np.empty((n, 3, 3))
@@ -126,29 +130,35 @@ def _sampled(geom, ground, T, X, rate_fn: RateFn, status: str, dense=None) -> Ki
         H[k] = holonomic_residuals(geom, ground, X[k])
         D[k] = distance_residuals(geom, ground, X[k])
         S[k] = slip_velocities(geom, ground, X[k], Xd[k])
-    return KinematicsRun(T, X, Xd, Pc, Cc, H, D, S, status, dense)
+    return KinematicsRun(T, X, Xd, Pc, Cc, H, D, S, dense, **ending)
 
 
-def _stop_message(t: float) -> str:
-    return f"stopped by the terrain-edge event at t = {t:.4g} s"
+def _ending(message: str, event_time: float | None) -> dict:
+    """How the run ended, as :class:`TimeResponse` keywords: the solver's ``message``,
+    or the terrain-edge stop at ``event_time`` (s)."""
+    if event_time is None:
+        return {"message": message}
+    return {"message": f"stopped by the terrain-edge event at t = {event_time:.4g} s",
+            "event": "terrain edge", "event_time": event_time}
 
 
 def _solve_free(rate_fn, x0, t_eval, events, rtol, atol, what, dense):
-    """One DOP853 run over t_eval: (T, X, status, dense pieces)."""
+    """One DOP853 run over t_eval: (T, X, ending, dense pieces)."""
     sol = integrate(rate_fn, x0, t_eval, method="DOP853", rtol=rtol, atol=atol,
                     events=events, what=what, dense_output=dense)
     if not sol.success:
         raise SimulationError(f"{what}: {sol.message}", partial={"t": sol.t, "y": sol.x.T})
-    status = _stop_message(sol.t[-1]) if sol.event else sol.message
-    return sol.t, sol.x, status, [(0.0, sol.dense)] if dense else []
+    ending = _ending(sol.message, sol.event_time if sol.event else None)
+    return sol.t, sol.x, ending, [(0.0, sol.dense)] if dense else []
 
 
 def _solve_projected(geom, ground, rate_fn, x0, t_eval, events, rtol, atol, fixed, what, dense):
     """DOP853 output interval by output interval, projected onto the holonomic
-    constraints after each: (T, X, status, dense pieces)."""
+    constraints after each: (T, X, ending, dense pieces)."""
     Ts, Xs, pieces = [0.0], [x0.copy()], []
     x = x0.copy()
-    status = "The solver successfully reached the end of the integration interval."
+    ending = _ending("The solver successfully reached the end of the integration interval.",
+                     None)
     for k in range(1, len(t_eval)):
         sol = integrate(rate_fn, x, t_eval[k - 1 : k + 1], method="DOP853", rtol=rtol,
                         atol=atol, events=events, what=what,
@@ -161,11 +171,11 @@ def _solve_projected(geom, ground, rate_fn, x0, t_eval, events, rtol, atol, fixe
         end = sol.event_state if sol.event else sol.x[-1]
         x = project_state(geom, ground, end, fixed=fixed)
         if sol.event:
-            status = _stop_message(sol.event_time)
+            ending = _ending("", sol.event_time)
             break
         Ts.append(float(t_eval[k]))
         Xs.append(x)
-    return np.array(Ts), np.array(Xs), status, pieces
+    return np.array(Ts), np.array(Xs), ending, pieces
 
 
 def run_kinematics(
@@ -196,10 +206,10 @@ def run_kinematics(
     events = {"terrain edge": ev} if ev is not None else None
     try:
         if project:
-            T, X, status, pieces = _solve_projected(geom, ground, rate_fn, x0, t_eval, events,
+            T, X, ending, pieces = _solve_projected(geom, ground, rate_fn, x0, t_eval, events,
                                                     rtol, atol, fixed, what, dense)
         else:
-            T, X, status, pieces = _solve_free(rate_fn, x0, t_eval, events, rtol, atol, what,
+            T, X, ending, pieces = _solve_free(rate_fn, x0, t_eval, events, rtol, atol, what,
                                                dense)
     except SimulationError:
         raise
@@ -213,7 +223,7 @@ def run_kinematics(
             k = max(0, int(np.searchsorted(starts, t, side="right")) - 1)
             return rate_fn(t, pieces[k][1](t))
 
-    return _sampled(geom, ground, T, X, rate_fn, status, dense_fn)
+    return _sampled(geom, ground, T, X, rate_fn, ending, dense_fn)
 
 
 def as_input(fn: InputFn | ArrayLike, name: str) -> InputFn:
