@@ -14,7 +14,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-from badinput_fixtures.harness import Box, check_cli, make_box
+from badinput_fixtures.harness import Box, check_cli, interrupt_once_started, make_box
 
 from wmr_models.cases import all_cases, coerce_params
 from wmr_models.cases.cli import main
@@ -90,31 +90,11 @@ def test_failed_case_is_one_line_with_partial_summary(box: Box, capsys):
 def test_interrupted_case_says_so(box: Box):
     """SIGINT while a case integrates: exit 130, summary.json ``status: "interrupted"``."""
     import json
-    import os
-    import signal
-    import subprocess
-    import sys
-    import time
 
-    root = Path(__file__).resolve().parents[1]
-    env = {**os.environ, "TMPDIR": str(box.tmp),
-           "PYTHONPATH": os.pathsep.join([str(root), os.environ.get("PYTHONPATH", "")])}
-    proc = subprocess.Popen([sys.executable, "-m", "wmr_models.cases.cli", "run",
-                             "wmr3-dynamics", "--out", str(box.out), "--set", "t_end=60"],
-                            cwd=box.cwd, env=env, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)
-    try:
-        deadline = time.monotonic() + 60
-        while not box.out.exists():  # run_case has started
-            assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()
-            time.sleep(0.05)
-        time.sleep(0.5)
-        proc.send_signal(signal.SIGINT)
-        out, err = proc.communicate(timeout=60)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-    assert proc.returncode == 130, err
+    code, out, err = interrupt_once_started(
+        box, ["wmr_models.cases.cli", "run", "wmr3-dynamics", "--out", box.out,
+              "--set", "t_end=60"], box.out, 0.5)  # box.out: run_case has started
+    assert code == 130, err
     assert "Traceback" not in out + err and "interrupted" in err
     s = json.loads((box.out / "summary.json").read_text())
     assert s["status"] == "interrupted"

@@ -19,17 +19,16 @@ empty ``TMPDIR``.
 from __future__ import annotations
 
 import json
-import os
-import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
 from badinput_fixtures.harness import (
     Box,
+    box_env,
     check_cli,
+    interrupt_once_started,
     make_box,
     scenario_text,
     snapshot,
@@ -105,31 +104,14 @@ def test_events_are_warnings(box: Box, capsys):
     assert "Warning" not in res.err  # no Python warning source lines
 
 
-def _env(box: Box) -> dict[str, str]:
-    return {**os.environ, "TMPDIR": str(box.tmp),
-            "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
-
-
 def test_interrupt_stops_at_step_boundary(box: Box):
     """SIGINT during the loop: exit 130, summary ``interrupted``, rows kept, temp removed."""
     ssp = write_fault_ssp(box.inp / "slow.ssp", b={"step_delay": 0.02})
     before = snapshot(box.root, (box.out, box.tmp))
-    proc = subprocess.Popen([sys.executable, "-m", "cosim.cli", "run", str(ssp), "--out",
-                             str(box.out), "--no-progress", "--stop-time", "100"],
-                            cwd=box.cwd, env=_env(box), stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)
-    try:
-        deadline = time.monotonic() + 60
-        while not (box.out / "results.csv").exists():  # the loop has started
-            assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()
-            time.sleep(0.05)
-        time.sleep(0.3)
-        proc.send_signal(signal.SIGINT)
-        out, err = proc.communicate(timeout=60)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-    assert proc.returncode == 130, err
+    code, out, err = interrupt_once_started(
+        box, ["cosim.cli", "run", ssp, "--out", box.out, "--no-progress", "--stop-time", "100"],
+        box.out / "results.csv", 0.3)  # results.csv: the loop has started
+    assert code == 130, err
     assert "Traceback" not in out + err
     errors = [line for line in err.splitlines() if "error:" in line]
     assert len(errors) == 1 and "interrupted" in errors[0], err
@@ -154,7 +136,7 @@ def test_console_script_leaves_no_temp(box: Box, args, rc):
     ssp = write_fault_ssp(box.inp / "faulty.ssp")
     argv = [a.format(ssp=ssp, out=box.out) for a in args]
     res = subprocess.run([sys.executable, "-m", "cosim.cli", *argv], cwd=box.cwd,
-                         env=_env(box), capture_output=True, text=True, timeout=120)
+                         env=box_env(box), capture_output=True, text=True, timeout=120)
     assert res.returncode == rc, res.stderr
     assert "Traceback" not in res.stdout + res.stderr
     assert not list(box.tmp.iterdir()), "temporary folders left behind"

@@ -9,7 +9,8 @@ of that FMU and say why in the commit::
 
     python -m wmr_fmi_tools.modeldesc tests/data/model_descriptions build/fmus/Name.fmu
 
-A new FMU gets its file the same way (FMUs without a stored file are not compared).
+A new FMU gets its file the same way (a built FMU without a stored file fails
+``test_every_project_fmu_and_fixture_has_a_stored_face``).
 """
 
 from __future__ import annotations
@@ -48,9 +49,12 @@ def test_model_description_matches_the_stored_face(built, name):
     assert got == expected, f"{name}: the model description changed:\n{diff}"
 
 
-def test_every_project_fmu_and_fixture_has_a_stored_face():
+def test_every_project_fmu_and_fixture_has_a_stored_face(built):
+    """Every FMU the project builds (and every test fixture FMU) is compared: a new FMU
+    without a stored face fails here until its file is stored (module docstring)."""
     assert set(FIXTURES) <= set(NAMES)
-    assert {"WheelTraction", "OmniPlatform", "LtiPdController"} <= set(NAMES)
+    missing = sorted(set(built) - set(NAMES))
+    assert not missing, f"no stored model description for {missing}: store them (see above)"
 
 
 # ---------------------------------------------------------------------- INTERFACES.md

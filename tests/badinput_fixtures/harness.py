@@ -18,7 +18,12 @@ from __future__ import annotations
 
 import io
 import json
+import os
+import signal
+import subprocess
+import sys
 import tempfile
+import time
 import zipfile
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -40,6 +45,36 @@ class Box:
     out: Path
     tmp: Path
     cwd: Path
+
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def box_env(box: Box) -> dict[str, str]:
+    """The environment of a CLI subprocess: temp files in the box, the checkout importable."""
+    return {**os.environ, "TMPDIR": str(box.tmp),
+            "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
+
+
+def interrupt_once_started(box: Box, argv: Sequence[str], started: Path,
+                           settle: float) -> tuple[int, str, str]:
+    """Run ``python -m *argv`` in the box; once ``started`` exists (within 60 s) wait
+    ``settle`` s and send SIGINT: (exit status, stdout, stderr)."""
+    proc = subprocess.Popen([sys.executable, "-m", *map(str, argv)], cwd=box.cwd,
+                            env=box_env(box), stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + 60
+        while not started.exists():
+            assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()
+            time.sleep(0.05)
+        time.sleep(settle)
+        proc.send_signal(signal.SIGINT)
+        out, err = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    return proc.returncode, out, err
 
 
 def make_box(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Box:
