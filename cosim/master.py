@@ -39,6 +39,7 @@ import shutil
 import time as _time
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -67,11 +68,12 @@ class Timing:
 class _Group:
     """One batched get or set of same-typed variables of one instance."""
 
-    __slots__ = ("slave", "type", "idx", "names", "n", "vr", "buf", "view", "fn", "call")
+    __slots__ = ("slave", "comp", "type", "idx", "names", "n", "vr", "buf", "view", "fn", "call")
 
     def __init__(self, slave: Slave, kind: str, type_: str, plan: Plan, idx: list[int]) -> None:
         vars_ = [plan.vars[k][1] for k in idx]
         self.slave = slave
+        self.comp = slave.comp
         self.type = type_
         self.idx = np.asarray(idx, dtype=np.intp)
         self.names = [v.name for v in vars_]
@@ -109,6 +111,10 @@ class _Loop:
     stats: LoopStats
     #: the loop's output signals (checked for NaN/inf when the loop fails)
     outputs: np.ndarray
+    #: the torn inputs are plain copies of their sources (no unit conversion)
+    identity: bool = False
+    #: ``u -> g(u)``: one evaluation of the loop (bound once, not per step)
+    evaluate: Callable[[np.ndarray], np.ndarray] | None = None
 
 
 class Coupling:
@@ -174,6 +180,8 @@ class Coupling:
                      self._groups("set", lp.set_batches), self._bind_ops(lp.ops),
                      LoopStats([names[k] for k in lp.torn], [names[k] for k in lp.members]),
                      np.array(outs, dtype=np.intp))
+        loop.identity = bool(np.all(loop.fac == 1.0) and np.all(loop.off == 0.0))
+        loop.evaluate = partial(self._loop_eval, loop)
         self._loops.append(loop)
         return loop
 
@@ -191,6 +199,11 @@ class Coupling:
         self.extra_groups = [g for n in self.slaves
                              for g in self._groups("get", plan.batches(plan.extra_idx[n]))]
         self.all_out_groups = [g for gs in self.out_groups.values() for g in gs]
+        #: the outputs that depend on no connected input: the consistent exchange reads
+        #: these first and each feedthrough output once, at its level of the plan
+        fed = set(plan.feedthrough_outputs)
+        self.state_out_groups = self._groups(
+            "get", plan.batches(k for ks in plan.out_idx.values() for k in ks if k not in fed))
         self.all_in_groups = [g for gs in self.in_groups.values() for g in gs]
         self.check_idx = plan.check_idx
         self.record_idx = plan.record_idx
@@ -218,16 +231,31 @@ class Coupling:
     def _get(self, g: _Group) -> None:
         if g.slave.busy:
             return
-        s = g.fn(g.slave.comp, g.vr, g.n, g.buf)
+        if self.profile:
+            s = self._timed_call(g)
+        else:
+            s = g.fn(g.comp, g.vr, g.n, g.buf)
         if s > 1:
             g.slave.check(g.call, s, self.time, ", ".join(g.names))
         self.v[g.idx] = g.view
 
     def _set(self, g: _Group) -> None:
         g.view[:] = self.v[g.idx]
-        s = g.fn(g.slave.comp, g.vr, g.n, g.buf)
+        if self.profile:
+            s = self._timed_call(g)
+        else:
+            s = g.fn(g.comp, g.vr, g.n, g.buf)
         if s > 1:
             g.slave.check(g.call, s, self.time, ", ".join(g.names))
+
+    def _timed_call(self, g: _Group) -> int:
+        """The raw get/set call of ``g``, its wall time added to :attr:`timing` (profiling:
+        only the C call is timed, so the master's own work counts as master overhead)."""
+        t_a = _time.perf_counter()
+        s = g.fn(g.comp, g.vr, g.n, g.buf)
+        self.timing.get_set += _time.perf_counter() - t_a
+        self.timing.calls += 1
+        return s
 
     def do_step(self, slave: Slave, t: float, h: float) -> None:
         """``fmi2DoStep(t, h)`` on one instance; raises :class:`FMUError` on failure."""
@@ -247,20 +275,23 @@ class Coupling:
         """Read every output signal of ``slaves`` (default: all) into ``v``."""
         groups = self.all_out_groups if slaves is None else \
             [g for s in slaves for g in self.out_groups[s.name]]
-        self._run_groups(groups, self._get)
+        for g in groups:
+            self._get(g)
 
     def set_inputs(self, slaves: Iterable[Slave] | None = None) -> None:
         """Compute the inputs of ``slaves`` from the connections and write them."""
         if slaves is None:
             self._gather_all()
-            self._run_groups(self.all_in_groups, self._set)
+            for g in self.all_in_groups:
+                self._set(g)
             return
         for s in slaves:
             groups = self.in_groups[s.name]
             for g in groups:
                 ks = [self.source_of[int(i)] for i in g.idx]
                 self.v[g.idx] = self.c_fac[ks] * self.v[self.c_src[ks]] + self.c_off[ks]
-            self._run_groups(groups, self._set)
+            for g in groups:
+                self._set(g)
 
     def _gather_all(self) -> None:
         if self.c_identity:
@@ -268,28 +299,20 @@ class Coupling:
         else:
             self.v[self.c_dst] = self.c_fac * self.v[self.c_src] + self.c_off
 
-    def _run_groups(self, groups: Sequence[_Group], fn: Callable[[_Group], None]) -> None:
-        if self.profile:
-            t_a = _time.perf_counter()
-            for g in groups:
-                fn(g)
-            self.timing.get_set += _time.perf_counter() - t_a
-            self.timing.calls += len(groups)
-        else:
-            for g in groups:
-                fn(g)
-
     def exchange(self, direct: bool = False) -> None:
         """Make inputs and feedthrough outputs consistent at ``self.time``.
 
-        Reads all outputs, then follows the plan (feedthrough chains in
-        topological order, algebraic loops iterated). ``direct=True``: read all
-        outputs once and write all inputs (no feedthrough propagation).
+        Reads the outputs that depend on no connected input, then follows the
+        plan (feedthrough chains in topological order, each feedthrough output
+        read once at its level, algebraic loops iterated). ``direct=True``: read
+        all outputs once and write all inputs (no feedthrough propagation).
         """
-        self.get_outputs()
         if direct:
+            self.get_outputs()
             self.set_inputs()
         else:
+            for g in self.state_out_groups:
+                self._get(g)
             self._run_ops(self.ops)
         self.check_finite()
 
@@ -312,20 +335,25 @@ class Coupling:
                 else:
                     self.v[op.dst] = op.fac * self.v[op.src] + op.off
             elif op.kind == "set":
-                self._run_groups(op.groups, self._set)
+                for g in op.groups:
+                    self._set(g)
             elif op.kind == "get":
-                self._run_groups(op.groups, self._get)
+                for g in op.groups:
+                    self._get(g)
             else:
                 self._solve_loop(op.loop)
 
     def _loop_eval(self, loop: _Loop, u: np.ndarray) -> np.ndarray:
         self.v[loop.u_idx] = u
-        self._run_groups(loop.set_groups, self._set)
+        for g in loop.set_groups:
+            self._set(g)
         self._run_ops(loop.ops)
         if self._seen_nonfinite is not None and not self._seen_nonfinite:
             bad = self._loop_nonfinite(loop)
             if bad is not None:
                 self._seen_nonfinite.append(bad)
+        if loop.identity:
+            return self.v[loop.src_idx]
         return loop.fac * self.v[loop.src_idx] + loop.off
 
     def _loop_nonfinite(self, loop: _Loop) -> tuple[int, float] | None:
@@ -338,17 +366,15 @@ class Coupling:
 
     def _solve_loop(self, loop: _Loop) -> None:
         """Solve the loop; a failure caused by a NaN/inf output names that output's FMU."""
-        u0 = self.v[loop.u_idx].copy()
+        u0 = self.v[loop.u_idx]  # a copy (fancy indexing)
         try:
-            solve_loop(loop.stats, lambda u: self._loop_eval(loop, u), u0.copy(),
-                       self.loop_options, self.time)
+            solve_loop(loop.stats, loop.evaluate, u0, self.loop_options, self.time)
         except AlgebraicLoopError as e:
             # the cause is looked for only after a failure (no cost per evaluation on
             # the way): the same solve once more, watching every evaluation for NaN/inf
             self._seen_nonfinite = []
             try:
-                solve_loop(loop.stats, lambda u: self._loop_eval(loop, u), u0.copy(),
-                           self.loop_options, self.time)
+                solve_loop(loop.stats, loop.evaluate, u0, self.loop_options, self.time)
             except AlgebraicLoopError:
                 pass
             seen, self._seen_nonfinite = self._seen_nonfinite, None
