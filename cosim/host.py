@@ -53,7 +53,7 @@ KEEP_ALIVE: list = []
 #: instance name -> the live Slave of that name whose log receives its messages
 LOG_ROUTES: dict[str, Slave] = {}
 #: log categories kept when full logging is off (the problem-level ones)
-_PROBLEM_WORDS = ("warning", "discard", "error", "fatal")
+PROBLEM_WORDS = ("warning", "discard", "error", "fatal")
 
 _libc = ctypes.CDLL(None)
 _libc.calloc.restype = ctypes.c_void_p
@@ -111,7 +111,7 @@ class Slave:
         KEEP_ALIVE.append((cb, logger, self._logger))
         LOG_ROUTES[name] = self
         problem_cats = [c for c in info.log_categories
-                        if any(w in c.lower() for w in _PROBLEM_WORDS)]
+                        if any(w in c.lower() for w in PROBLEM_WORDS)]
         self.fmu.instantiate(callbacks=cb, loggingOn=logging_on or bool(problem_cats))
         self.comp = self.fmu.component
         self.fn = self.fmu._functions

@@ -30,7 +30,7 @@ from typing import Any
 
 from fmpy.fmi3 import FMU3Slave, fmi3Boolean, fmi3Float64, fmi3FMUState
 
-from .host import _PROBLEM_WORDS, KEEP_ALIVE, Slave
+from .host import KEEP_ALIVE, PROBLEM_WORDS, Slave
 from .system import FMUInfo, VariableInfo
 from .values import INT_TYPES, coerce_value
 
@@ -77,7 +77,7 @@ class Slave3(Slave):
                              modelIdentifier=info.model_identifier, instanceName=name)
         self._start: tuple[float, float | None, float | None] = (0.0, None, None)
         problem_cats = [c for c in info.log_categories
-                        if any(w in c.lower() for w in _PROBLEM_WORDS)]
+                        if any(w in c.lower() for w in PROBLEM_WORDS)]
         self.fmu.instantiate(loggingOn=logging_on or bool(problem_cats),
                              logMessage=self._logger3)
         KEEP_ALIVE.append((self.fmu.logMessage, self._logger3))

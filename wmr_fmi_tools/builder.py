@@ -86,11 +86,11 @@ def discover(fmus_dir: Path) -> dict[str, Path]:
 
 
 def _stage_runtime(tmp: Path, fmi: int = 2) -> list[Path]:
-    """Project files of a bundled FMU, staged in ``tmp`` (the runtime bound to FMI ``fmi``)."""
-    import importlib.util
+    """Project files of a bundled FMU, staged in ``tmp`` (the runtime bound to FMI ``fmi``).
 
-    import wmr_models
-
+    The files are found next to this package (never imported: a process that has loaded
+    an FMU has the FMU's bundled copies in ``sys.modules``).
+    """
     pkg = tmp / "wmr_fmi_tools"
     pkg.mkdir()
     here = Path(__file__).resolve().parent
@@ -102,9 +102,9 @@ def _stage_runtime(tmp: Path, fmi: int = 2) -> list[Path]:
             raise BuildError(f"{here / 'fmi.py'}: expected one line {FMI_LINE.strip()!r}")
         (pkg / "fmi.py").write_text(text.replace(FMI_LINE, f"FMI_VERSION = {fmi}\n"),
                                     encoding="utf-8")
-    base = tmp / "wmr_fmu_base.py"  # found, not imported (it imports the FMI 2.0 runtime)
-    shutil.copy2(importlib.util.find_spec("wmr_fmu_base").origin, base)
-    return [Path(wmr_models.__file__).resolve().parent, pkg, base]
+    base = tmp / "wmr_fmu_base.py"
+    shutil.copy2(here.parent / "wmr_fmu_base.py", base)
+    return [here.parent / "wmr_models", pkg, base]
 
 
 def _build_here(spec: BuildSpec) -> Path:

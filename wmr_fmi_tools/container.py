@@ -44,6 +44,7 @@ from pathlib import Path
 from cosim import System
 
 from .builder import BuildError
+from .modeldesc import patch_fmu
 
 __all__ = ["build_container", "start_value_text"]
 
@@ -136,6 +137,9 @@ def build_container(system: System, dest: Path, outputs: Mapping[str, str],
             built = stage / f"{name}.fmu"
             if not built.exists():
                 raise BuildError(f"fmu-manipulation-toolbox wrote no {built.name}")
+            # the tool writes the login of whoever built it as the author; ours is the
+            # project's, as in every component FMU (a stable face: tests/test_fmu_faces.py)
+            patch_fmu(built, lambda root: root.set("author", "wmr-fmi"))
             dest.parent.mkdir(parents=True, exist_ok=True)
             shutil.move(built, dest)
     finally:
