@@ -29,6 +29,10 @@ pytestmark = pytest.mark.fmu
 
 STORED = Path(__file__).resolve().parent / "data" / "model_descriptions"
 FIXTURES = ("CosimIntegrator", "CosimGain", "CosimSource")
+#: FMUs assembled from the others by fmu_manipulation_toolbox (wmr_fmi_tools.container): its
+#: modelDescription carries the building user as author, and its face is its components'
+#: (compared here) as tests/test_container.py checks.
+CONTAINERS = {"Omni3Flat"}
 NAMES = sorted(p.stem for p in STORED.glob("*.xml"))
 
 
@@ -53,7 +57,7 @@ def test_every_project_fmu_and_fixture_has_a_stored_face(built):
     """Every FMU the project builds (and every test fixture FMU) is compared: a new FMU
     without a stored face fails here until its file is stored (module docstring)."""
     assert set(FIXTURES) <= set(NAMES)
-    missing = sorted(set(built) - set(NAMES))
+    missing = sorted(set(built) - set(NAMES) - CONTAINERS)
     assert not missing, f"no stored model description for {missing}: store them (see above)"
 
 
