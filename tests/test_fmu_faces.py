@@ -30,8 +30,9 @@ pytestmark = pytest.mark.fmu
 STORED = Path(__file__).resolve().parent / "data" / "model_descriptions"
 FIXTURES = ("CosimIntegrator", "CosimGain", "CosimSource")
 #: FMUs assembled from the others by fmu_manipulation_toolbox (wmr_fmi_tools.container):
-#: a stored face is optional (compared when present; its author is the user who built it),
-#: its face is its components' (compared here), as tests/test_container.py checks.
+#: a stored face is optional (compared when present; the builder sets its author to the
+#: project's, the tool would write the building user's login); its inputs and outputs are
+#: its components' (compared here), as tests/test_container.py checks.
 CONTAINERS = {"Omni3Flat"}
 NAMES = sorted(p.stem for p in STORED.glob("*.xml"))
 
