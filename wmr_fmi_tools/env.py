@@ -13,14 +13,24 @@
 - **what is missing**: each package the FMUs import (:data:`PACKAGES`) is
   imported here; one that fails is named with the error and the FMUs that
   need it, and the command exits with status 1.
+- **Ecos** (``ecospy``, optional: not needed by the FMUs): its library and CLI
+  need ``libtbb.so.12`` (pip ``tbb``; installed into the environment's ``lib/``,
+  which is not on the loader's path: ``LD_LIBRARY_PATH``), and ecospy 0.7.2
+  installs the ``ecos`` binary without its execute bit. Reported, never an
+  error status.
 
-``--shell`` prints only the ``export`` lines, for ``eval "$(...)"``.
+``--shell`` prints only the ``export`` lines, for ``eval "$(...)"``:
+``LD_PRELOAD``, ``PYTHONPATH`` and, where ecospy and tbb are installed,
+``LD_LIBRARY_PATH`` (libtbb's folder first) and ``ECOS`` (the CLI's path).
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib
+import importlib.metadata
+import importlib.util
+import os
 import site
 import sys
 import sysconfig
@@ -55,6 +65,59 @@ def package_path() -> list[str]:
     return out
 
 
+def tbb_library() -> Path | None:
+    """``libtbb.so.12`` of the installed pip ``tbb`` (what Ecos links), or None."""
+    try:
+        files = importlib.metadata.distribution("tbb").files or []
+    except importlib.metadata.PackageNotFoundError:
+        return None
+    for f in files:
+        if f.name == "libtbb.so.12":
+            p = Path(f.locate()).resolve()
+            return p if p.is_file() else None
+    return None
+
+
+def ecos_binary() -> Path | None:
+    """The ``ecos`` CLI shipped by ecospy (found without importing ecospy, whose import
+    needs libtbb on the loader's path), or None."""
+    spec = importlib.util.find_spec("ecospy")
+    if spec is None or not spec.submodule_search_locations:
+        return None
+    p = Path(next(iter(spec.submodule_search_locations))) / "binaries" / "ecos"
+    return p if p.is_file() else None
+
+
+def preload_tbb() -> Path:
+    """Load :func:`tbb_library` globally, so that ``import ecospy`` finds libtbb without
+    ``LD_LIBRARY_PATH``; raises ImportError naming the fix when tbb is not installed."""
+    import ctypes
+
+    lib = tbb_library()
+    if lib is None:
+        raise ImportError("libtbb.so.12 not found: Ecos (ecospy) needs `pip install tbb`")
+    ctypes.CDLL(str(lib), mode=ctypes.RTLD_GLOBAL)
+    return lib
+
+
+def _ecos_exports() -> list[str]:
+    tbb, ecos = tbb_library(), ecos_binary()
+    if tbb is None or ecos is None:
+        return []
+    return [f"export LD_LIBRARY_PATH={tbb.parent}${{LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}}",
+            f"export ECOS={ecos}"]
+
+
+def _ecos_lines() -> list[str]:
+    tbb, ecos = tbb_library(), ecos_binary()
+    if ecos is None:
+        return ["ecos (Ecos CLI, optional): not installed (pip install ecospy tbb)"]
+    run = "" if os.access(ecos, os.X_OK) else " (no execute bit: chmod +x it)"
+    lib = f"libtbb for Ecos: {tbb}" if tbb else \
+        "libtbb for Ecos: MISSING (pip install tbb; ecos and ecospy fail to load without it)"
+    return [f"ecos (Ecos CLI, optional): {ecos}{run}", lib]
+
+
 def missing() -> dict[str, str]:
     """{package: error} for each package of :data:`PACKAGES` that does not import."""
     out = {}
@@ -76,6 +139,7 @@ def main(argv: list[str] | None = None) -> int:
     if lib is not None:
         exports.append(f"export LD_PRELOAD={lib}")
     exports.append(f"export PYTHONPATH={':'.join(path)}")
+    exports += _ecos_exports()
     if args.shell:
         print("\n".join(exports))
         return 1 if gone or lib is None else 0
@@ -86,6 +150,7 @@ def main(argv: list[str] | None = None) -> int:
     for name, why in PACKAGES.items():
         state = f"MISSING ({gone[name]})" if name in gone else "ok"
         print(f"package {name}: {state}; needed by {why}")
+    print("\n".join(_ecos_lines()))
     print("for a non-Python host (libcosim's cosim, Ecos' ecos, a C master):")
     print("\n".join("  " + e for e in exports))
     return 1 if gone or lib is None else 0
