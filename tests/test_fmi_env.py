@@ -12,9 +12,11 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 
 def _run(*args: str, env: dict[str, str] | None = None) -> subprocess.CompletedProcess:
@@ -33,7 +35,32 @@ def test_env_names_libpython_and_the_package_path():
     numpy_home = str(Path(np.__file__).resolve().parents[1])
     assert numpy_home in [str(Path(p).resolve()) for p in lines["package path"].split(":")]
     shell = _run("--shell").stdout.splitlines()
-    assert shell == [f"export LD_PRELOAD={lib}", f"export PYTHONPATH={lines['package path']}"]
+    assert shell[:2] == [f"export LD_PRELOAD={lib}", f"export PYTHONPATH={lines['package path']}"]
+
+
+def test_env_reports_what_ecos_needs():
+    """With ecospy and tbb installed (the dev extra): libtbb.so.12 is a file of the tbb
+    distribution, the ecos CLI is ecospy's binary, and --shell exports both; sourcing the
+    exports lets the CLI load (``ecos --version``; checked on a copy with the execute bit)."""
+    import importlib.util
+
+    from wmr_fmi_tools.env import tbb_library
+
+    if importlib.util.find_spec("ecospy") is None or tbb_library() is None:
+        pytest.skip("ecospy/tbb not installed (pip install -e .[dev])")
+    out = _run()
+    lines = dict(line.split(": ", 1) for line in out.stdout.splitlines() if ": " in line)
+    tbb = Path(lines["libtbb for Ecos"])
+    assert tbb.name == "libtbb.so.12" and tbb.is_file()
+    ecos = Path(lines["ecos (Ecos CLI, optional)"].split(" (")[0])
+    assert ecos.is_file() and ecos.parent.parent.name == "ecospy"
+    shell = _run("--shell").stdout
+    assert f"export ECOS={ecos}" in shell.splitlines()
+    assert f"export LD_LIBRARY_PATH={tbb.parent}" in shell
+    script = shell + '\ncp "$ECOS" ./ecos && chmod +x ./ecos && ./ecos --version\n'
+    p = subprocess.run(["bash", "-c", script], capture_output=True, text=True, timeout=120,
+                       cwd=tempfile.mkdtemp())
+    assert p.returncode == 0 and p.stdout.strip().startswith("v"), p.stdout + p.stderr
 
 
 def test_env_reports_a_missing_package(tmp_path):
