@@ -24,7 +24,8 @@ class Problem:
     """One problem found while validating a system.
 
     ``kind`` is one of ``unknown-instance``, ``unknown-variable``, ``causality``,
-    ``type``, ``unit``, ``driven-twice``, ``parameter``, ``fmu``, ``option``.
+    ``type``, ``unit``, ``driven-twice``, ``parameter``, ``fmu``, ``option``,
+    ``unknown-connector`` (a system connector).
     ``where`` names the offending connection, instance or variable.
     """
 

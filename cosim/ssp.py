@@ -10,15 +10,25 @@ what we write against the SSP 1.0 schemas shipped with fmpy
 
 What is read: one flat ``ssd:System`` (nested systems raise :class:`SSPError`),
 components (``source`` relative to the archive root or the ``.ssd`` folder),
-connectors, ``ParameterBindings`` with an ``.ssv`` ``source`` or inline
+connectors, the system's own input and output connectors (a connection
+without ``startElement`` feeds a component input from a system input, one
+without ``endElement`` shows a component output as a system output),
+``ParameterBindings`` with an ``.ssv`` ``source`` or inline
 ``ParameterValues`` (on components, names without prefix or with the binding's
-``prefix``; on the system, names ``instance.variable``), connections with
+``prefix``; on the system, a system input's name, whose value goes to the
+inputs it feeds, or ``instance.variable``), connections with
 ``ssc:LinearTransformation``, ``DefaultExperiment`` start/stop time, and the
 Open Simulation Platform annotations libcosim understands
 (``osp:FixedStepAlgorithm baseStepSize``, ``numWorkerThreads``, component
 ``osp:StepSizeHint``, which becomes the instance's step multiple).
 
 What is written: the same subset; each FMU goes to ``resources/<name>.fmu``;
+system connectors with their connections, and a system input's start value
+(when an instance parameter sets it on the inputs it feeds) in a system-level
+parameter set too. libcosim 0.11.2 and Ecos 0.7.2 refuse connections to system
+connectors (libcosim: "Unable to create execution"; Ecos: "No element named:"),
+fmu-manipulation-toolbox's SSP import needs them for a container's inputs
+and outputs: write systems without connectors for the former;
 connectors list every connected or parameterised variable with its type;
 each component's values go into one inline parameter set named
 :data:`PARAMETER_SET` (libcosim applies it without options, Ecos with
@@ -218,17 +228,42 @@ def read_ssp(path: str | Path, extract_dir: str | Path | None = None,
     system = System(sys_el.get("name", root.get("name", "system")), exp)
     system.annotations["source"] = str(p)
     _read_components(system, sys_el, base, str(p), where, base_step)
+    _read_system_connectors(system, sys_el, where)
+    _read_connections(system, sys_el, where)
     for prefix, values in _bindings(sys_el, base, str(p), f"{where}: system"):
         for k, v in values.items():
             if prefix and k.startswith(prefix):
                 k = k[len(prefix):]
+            conn = system.connectors.get(k)
+            if conn is not None and conn.kind == "input":
+                for name, endpoint in system.connector_links:
+                    if name == k:
+                        inst, _, var = endpoint.partition(".")
+                        system.instances[inst].parameters[var] = v
+                continue
             inst, _, var = k.partition(".")
             if inst not in system.instances or not var:
-                raise SSPError(f"{where}: system parameter {k!r} does not name "
-                               "instance.variable")
+                raise SSPError(f"{where}: system parameter {k!r} names neither a system "
+                               "input nor instance.variable")
             system.instances[inst].parameters[var] = v
-    _read_connections(system, sys_el, where)
     return system
+
+
+_KINDS = ("input", "output")
+
+
+def _read_system_connectors(system: System, sys_el: ET.Element, where: str) -> None:
+    for c in sys_el.findall("ssd:Connectors/ssd:Connector", NS):
+        name, kind = c.get("name"), c.get("kind")
+        w = f"{where}: system connector {name or '(no name)'}"
+        if not name:
+            raise SSPError(f"{w}: needs a name")
+        if kind not in _KINDS:
+            raise SSPError(f"{w}: kind {kind!r} is not supported (input or output)")
+        typ = next((t for t in _TYPE_EL if c.find(f"ssc:{t}", NS) is not None), "Real")
+        if name in system.connectors:
+            raise SSPError(f"{where}: two system connectors are named {name!r}")
+        system.add_connector(name, kind, "Integer" if typ == "Enumeration" else typ)
 
 
 def _read_components(system: System, sys_el: ET.Element, base: Path, label: str, where: str,
@@ -275,8 +310,8 @@ def _read_connections(system: System, sys_el: ET.Element, where: str) -> None:
         text = f"{shown['startElement']}.{shown['startConnector']} -> " \
                f"{shown['endElement']}.{shown['endConnector']}"
         if not ends["startElement"] or not ends["endElement"]:
-            raise SSPError(f"{where}: connection {text}: connections to system connectors are "
-                           "not supported")
+            _read_connector_link(system, ends, text, where)
+            continue
         missing = [k for k, v in ends.items() if not v]
         if missing:
             raise SSPError(f"{where}: connection {text} lacks the attribute(s) "
@@ -291,6 +326,27 @@ def _read_connections(system: System, sys_el: ET.Element, where: str) -> None:
             offset = _number(lt.get("offset", 0.0), "offset", w)
         system.connect(f"{ends['startElement']}.{ends['startConnector']}",
                        f"{ends['endElement']}.{ends['endConnector']}", factor, offset)
+
+
+def _read_connector_link(system: System, ends: dict[str, str | None], text: str,
+                         where: str) -> None:
+    """A connection with a system connector at one end (no ``start/endElement``)."""
+    if not ends["startElement"] and not ends["endElement"]:
+        raise SSPError(f"{where}: connection {text}: a connection between two system "
+                       "connectors is not supported")
+    side, comp = ("start", "end") if not ends["startElement"] else ("end", "start")
+    name, elem, var = ends[f"{side}Connector"], ends[f"{comp}Element"], \
+        ends[f"{comp}Connector"]
+    if not name or not var:
+        raise SSPError(f"{where}: connection {text} lacks a connector name")
+    conn = system.connectors.get(name)
+    want = "input" if side == "start" else "output"
+    if conn is None or conn.kind != want:
+        raise SSPError(f"{where}: connection {text}: the system has no {want} connector "
+                       f"{name!r} (ssd:System/ssd:Connectors)")
+    if elem not in system.instances:
+        raise SSPError(f"{where}: connection {text}: no component named {elem!r}")
+    system.link_connector(name, f"{elem}.{var}")
 
 
 _TYPE_EL = {"Real": "Real", "Integer": "Integer", "Enumeration": "Integer",
@@ -313,11 +369,15 @@ def system_to_ssd(system: System, fmu_sources: dict[str, str], num_worker_thread
     root = ET.Element(_q("ssd", "SystemStructureDescription"),
                       {"name": system.name, "version": "1.0"})
     sys_el = ET.SubElement(root, _q("ssd", "System"), {"name": system.name})
+    _write_system_connectors(system, sys_el)
     elements = ET.SubElement(sys_el, _q("ssd", "Elements"))
     used: dict[str, set[str]] = {n: set() for n in system.instances}
     for c in system.connections:
         used.setdefault(c.src_instance, set()).add(c.src_variable)
         used.setdefault(c.dst_instance, set()).add(c.dst_variable)
+    for _, endpoint in system.connector_links:
+        inst, _, var = endpoint.partition(".")
+        used.setdefault(inst, set()).add(var)
     exp = system.experiment
     for inst in system.instances.values():
         info = load_fmu_info(inst.fmu)
@@ -353,7 +413,7 @@ def system_to_ssd(system: System, fmu_sources: dict[str, str], num_worker_thread
             a = ET.SubElement(ann, _q("ssc", "Annotation"), {"type": OSP_TYPE})
             ET.SubElement(a, _q("osp", "StepSizeHint"),
                           {"value": repr(inst.step_multiple * exp.step_size)})
-    if system.connections:
+    if system.connections or system.connector_links:
         cons = ET.SubElement(sys_el, _q("ssd", "Connections"))
         for c in system.connections:
             el = ET.SubElement(cons, _q("ssd", "Connection"), {
@@ -363,6 +423,12 @@ def system_to_ssd(system: System, fmu_sources: dict[str, str], num_worker_thread
                 ET.SubElement(el, _q("ssc", "LinearTransformation"), {
                     "factor": repr(1.0 if c.factor is None else float(c.factor)),
                     "offset": repr(0.0 if c.offset is None else float(c.offset))})
+        for name, endpoint in system.connector_links:
+            inst, _, var = endpoint.partition(".")
+            ends = {"startConnector": name, "endElement": inst, "endConnector": var} \
+                if system.connectors[name].kind == "input" else \
+                {"startElement": inst, "startConnector": var, "endConnector": name}
+            ET.SubElement(cons, _q("ssd", "Connection"), ends)
     de = ET.SubElement(root, _q("ssd", "DefaultExperiment"), {
         "startTime": repr(float(exp.start_time)), "stopTime": repr(float(exp.stop_time))})
     ann = ET.SubElement(de, _q("ssd", "Annotations"))
@@ -379,6 +445,38 @@ def system_to_ssd(system: System, fmu_sources: dict[str, str], num_worker_thread
         attrs["stepSize"] = repr(float(exp.step_size))
     ET.SubElement(a, _q("cosim", "Settings"), attrs)
     return root
+
+
+def _write_system_connectors(system: System, sys_el: ET.Element) -> None:
+    """``ssd:Connectors`` of the system and, for a system input whose inputs have an
+    instance parameter, its start value in a system-level parameter set."""
+    if not system.connectors:
+        return
+    conns = ET.SubElement(sys_el, _q("ssd", "Connectors"))
+    starts: dict[str, Value] = {}
+    for c in system.connectors.values():
+        el = ET.SubElement(conns, _q("ssd", "Connector"), {"name": c.name, "kind": c.kind})
+        ET.SubElement(el, _q("ssc", _TYPE_EL[c.type]))
+        ends = [e.partition(".") for n, e in system.connector_links if n == c.name]
+        if c.kind == "input" and any(var in system.instances[inst].parameters
+                                     for inst, _, var in ends if inst in system.instances):
+            start = system.connector_start(c.name)
+            if start is None:
+                fed = ", ".join(f"{inst}.{var}" for inst, _, var in ends)
+                raise SSPError(f"system input {c.name}: the inputs it feeds ({fed}) have "
+                               "different values; give them one value")
+            starts[c.name] = start
+    if starts:
+        pbs = ET.SubElement(sys_el, _q("ssd", "ParameterBindings"))
+        pv = ET.SubElement(ET.SubElement(pbs, _q("ssd", "ParameterBinding")),
+                           _q("ssd", "ParameterValues"))
+        ps = ET.SubElement(pv, _q("ssv", "ParameterSet"), {"version": "1.0",
+                                                            "name": PARAMETER_SET})
+        params = ET.SubElement(ps, _q("ssv", "Parameters"))
+        for name, value in starts.items():
+            typ = system.connectors[name].type
+            p = ET.SubElement(params, _q("ssv", "Parameter"), {"name": name})
+            ET.SubElement(p, _q("ssv", _TYPE_EL[typ]), {"value": _fmt(value, typ)})
 
 
 def write_ssp(system: System, out: str | Path, num_worker_threads: int | None = 0) -> Path:

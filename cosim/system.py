@@ -23,6 +23,14 @@ Choices made here (the task left them open):
   Boolean. Nothing else.
 - An output with no ``dependencies`` attribute depends on every input (FMI 2.0).
 - Parameter values may target parameters and inputs (input start values).
+- System connectors (SSP ``ssd:System/ssd:Connectors``): an *input* connector
+  feeds one or more component inputs, an *output* connector shows one
+  component output. The master runs the system closed: an input fed by a
+  system input holds its value (the instance's parameter value for it, else
+  the FMU's start), exactly like an unconnected input, but it is not
+  reported as unconnected. An input connector's start value is therefore
+  stored on the inputs it feeds (:meth:`System.connector_start`), so it
+  cannot disagree with them.
 """
 
 from __future__ import annotations
@@ -226,6 +234,17 @@ class Connection:
         return f"{self.src} -> {self.dst}"
 
 
+@dataclass(frozen=True)
+class SystemConnector:
+    """A connector of the system itself: ``kind`` ``input`` (feeds component inputs) or
+    ``output`` (shows one component output); ``type`` as in FMI (Real, Integer, Boolean,
+    String)."""
+
+    name: str
+    kind: str
+    type: str = "Real"
+
+
 @dataclass
 class Experiment:
     """Default experiment: times in s. ``step_size`` None: from the FMUs or 1e-3 s."""
@@ -255,6 +274,10 @@ class ResolvedSystem:
     infos: Mapping[str, FMUInfo]  #: instance name -> FMU info
     connections: tuple[ResolvedConnection, ...]
     unconnected_inputs: Mapping[str, Value | None]  #: "inst.var" -> start value used
+    #: system input connector -> {"inst.var": value held} of the inputs it feeds
+    system_inputs: Mapping[str, Mapping[str, Value | None]] = field(default_factory=dict)
+    #: system output connector -> the "inst.var" output it shows
+    system_outputs: Mapping[str, str] = field(default_factory=dict)
 
 
 def split_endpoint(endpoint: str) -> tuple[str, str]:
@@ -289,6 +312,11 @@ class System:
         self.instances: dict[str, Instance] = {}
         self.connections: list[Connection] = []
         self.experiment = experiment if experiment is not None else Experiment()
+        #: the system's own connectors (module docstring), by name
+        self.connectors: dict[str, SystemConnector] = {}
+        #: (connector name, "inst.var") links: input connector -> component input, or
+        #: component output -> output connector (the direction is the connector's kind)
+        self.connector_links: list[tuple[str, str]] = []
         #: extra SSD annotations / metadata readers may want to keep
         self.annotations: dict[str, Any] = {}
 
@@ -331,11 +359,78 @@ class System:
         self.connections.append(c)
         return c
 
+    def add_connector(self, name: str, kind: str, type: str = "Real") -> SystemConnector:
+        """Declare a system connector (``kind`` ``input`` or ``output``)."""
+        if not name:
+            raise CosimError("a system connector needs a name")
+        if name in self.connectors:
+            raise CosimError(f"system connector {name!r} exists already")
+        if kind not in ("input", "output"):
+            raise CosimError(f"system connector {name!r}: kind {kind!r} is not supported "
+                             "(input or output)")
+        c = SystemConnector(name, kind, type)
+        self.connectors[name] = c
+        return c
+
+    def link_connector(self, connector: str, endpoint: str) -> None:
+        """Link system connector ``connector`` to ``"inst.var"`` (an input it feeds, or
+        the output it shows; checked by :meth:`validate`)."""
+        split_endpoint(endpoint)
+        self.connector_links.append((connector, endpoint))
+
+    def expose(self, endpoint: str, name: str | None = None, kind: str | None = None) -> None:
+        """Expose ``"inst.var"`` as system connector ``name`` (default: the variable's
+        name); the kind and type are those of the variable. An existing input connector
+        of that name gets one more input to feed."""
+        inst, var = split_endpoint(endpoint)
+        if inst not in self.instances:
+            raise CosimError(f"no instance named {inst!r} (have {sorted(self.instances)})")
+        v = load_fmu_info(self.instances[inst].fmu).variables.get(var)
+        if v is None or v.causality not in ("input", "output"):
+            raise CosimError(f"{endpoint} is not an input or output, cannot be exposed")
+        name = name or var
+        if name not in self.connectors or v.causality == "output":
+            self.add_connector(name, kind or v.causality, v.type)
+        self.link_connector(name, endpoint)
+
+    def expose_unconnected_inputs(self) -> list[str]:
+        """Expose every input that nothing drives as a system input named after the
+        variable, or ``inst.var`` where several instances share the name; the names."""
+        driven = {c.dst for c in self.connections} | {e for _, e in self.connector_links}
+        free = [f"{i.name}.{n}" for i in self.instances.values()
+                for n in load_fmu_info(i.fmu).inputs if f"{i.name}.{n}" not in driven]
+        counts: dict[str, int] = {}
+        for e in free:
+            counts[split_endpoint(e)[1]] = counts.get(split_endpoint(e)[1], 0) + 1
+        names = []
+        for e in free:
+            var = split_endpoint(e)[1]
+            names.append(var if counts[var] == 1 and var not in self.connectors else e)
+            self.expose(e, names[-1])
+        return names
+
+    def connector_start(self, name: str) -> Value | None:
+        """The start value of system input ``name``: the value of the inputs it feeds
+        (their instance parameter, else the FMU start); None when they disagree or it
+        feeds nothing."""
+        values = set()
+        for conn, endpoint in self.connector_links:
+            if conn == name:
+                inst, var = split_endpoint(endpoint)
+                i = self.instances.get(inst)
+                if i is None:
+                    return None
+                v = load_fmu_info(i.fmu).variables.get(var)
+                values.add(i.parameters.get(var, v.start if v is not None else None))
+        return values.pop() if len(values) == 1 else None
+
     def copy(self) -> System:
         new = System(self.name, Experiment(**vars(self.experiment)))
         for i in self.instances.values():
             new.add_instance(i.name, i.fmu, dict(i.parameters), i.step_multiple)
         new.connections = list(self.connections)
+        new.connectors = dict(self.connectors)
+        new.connector_links = list(self.connector_links)
         new.annotations = dict(self.annotations)
         return new
 
@@ -359,20 +454,29 @@ class System:
             rc = self._resolve(c, infos, problems)
             if rc is not None:
                 resolved.append(rc)
+        from .connectors import check_connectors
+
+        sys_in, sys_out = check_connectors(self, infos, driven, problems)
         if problems:
             raise SystemValidationError(problems)
         unconnected: dict[str, Value | None] = {}
+        fed = {e for ends in sys_in.values() for e in ends}
         for inst in self.instances.values():
             info = infos[inst.name]
             for name in info.inputs:
                 key = f"{inst.name}.{name}"
-                if key not in driven:
+                if key not in driven and key not in fed:
                     unconnected[key] = inst.parameters.get(name, info.variables[name].start)
         if warn and unconnected:
             for key, start in unconnected.items():
                 warnings.warn(f"input {key} is not connected; it keeps the value {start!r}",
                               CosimWarning, stacklevel=2)
-        return ResolvedSystem(self, infos, tuple(resolved), unconnected)
+        held = {c: {e: self._held(e, infos) for e in ends} for c, ends in sys_in.items()}
+        return ResolvedSystem(self, infos, tuple(resolved), unconnected, held, sys_out)
+
+    def _held(self, endpoint: str, infos: Mapping[str, FMUInfo]) -> Value | None:
+        inst, var = split_endpoint(endpoint)
+        return self.instances[inst].parameters.get(var, infos[inst].variables[var].start)
 
     def _check_instances(self, problems: list[Problem]) -> dict[str, FMUInfo]:
         """Model descriptions of the instances; bad FMUs, options and parameters noted."""

@@ -20,6 +20,16 @@ Choices made here:
   centre (0, 2)), the default experiment one revolution of it
   (:data:`CIRCLE_STOP_TIME`) under computed torque.
 - ``F_dist`` / ``M_dist`` of the platform stay unconnected (0 by default).
+- ``omni3_flat_io.ssp`` (also written by :func:`build_system`, from
+  :func:`open_system`) is the same system opened up: every input nothing
+  drives (the disturbances ``F_dist.x``, ``F_dist.y``, ``M_dist.z``, the wheels'
+  lateral speeds ``WheelTraction{i}.v_lat``, the platform's interface Jacobian
+  inputs ``dF_t_domega[i]``, ``dF_t_dv_roll[i]``) is a system input connector,
+  and :data:`IO_OUTPUTS` (pose, motor torques, traction forces, tip-over
+  margin) are system output connectors: what a container of the whole robot
+  exposes (fmu-manipulation-toolbox reads them from the connections to system
+  connectors). libcosim 0.11.2 and Ecos 0.7.2 refuse such connections, so
+  ``omni3_flat.ssp``, the file for those tools, has none.
 - The default coupling: Jacobi with the consistent exchange (algebraic loop
   solved at every communication point) at h = 0.25 ms (:data:`DEFAULT_STEP`).
   The slip-traction force is stiff while a wheel's rolling speed is below
@@ -95,6 +105,22 @@ REF = tuple(name for name, _, _ in REFERENCE_SIGNALS)
 POSE_VEL = tuple(name for name, _, _ in MEASURED_SIGNALS)
 
 
+#: the system outputs of the opened system (module docstring): connector -> output
+IO_OUTPUTS = {"x": "OmniPlatform.x", "y": "OmniPlatform.y", "psi": "OmniPlatform.psi",
+              **{f"tau[{i}]": f"Controller.tau[{i}]" for i in range(1, 4)},
+              **{f"F_t[{i}]": f"WheelTraction{i}.F_t" for i in range(1, 4)},
+              "xi": "StabilityMonitor.xi"}
+
+
+def open_system(s: System) -> System:
+    """``s`` with its free inputs as system inputs and :data:`IO_OUTPUTS` as system
+    outputs (module docstring); returns ``s``."""
+    s.expose_unconnected_inputs()
+    for name, endpoint in IO_OUTPUTS.items():
+        s.expose(endpoint, name)
+    return s
+
+
 def omni3_flat_system(fmu_dir: Path, controller: str = "ComputedTorqueController",
                       linearised: bool = False) -> System:
     """Assemble the system from ``fmu_dir/<Name>.fmu`` (see module docstring)."""
@@ -152,12 +178,17 @@ def omni3_flat_system(fmu_dir: Path, controller: str = "ComputedTorqueController
 
 def build_system(fmu_dir: Path, out_ssp: Path, controller: str = "ComputedTorqueController"
                  ) -> Path:
-    """Validate the system and write it to ``out_ssp`` (FMUs copied in), and the
-    linearised variant to ``omni3_flat_linearised.ssp`` next to it (module docstring)."""
+    """Validate the system and write it to ``out_ssp`` (FMUs copied in), the
+    linearised variant to ``omni3_flat_linearised.ssp`` and the opened one to
+    ``omni3_flat_io.ssp`` next to it (module docstring)."""
     out_ssp = Path(out_ssp)
-    for linearised, path in ((True, out_ssp.with_name(f"{out_ssp.stem}_linearised.ssp")),
-                             (False, out_ssp)):
+    variants = ((True, False, out_ssp.with_name(f"{out_ssp.stem}_linearised.ssp")),
+                (False, True, out_ssp.with_name(f"{out_ssp.stem}_io.ssp")),
+                (False, False, out_ssp))
+    for linearised, opened, path in variants:
         s = omni3_flat_system(fmu_dir, controller, linearised=linearised)
+        if opened:
+            open_system(s)
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", CosimWarning)  # F_dist/M_dist unconnected on purpose
             s.validate()

@@ -3,9 +3,9 @@
 - :func:`readme_block` finds the one ``console`` block of the README section
   "The systems in other tools" that contains a given text;
 - :func:`run_block` runs it as one bash script from the project root, as the
-  README says, with ``.venv/bin/python`` standing for the interpreter running
-  the tests (the same environment) and optional text replacements (a shorter
-  stop time, a temporary output folder), each stated by the caller;
+  README says, with ``.venv/bin/`` standing for the folder of the interpreter
+  running the tests (the same environment) and optional text replacements (a
+  shorter stop time, a temporary output folder), each stated by the caller;
 - :func:`master_run` is the reference: our master on the same file with the
   tools' exchange scheme (``exchange="direct"``, ``init_passes=2``).
 """
@@ -46,7 +46,7 @@ def readme_block(contains: str) -> str:
 def run_block(block: str, replace: dict[str, str] | None = None,
               timeout: float = 600) -> subprocess.CompletedProcess:
     """Run ``block`` (after ``replace``) with bash from the project root; assert it succeeds."""
-    script = block.replace(".venv/bin/python", sys.executable)
+    script = block.replace(".venv/bin/", f"{Path(sys.executable).parent}/")
     for old, new in (replace or {}).items():
         assert old in script, f"{old!r} is not in the README block any more"
         script = script.replace(old, new)
@@ -57,13 +57,13 @@ def run_block(block: str, replace: dict[str, str] | None = None,
     return p
 
 
-def master_run(stop: float) -> dict[str, np.ndarray]:
-    """Our master on :data:`SSP` with libcosim's / Ecos' exchange: {"time", signal: values}."""
+def master_run(stop: float, ssp: Path = SSP) -> dict[str, np.ndarray]:
+    """Our master on ``ssp`` with libcosim's / Ecos' exchange: {"time", signal: values}."""
     from cosim import simulate
     from cosim.ssp import read_ssp
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        return simulate(read_ssp(SSP), stop_time=stop,
+        return simulate(read_ssp(ssp), stop_time=stop,
                         algorithm_options={"exchange": "direct", "init_passes": 2},
                         keep_in_memory=True, record=[*POSE, *FORCES]).data

@@ -1,0 +1,86 @@
+"""Checks of a system's own connectors (SSP system connectors; :mod:`cosim.system`).
+
+An input connector feeds component inputs (each input is driven once: by a
+connection or by one system input); an output connector shows exactly one
+component output; kinds and types must agree. Problems are collected, as in
+:meth:`cosim.system.System.validate`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING
+
+from .errors import Problem
+from .system import split_endpoint
+from .values import INT_TYPES
+
+if TYPE_CHECKING:
+    from .system import Connection, FMUInfo, System, SystemConnector, VariableInfo
+
+
+def check_connectors(system: System, infos: Mapping[str, FMUInfo],
+                     driven: Mapping[str, Connection], problems: list[Problem]
+                     ) -> tuple[dict[str, list[str]], dict[str, str]]:
+    """The links of the system connectors, checked: ({input: [endpoints]},
+    {output: endpoint}); problems noted."""
+    sys_in: dict[str, list[str]] = {n: [] for n, c in system.connectors.items()
+                                    if c.kind == "input"}
+    sys_out: dict[str, str] = {}
+    fed: dict[str, str] = {}
+    for name, endpoint in system.connector_links:
+        where = f"system connector {name} <-> {endpoint}"
+        conn = system.connectors.get(name)
+        if conn is None:
+            problems.append(Problem("unknown-connector", where,
+                                    f"the system has no connector {name!r}"))
+            continue
+        v = _endpoint(system, endpoint, conn, infos, where, problems)
+        if v is None:
+            continue
+        if conn.kind == "input":
+            if endpoint in driven or endpoint in fed:
+                other = driven[endpoint].src if endpoint in driven else \
+                    f"system input {fed[endpoint]}"
+                problems.append(Problem("driven-twice", endpoint,
+                                        f"driven by {other} and by system input {name}"))
+            fed[endpoint] = name
+            sys_in[name].append(endpoint)
+        elif name in sys_out:
+            problems.append(Problem("driven-twice", f"system output {name}",
+                                    f"shows {sys_out[name]} and {endpoint}"))
+        else:
+            sys_out[name] = endpoint
+    for name, c in system.connectors.items():
+        if c.kind == "output" and name not in sys_out:
+            problems.append(Problem("unknown-connector", f"system output {name}",
+                                    "is linked to no component output"))
+    return sys_in, sys_out
+
+
+def _endpoint(system: System, endpoint: str, conn: SystemConnector,
+              infos: Mapping[str, FMUInfo], where: str,
+              problems: list[Problem]) -> VariableInfo | None:
+    inst, var = split_endpoint(endpoint)
+    if inst not in system.instances:
+        problems.append(Problem("unknown-instance", where, f"no instance named {inst!r}"))
+        return None
+    if inst not in infos:
+        return None
+    v = infos[inst].variables.get(var)
+    if v is None:
+        problems.append(Problem("unknown-variable", where,
+                                f"{infos[inst].model_name} has no variable {var!r}"))
+        return None
+    if v.causality != conn.kind:
+        problems.append(Problem("causality", where,
+                                f"{endpoint} is {'an' if v.causality[0] in 'aeiou' else 'a'}"
+                                f" {v.causality}; a system {conn.kind} links to an "
+                                f"{conn.kind} of a component"))
+        return None
+    same = v.type == conn.type or (v.type in INT_TYPES and conn.type in INT_TYPES)
+    if not same:
+        problems.append(Problem("type", where, f"the connector is {conn.type}, "
+                                               f"{endpoint} is {v.type}"))
+        return None
+    return v
