@@ -25,9 +25,9 @@ Choices made here:
   drives (the disturbances ``F_dist.x``, ``F_dist.y``, ``M_dist.z``, the wheels'
   lateral speeds ``WheelTraction{i}.v_lat``, the platform's interface Jacobian
   inputs ``dF_t_domega[i]``, ``dF_t_dv_roll[i]``) is a system input connector,
-  and :data:`IO_OUTPUTS` (pose, motor torques, traction forces, tip-over
-  margin) are system output connectors: what a container of the whole robot
-  exposes (fmu-manipulation-toolbox reads them from the connections to system
+  and :data:`CONTAINER_OUTPUTS` (pose and velocity, motor torques, traction
+  forces, tip-over margin) are system output connectors: what a container of
+  the whole robot exposes (fmu-manipulation-toolbox reads them from the connections to system
   connectors). libcosim 0.11.2 and Ecos 0.7.2 refuse such connections, so
   ``omni3_flat.ssp``, the file for those tools, has none.
 - The default coupling: Jacobi with the consistent exchange (algebraic loop
@@ -105,22 +105,6 @@ REF = tuple(name for name, _, _ in REFERENCE_SIGNALS)
 POSE_VEL = tuple(name for name, _, _ in MEASURED_SIGNALS)
 
 
-#: the system outputs of the opened system (module docstring): connector -> output
-IO_OUTPUTS = {"x": "OmniPlatform.x", "y": "OmniPlatform.y", "psi": "OmniPlatform.psi",
-              **{f"tau[{i}]": f"Controller.tau[{i}]" for i in range(1, 4)},
-              **{f"F_t[{i}]": f"WheelTraction{i}.F_t" for i in range(1, 4)},
-              "xi": "StabilityMonitor.xi"}
-
-
-def open_system(s: System) -> System:
-    """``s`` with its free inputs as system inputs and :data:`IO_OUTPUTS` as system
-    outputs (module docstring); returns ``s``."""
-    s.expose_unconnected_inputs()
-    for name, endpoint in IO_OUTPUTS.items():
-        s.expose(endpoint, name)
-    return s
-
-
 def omni3_flat_system(fmu_dir: Path, controller: str = "ComputedTorqueController",
                       linearised: bool = False) -> System:
     """Assemble the system from ``fmu_dir/<Name>.fmu`` (see module docstring)."""
@@ -173,6 +157,51 @@ def omni3_flat_system(fmu_dir: Path, controller: str = "ComputedTorqueController
         if FAST_CONTROL_MULTIPLE > 1:
             for name in ("Trajectory", "Controller", "StabilityMonitor"):
                 s.instances[name].step_multiple = FAST_CONTROL_MULTIPLE
+    return s
+
+
+#: the robot as one FMU (:func:`build_container`): container output -> instance output
+CONTAINER_OUTPUTS: dict[str, str] = {
+    **{name: f"OmniPlatform.{name}" for name in POSE_VEL},
+    **{f"tau[{i}]": f"Controller.tau[{i}]" for i in (1, 2, 3)},
+    **{f"F_t[{i}]": f"WheelTraction{i}.F_t" for i in (1, 2, 3)},
+    "xi": "StabilityMonitor.xi",
+}
+#: container input -> the instance inputs it drives (the platform's disturbance)
+CONTAINER_INPUTS: dict[str, tuple[str, ...]] = {
+    name: (f"OmniPlatform.{name}",) for name in ("F_dist.x", "F_dist.y", "M_dist.z")}
+#: model name of the container FMU
+CONTAINER_NAME = "Omni3Flat"
+
+
+def build_container(fmu_dir: Path, out_fmu: Path | None = None,
+                    controller: str | Path = "ComputedTorqueController") -> Path:
+    """``out_fmu`` (default ``fmu_dir/Omni3Flat.fmu``): the whole robot as one FMU.
+
+    The plain system (:func:`omni3_flat_system`, its parameters and step) in
+    fmu-manipulation-toolbox's container (:mod:`wmr_fmi_tools.container`:
+    Jacobi with the direct exchange at h = :data:`DEFAULT_STEP`), with
+    :data:`CONTAINER_OUTPUTS` and :data:`CONTAINER_INPUTS`. ``controller``: an
+    FMU name in ``fmu_dir`` or the path of any FMU with the controller face.
+    """
+    from wmr_fmi_tools.container import build_container as build
+
+    fmu_dir = Path(fmu_dir)
+    s = omni3_flat_system(fmu_dir)
+    ctl = Path(controller)
+    if ctl.suffix != ".fmu":
+        ctl = fmu_dir / f"{controller}.fmu"
+    s.swap("Controller", ctl)
+    out = Path(out_fmu) if out_fmu is not None else fmu_dir / f"{CONTAINER_NAME}.fmu"
+    return build(s, out, CONTAINER_OUTPUTS, CONTAINER_INPUTS, name=CONTAINER_NAME)
+
+
+def open_system(s: System) -> System:
+    """``s`` with its free inputs as system inputs and the container's outputs
+    (:data:`CONTAINER_OUTPUTS`) as system outputs (module docstring); returns ``s``."""
+    s.expose_unconnected_inputs()
+    for name, endpoint in CONTAINER_OUTPUTS.items():
+        s.expose(endpoint, name)
     return s
 
 
