@@ -3,10 +3,16 @@
 A top-level module of the project and of each FMU's ``resources/`` (the
 builder bundles it with :mod:`wmr_fmi_tools`); it only re-exports the base
 class (:mod:`wmr_fmi_tools.slave`) and the shared faces
-(:mod:`wmr_fmi_tools.faces`).
+(:mod:`wmr_fmi_tools.faces`). It first checks the host's packages every FMU
+imports (:mod:`wmr_fmi_tools.requirements`), so that a missing numpy, scipy or
+pythonfmu fails the instantiation with a message naming it and the fix.
 """
 
-from wmr_fmi_tools.faces import (
+from wmr_fmi_tools.requirements import BASE, require
+
+require(BASE, "wmr-fmi FMU")
+
+from wmr_fmi_tools.faces import (  # noqa: E402 - after the check of the host's packages
     CONTROLLER_INPUTS,
     CONTROLLER_MEASURED,
     CONTROLLER_OUTPUTS,
@@ -38,8 +44,8 @@ from wmr_fmi_tools.faces import (
     wmr3_geometry_from_parameters,
     wmr3_inertia_from_parameters,
 )
-from wmr_fmi_tools.modeldesc import UNIT_DEFINITIONS
-from wmr_fmi_tools.slave import VarSpec, WmrSlave
+from wmr_fmi_tools.modeldesc import UNIT_DEFINITIONS  # noqa: E402
+from wmr_fmi_tools.slave import VarSpec, WmrSlave  # noqa: E402
 
 __all__ = [
     "CONTROLLER_INPUTS", "CONTROLLER_MEASURED", "CONTROLLER_OUTPUTS", "CONTROLLER_REFS",

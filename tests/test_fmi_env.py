@@ -75,3 +75,20 @@ def test_env_reports_a_missing_package(tmp_path):
     assert "MISSING (ImportError: no control here (test shadow))" in line
     assert "controllers" in line
     assert "package numpy: ok" in out.stdout
+
+
+def test_env_packages_are_what_the_fmus_require():
+    """PACKAGES lists exactly the host packages the FMUs check at instantiation: the base
+    set of wmr_fmi_tools.requirements plus every wrapper's REQUIRES."""
+    import re
+
+    from wmr_fmi_tools.env import PACKAGES
+    from wmr_fmi_tools.requirements import BASE
+
+    root = Path(__file__).resolve().parents[1]
+    required = set(BASE)
+    for src in (root / "fmus").glob("*/*.py"):
+        for group in re.findall(r"^\s+REQUIRES = \(([^)]*)\)", src.read_text(), re.M):
+            required |= set(re.findall(r"\"([^\"]+)\"", group))
+    assert "control" in required
+    assert set(PACKAGES) == required

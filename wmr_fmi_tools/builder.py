@@ -25,7 +25,8 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 #: modules of this package bundled into every FMU (they import no host-side code)
-RUNTIME = ("__init__.py", "slave.py", "modeldesc.py", "faces.py", "experiments.py")
+RUNTIME = ("__init__.py", "slave.py", "modeldesc.py", "faces.py", "experiments.py",
+           "requirements.py")
 
 
 class BuildError(RuntimeError):

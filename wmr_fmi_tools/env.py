@@ -36,11 +36,12 @@ import sys
 import sysconfig
 from pathlib import Path
 
-#: package -> the FMUs that import it (wmr_models and the wrappers)
+#: package -> the FMUs that import it at run time (wmr_models and the wrappers; each FMU
+#: checks them when an instance is created: wmr_fmi_tools.requirements, WmrSlave.REQUIRES)
 PACKAGES = {
     "numpy": "all",
     "scipy": "all (wmr_models)",
-    "control": "the controllers (ComputedTorque, PID, LQR, LTI controllers)",
+    "control": "LQRController (python-control's lqr; imported when an instance is created)",
     "pythonfmu": "all (the FMU runtime)",
 }
 

@@ -22,6 +22,10 @@ and fills four hooks; everything pythonfmu gets wrong for us lives here once
   time and every attribute named in ``STATE`` (numpy arrays included) as
   JSON-compatible data; floats round-trip exactly (``repr``), so a rollback
   reproduces a step bit for bit.
+* **Missing host packages** fail the instantiation: ``wmr_fmu_base`` imports
+  numpy, scipy and pythonfmu first, and ``__init__`` imports the packages in
+  ``REQUIRES`` (LQRController: ``control``); the one message the host gets
+  names the package and the fix (:mod:`wmr_fmi_tools.requirements`).
 * **Errors**: a parameter outside its range is refused when it is set, and
   the library's own validation runs in ``exit_initialization_mode``; both log
   a ``logStatusError`` message that names the variable and the allowed range
@@ -56,6 +60,7 @@ from .modeldesc import (
     annotate_variables,
     replace_model_structure,
 )
+from .requirements import require
 
 _CAUSALITY = {
     "parameter": Fmi2Causality.parameter,
@@ -131,8 +136,12 @@ class WmrSlave(Fmi2Slave):
 
     #: attribute names of the internal state (saved by get/set FMU state)
     STATE: ClassVar[tuple[str, ...]] = ()
+    #: host packages (import names) this FMU needs beyond numpy, scipy and pythonfmu;
+    #: imported when the instance is created (:mod:`wmr_fmi_tools.requirements`)
+    REQUIRES: ClassVar[tuple[str, ...]] = ()
 
     def __init__(self, **kwargs: Any) -> None:
+        require(self.REQUIRES, f"{type(self).__name__} FMU")
         super().__init__(**kwargs)
         self._specs: dict[str, VarSpec] = {}
         self._val: dict[str, Any] = {}

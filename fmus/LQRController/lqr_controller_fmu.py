@@ -13,6 +13,7 @@ class LQRController(IntegralErrorController):
     author = "wmr-fmi"
     description = "LQR controller of the omni robot (ideal-rolling design, feed-forward)"
     default_experiment = OMNI3_FLAT  # wmr_fmi_tools.experiments
+    REQUIRES = ("control",)  # python-control's lqr designs the gain (LQRDesign)
 
     def _declare_parameters(self):
         par = self.parameter
