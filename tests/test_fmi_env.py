@@ -73,7 +73,7 @@ def test_env_reports_a_missing_package(tmp_path):
     assert out.returncode == 1
     line = next(ln for ln in out.stdout.splitlines() if ln.startswith("package control:"))
     assert "MISSING (ImportError: no control here (test shadow))" in line
-    assert "controllers" in line
+    assert "LQRController" in line
     assert "package numpy: ok" in out.stdout
 
 
