@@ -413,22 +413,7 @@ def system_to_ssd(system: System, fmu_sources: dict[str, str], num_worker_thread
             a = ET.SubElement(ann, _q("ssc", "Annotation"), {"type": OSP_TYPE})
             ET.SubElement(a, _q("osp", "StepSizeHint"),
                           {"value": repr(inst.step_multiple * exp.step_size)})
-    if system.connections or system.connector_links:
-        cons = ET.SubElement(sys_el, _q("ssd", "Connections"))
-        for c in system.connections:
-            el = ET.SubElement(cons, _q("ssd", "Connection"), {
-                "startElement": c.src_instance, "startConnector": c.src_variable,
-                "endElement": c.dst_instance, "endConnector": c.dst_variable})
-            if c.factor is not None or c.offset is not None:
-                ET.SubElement(el, _q("ssc", "LinearTransformation"), {
-                    "factor": repr(1.0 if c.factor is None else float(c.factor)),
-                    "offset": repr(0.0 if c.offset is None else float(c.offset))})
-        for name, endpoint in system.connector_links:
-            inst, _, var = endpoint.partition(".")
-            ends = {"startConnector": name, "endElement": inst, "endConnector": var} \
-                if system.connectors[name].kind == "input" else \
-                {"startElement": inst, "startConnector": var, "endConnector": name}
-            ET.SubElement(cons, _q("ssd", "Connection"), ends)
+    _write_connections(system, sys_el)
     de = ET.SubElement(root, _q("ssd", "DefaultExperiment"), {
         "startTime": repr(float(exp.start_time)), "stopTime": repr(float(exp.stop_time))})
     ann = ET.SubElement(de, _q("ssd", "Annotations"))
@@ -445,6 +430,27 @@ def system_to_ssd(system: System, fmu_sources: dict[str, str], num_worker_thread
         attrs["stepSize"] = repr(float(exp.step_size))
     ET.SubElement(a, _q("cosim", "Settings"), attrs)
     return root
+
+
+def _write_connections(system: System, sys_el: ET.Element) -> None:
+    """``ssd:Connections``: component to component, then those of the system connectors."""
+    if not (system.connections or system.connector_links):
+        return
+    cons = ET.SubElement(sys_el, _q("ssd", "Connections"))
+    for c in system.connections:
+        el = ET.SubElement(cons, _q("ssd", "Connection"), {
+            "startElement": c.src_instance, "startConnector": c.src_variable,
+            "endElement": c.dst_instance, "endConnector": c.dst_variable})
+        if c.factor is not None or c.offset is not None:
+            ET.SubElement(el, _q("ssc", "LinearTransformation"), {
+                "factor": repr(1.0 if c.factor is None else float(c.factor)),
+                "offset": repr(0.0 if c.offset is None else float(c.offset))})
+    for name, endpoint in system.connector_links:
+        inst, _, var = endpoint.partition(".")
+        ends = {"startConnector": name, "endElement": inst, "endConnector": var} \
+            if system.connectors[name].kind == "input" else \
+            {"startElement": inst, "startConnector": var, "endConnector": name}
+        ET.SubElement(cons, _q("ssd", "Connection"), ends)
 
 
 def _write_system_connectors(system: System, sys_el: ET.Element) -> None:
