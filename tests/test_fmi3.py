@@ -94,7 +94,7 @@ def test_fmi3_build_validates_and_has_the_fmi2_face(wheel3):
         assert fmi3 == fmi2, name
     assert got["deps"] == want["deps"] and got["experiment"] == want["experiment"]
     with zipfile.ZipFile(wheel3) as zf:
-        fmi_py = zf.read("resources/wmr_fmi_tools/fmi.py").decode()
+        fmi_py = zf.read("resources/wmr_fmi_tools/fmi_version.py").decode()
     assert "\nFMI_VERSION = 3\n" in fmi_py
 
 

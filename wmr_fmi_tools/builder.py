@@ -25,8 +25,9 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 #: modules of this package bundled into every FMU (they import no host-side code)
-RUNTIME = ("__init__.py", "fmi.py", "slave.py", "modeldesc.py", "faces.py", "experiments.py")
-#: the line of ``fmi.py`` that selects the FMI version of a bundled copy
+RUNTIME = ("__init__.py", "fmi_version.py", "fmi.py", "slave.py", "modeldesc.py", "faces.py",
+           "experiments.py", "requirements.py")
+#: the line of ``fmi_version.py`` that selects the FMI version of a bundled copy
 FMI_LINE = "FMI_VERSION = 2\n"
 #: the module pythonfmu3 imports in an FMI 3.0 build: the wrapper's class on the FMI 3.0
 #: runtime (pythonfmu3 finds the class by a ``class X(... Fmi3Slave ...)`` line)
@@ -97,11 +98,11 @@ def _stage_runtime(tmp: Path, fmi: int = 2) -> list[Path]:
     for name in RUNTIME:
         shutil.copy2(here / name, pkg / name)
     if fmi != 2:
-        text = (pkg / "fmi.py").read_text(encoding="utf-8")
+        path = pkg / "fmi_version.py"
+        text = path.read_text(encoding="utf-8")
         if text.count(FMI_LINE) != 1:
-            raise BuildError(f"{here / 'fmi.py'}: expected one line {FMI_LINE.strip()!r}")
-        (pkg / "fmi.py").write_text(text.replace(FMI_LINE, f"FMI_VERSION = {fmi}\n"),
-                                    encoding="utf-8")
+            raise BuildError(f"{here / path.name}: expected one line {FMI_LINE.strip()!r}")
+        path.write_text(text.replace(FMI_LINE, f"FMI_VERSION = {fmi}\n"), encoding="utf-8")
     base = tmp / "wmr_fmu_base.py"
     shutil.copy2(here.parent / "wmr_fmu_base.py", base)
     return [here.parent / "wmr_models", pkg, base]

@@ -6,8 +6,8 @@ this module gives them the pythonfmu classes of one FMI version:
 classes: FMI 3.0 Float64/Int32/Boolean/String), ``CAUSALITY``,
 ``VARIABILITY``, ``Status`` and ``DefaultExperiment``.
 
-:data:`FMI_VERSION` is 2 in the source tree; the builder writes 3 into the
-copy of this file that it bundles into an FMI 3.0 FMU
+:data:`FMI_VERSION` (:mod:`wmr_fmi_tools.fmi_version`) is 2 in the source
+tree; the builder writes 3 into the copy that it bundles into an FMI 3.0 FMU
 (``wmr_fmi_tools.builder``, ``fmi=3``). One Python process runs one copy of
 the runtime (all pythonfmu FMUs share one interpreter and the first imported
 ``wmr_fmi_tools``), so FMI 2.0 and FMI 3.0 builds of the WMR FMUs cannot be
@@ -20,8 +20,7 @@ Bundled into every FMU.
 
 from __future__ import annotations
 
-#: the FMI version of this copy of the runtime (the builder rewrites this line)
-FMI_VERSION = 2
+from .fmi_version import FMI_VERSION
 
 if FMI_VERSION == 3:
     from pythonfmu3 import Boolean, DefaultExperiment, Float64, Int32, String
