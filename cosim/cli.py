@@ -215,7 +215,9 @@ def cmd_info(args: argparse.Namespace) -> int:
                           for n, i in system.instances.items()},
             "connections": [f"{c.connection} (x{c.factor:g} {c.offset:+g})"
                             for c in resolved.connections],
-            "unconnected_inputs": dict(resolved.unconnected_inputs)}
+            "unconnected_inputs": dict(resolved.unconnected_inputs),
+            "system_inputs": {k: dict(v) for k, v in resolved.system_inputs.items()},
+            "system_outputs": dict(resolved.system_outputs)}
     plan = make_plan(resolved)  # reads model descriptions only: no FMU is instantiated
     info["algebraic_loops"] = plan.describe_loops()
     info["gauss_seidel_order"] = plan.gauss_seidel

@@ -514,6 +514,19 @@ def write_ssp(system: System, out: str | Path, num_worker_threads: int | None = 
     return out
 
 
+def fmpy_parameter_set(path: str | Path, name: str = PARAMETER_SET):
+    """The parameter values of the SSP ``path`` (every component's bindings, as
+    :func:`read_ssp` reads them) as one ``fmpy.ssp.ssd.ParameterSet`` with names
+    ``instance.variable``: what ``fmpy.ssp.simulation.simulate_ssp(...,
+    parameter_set=...)`` applies, since it ignores the file's own bindings."""
+    from fmpy.ssp.ssd import Parameter, ParameterSet
+
+    system = read_ssp(path)
+    return ParameterSet(name=name, parameters=[
+        Parameter(name=f"{inst.name}.{var}", value=value)
+        for inst in system.instances.values() for var, value in inst.parameters.items()])
+
+
 def validate_ssd(path: str | Path) -> list[str]:
     """Problems found by the SSP 1.0 schema (shipped with fmpy) in an archive's SSD."""
     from fmpy.ssp import ssd as fssd

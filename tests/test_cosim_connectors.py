@@ -166,3 +166,16 @@ def test_bad_system_connectors_in_a_file(tmp_path, edit, culprit):
     with pytest.raises(SSPError) as ei:
         read_ssp(q)
     assert "bad.ssp" in str(ei.value) and culprit in str(ei.value)
+
+
+def test_info_lists_the_system_connectors(tmp_path, capsys):
+    import json
+
+    from cosim.cli import main
+
+    p = write_ssp(open_system(), tmp_path / "open.ssp")
+    assert main(["info", str(p)]) == 0
+    info = json.loads(capsys.readouterr().out)
+    assert info["system_inputs"] == {"u_ext": {"G.u": 2.5}}
+    assert info["system_outputs"] == {"y_out": "I.y"}
+    assert info["unconnected_inputs"] == {}

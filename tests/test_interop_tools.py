@@ -69,3 +69,25 @@ def test_container_tool_reads_the_io_ssp_inputs(tmp_path):
                        {"results/container": str(tmp_path / "closed")})
     errors = re.findall(r"ERROR.*Input .* is not connected", closed.stdout + closed.stderr)
     assert len(errors) == 12 and any("F_dist.x" in e for e in errors)
+
+
+def test_fmpy_block_runs_the_scenario(tmp_path):
+    """The README's FMPy block over 0.05 s (``stop_time=0.05``, output in tmp): the
+    parameter set and step we pass travel. FMPy's loop starts with every input at 0 (no
+    initial exchange) and so is not our scheme: a measured band, not rounding. Pose
+    within 2e-5 m of our master (measured 6.0e-6 m), while the same call without the
+    parameter set is more than 1e-3 m off (measured 3.6e-3 m)."""
+    block = readme_block("simulate_ssp")
+    out = tmp_path / "fmpy.npy"
+    short = {"stop_time=2.0": "stop_time=0.05", "mkdir -p results && ": ""}
+    res = run_block(block, {**short, "results/fmpy_omni3_flat.npy": str(out)})
+    assert "FMPy: 200 rows" in res.stdout  # the last row is the state at 0.05 s
+    r = np.load(out)
+    np.testing.assert_allclose(np.diff(r["time"]), 2.5e-4, rtol=1e-9)
+    ref = master_run(0.05)
+    for name in POSE:
+        np.testing.assert_allclose(r[name], ref[name][:200], rtol=0, atol=2e-5, err_msg=name)
+    bare = tmp_path / "bare.npy"
+    run_block(block, {**short, "results/fmpy_omni3_flat.npy": str(bare),
+                      ", parameter_set=fmpy_parameter_set(ssp)": ""})
+    assert np.max(np.abs(np.load(bare)["OmniPlatform.x"] - ref["OmniPlatform.x"][:200])) > 1e-3
