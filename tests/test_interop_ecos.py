@@ -11,7 +11,8 @@ libcosim's (``exchange="direct"``); read from Ecos' sources
 every instance steps with the inputs of the last transfer, its outputs are read
 after the step, then every connection is transferred. Ecos' initialization
 (n passes of read/transfer/write in initialization mode, one after it) gives
-the run of our ``init_passes=2``: the states agree to the last bit.
+the run of our ``init_passes=2``: identical over 0.05 s, 2.7e-14 m over 2 s
+(Ecos accumulates its time, t += h, a few ulps off our t0 + n h).
 
 What Ecos *reports* differs for feedthrough outputs: after the transfer it
 writes the new inputs and reads the outputs again, so ``F_t`` at t_k is the
@@ -20,7 +21,7 @@ after the next step: Ecos' F_t[k] is compared with our F_t[k + 1]
 (WheelTraction with the default ``sigma = 0`` is a function of its inputs).
 
 Tolerances: the issue's (#13) 1e-9 m and 1e-6 N over 2 s, orders above the
-rounding noise (the measured difference is 0) and far below any modelling
+rounding noise (measured over 2 s: 2.7e-14 m, 2.6e-11 N) and far below any modelling
 effect (a one-step lag in the pose or in F_t is about 1e-6 m / several N
 here, and the FMU defaults instead of the scenario move the pose by more
 than 1e-6 m within 0.05 s: asserted, so that the comparison can fail). The
