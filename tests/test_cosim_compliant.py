@@ -29,7 +29,18 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from systems.wmr3_compliant import DEFAULT_STEP, TORQUES, TRACTION, wmr3_compliant_system
 from wmr_fmi_tools.host import ensure_built
+
+# The host's wmr_models first (module level, before any FMU is loaded): an FMU loaded
+# in this process imports the wmr_models bundled in its extraction folder if none is
+# loaded yet, and that folder is gone after the run, so later imports of other
+# wmr_models modules in this process (other tests) would fail.
+from wmr_models.surfaces import Plane
+from wmr_models.traction import PeakedCurve
+from wmr_models.wmr3 import WMR3Geometry
+from wmr_models.wmr3_compliant import CompliantModel, simulate_compliant
+from wmr_models.wmr3_platform import initial_platform_state
 
 pytestmark = pytest.mark.fmu
 
@@ -46,8 +57,6 @@ def fmu_dir() -> Path:
 
 
 def _system(fmu_dir: Path, T: float, h: float):
-    from systems.wmr3_compliant import wmr3_compliant_system
-
     s = wmr3_compliant_system(fmu_dir)
     s.experiment.stop_time, s.experiment.step_size = T, h
     return s
@@ -66,13 +75,6 @@ def _jacobi(fmu_dir: Path, T: float, h: float, **options) -> dict[str, np.ndarra
 def _reference(T: float, dt: float = 1e-3):
     """The monolithic run with the system's parameters (TorusContact's defaults k_n, c_n
     are ContactLaw's; the traction parameters are the system's TRACTION)."""
-    from systems.wmr3_compliant import TORQUES, TRACTION
-    from wmr_models.surfaces import Plane
-    from wmr_models.traction import PeakedCurve
-    from wmr_models.wmr3 import WMR3Geometry
-    from wmr_models.wmr3_compliant import CompliantModel, simulate_compliant
-    from wmr_models.wmr3_platform import initial_platform_state
-
     model = CompliantModel(curve=PeakedCurve(TRACTION["mu_peak"], TRACTION["slip_peak"],
                                              TRACTION["slide_ratio"]),
                            v_eps=TRACTION["v_eps"])  # fmt: skip
@@ -111,8 +113,6 @@ def test_jacobi_matches_the_monolithic_reference(fmu_dir):
     (40x below the static contact deflection of 0.4 mm), 1 N on loads of 43-66 N
     (1.5 %), 2 N on xi of about 150 N; and no lateral-force flip above 5 N per step
     (at 1e-4 s it is 130 N)."""
-    from systems.wmr3_compliant import DEFAULT_STEP
-
     T = 0.02
     d = _jacobi(fmu_dir, T, DEFAULT_STEP)
     diff = _differences(d, _reference(T))
