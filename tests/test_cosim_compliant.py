@@ -6,12 +6,12 @@
    of the contact and traction forces over the macro step h (the platform
    FMU's RK4 error is O(h^4), far smaller), so the difference is O(h).
    The stiffest coupled mode is the lateral slip of a wheel: slip stiffness
-   mu'(0) N / v_eps = 10 x 65 N / 0.1 m/s = 6.5e3 N s/m on an effective mass
-   below 1 kg, a time constant below 0.15 ms. A force held over h is explicit
-   Euler on it: stable only for h < 2 tau_eff. Measured: at h = 1e-4 s the
-   lateral force flips sign every step at the friction limit (a period-2
-   limit cycle, +-65 N) while the pose stays within 3e-6 m (it averages out);
-   at h = 5e-5 s it is smooth. So the system's default step is 5e-5 s.
+   mu'(0) N / v_eps = 20 x 43 N / 0.1 m/s = 8.6e3 N s/m (mu'(0) = 2 mu_peak /
+   slip_peak) on an effective mass below 1 kg, a time constant below 0.12 ms.
+   A force held over h is explicit Euler on it: stable only for h < 2 tau_eff.
+   Measured: at h = 1e-4 s the lateral force flips sign every step at the
+   friction limit (a period-2 limit cycle, +-65 N) while the pose stays within
+   3e-6 m (it averages out); at h = 5e-5 s it is smooth. So the system's default step is 5e-5 s.
 2. libcosim running the written .ssp vs our Jacobi with libcosim's exchange
    (``exchange="direct"``) and initialization (``init_passes=2``, see
    tests/test_interop_ssp.py): same FMUs, same arithmetic, 1e-9 m (the issue's).
