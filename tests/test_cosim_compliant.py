@@ -6,12 +6,12 @@
    of the contact and traction forces over the macro step h (the platform
    FMU's RK4 error is O(h^4), far smaller), so the difference is O(h).
    The stiffest coupled mode is the lateral slip of a wheel: slip stiffness
-   mu'(0) N / v_eps = 10 x 65 N / 0.1 m/s = 6.5e3 N s/m on an effective mass
-   below 1 kg, a time constant below 0.15 ms. A force held over h is explicit
-   Euler on it: stable only for h < 2 tau_eff. Measured: at h = 1e-4 s the
-   lateral force flips sign every step at the friction limit (a period-2
-   limit cycle, +-65 N) while the pose stays within 3e-6 m (it averages out);
-   at h = 5e-5 s it is smooth. So the system's default step is 5e-5 s.
+   mu'(0) N / v_eps = 20 x 43 N / 0.1 m/s = 8.6e3 N s/m (mu'(0) = 2 mu_peak /
+   slip_peak) on an effective mass below 1 kg, a time constant below 0.12 ms.
+   A force held over h is explicit Euler on it: stable only for h < 2 tau_eff.
+   Measured: at h = 1e-4 s the lateral force flips sign every step at the
+   friction limit (a period-2 limit cycle, +-65 N) while the pose stays within
+   3e-6 m (it averages out); at h = 5e-5 s it is smooth. So the system's default step is 5e-5 s.
 2. libcosim running the written .ssp vs our Jacobi with libcosim's exchange
    (``exchange="direct"``) and initialization (``init_passes=2``, see
    tests/test_interop_ssp.py): same FMUs, same arithmetic, 1e-9 m (the issue's).
@@ -29,7 +29,18 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from systems.wmr3_compliant import DEFAULT_STEP, TORQUES, TRACTION, wmr3_compliant_system
 from wmr_fmi_tools.host import ensure_built
+
+# The host's wmr_models first (module level, before any FMU is loaded): an FMU loaded
+# in this process imports the wmr_models bundled in its extraction folder if none is
+# loaded yet, and that folder is gone after the run, so later imports of other
+# wmr_models modules in this process (other tests) would fail.
+from wmr_models.surfaces import Plane
+from wmr_models.traction import PeakedCurve
+from wmr_models.wmr3 import WMR3Geometry
+from wmr_models.wmr3_compliant import CompliantModel, simulate_compliant
+from wmr_models.wmr3_platform import initial_platform_state
 
 pytestmark = pytest.mark.fmu
 
@@ -46,8 +57,6 @@ def fmu_dir() -> Path:
 
 
 def _system(fmu_dir: Path, T: float, h: float):
-    from systems.wmr3_compliant import wmr3_compliant_system
-
     s = wmr3_compliant_system(fmu_dir)
     s.experiment.stop_time, s.experiment.step_size = T, h
     return s
@@ -66,13 +75,6 @@ def _jacobi(fmu_dir: Path, T: float, h: float, **options) -> dict[str, np.ndarra
 def _reference(T: float, dt: float = 1e-3):
     """The monolithic run with the system's parameters (TorusContact's defaults k_n, c_n
     are ContactLaw's; the traction parameters are the system's TRACTION)."""
-    from systems.wmr3_compliant import TORQUES, TRACTION
-    from wmr_models.surfaces import Plane
-    from wmr_models.traction import PeakedCurve
-    from wmr_models.wmr3 import WMR3Geometry
-    from wmr_models.wmr3_compliant import CompliantModel, simulate_compliant
-    from wmr_models.wmr3_platform import initial_platform_state
-
     model = CompliantModel(curve=PeakedCurve(TRACTION["mu_peak"], TRACTION["slip_peak"],
                                              TRACTION["slide_ratio"]),
                            v_eps=TRACTION["v_eps"])  # fmt: skip
@@ -111,8 +113,6 @@ def test_jacobi_matches_the_monolithic_reference(fmu_dir):
     (40x below the static contact deflection of 0.4 mm), 1 N on loads of 43-66 N
     (1.5 %), 2 N on xi of about 150 N; and no lateral-force flip above 5 N per step
     (at 1e-4 s it is 130 N)."""
-    from systems.wmr3_compliant import DEFAULT_STEP
-
     T = 0.02
     d = _jacobi(fmu_dir, T, DEFAULT_STEP)
     diff = _differences(d, _reference(T))
