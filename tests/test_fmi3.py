@@ -171,3 +171,30 @@ def test_our_master_runs_omni3_flat_of_fmi3_fmus(fmus3, tmp_path):
         err = np.max(np.abs(got[name] - want[name])) / scale
         assert err <= RTOL, f"{name}: FMI 3.0 system vs FMI 2.0 system, {err:.3g}"
     assert np.ptp(want["OmniPlatform.x"]) > 0.05  # the robot moved (6 cm in 0.5 s from rest)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name,start,outputs", [
+    ("OmniPlatform", {"tau[1]": 2.0, "tau[2]": -1.0, "F_t[3]": 5.0}, ["x", "y", "psi", "vx"]),
+    ("Trajectory", {"shape": 1.0}, ["x_ref", "y_ref", "vx_ref", "ax_ref"]),
+])
+def test_fmpy_simulates_the_fmi3_builds_as_the_fmi2_builds(fmus3, tmp_path, name, start,
+                                                           outputs):
+    """``fmpy.simulate_fmu`` (its own FMI 3.0 master) on an FMI 3.0 build, 1 s at
+    h = 10 ms, against the same call on the FMI 2.0 build: equal to rounding."""
+    runs = {}
+    for fmi, folder in (("3", fmus3), ("2", ensure_built())):
+        out = tmp_path / f"fmpy{fmi}.npz"
+        proc = subprocess.run(
+            [sys.executable, str(HERE / "other_tools.py"), "fmpy", str(folder / f"{name}.fmu"),
+             "1.0", "0.01", str(out), ",".join(outputs),
+             *(f"{k}={v!r}" for k, v in start.items())],
+            capture_output=True, text=True, timeout=600)
+        assert proc.returncode == 0 and out.exists(), proc.stdout + proc.stderr
+        with np.load(out) as z:
+            runs[fmi] = {k: z[k] for k in z.files}
+    assert len(runs["3"]["time"]) == len(runs["2"]["time"]) == 101
+    for n in outputs:
+        scale = max(np.max(np.abs(runs["2"][n])), 1.0)
+        assert np.max(np.abs(runs["3"][n] - runs["2"][n])) <= RTOL * scale, n
+    assert np.ptp(runs["3"][outputs[0]]) > 1e-3  # it moved
