@@ -14,7 +14,8 @@ built by pythonfmu in a fresh interpreter (:mod:`wmr_fmi_tools.builder`,
 PITFALL 6) with ``wmr_models`` and the FMU runtime bundled under
 ``resources/``, then checked with ``fmpy.validation.validate_fmu``; a problem
 fails the build. The full build ends with the systems (``build/systems/*.ssp``)
-and the whole omni robot as one FMU, ``build/fmus/Omni3Flat.fmu``
+and the whole robots as one FMU each, ``build/fmus/Omni3Flat.fmu`` and
+``build/fmus/WMR3NoSlipRobot.fmu``
 (fmu-manipulation-toolbox's container of the FMUs with the system's
 connections and parameters; ``container`` builds it alone, with another
 controller: :func:`systems.omni3_flat.build_container`).
@@ -127,10 +128,10 @@ def main(argv: list[str] | None = None) -> int:
     if not a.no_systems and not a.names and a.fmi == 2:
         for ssp in build_systems(dest, BUILD_SYSTEMS):
             print(f"built {ssp.relative_to(ROOT) if ssp.is_relative_to(ROOT) else ssp}")
-        from systems.omni3_flat import build_container
+        from systems import omni3_flat, wmr3_noslip
 
-        fmu = build_container(dest)
-        print(f"built {fmu.relative_to(ROOT) if fmu.is_relative_to(ROOT) else fmu}")
+        for fmu in (omni3_flat.build_container(dest), wmr3_noslip.build_container(dest)):
+            print(f"built {fmu.relative_to(ROOT) if fmu.is_relative_to(ROOT) else fmu}")
     return 0
 
 

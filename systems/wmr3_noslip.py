@@ -60,6 +60,34 @@ def wmr3_noslip_system(fmu_dir: Path) -> System:
     return s
 
 
+#: the robot as one FMU (:func:`build_container`): container output -> instance output
+CONTAINER_OUTPUTS: dict[str, str] = {
+    **{name: f"WMR3NoSlip.{name}" for name in ("x_c", "y_c", "z_c", "gamma", "beta", "alpha")},
+    **{f"tau[{i}]": f"TorqueProfile.tau[{i}]" for i in (1, 2, 3)},
+    "xi": "StabilityMonitor.xi",
+}
+# (not N[i]: a WMR3NoSlip output that feeds through from tau and goes nowhere inside; the
+# container reads it after the step with the torques of t_n, so it is neither our value
+# at t_n+1 nor at t_n: measured 3e-5 N off on the plane path)
+#: container input -> the instance inputs it drives (the platform's disturbance)
+CONTAINER_INPUTS: dict[str, tuple[str, ...]] = {
+    f"{q}.{c}": (f"WMR3NoSlip.{q}.{c}",) for q in ("F_dist", "M_dist") for c in "xyz"}
+#: model name of the container FMU
+CONTAINER_NAME = "WMR3NoSlipRobot"
+
+
+def build_container(fmu_dir: Path, out_fmu: Path | None = None) -> Path:
+    """``out_fmu`` (default ``fmu_dir/WMR3NoSlipRobot.fmu``): the robot as one FMU
+    (fmu-manipulation-toolbox's container, :mod:`wmr_fmi_tools.container`: Jacobi with
+    the direct exchange at h = :data:`DEFAULT_STEP`)."""
+    from wmr_fmi_tools.container import build_container as build
+
+    fmu_dir = Path(fmu_dir)
+    out = Path(out_fmu) if out_fmu is not None else fmu_dir / f"{CONTAINER_NAME}.fmu"
+    return build(wmr3_noslip_system(fmu_dir), out, CONTAINER_OUTPUTS, CONTAINER_INPUTS,
+                 name=CONTAINER_NAME)
+
+
 def build_system(fmu_dir: Path, out_ssp: Path) -> Path:
     """Validate the system and write it to ``out_ssp`` (FMUs copied in)."""
     s = wmr3_noslip_system(fmu_dir)

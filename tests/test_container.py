@@ -151,3 +151,31 @@ def test_controller_swap_when_building(tmp_path):
         assert any("PIDController" in n for n in zf.namelist())
     got = run_tool("fmpy", fmu, 1.0, tmp_path)
     assert_matches(got, run_master(1.0, "PIDController"))
+
+
+@pytest.mark.slow
+def test_wmr3_noslip_container_matches_our_master(tmp_path):
+    """The three-wheeled robot (systems/wmr3_noslip.py) as one FMU, 2 s of the lecture's
+    plane path at h = 0.05 s, in FMPy: pose and torques equal our master's direct Jacobi
+    (init_passes=2) to 1e-9 (m, rad, N.m); xi one step shifted, as on omni3_flat."""
+    from systems import wmr3_noslip as w
+
+    fmu = w.build_container(ensure_built(), tmp_path / f"{w.CONTAINER_NAME}.fmu")
+    out = tmp_path / "w3.npz"
+    proc = subprocess.run([sys.executable, str(HERE / "other_tools.py"), "fmpy", str(fmu), "2.0",
+                           repr(w.DEFAULT_STEP), str(out), ",".join(w.CONTAINER_OUTPUTS)],
+                          capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    with np.load(out) as z:
+        got = {k: z[k] for k in z.files}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        want = simulate(w.wmr3_noslip_system(ensure_built()), stop_time=2.0, keep_in_memory=True,
+                        algorithm_options={"exchange": "direct", "init_passes": 2},
+                        record=list(w.CONTAINER_OUTPUTS.values())).data
+    assert len(got["time"]) == len(want["time"]) == 41
+    for name, endpoint in w.CONTAINER_OUTPUTS.items():
+        a, b = (got[name][1:], want[endpoint][:-1]) if name == "xi" else \
+            (got[name], want[endpoint])
+        assert np.max(np.abs(a - b)) <= 1e-9, name
+    assert np.ptp(want["WMR3NoSlip.gamma"]) > 1e-3  # the robot turned

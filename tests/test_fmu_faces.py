@@ -33,7 +33,7 @@ FIXTURES = ("CosimIntegrator", "CosimGain", "CosimSource")
 #: a stored face is optional (compared when present; the builder sets its author to the
 #: project's, the tool would write the building user's login); its inputs and outputs are
 #: its components' (compared here), as tests/test_container.py checks.
-CONTAINERS = {"Omni3Flat"}
+CONTAINERS = {"Omni3Flat", "WMR3NoSlipRobot"}
 NAMES = sorted(p.stem for p in STORED.glob("*.xml"))
 
 
