@@ -26,7 +26,11 @@ from wmr_fmi_tools.faces import (
     declare_terrain,
     declare_wmr3_geometry,
     declare_wmr3_inertia,
+    declare_wmr3_joints,
+    declare_wmr3_pose,
+    declare_wmr3_robot,
     declare_wmr3_torques,
+    declare_wmr3_wheel_points,
     gains_face,
     gains_from_parameters,
     reference_outputs,
@@ -37,6 +41,8 @@ from wmr_fmi_tools.faces import (
     wheel_layout_face,
     wmr3_geometry_from_parameters,
     wmr3_inertia_from_parameters,
+    wmr3_pose_outputs,
+    wmr3_robot_from_parameters,
 )
 from wmr_fmi_tools.modeldesc import UNIT_DEFINITIONS
 from wmr_fmi_tools.slave import VarSpec, WmrSlave
@@ -50,5 +56,7 @@ __all__ = [
     "gains_from_parameters", "reference_outputs", "robot_face", "robot_from_parameters",
     "torque_outputs", "wheel_layout_face", "declare_terrain", "declare_wmr3_geometry",
     "terrain_from_parameters", "wmr3_geometry_from_parameters", "declare_wmr3_inertia",
-    "declare_wmr3_torques", "wmr3_inertia_from_parameters",
+    "declare_wmr3_torques", "wmr3_inertia_from_parameters", "declare_wmr3_joints",
+    "declare_wmr3_pose", "declare_wmr3_robot", "declare_wmr3_wheel_points", "wmr3_pose_outputs",
+    "wmr3_robot_from_parameters",
 ]

@@ -29,6 +29,7 @@ import warnings
 from pathlib import Path
 
 from wmr_sweep.cli import add_executor_arguments, sweep_options
+from wmr_sweep.design import parse_value
 
 from .algorithms import METHODS
 from .errors import CosimError, CosimWarning, ScenarioError
@@ -40,7 +41,6 @@ from .scenario import (
     apply_overrides,
     load_scenario,
     parse_assignment,
-    parse_value,
     run_scenario,
 )
 

@@ -292,19 +292,6 @@ def parse_assignment(text: str, what: str) -> tuple[str, str]:
     return key.strip(), value.strip()
 
 
-def parse_value(text: str) -> Value:
-    """CLI value: int, float, true/false, else string."""
-    low = text.lower()
-    if low in ("true", "false"):
-        return low == "true"
-    for conv in (int, float):
-        try:
-            return conv(text)
-        except ValueError:
-            pass
-    return text
-
-
 def apply_overrides(system: System, parameters: dict[str, Value], swap: dict[str, Path]) -> None:
     """Swap FMUs and set ``instance.variable`` values on ``system``."""
     for inst, fmu in swap.items():

@@ -14,6 +14,7 @@ import warnings
 import numpy as np
 import pytest
 from cosim_fixtures.helpers import (
+    chain_system,
     decay_system,
     fmus,
     loop_system,
@@ -74,16 +75,6 @@ def test_oscillator_closed_forms(alg, A):
         z = M @ z
 
 
-def _chain(w: float = 5.0) -> System:
-    """src -> g -> i declared in reverse order: i.y' = 3 sin(w t) (units overridden)."""
-    f = fmus()
-    s = System("chain")
-    s.add_instance("i", f["CosimIntegrator"])
-    s.add_instance("g", f["CosimGain"], {"k": 3.0})
-    s.add_instance("src", f["CosimSource"], {"c": 0.0, "A": 1.0, "w": w})
-    s.connect("src.y", "g.u", factor=1.0)
-    s.connect("g.y", "i.u", factor=1.0)
-    return s
 
 
 def _chain_closed_forms(h: float, n: int, w: float = 5.0):
@@ -102,11 +93,11 @@ def test_gauss_seidel_order_follows_dependencies():
     h, n = 0.1, 10
     gs, jac = _chain_closed_forms(h, n)
     assert np.max(np.abs(gs - jac)) > 0.1  # the test can tell them apart
-    r = simulate(_chain(), stop_time=n * h, step_size=h, algorithm="gauss-seidel",
+    r = simulate(chain_system(), stop_time=n * h, step_size=h, algorithm="gauss-seidel",
                  keep_in_memory=True)
     assert r.summary["algorithm_stats"]["order"] == ["src", "g", "i"]
     np.testing.assert_allclose(r.data["i.y"], gs, rtol=1e-12, atol=1e-14)
-    d = run(_chain(), stop_time=n * h, step_size=h, algorithm="jacobi")
+    d = run(chain_system(), stop_time=n * h, step_size=h, algorithm="jacobi")
     np.testing.assert_allclose(d["i.y"], jac, rtol=1e-12, atol=1e-14)
 
 
@@ -115,12 +106,12 @@ def test_gauss_seidel_user_order_is_used_and_checked():
     the values of the last exchange, i.e. the Jacobi sum."""
     h, n = 0.1, 10
     _, jac = _chain_closed_forms(h, n)
-    r = simulate(_chain(), stop_time=n * h, step_size=h, algorithm="gauss-seidel",
+    r = simulate(chain_system(), stop_time=n * h, step_size=h, algorithm="gauss-seidel",
                  algorithm_options={"order": ["i", "g", "src"]}, keep_in_memory=True)
     assert r.summary["algorithm_stats"]["order"] == ["i", "g", "src"]
     np.testing.assert_allclose(r.data["i.y"], jac, rtol=1e-12, atol=1e-14)
     with pytest.raises(ScenarioError, match="must list every instance"):
-        simulate(_chain(), stop_time=h, step_size=h, algorithm="gauss-seidel",
+        simulate(chain_system(), stop_time=h, step_size=h, algorithm="gauss-seidel",
                  algorithm_options={"order": ["i", "g"]})
 
 

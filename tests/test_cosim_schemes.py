@@ -14,7 +14,7 @@ import warnings
 
 import numpy as np
 import pytest
-from cosim_fixtures.helpers import decay_system, fmus
+from cosim_fixtures.helpers import chain_system, decay_system, fmus
 
 from cosim import CosimError, System, simulate
 from cosim.errors import CosimWarning, ScenarioError, StepSizeError
@@ -26,14 +26,8 @@ W = 5.0
 def _chain() -> System:
     """src -> g -> i -> sink: i.y' = 3 sin(W t) (units overridden). The sink connects
     i.y, so the adaptive error estimate (connected continuous outputs) sees it."""
-    f = fmus()
-    s = System("chain")
-    s.add_instance("i", f["CosimIntegrator"])
-    s.add_instance("g", f["CosimGain"], {"k": 3.0})
-    s.add_instance("src", f["CosimSource"], {"c": 0.0, "A": 1.0, "w": W})
-    s.connect("src.y", "g.u", factor=1.0)
-    s.connect("g.y", "i.u", factor=1.0)
-    s.add_instance("sink", f["CosimGain"])
+    s = chain_system(W)
+    s.add_instance("sink", fmus()["CosimGain"])
     s.connect("i.y", "sink.u", factor=1.0)
     return s
 

@@ -74,22 +74,12 @@ def _cosim(ssp: Path, T: float, h: float, params=None, multiples=None, loop=None
 
 
 def _reference(T: float, dt_out: float, period: float | None = None, sigma: float = 0.0):
-    from wmr_models import controllers as ctl
     from wmr_models.cases.omni_cases import CIRCLE_DEFAULTS as P
-    from wmr_models.omni import OmniRobot, PlatformInertia
-    from wmr_models.omni_sim import OmniScenario, simulate, simulate_sampled
-    from wmr_models.traction import PeakedCurve, TractionModel
-    from wmr_models.trajectory import Trajectory
+    from wmr_models.cases.omni_cases import case_trajectory, omni_scenario
+    from wmr_models.omni_sim import simulate, simulate_sampled
 
-    robot = OmniRobot(inertia=PlatformInertia(M_p=P["M_p"], I_p=P["I_p"], I_w=(P["I_w"],) * 3),
-                      h_com=P["h_com"])
-    curve = PeakedCurve(mu_peak=P["mu_peak"], slip_peak=P["slip_peak"],
-                        slide_ratio=P["slide_ratio"])
-    sc = OmniScenario(
-        robot=robot, traction=TractionModel(curve, r=robot.geometry.r, v_eps=P["v_eps"]),
-        controller="computed_torque", t_end=T, dt_out=dt_out, relaxation_length=sigma,
-        gains=ctl.Gains(Kp=P["Kp"], Kv=P["Kv"], Ki=P["Ki"], tau_max=P["tau_max"]),
-        trajectory=Trajectory(shape=2, radius=P["radius"], speed=P["speed"]))
+    sc = omni_scenario(P, case_trajectory("circle", P), controller="computed_torque", t_end=T,
+                       dt_out=dt_out, relaxation_length=sigma)
     return simulate_sampled(sc, period) if period else simulate(sc)
 
 

@@ -330,3 +330,57 @@ def wmr3_inertia_from_parameters(slave: WmrSlave):
         steering_inertia=slave.p("steering_inertia"),
         steering_damping=slave.p("steering_damping"),
         rotor_inertias=tuple(slave.vec("rotor_inertia[{}]")))
+
+
+#: The three-wheeled robot's platform pose outputs: (name, unit, what), the state x[0:6].
+WMR3_POSE = (("x_c", "m", "platform centroid x"), ("y_c", "m", "platform centroid y"),
+             ("z_c", "m", "platform centroid z"), ("gamma", "rad", "yaw (Z)"),
+             ("beta", "rad", "pitch (Y)"), ("alpha", "rad", "roll (X)"))
+
+
+def declare_wmr3_robot(slave: WmrSlave, inertia: bool = True) -> None:
+    """Register the terrain, the three-wheeled robot's geometry and (``inertia``) its mass
+    model: :func:`declare_terrain`, :func:`declare_wmr3_geometry`, :func:`declare_wmr3_inertia`."""
+    declare_terrain(slave)
+    declare_wmr3_geometry(slave)
+    if inertia:
+        declare_wmr3_inertia(slave)
+
+
+def wmr3_robot_from_parameters(slave: WmrSlave, inertia: bool = True) -> tuple:
+    """(geometry, ground[, inertia]) from :func:`declare_wmr3_robot`'s parameters."""
+    out = (wmr3_geometry_from_parameters(slave), terrain_from_parameters(slave))
+    return (*out, wmr3_inertia_from_parameters(slave)) if inertia else out
+
+
+def declare_wmr3_pose(slave: WmrSlave) -> None:
+    """Register the platform pose outputs :data:`WMR3_POSE` (states)."""
+    for n, u, d in WMR3_POSE:
+        slave.output(n, u, (), f"{d} in {{0}} (state)")
+
+
+def wmr3_pose_outputs(x) -> dict[str, float]:
+    """The values of :func:`declare_wmr3_pose`'s outputs from the state x."""
+    return {n: float(x[k]) for k, (n, _, _) in enumerate(WMR3_POSE)}
+
+
+def declare_wmr3_joints(slave: WmrSlave) -> None:
+    """Register the joint outputs of the dynamic models: theta[1..3], theta_dot[1..3],
+    delta[1..2], phi_3, phi_3_dot (states)."""
+    out = slave.output
+    for i in range(1, 4):
+        out(f"theta[{i}]", "rad", (), f"wheel {i} rotation (state)")
+    for i in range(1, 4):
+        out(f"theta_dot[{i}]", "rad/s", (), f"wheel {i} rotation rate (state)")
+    out("delta[1]", "rad", (), "lateral tilt of rear wheel 1 (state)")
+    out("delta[2]", "rad", (), "lateral tilt of rear wheel 2 (state)")
+    out("phi_3", "rad", (), "front steering angle (state)")
+    out("phi_3_dot", "rad/s", (), "front steering rate (state)")
+
+
+def declare_wmr3_wheel_points(slave: WmrSlave) -> None:
+    """Register contact[i].x/y/z (ground contact points) and centre[i].x/y/z (wheel centres)."""
+    for name, what in (("contact", "ground contact point of wheel"), ("centre", "centre of wheel")):
+        for i in range(1, 4):
+            for c in "xyz":
+                slave.output(f"{name}[{i}].{c}", "m", (), f"{what} {i}, {c}")

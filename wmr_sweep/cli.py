@@ -29,7 +29,7 @@ import tomllib
 from pathlib import Path
 from typing import Any
 
-from .design import DesignError, Run, from_spec
+from .design import DesignError, Run, from_spec, parse_value
 from .executors import DaskExecutor, ProcessExecutor, SerialExecutor
 
 
@@ -99,19 +99,6 @@ def add_design_arguments(p: argparse.ArgumentParser) -> None:
                    help="add an independent integer seed per run as parameter NAME")
     g.add_argument("--design", type=Path, metavar="FILE.toml",
                    help="a TOML file with a [sweep] table (grid, list or random)")
-
-
-def parse_value(text: str) -> bool | int | float | str:
-    """Option value: int, float, true/false, else the string."""
-    low = text.strip().lower()
-    if low in ("true", "false"):
-        return low == "true"
-    for conv in (int, float):
-        try:
-            return conv(text)
-        except ValueError:
-            pass
-    return text.strip()
 
 
 def _split(item: str, what: str) -> tuple[str, str]:

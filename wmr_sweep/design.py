@@ -36,6 +36,23 @@ class DesignError(ValueError):
     """A sweep design that cannot be built; the message names the key and the fix."""
 
 
+def parse_value(text: str, exact: bool = False) -> bool | int | float | str:
+    """A value written as text: int, float, ``true`` / ``false`` (any case), else the
+    string itself without surrounding blanks (a command-line value). ``exact``: a table
+    cell read back as written (only lowercase ``true`` / ``false``, blanks kept)."""
+    if not exact:
+        text = text.strip()
+    low = text if exact else text.lower()
+    if low in ("true", "false"):
+        return low == "true"
+    for conv in (int, float):
+        try:
+            return conv(text)
+        except ValueError:
+            pass
+    return text
+
+
 @dataclass(frozen=True)
 class Run:
     """One run of a sweep: ``run_id`` (stable across executors and resumes) and parameters.

@@ -20,6 +20,8 @@ from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
+from .design import parse_value
+
 FIXED_COLUMNS = ("run_id", "status", "error", "attempts", "wall_time_s", "cpu_time_s",
                  "results_path")
 
@@ -105,16 +107,7 @@ def write_table(path: Path, rows: list[Mapping[str, Any]], param_names: Iterable
 
 
 def _parse_cell(text: str) -> Any:
-    if text == "":
-        return None
-    if text in ("true", "false"):
-        return text == "true"
-    for conv in (int, float):
-        try:
-            return conv(text)
-        except ValueError:
-            pass
-    return text
+    return None if text == "" else parse_value(text, exact=True)
 
 
 def read_table(path: Path | str) -> list[dict[str, Any]]:

@@ -6,10 +6,11 @@ Thin wrapper of :func:`wmr_models.wmr3.stepping.advance_kinematics` and
 
 from wmr_fmu_base import (
     WmrSlave,
-    declare_terrain,
-    declare_wmr3_geometry,
-    terrain_from_parameters,
-    wmr3_geometry_from_parameters,
+    declare_wmr3_pose,
+    declare_wmr3_robot,
+    declare_wmr3_wheel_points,
+    wmr3_pose_outputs,
+    wmr3_robot_from_parameters,
 )
 
 from wmr_models.wmr3 import IX, consistent_state
@@ -26,8 +27,7 @@ class WMR3Kinematics(WmrSlave):
     STATE = ("_x",)
 
     def _declare(self):
-        declare_terrain(self)
-        declare_wmr3_geometry(self)
+        declare_wmr3_robot(self, inertia=False)
         self.parameter("edge_margin", 0.05, "m", 0.0, 100.0,
                        "fail a step this close to a terrain edge")
         self.parameter("rtol", 1.0e-10, "1", 1.0e-14, 1.0e-2, "relative tolerance (step solver)")
@@ -35,28 +35,19 @@ class WMR3Kinematics(WmrSlave):
         self.input("theta_dot[1]", 0.0, "rad/s", "rear wheel 1 rotation rate")
         self.input("theta_dot[2]", 0.0, "rad/s", "rear wheel 2 rotation rate")
         self.input("phi_3_dot", 0.0, "rad/s", "front steering rate")
+        declare_wmr3_pose(self)
         out = self.output
-        for n, u, d in (("x_c", "m", "platform centroid x"), ("y_c", "m", "platform centroid y"),
-                        ("z_c", "m", "platform centroid z"), ("gamma", "rad", "yaw (Z)"),
-                        ("beta", "rad", "pitch (Y)"), ("alpha", "rad", "roll (X)")):
-            out(n, u, (), f"{d} in {{0}} (state)")
         for i in range(1, 4):
             out(f"theta[{i}]", "rad", (), f"wheel {i} rotation (state)")
         out("theta_dot[3]", "rad/s", RATES, "front wheel rotation rate (from the constraints)")
         out("delta[1]", "rad", (), "lateral tilt of rear wheel 1 (state)")
         out("delta[2]", "rad", (), "lateral tilt of rear wheel 2 (state)")
         out("phi_3", "rad", (), "front steering angle (state)")
-        for i in range(1, 4):
-            for c in XYZ:
-                out(f"contact[{i}].{c}", "m", (), f"ground contact point of wheel {i}, {c}")
-        for i in range(1, 4):
-            for c in XYZ:
-                out(f"centre[{i}].{c}", "m", (), f"centre of wheel {i}, {c}")
+        declare_wmr3_wheel_points(self)
         out("holonomic_residual", "m", (), "largest holonomic-constraint residual")
 
     def _build(self):
-        self._geom = wmr3_geometry_from_parameters(self)
-        self._ground = terrain_from_parameters(self)
+        self._geom, self._ground = wmr3_robot_from_parameters(self, inertia=False)
 
     def _initial_state(self):
         self._x = consistent_state(self._geom, self._ground, self.p("x_c0"), self.p("y_c0"),
@@ -66,8 +57,7 @@ class WMR3Kinematics(WmrSlave):
         k = kinematic_outputs(self._geom, self._ground, self._x,
                               [self.p(n) for n in RATES])
         x = self._x
-        out = dict(zip(("x_c", "y_c", "z_c", "gamma", "beta", "alpha"), map(float, x[0:6]),
-                       strict=True))
+        out = wmr3_pose_outputs(x)
         for i in range(3):
             out[f"theta[{i + 1}]"] = float(x[IX.theta][i])
             for j, c in enumerate(XYZ):

@@ -8,13 +8,13 @@ outputs at a communication point) on the terrain of
 import numpy as np
 from wmr_fmu_base import (
     WmrSlave,
-    declare_terrain,
-    declare_wmr3_geometry,
-    declare_wmr3_inertia,
+    declare_wmr3_joints,
+    declare_wmr3_pose,
+    declare_wmr3_robot,
     declare_wmr3_torques,
-    terrain_from_parameters,
-    wmr3_geometry_from_parameters,
-    wmr3_inertia_from_parameters,
+    declare_wmr3_wheel_points,
+    wmr3_pose_outputs,
+    wmr3_robot_from_parameters,
 )
 
 from wmr_fmi_tools.experiments import WMR3_NOSLIP
@@ -34,9 +34,7 @@ class WMR3NoSlip(WmrSlave):
     STATE = ("_X", "_valid", "_h_next")
 
     def _declare(self):
-        declare_terrain(self)
-        declare_wmr3_geometry(self)
-        declare_wmr3_inertia(self)
+        declare_wmr3_robot(self)
         par = self.parameter
         par("mu", 1.0, "1", 0.0, 100.0, "friction coefficient for the validity test")
         par("slip_limit", 1.0e-3, "m/s", 0.0, 1.0e3, "largest contact slip speed deemed valid")
@@ -50,25 +48,10 @@ class WMR3NoSlip(WmrSlave):
         for n in WRENCH:
             self.input(n, 0.0, "N" if n[0] == "F" else "N.m",
                        f"disturbance {'force' if n[0] == 'F' else 'moment'} at the CoM, {{0}}")
+        declare_wmr3_pose(self)
+        declare_wmr3_joints(self)
+        declare_wmr3_wheel_points(self)
         out = self.output
-        for n, u, d in (("x_c", "m", "platform centroid x"), ("y_c", "m", "platform centroid y"),
-                        ("z_c", "m", "platform centroid z"), ("gamma", "rad", "yaw (Z)"),
-                        ("beta", "rad", "pitch (Y)"), ("alpha", "rad", "roll (X)")):
-            out(n, u, (), f"{d} in {{0}} (state)")
-        for i in range(1, 4):
-            out(f"theta[{i}]", "rad", (), f"wheel {i} rotation (state)")
-        for i in range(1, 4):
-            out(f"theta_dot[{i}]", "rad/s", (), f"wheel {i} rotation rate (state)")
-        out("delta[1]", "rad", (), "lateral tilt of rear wheel 1 (state)")
-        out("delta[2]", "rad", (), "lateral tilt of rear wheel 2 (state)")
-        out("phi_3", "rad", (), "front steering angle (state)")
-        out("phi_3_dot", "rad/s", (), "front steering rate (state)")
-        for i in range(1, 4):
-            for c in XYZ:
-                out(f"contact[{i}].{c}", "m", (), f"ground contact point of wheel {i}, {c}")
-        for i in range(1, 4):
-            for c in XYZ:
-                out(f"centre[{i}].{c}", "m", (), f"centre of wheel {i}, {c}")
         for c in XYZ:
             out(f"com.{c}", "m", (), f"centre of mass of the robot, {c}")
         for c in XYZ:
@@ -85,9 +68,7 @@ class WMR3NoSlip(WmrSlave):
         out("max_slip_speed", "m/s", (), "largest contact slip speed (independent check)")
 
     def _build(self):
-        self._geom = wmr3_geometry_from_parameters(self)
-        self._inertia = wmr3_inertia_from_parameters(self)
-        self._ground = terrain_from_parameters(self)
+        self._geom, self._ground, self._inertia = wmr3_robot_from_parameters(self)
 
     def _initial_state(self):
         self._X = initial_state(self._geom, self._ground, self.p("x_c0"), self.p("y_c0"),
@@ -111,8 +92,7 @@ class WMR3NoSlip(WmrSlave):
 
     def _state_dict(self, st):
         X, xd = self._X, st.xdot
-        out = dict(zip(("x_c", "y_c", "z_c", "gamma", "beta", "alpha"), map(float, X[0:6]),
-                       strict=True))
+        out = wmr3_pose_outputs(X)
         for i in range(3):
             out[f"theta[{i + 1}]"] = float(X[IX.theta][i])
             out[f"theta_dot[{i + 1}]"] = float(xd[IX.theta][i])

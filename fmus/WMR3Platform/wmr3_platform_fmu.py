@@ -8,13 +8,12 @@ and the contact forces F_c[i] at the points p[i] (see README.md).
 import numpy as np
 from wmr_fmu_base import (
     WmrSlave,
-    declare_terrain,
-    declare_wmr3_geometry,
-    declare_wmr3_inertia,
+    declare_wmr3_joints,
+    declare_wmr3_pose,
+    declare_wmr3_robot,
     declare_wmr3_torques,
-    terrain_from_parameters,
-    wmr3_geometry_from_parameters,
-    wmr3_inertia_from_parameters,
+    wmr3_pose_outputs,
+    wmr3_robot_from_parameters,
 )
 
 from wmr_models.wmr3_platform import evaluate_platform, initial_platform_state, step
@@ -22,9 +21,6 @@ from wmr_models.wmr3_platform import evaluate_platform, initial_platform_state, 
 XYZ = "xyz"
 TAU = ("tau[1]", "tau[2]", "tau[3]")
 LOADS = TAU + tuple(f"{v}[{i}].{c}" for v in ("F_c", "p") for i in (1, 2, 3) for c in XYZ)
-POSE = (("x_c", "m", "platform centroid x"), ("y_c", "m", "platform centroid y"),
-        ("z_c", "m", "platform centroid z"), ("gamma", "rad", "yaw (Z)"),
-        ("beta", "rad", "pitch (Y)"), ("alpha", "rad", "roll (X)"))
 
 
 class WMR3Platform(WmrSlave):
@@ -33,9 +29,7 @@ class WMR3Platform(WmrSlave):
     STATE = ("_X",)
 
     def _declare(self):
-        declare_terrain(self)
-        declare_wmr3_geometry(self)
-        declare_wmr3_inertia(self)
+        declare_wmr3_robot(self)
         par = self.parameter
         par("n_sub", 1, None, 1, 10000, "RK4 sub-steps per communication step", kind="Integer")
         declare_wmr3_torques(self)
@@ -45,17 +39,9 @@ class WMR3Platform(WmrSlave):
         for i in range(1, 4):
             for c in XYZ:
                 self.input(f"p[{i}].{c}", 0.0, "m", f"point where F_c[{i}] acts, {c} in {{0}}")
+        declare_wmr3_pose(self)
+        declare_wmr3_joints(self)
         out = self.output
-        for n, u, d in POSE:
-            out(n, u, (), f"{d} in {{0}} (state)")
-        for i in range(1, 4):
-            out(f"theta[{i}]", "rad", (), f"wheel {i} rotation (state)")
-        for i in range(1, 4):
-            out(f"theta_dot[{i}]", "rad/s", (), f"wheel {i} rotation rate (state)")
-        out("delta[1]", "rad", (), "lateral tilt of rear wheel 1 (state)")
-        out("delta[2]", "rad", (), "lateral tilt of rear wheel 2 (state)")
-        out("phi_3", "rad", (), "front steering angle (state)")
-        out("phi_3_dot", "rad/s", (), "front steering rate (state)")
         for name, unit, what in (("c", "m", "centre"), ("axle", "1", "axle direction"),
                                  ("v_c", "m/s", "centre velocity"),
                                  ("w", "rad/s", "angular velocity")):
@@ -70,9 +56,7 @@ class WMR3Platform(WmrSlave):
             out(f"n_r.{c}", "N.m", LOADS, f"net moment about the CoM (no reactions), {c}")
 
     def _build(self):
-        self._geom = wmr3_geometry_from_parameters(self)
-        self._inertia = wmr3_inertia_from_parameters(self)
-        self._ground = terrain_from_parameters(self)
+        self._geom, self._ground, self._inertia = wmr3_robot_from_parameters(self)
 
     def _initial_state(self):
         self._X = initial_platform_state(self._geom, self._ground, self.p("x_c0"),
@@ -86,7 +70,7 @@ class WMR3Platform(WmrSlave):
     def _outputs(self):
         X = self._X
         ev = evaluate_platform(self._geom, self._inertia, X, *self._loads())
-        out = {n: float(X[k]) for k, (n, _, _) in enumerate(POSE)}
+        out = wmr3_pose_outputs(X)
         wk = ev.wheels
         for i in range(3):
             out[f"theta[{i + 1}]"] = float(X[6 + i])

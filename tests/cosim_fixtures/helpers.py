@@ -45,6 +45,18 @@ def decay_ssp(path, step_size: float = 0.01, stop_time: float = 1.0):
     return write_ssp(s, path)
 
 
+def chain_system(w: float = 5.0) -> System:
+    """src -> g -> i declared in reverse order: i.y' = 3 sin(w t) (units overridden)."""
+    f = fmus()
+    s = System("chain")
+    s.add_instance("i", f["CosimIntegrator"])
+    s.add_instance("g", f["CosimGain"], {"k": 3.0})
+    s.add_instance("src", f["CosimSource"], {"c": 0.0, "A": 1.0, "w": w})
+    s.connect("src.y", "g.u", factor=1.0)
+    s.connect("g.y", "i.u", factor=1.0)
+    return s
+
+
 def oscillator_system() -> System:
     """x1' = x2, x2' = -x1 from two integrators and a gain of -1."""
     f = fmus()
