@@ -29,18 +29,25 @@ Choices made here:
 
 from __future__ import annotations
 
-import warnings
 from pathlib import Path
 
-from cosim import CosimWarning, System
-from cosim.ssp import write_ssp
+from cosim import System
+from systems.wmr3_parts import (
+    ROBOT_MASS,
+    TORQUES,
+    connect_monitor,
+    main,
+    wmr3_system,
+    write_validated,
+)
 
-TORQUES = {"a[1]": -0.5, "a[2]": -0.75, "a[3]": 0.0, "b[1]": 0.0, "b[2]": 0.0, "b[3]": -0.004}
+__all__ = ["DEFAULT_STEP", "ROBOT_MASS", "STOP_TIME", "TERRAIN_INSTANCES", "TORQUES",
+           "TRACTION", "build_system", "wmr3_compliant_system"]
+
 TRACTION = {"model": 0, "mu_peak": 1.0, "slip_peak": 0.1, "slide_ratio": 0.7, "r": 0.3,
             "v_eps": 0.1}  # fmt: skip
 STOP_TIME = 1.0
 DEFAULT_STEP = 5e-5
-ROBOT_MASS = 13.0
 #: instances that carry the ``terrain`` parameter
 TERRAIN_INSTANCES = ("WMR3Platform", "TorusContact1", "TorusContact2", "TorusContact3")
 XYZ = "xyz"
@@ -49,13 +56,7 @@ XYZ = "xyz"
 def wmr3_compliant_system(fmu_dir: Path) -> System:
     """Assemble the system from ``fmu_dir/<Name>.fmu`` (see module docstring)."""
     fmu_dir = Path(fmu_dir)
-    s = System("wmr3_compliant")
-    s.experiment.stop_time = STOP_TIME
-    s.experiment.step_size = DEFAULT_STEP
-    s.experiment.algorithm = "jacobi"
-    s.add_instance("TorqueProfile", fmu_dir / "TorqueProfile.fmu", dict(TORQUES))
-    s.add_instance("WMR3Platform", fmu_dir / "WMR3Platform.fmu", {"terrain": "plane"})
-    s.add_instance("StabilityMonitor", fmu_dir / "StabilityMonitor.fmu", {"mass": ROBOT_MASS})
+    s = wmr3_system("wmr3_compliant", fmu_dir, "WMR3Platform", STOP_TIME, DEFAULT_STEP)
     for i in (1, 2, 3):
         tc, wt = f"TorusContact{i}", f"WheelTraction{i}"
         s.add_instance(tc, fmu_dir / "TorusContact.fmu", {"terrain": "plane"})
@@ -72,25 +73,15 @@ def wmr3_compliant_system(fmu_dir: Path) -> System:
             s.connect(f"{tc}.{out}", f"{wt}.{inp}")
         s.connect(f"{wt}.F_t", f"{tc}.F_t")
         s.connect(f"{wt}.F_lat", f"{tc}.F_lat")
-    for c in XYZ:
-        s.connect(f"WMR3Platform.com.{c}", f"StabilityMonitor.com.{c}")
-        s.connect(f"WMR3Platform.f_r.{c}", f"StabilityMonitor.f_r.{c}")
-        s.connect(f"WMR3Platform.n_r.{c}", f"StabilityMonitor.n_r.{c}")
+    connect_monitor(s, "WMR3Platform")
     return s
 
 
 def build_system(fmu_dir: Path, out_ssp: Path) -> Path:
-    """Validate the system and write it to ``out_ssp`` (FMUs copied in)."""
-    s = wmr3_compliant_system(fmu_dir)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", CosimWarning)  # TorqueProfile.tau_rate unconnected
-        s.validate()
-    return write_ssp(s, out_ssp)
+    """Validate the system and write it to ``out_ssp`` (FMUs copied in; TorqueProfile.tau_rate
+    unconnected on purpose)."""
+    return write_validated(wmr3_compliant_system(fmu_dir), out_ssp)
 
 
 if __name__ == "__main__":
-    import sys
-
-    root = Path(__file__).resolve().parents[1]
-    print(build_system(root / "build" / "fmus", Path(sys.argv[1]) if len(sys.argv) > 1 else
-                       root / "build" / "systems" / "wmr3_compliant.ssp"))
+    main(build_system, "wmr3_compliant")

@@ -25,53 +25,43 @@ Choices made here:
 
 from __future__ import annotations
 
-import warnings
 from pathlib import Path
 
-from cosim import CosimWarning, System
-from cosim.ssp import write_ssp
+from cosim import System
+from systems.wmr3_parts import (
+    ROBOT_MASS,
+    TORQUES,
+    connect_monitor,
+    main,
+    wmr3_system,
+    write_validated,
+)
 
-#: the lecture's plane inputs (tau = -0.5, -0.75, -0.004 t N m) and experiment
-TORQUES = {"a[1]": -0.5, "a[2]": -0.75, "a[3]": 0.0, "b[1]": 0.0, "b[2]": 0.0, "b[3]": -0.004}
+__all__ = ["DEFAULT_STEP", "ROBOT_MASS", "STOP_TIME", "TORQUES", "build_system",
+           "wmr3_noslip_system"]
+
+#: the experiment of the lecture's plane inputs (:data:`TORQUES`)
 STOP_TIME = 10.0
 DEFAULT_STEP = 0.05
-ROBOT_MASS = 13.0
 
 
 def wmr3_noslip_system(fmu_dir: Path) -> System:
     """Assemble the system from ``fmu_dir/<Name>.fmu`` (see module docstring)."""
-    fmu_dir = Path(fmu_dir)
-    s = System("wmr3_noslip")
-    s.experiment.stop_time = STOP_TIME
-    s.experiment.step_size = DEFAULT_STEP
-    s.experiment.algorithm = "jacobi"
-    s.add_instance("TorqueProfile", fmu_dir / "TorqueProfile.fmu", dict(TORQUES))
-    s.add_instance("WMR3NoSlip", fmu_dir / "WMR3NoSlip.fmu", {"terrain": "plane"})
-    s.add_instance("StabilityMonitor", fmu_dir / "StabilityMonitor.fmu", {"mass": ROBOT_MASS})
+    s = wmr3_system("wmr3_noslip", fmu_dir, "WMR3NoSlip", STOP_TIME, DEFAULT_STEP)
     for i in range(1, 4):
         s.connect(f"TorqueProfile.tau[{i}]", f"WMR3NoSlip.tau[{i}]")
         s.connect(f"TorqueProfile.tau_rate[{i}]", f"WMR3NoSlip.tau_rate[{i}]")
         for c in "xyz":
             s.connect(f"WMR3NoSlip.contact[{i}].{c}", f"StabilityMonitor.contact[{i}].{c}")
-    for c in "xyz":
-        s.connect(f"WMR3NoSlip.com.{c}", f"StabilityMonitor.com.{c}")
-        s.connect(f"WMR3NoSlip.f_r.{c}", f"StabilityMonitor.f_r.{c}")
-        s.connect(f"WMR3NoSlip.n_r.{c}", f"StabilityMonitor.n_r.{c}")
+    connect_monitor(s, "WMR3NoSlip")
     return s
 
 
 def build_system(fmu_dir: Path, out_ssp: Path) -> Path:
-    """Validate the system and write it to ``out_ssp`` (FMUs copied in)."""
-    s = wmr3_noslip_system(fmu_dir)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", CosimWarning)  # F_dist/M_dist unconnected on purpose
-        s.validate()
-    return write_ssp(s, out_ssp)
+    """Validate the system and write it to ``out_ssp`` (FMUs copied in; F_dist/M_dist
+    unconnected on purpose)."""
+    return write_validated(wmr3_noslip_system(fmu_dir), out_ssp)
 
 
 if __name__ == "__main__":
-    import sys
-
-    root = Path(__file__).resolve().parents[1]
-    print(build_system(root / "build" / "fmus", Path(sys.argv[1]) if len(sys.argv) > 1 else
-                       root / "build" / "systems" / "wmr3_noslip.ssp"))
+    main(build_system, "wmr3_noslip")
