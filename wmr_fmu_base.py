@@ -33,6 +33,7 @@ from wmr_fmi_tools.faces import (  # noqa: E402 - after the check of the host's 
     declare_wmr3_geometry,
     declare_wmr3_inertia,
     declare_wmr3_joints,
+    declare_wmr3_net_load,
     declare_wmr3_pose,
     declare_wmr3_robot,
     declare_wmr3_torques,
@@ -63,6 +64,6 @@ __all__ = [
     "torque_outputs", "wheel_layout_face", "declare_terrain", "declare_wmr3_geometry",
     "terrain_from_parameters", "wmr3_geometry_from_parameters", "declare_wmr3_inertia",
     "declare_wmr3_torques", "wmr3_inertia_from_parameters", "declare_wmr3_joints",
-    "declare_wmr3_pose", "declare_wmr3_robot", "declare_wmr3_wheel_points", "wmr3_pose_outputs",
-    "wmr3_robot_from_parameters",
+    "declare_wmr3_net_load", "declare_wmr3_pose", "declare_wmr3_robot",
+    "declare_wmr3_wheel_points", "wmr3_pose_outputs", "wmr3_robot_from_parameters",
 ]

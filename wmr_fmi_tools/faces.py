@@ -384,3 +384,14 @@ def declare_wmr3_wheel_points(slave: WmrSlave) -> None:
         for i in range(1, 4):
             for c in "xyz":
                 slave.output(f"{name}[{i}].{c}", "m", (), f"{what} {i}, {c}")
+
+
+def declare_wmr3_net_load(slave: WmrSlave, depends: tuple[str, ...]) -> None:
+    """Register com.x/y/z (a state output) and the net load at the CoM, f_r.x/y/z and
+    n_r.x/y/z (support reactions excluded), which depend on the inputs ``depends``."""
+    for c in "xyz":
+        slave.output(f"com.{c}", "m", (), f"centre of mass of the robot, {c}")
+    for c in "xyz":
+        slave.output(f"f_r.{c}", "N", depends, f"net force at the CoM (no support reactions), {c}")
+    for c in "xyz":
+        slave.output(f"n_r.{c}", "N.m", depends, f"net moment about the CoM (no reactions), {c}")

@@ -9,6 +9,7 @@ import numpy as np
 from wmr_fmu_base import (
     WmrSlave,
     declare_wmr3_joints,
+    declare_wmr3_net_load,
     declare_wmr3_pose,
     declare_wmr3_robot,
     declare_wmr3_torques,
@@ -52,12 +53,7 @@ class WMR3NoSlip(WmrSlave):
         declare_wmr3_joints(self)
         declare_wmr3_wheel_points(self)
         out = self.output
-        for c in XYZ:
-            out(f"com.{c}", "m", (), f"centre of mass of the robot, {c}")
-        for c in XYZ:
-            out(f"f_r.{c}", "N", LOADED, f"net force at the CoM (no support reactions), {c}")
-        for c in XYZ:
-            out(f"n_r.{c}", "N.m", LOADED, f"net moment about the CoM (no reactions), {c}")
+        declare_wmr3_net_load(self, LOADED)
         for i in range(1, 4):
             out(f"N[{i}]", "N", LOADED, f"normal load on wheel {i} (negative: pulls)")
         for i in range(1, 4):

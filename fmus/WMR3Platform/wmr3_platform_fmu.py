@@ -9,6 +9,7 @@ import numpy as np
 from wmr_fmu_base import (
     WmrSlave,
     declare_wmr3_joints,
+    declare_wmr3_net_load,
     declare_wmr3_pose,
     declare_wmr3_robot,
     declare_wmr3_torques,
@@ -48,12 +49,7 @@ class WMR3Platform(WmrSlave):
             for i in range(1, 4):
                 for c in XYZ:
                     out(f"{name}[{i}].{c}", unit, (), f"wheel {i} {what}, {c} in {{0}} (state)")
-        for c in XYZ:
-            out(f"com.{c}", "m", (), f"centre of mass of the robot, {c}")
-        for c in XYZ:
-            out(f"f_r.{c}", "N", LOADS, f"net force at the CoM (no support reactions), {c}")
-        for c in XYZ:
-            out(f"n_r.{c}", "N.m", LOADS, f"net moment about the CoM (no reactions), {c}")
+        declare_wmr3_net_load(self, LOADS)
 
     def _build(self):
         self._geom, self._ground, self._inertia = wmr3_robot_from_parameters(self)
