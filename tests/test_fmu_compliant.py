@@ -15,12 +15,11 @@ exchange (1e-9 m).
 
 from __future__ import annotations
 
-import xml.etree.ElementTree as ET
-import zipfile
 from pathlib import Path
 
 import numpy as np
 import pytest
+from wmr3_fmu_helpers import checked_description
 
 from wmr_fmi_tools.compliant_references import SCENARIOS, reference_path
 from wmr_fmi_tools.host import ensure_built, read_csv, run_scenario
@@ -47,13 +46,7 @@ def fmu_dir() -> Path:
 
 @pytest.mark.parametrize("name", NAMES)
 def test_validates_with_units_and_contract_names(fmu_dir, name):
-    from fmpy.validation import validate_fmu
-
-    path = fmu_dir / f"{name}.fmu"
-    assert validate_fmu(str(path)) == []
-    with zipfile.ZipFile(path) as zf:
-        root = ET.fromstring(zf.read("modelDescription.xml"))
-    units = {u.get("name") for u in root.iter("Unit")}
+    root, units, _ = checked_description(fmu_dir / f"{name}.fmu")
     names = set()
     for sv in root.iter("ScalarVariable"):
         names.add(sv.get("name"))

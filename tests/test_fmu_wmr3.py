@@ -17,13 +17,17 @@ import math
 import subprocess
 import sys
 import warnings
-import xml.etree.ElementTree as ET
-import zipfile
 from pathlib import Path
 
 import numpy as np
 import pytest
-from wmr3_fmu_helpers import ROOT, WMR3_FMUS, ensure_wmr3_built, torque_inputs
+from wmr3_fmu_helpers import (
+    ROOT,
+    WMR3_FMUS,
+    checked_description,
+    ensure_wmr3_built,
+    torque_inputs,
+)
 
 from wmr_fmi_tools.host import Instance, read_csv  # noqa: E402
 from wmr_fmi_tools.make_wmr3_references import REFERENCES  # noqa: E402
@@ -58,15 +62,8 @@ def fmu_dir() -> Path:
 
 @pytest.mark.parametrize("name", WMR3_FMUS)
 def test_validates_with_units_and_contract_names(fmu_dir, name):
-    from fmpy.validation import validate_fmu
-
-    path = fmu_dir / f"{name}.fmu"
-    assert validate_fmu(str(path)) == []
-    with zipfile.ZipFile(path) as zf:
-        root = ET.fromstring(zf.read("modelDescription.xml"))
-        files = zf.namelist()
+    root, units, files = checked_description(fmu_dir / f"{name}.fmu")
     assert "resources/wmr_models/terrain.py" in files  # built-in terrains travel along
-    units = {u.get("name") for u in root.iter("Unit")}
     names = set()
     for sv in root.iter("ScalarVariable"):
         names.add(sv.get("name"))

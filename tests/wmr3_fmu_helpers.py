@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import subprocess
 import sys
+import xml.etree.ElementTree as ET
+import zipfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -63,3 +65,15 @@ def torque_inputs(a, b, t: float) -> dict[str, float]:
     out = {f"tau[{i + 1}]": a[i] + b[i] * t for i in range(3)}
     out.update({f"tau_rate[{i + 1}]": b[i] for i in range(3)})
     return out
+
+
+def checked_description(path: Path) -> tuple[ET.Element, set[str], list[str]]:
+    """fmpy's validation of the FMU at ``path`` passes; (its modelDescription root, the
+    unit names it defines, the archive's file names)."""
+    from fmpy.validation import validate_fmu
+
+    assert validate_fmu(str(path)) == []
+    with zipfile.ZipFile(path) as zf:
+        root = ET.fromstring(zf.read("modelDescription.xml"))
+        files = zf.namelist()
+    return root, {u.get("name") for u in root.iter("Unit")}, files
