@@ -7,10 +7,13 @@ Writes ``bench/out/compliant_wmr3.json`` and the side-by-side plots
    mu_peak = 1): the compliant model (wmr_models.wmr3_compliant) at three
    stiffness levels, contact k_n = 2.5e4, 1e5, 4e5 N/m (c_n scaled with
    sqrt(k_n)) together with the slip regularisation v_eps = 0.4, 0.1,
-   0.025 m/s (slip stiffness mu'(0) N / v_eps x 4 per level); max path
-   difference of the platform centroid and max relative xi difference from
-   t = 0.2 s (after the contact settles) against the no-slip model;
-   wall time as a real-time factor.
+   0.025 m/s (slip stiffness mu'(0) N / v_eps x 4 per level, but only below
+   |v| = v_eps: at speed the slip stiffness is mu'(0) N / |v| with mu'(0) =
+   2 mu_peak / slip_peak, which v_eps does not change), then two levels with
+   the adhesion curve 4x steeper (slip_peak 0.025 instead of 0.1) at k_n =
+   1e5 and 4e5 N/m; max path difference of the platform centroid and max
+   relative xi difference from t = 0.2 s (after the contact settles) against
+   the no-slip model; wall time as a real-time factor.
 2. uneven (``wmr3-stability-uneven``: two hills, tau = -4, -4, 0): the no-slip
    model (stops when a load falls below -0.25 of the weight) and the compliant
    model run past that instant: first lift-off (some N_i = 0), tip-over
@@ -43,12 +46,15 @@ from wmr_models.wmr3_compliant import CompliantModel, simulate_compliant  # noqa
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "bench" / "out"
 IMG = ROOT / "docs" / "img"
-LEVELS = [(2.5e4, 0.4), (1e5, 0.1), (4e5, 0.025)]
+#: (k_n N/m, v_eps m/s, slip_peak)
+LEVELS = [(2.5e4, 0.4, 0.1), (1e5, 0.1, 0.1), (4e5, 0.025, 0.1), (1e5, 0.1, 0.025),
+          (4e5, 0.025, 0.025)]
 
 
-def _model(k_n: float, v_eps: float) -> CompliantModel:
+def _model(k_n: float, v_eps: float, slip_peak: float = 0.1) -> CompliantModel:
     return CompliantModel(law=ContactLaw(k_n, 300.0 * math.sqrt(k_n / 1e5)),
-                          curve=PeakedCurve(mu_peak=1.0), v_eps=v_eps)  # fmt: skip
+                          curve=PeakedCurve(mu_peak=1.0, slip_peak=slip_peak),
+                          v_eps=v_eps)  # fmt: skip
 
 
 def plane(t_end: float, n_out: int) -> tuple[dict, tuple]:
@@ -65,13 +71,14 @@ def plane(t_end: float, n_out: int) -> tuple[dict, tuple]:
     X0 = np.concatenate((x0[:12], np.zeros(12)))
     rows, runs = [], []
     settled = ref.t >= 0.2
-    for k_n, v_eps in LEVELS:
-        run = simulate_compliant(_model(k_n, v_eps), g, X0, tq, t_end, n_out=n_out)
+    for k_n, v_eps, slip_peak in LEVELS:
+        run = simulate_compliant(_model(k_n, v_eps, slip_peak), g, X0, tq, t_end, n_out=n_out)
         runs.append(run)
         n = min(len(run.t), len(ref.t))
         d = np.linalg.norm(run.X[:n, :2] - ref.X[:n, :2], axis=1)
         dxi = np.abs(run.xi[:n] - ref.xi[:n])[settled[:n]] / np.abs(ref.xi[:n][settled[:n]])
-        rows.append({"k_n_N_per_m": k_n, "v_eps_mps": v_eps, "max_path_diff_m": float(d.max()),
+        rows.append({"k_n_N_per_m": k_n, "v_eps_mps": v_eps, "slip_peak": slip_peak,
+                     "max_path_diff_m": float(d.max()),
                      "max_xi_rel_diff": float(dxi.max()), "final_path_diff_m": float(d[-1]),
                      "max_slip_speed_mps": float(np.max(np.hypot(run.v_slip_long,
                                                                  run.v_slip_lat))),
@@ -158,11 +165,27 @@ def plot(path: Path, title: str, ref, runs, labels, marks) -> None:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="plane 2 s, uneven 2.5 s")
+    ap.add_argument("--plane-only", action="store_true",
+                    help="only the plane part (the uneven part kept from the last json)")
     a = ap.parse_args()
     OUT.mkdir(parents=True, exist_ok=True)
     IMG.mkdir(parents=True, exist_ok=True)
-    res = {}
-    res["uneven"], (ref, runs) = uneven(2.5 if a.quick else 3.5, 141 if a.quick else 176)
+    old = OUT / "compliant_wmr3.json"
+    if a.plane_only and old.exists():
+        res = {"uneven": json.loads(old.read_text())["uneven"]}
+    else:
+        res = {}
+        _uneven_part(res, a.quick)
+    res["plane"], (ref, runs) = plane(2.0 if a.quick else 10.0, 101 if a.quick else 201)
+    labels = [f"compliant k_n {k:.3g}, v_eps {v:g}, slip_peak {sp:g}" for k, v, sp in LEVELS]
+    plot(IMG / "compliant_plane.png", "plane, tau = (-0.5, -0.75, -0.004 t)", ref, runs, labels,
+         [])  # fmt: skip
+    (OUT / "compliant_wmr3.json").write_text(json.dumps(res, indent=2))
+    print(json.dumps(res, indent=2))
+
+
+def _uneven_part(res: dict, quick: bool) -> None:
+    res["uneven"], (ref, runs) = uneven(2.5 if quick else 3.5, 141 if quick else 176)
     u = res["uneven"]
     marks = [(u["noslip_invalid_from_s"], "no-slip invalid", "k"),
              (u["noslip_tipover_s"], "no-slip xi <= 0", "grey"),
@@ -171,12 +194,6 @@ def main() -> None:
     plot(IMG / "compliant_uneven.png", "two hills, tau = (-4, -4, 0)", ref, runs,
          ["compliant k_n 1e5, v_eps 0.1"], marks)  # fmt: skip
     (OUT / "compliant_wmr3.json").write_text(json.dumps(res, indent=2))
-    res["plane"], (ref, runs) = plane(2.0 if a.quick else 10.0, 101 if a.quick else 201)
-    labels = [f"compliant k_n {k:.3g}, v_eps {v:g}" for k, v in LEVELS]
-    plot(IMG / "compliant_plane.png", "plane, tau = (-0.5, -0.75, -0.004 t)", ref, runs, labels,
-         [])  # fmt: skip
-    (OUT / "compliant_wmr3.json").write_text(json.dumps(res, indent=2))
-    print(json.dumps(res, indent=2))
 
 
 if __name__ == "__main__":
