@@ -29,6 +29,7 @@ import warnings
 from pathlib import Path
 
 from wmr_sweep.cli import add_executor_arguments, sweep_options
+from wmr_sweep.design import parse_value
 
 from .algorithms import METHODS
 from .errors import CosimError, CosimWarning, ScenarioError
@@ -40,7 +41,6 @@ from .scenario import (
     apply_overrides,
     load_scenario,
     parse_assignment,
-    parse_value,
     run_scenario,
 )
 
@@ -215,7 +215,9 @@ def cmd_info(args: argparse.Namespace) -> int:
                           for n, i in system.instances.items()},
             "connections": [f"{c.connection} (x{c.factor:g} {c.offset:+g})"
                             for c in resolved.connections],
-            "unconnected_inputs": dict(resolved.unconnected_inputs)}
+            "unconnected_inputs": dict(resolved.unconnected_inputs),
+            "system_inputs": {k: dict(v) for k, v in resolved.system_inputs.items()},
+            "system_outputs": dict(resolved.system_outputs)}
     plan = make_plan(resolved)  # reads model descriptions only: no FMU is instantiated
     info["algebraic_loops"] = plan.describe_loops()
     info["gauss_seidel_order"] = plan.gauss_seidel
