@@ -53,7 +53,7 @@ KEEP_ALIVE: list = []
 #: instance name -> the live Slave of that name whose log receives its messages
 LOG_ROUTES: dict[str, Slave] = {}
 #: log categories kept when full logging is off (the problem-level ones)
-_PROBLEM_WORDS = ("warning", "discard", "error", "fatal")
+PROBLEM_WORDS = ("warning", "discard", "error", "fatal")
 
 _libc = ctypes.CDLL(None)
 _libc.calloc.restype = ctypes.c_void_p
@@ -67,6 +67,17 @@ def _calloc(n, size):  # noqa: ANN001, ANN202
 
 def _free(ptr):  # noqa: ANN001, ANN202
     _libc.free(ptr)
+
+
+def make_slave(name: str, info: FMUInfo, unzipdir: str, step_multiple: int = 1,
+               logging_on: bool = False, log_size: int | None = 50) -> Slave:
+    """The host of ``info``'s FMI version: :class:`Slave` (FMI 2.0) or
+    :class:`cosim.host3.Slave3` (FMI 3.0, same interface)."""
+    if info.fmi_version.startswith("3"):
+        from .host3 import Slave3
+
+        return Slave3(name, info, unzipdir, step_multiple, logging_on, log_size)
+    return Slave(name, info, unzipdir, step_multiple, logging_on, log_size)
 
 
 class Slave:
@@ -100,7 +111,7 @@ class Slave:
         KEEP_ALIVE.append((cb, logger, self._logger))
         LOG_ROUTES[name] = self
         problem_cats = [c for c in info.log_categories
-                        if any(w in c.lower() for w in _PROBLEM_WORDS)]
+                        if any(w in c.lower() for w in PROBLEM_WORDS)]
         self.fmu.instantiate(callbacks=cb, loggingOn=logging_on or bool(problem_cats))
         self.comp = self.fmu.component
         self.fn = self.fmu._functions

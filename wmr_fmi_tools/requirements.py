@@ -30,8 +30,12 @@ from __future__ import annotations
 import importlib
 import sys
 
+from .fmi_version import FMI_VERSION
+
+#: the pythonfmu of this runtime's FMI version (pythonfmu3 for an FMI 3.0 build)
+_PYTHONFMU = "pythonfmu3" if FMI_VERSION == 3 else "pythonfmu"
 #: what every FMU imports from the host: import name -> pip name
-BASE = {"numpy": "numpy", "scipy": "scipy", "pythonfmu": "pythonfmu"}
+BASE = {"numpy": "numpy", "scipy": "scipy", _PYTHONFMU: _PYTHONFMU}
 #: pip names of the other packages an FMU may require (``WmrSlave.REQUIRES``)
 PIP_NAMES = {"control": "control"}
 
