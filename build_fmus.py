@@ -91,7 +91,13 @@ def _container_main(argv: list[str]) -> int:
     ap.add_argument("--out", default=None,
                     help=f"output FMU (default: FMU_DIR/{CONTAINER_NAME}.fmu)")
     a = ap.parse_args(argv)
-    print(build_container(Path(a.fmu_dir), Path(a.out) if a.out else None, a.controller))
+    from cosim import CosimError
+
+    try:
+        print(build_container(Path(a.fmu_dir), Path(a.out) if a.out else None, a.controller))
+    except CosimError as e:  # e.g. no such controller FMU: the system does not validate
+        print(f"build_fmus.py container: {e}", file=sys.stderr)
+        return 2
     return 0
 
 

@@ -179,3 +179,15 @@ def test_wmr3_noslip_container_matches_our_master(tmp_path):
             (got[name], want[endpoint])
         assert np.max(np.abs(a - b)) <= 1e-9, name
     assert np.ptp(want["WMR3NoSlip.gamma"]) > 1e-3  # the robot turned
+
+
+def test_container_cli_names_a_missing_controller(tmp_path):
+    """``build_fmus.py container --controller X`` with no such FMU: exit 2, the file named."""
+    root = HERE.parent
+    proc = subprocess.run([sys.executable, str(root / "build_fmus.py"), "container",
+                           "--controller", "NoSuchController", "--out",
+                           str(tmp_path / "X.fmu")], capture_output=True, text=True,
+                          timeout=300, cwd=root)
+    assert proc.returncode == 2
+    assert "NoSuchController.fmu does not exist" in proc.stderr
+    assert not (tmp_path / "X.fmu").exists()
