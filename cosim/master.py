@@ -66,11 +66,19 @@ class Timing:
 
 
 class _Group:
-    """One batched get or set of same-typed variables of one instance."""
+    """One batched get or set of same-typed variables of one instance.
 
-    __slots__ = ("slave", "comp", "type", "idx", "names", "n", "vr", "buf", "view", "fn", "call")
+    A Real group whose signals are one contiguous range of ``v`` (the plan's
+    numbering makes the consistent exchange's groups so) hands that range of
+    ``v`` to the FMU itself (``copy`` False); any other group goes through its
+    own buffer, copied from or into ``v``.
+    """
 
-    def __init__(self, slave: Slave, kind: str, type_: str, plan: Plan, idx: list[int]) -> None:
+    __slots__ = ("slave", "comp", "type", "idx", "names", "n", "vr", "buf", "view", "fn", "call",
+                 "copy")
+
+    def __init__(self, slave: Slave, kind: str, type_: str, plan: Plan, idx: list[int],
+                 v: np.ndarray) -> None:
         vars_ = [plan.vars[k][1] for k in idx]
         self.slave = slave
         self.comp = slave.comp
@@ -79,8 +87,15 @@ class _Group:
         self.names = [v.name for v in vars_]
         self.n = len(vars_)
         self.vr = (ctypes.c_uint * self.n)(*[v.vr for v in vars_])
-        self.buf = (CTYPES[type_] * self.n)()
-        self.view = np.ctypeslib.as_array(self.buf)
+        contiguous = self.n > 0 and bool(np.all(np.diff(self.idx) == 1))
+        self.copy = not (type_ == "Real" and contiguous)
+        if self.copy:
+            self.buf = (CTYPES[type_] * self.n)()
+            self.view = np.ctypeslib.as_array(self.buf)
+        else:  # the range v[idx[0]:idx[0] + n] itself (v is never reallocated)
+            self.buf = (ctypes.c_double * self.n).from_address(
+                v.ctypes.data + v.itemsize * int(self.idx[0]))
+            self.view = v[int(self.idx[0]):int(self.idx[0]) + self.n]
         self.call = call_name(kind, type_)
         self.fn = slave.fn[self.call]
 
@@ -166,7 +181,8 @@ class Coupling:
             slave.exit_initialization(self.t0)
 
     def _groups(self, kind: str, batches: list[Batch]) -> list[_Group]:
-        return [_Group(self.slaves[inst], kind, t, self.plan, ks) for inst, t, ks in batches]
+        return [_Group(self.slaves[inst], kind, t, self.plan, ks, self.v)
+                for inst, t, ks in batches]
 
     def _bind_ops(self, ops: list[Op]) -> list[_Ops]:
         return [_Ops(op.kind, self._groups(op.kind, op.batches), op.dst,
@@ -237,10 +253,12 @@ class Coupling:
             s = g.fn(g.comp, g.vr, g.n, g.buf)
         if s > 1:
             g.slave.check(g.call, s, self.time, ", ".join(g.names))
-        self.v[g.idx] = g.view
+        if g.copy:
+            self.v[g.idx] = g.view
 
     def _set(self, g: _Group) -> None:
-        g.view[:] = self.v[g.idx]
+        if g.copy:
+            g.view[:] = self.v[g.idx]
         if self.profile:
             s = self._timed_call(g)
         else:

@@ -31,6 +31,13 @@ Choices made here:
   are the same (an output that does not depend on an input is not changed by
   it), with fewer calls: in omni3_flat one call for each of the
   StabilityMonitor's and OmniPlatform's later-level inputs instead of two or three.
+- Signal numbers follow the exchange (:func:`exchange_layout`, applied by
+  :func:`renumber` once tears and levels are chosen on the first numbering):
+  each instance's outputs in the order the consistent exchange reads them,
+  then its inputs in the order it writes them, so every batched get/set of
+  that exchange is a contiguous range of the runtime's value array (the
+  runtime then passes that range to ``fmi2GetReal``/``fmi2SetReal`` itself,
+  without a copy).
 - Gauss-Seidel instance order: a topological order of the instance graph (an
   edge A -> B per connection of an output of A to an input of B); instances
   of one cycle keep their declaration order, and among instances ready at the
@@ -261,7 +268,71 @@ def make_plan(resolved: ResolvedSystem, record: Sequence[str] | None = None) -> 
                 np.array([c.offset for c in conns], dtype=float), out_idx, in_idx, extra_idx)
     _plan_exchange(plan, resolved, inputs, sources)
     plan.gauss_seidel = gauss_seidel_order(resolved)
+    renumber(plan, exchange_layout(plan))
     return plan
+
+
+def exchange_layout(plan: Plan) -> list[int]:
+    """The signals in the order of the exchange (module docstring): per instance its
+    outputs as the consistent exchange reads them (state outputs first), then its
+    inputs as it writes them, then the rest."""
+    outs: dict[str, list[int]] = {n: [] for n in plan.instances}
+    ins: dict[str, list[int]] = {n: [] for n in plan.instances}
+    seen: set[int] = set()
+
+    def put(batches: list[Batch]) -> None:
+        for inst, _, ks in batches:
+            for k in ks:
+                if k not in seen:
+                    seen.add(k)
+                    (outs if plan.vars[k][1].causality == "output" else ins)[inst].append(k)
+
+    def walk(ops: list[Op]) -> None:
+        for op in ops:
+            put(op.batches)
+            if op.loop is not None:
+                put(op.loop.set_batches)
+                walk(op.loop.ops)
+
+    fed = set(plan.feedthrough_outputs)
+    put(plan.batches(k for ks in plan.out_idx.values() for k in ks if k not in fed))
+    walk(plan.ops)
+    order = [k for n in plan.instances for k in outs[n] + ins[n]]
+    return order + [k for k in range(len(plan.names)) if k not in seen]
+
+
+def renumber(plan: Plan, order: list[int]) -> None:
+    """Renumber the signals of ``plan`` in place: signal ``order[j]`` becomes ``j``.
+    Nothing else changes (tears, levels and call order were chosen before)."""
+    perm = np.empty(len(order), dtype=np.intp)
+    perm[np.asarray(order, dtype=np.intp)] = np.arange(len(order))
+
+    def ks_(ks: Iterable[int]) -> list[int]:
+        return [int(perm[k]) for k in ks]
+
+    def arr(a: np.ndarray | None) -> np.ndarray | None:
+        return None if a is None else perm[np.asarray(a, dtype=np.intp)]
+
+    def ops_(ops: list[Op]) -> None:
+        for op in ops:
+            op.batches = [(i, t, ks_(ks)) for i, t, ks in op.batches]
+            op.dst, op.src = arr(op.dst), arr(op.src)
+            if op.loop is not None:
+                lp = op.loop
+                lp.torn, lp.members, lp.src = ks_(lp.torn), ks_(lp.members), arr(lp.src)
+                lp.set_batches = [(i, t, ks_(ks)) for i, t, ks in lp.set_batches]
+                ops_(lp.ops)
+
+    plan.names = [plan.names[k] for k in order]
+    plan.vars = [plan.vars[k] for k in order]
+    plan.index = {n: j for j, n in enumerate(plan.names)}
+    plan.record_idx, plan.c_dst, plan.c_src = (arr(plan.record_idx), arr(plan.c_dst),
+                                               arr(plan.c_src))
+    for d in (plan.out_idx, plan.in_idx, plan.extra_idx):
+        for inst in d:
+            d[inst] = sorted(ks_(d[inst]))
+    plan.feedthrough_outputs = sorted(ks_(plan.feedthrough_outputs))
+    ops_(plan.ops)
 
 
 def _plan_exchange(plan: Plan, resolved: ResolvedSystem, inputs: set[int],

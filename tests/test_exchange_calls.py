@@ -1,12 +1,15 @@
-"""The consistent exchange's call-saving rules (issue 11) keep every value the same.
+"""The consistent exchange's speed rules (issue 11) keep every value the same.
 
 Two rules of :mod:`cosim.plan` / :mod:`cosim.master` cut FMU calls per step:
 the exchange first reads only the outputs that depend on no connected input
 (each feedthrough output is read once, at its level), and sets are deferred
 to just before the first read of an output depending on them and merged per
-instance (:func:`cosim.plan.defer_sets`). Under FMI's ``ModelStructure``
-neither can change a value, so the check is exact equality with the plain
-order (read every output, set every level at once) on the omni3 fast system,
+instance (:func:`cosim.plan.defer_sets`). A third removes the value copies:
+signals are numbered in exchange order (:func:`cosim.plan.renumber`) so that
+each batched get/set passes its range of the value array to the FMU. Under
+FMI's ``ModelStructure`` none can change a value, so the check is exact
+equality with the plain order (original numbering, read every output, set
+every level at once) on the omni3 fast system,
 whose exchange has feedthrough chains, an algebraic loop and multi-level sets.
 The plan is also checked structurally: each connected input is written exactly
 once per exchange, and before any read of an output that depends on it.
@@ -98,6 +101,7 @@ def test_call_saving_rules_change_no_value(monkeypatch):
         self.state_out_groups = self.all_out_groups  # read every output first
 
     monkeypatch.setattr(plan, "defer_sets", lambda p, ops, depends: ops)
+    monkeypatch.setattr(plan, "renumber", lambda p, order: None)
     monkeypatch.setattr(master.Coupling, "_bind", bind_plain)
     plain, s_plain = _run()
     assert fast.keys() == plain.keys()
@@ -107,3 +111,28 @@ def test_call_saving_rules_change_no_value(monkeypatch):
     calls_fast = s_fast["timing"]["fmu_calls"] / steps
     calls_plain = s_plain["timing"]["fmu_calls"] / steps
     assert calls_fast <= calls_plain - 5  # measured: 7 fewer calls per step
+
+
+def test_consistent_exchange_copies_no_value():
+    """Every get/set of the omni3 exchange (loop included) hands the FMU its range of
+    the value array (no buffer copy)."""
+    from cosim.master import Coupling
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        cs = Coupling(_system().validate(warn=False), start_time=0.0, stop_time=1.0)
+    try:
+        groups = list(cs.state_out_groups)
+
+        def walk(ops):
+            for op in ops:
+                groups.extend(op.groups)
+                if op.loop is not None:
+                    groups.extend(op.loop.set_groups)
+                    walk(op.loop.ops)
+
+        walk(cs.ops)
+        assert len(groups) >= 25  # measured: 28
+        assert [(g.slave.name, g.names) for g in groups if g.copy] == []
+    finally:
+        cs.close()
