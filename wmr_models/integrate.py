@@ -191,3 +191,59 @@ def dop853_step(rhs: Rhs, t0: float, X0: np.ndarray, h: float, rtol: float, atol
     except Exception as exc:
         raise SimulationError(f"{what} at t = {t0!r} failed: {type(exc).__name__}: {exc}") from exc
     return solver.y.copy(), float(solver.h_abs)
+
+
+class CarriedDOP853:
+    """DOP853 carried across communication points: one error-controlled run through
+    many FMU steps, as in a monolithic run, each step's end state read from the
+    dense output (7th order, within the tolerances).
+
+    :meth:`advance` goes on with the running solver when it stands at ``(t0, X0)``
+    from the previous call with the same tolerances and ``same_rhs`` is true;
+    otherwise it starts a new solver there with ``make_rhs()`` (first internal step:
+    the last one the previous solver took). The solver runs past the end of a step,
+    so the right-hand side is evaluated beyond it: ``same_rhs`` must mean the same
+    function of time, not only the same values at ``t0``. :meth:`reset` forgets the
+    run (after a rollback, or to make the next step start afresh).
+    """
+
+    def __init__(self) -> None:
+        self._h: float | None = None
+        self.reset()
+
+    def reset(self) -> None:
+        self._solver: DOP853 | None = None
+        self._end: tuple[float, np.ndarray, tuple[float, float]] | None = None
+
+    def _continues(self, t0: float, X0: np.ndarray, rtol: float, atol: float) -> bool:
+        if self._solver is None or self._end is None:
+            return False
+        t, X, tol = self._end
+        return tol == (rtol, atol) and abs(t - t0) <= 1e-12 * max(1.0, abs(t0)) and \
+            np.array_equal(X, X0)
+
+    def advance(self, same_rhs: bool, make_rhs: Callable[[], Rhs], t0: float,
+                X0: np.ndarray, h: float, rtol: float, atol: float, what: str) -> np.ndarray:
+        """X at ``t0 + h`` (class docstring); failures become :class:`SimulationError`."""
+        t1 = t0 + h
+        try:
+            if not (same_rhs and self._continues(t0, X0, rtol, atol)):
+                first = None if self._h is None else min(self._h, h)
+                self._solver = DOP853(make_rhs(), t0, np.array(X0, dtype=float), math.inf,
+                                      rtol=rtol, atol=atol, first_step=first)
+            s = self._solver
+            while s.t < t1:
+                msg = s.step()
+                if s.status == "failed":
+                    raise SimulationError(f"{what} at t = {t0!r} failed: {msg}")
+            X = s.y.copy() if s.t == t1 else s.dense_output()(t1)
+        except SimulationError:
+            self.reset()
+            raise
+        except Exception as exc:
+            self.reset()
+            raise SimulationError(f"{what} at t = {t0!r} failed: {type(exc).__name__}: {exc}") \
+                from exc
+        self._h = float(s.h_abs)
+        self._end = (t1, X, (rtol, atol))
+        return X

@@ -20,7 +20,7 @@ from wmr_fmu_base import (
 from wmr_fmi_tools.experiments import WMR3_NOSLIP
 from wmr_models.wmr3 import IX
 from wmr_models.wmr3.outputs import combine, load_outputs, state_outputs
-from wmr_models.wmr3.stepping import advance, check_on_terrain, initial_state
+from wmr_models.wmr3.stepping import CarriedAdvance, advance, check_on_terrain, initial_state
 
 XYZ = "xyz"
 WRENCH = tuple(f"F_dist.{c}" for c in XYZ) + tuple(f"M_dist.{c}" for c in XYZ)
@@ -83,17 +83,31 @@ class WMR3NoSlip(WmrSlave):
             "<= 0, a traction ratio > mu or slip > slip_limit", kind="Boolean")
         out("holonomic_residual", "m", (), "largest holonomic-constraint residual")
         out("max_slip_speed", "m/s", (), "largest contact slip speed (independent check)")
+        # declared last: the value references of the variables above stay as they were
+        self.parameter("carry_solver", 0, None, 0, 1, "1: carry the DOP853 run across "
+                       "communication steps while the inputs continue the torque profile (no "
+                       "restart per step; wmr_models.wmr3.stepping.CarriedAdvance); 0: restart "
+                       "it at every step", kind="Integer")
 
     def _build(self):
         self._geom = wmr3_geometry_from_parameters(self)
         self._inertia = wmr3_inertia_from_parameters(self)
         self._ground = terrain_from_parameters(self)
+        self._carried = CarriedAdvance(self._geom, self._ground, self._inertia)
 
     def _initial_state(self):
         self._X = initial_state(self._geom, self._ground, self.p("x_c0"), self.p("y_c0"),
                                 self.p("gamma0"))
         self._valid = True
         self._h_next = 0.0  # no proposal yet: the solver chooses its first step
+
+    def _get_fmu_state(self):
+        # a saved state restarts the carried run at the next step, so that a rollback to
+        # it reproduces the step bit for bit (the run itself is not part of the state)
+        carried = getattr(self, "_carried", None)
+        if carried is not None:
+            carried.reset()
+        return super()._get_fmu_state()
 
     def _wrench(self):
         w = np.array([self.p(n) for n in WRENCH])
@@ -156,6 +170,10 @@ class WMR3NoSlip(WmrSlave):
         check_on_terrain(self._ground, self._X, self.p("edge_margin"))
         # latch validity at the communication point the step starts from
         self._valid = bool(self._get_output("valid"))
+        if self.p("carry_solver"):
+            self._X = self._carried(t, self._X, h, self.vec("tau[{}]"), self.vec("tau_rate[{}]"),
+                                    self._wrench(), self.p("rtol"), self.p("atol"))
+            return
         self._X, self._h_next = advance(
             self._geom, self._ground, self._inertia, t, self._X, h, self.vec("tau[{}]"),
             self.vec("tau_rate[{}]"), self._wrench(), self.p("rtol"), self.p("atol"),

@@ -8,7 +8,10 @@ communication step with an error-controlled solver
 of :func:`~wmr_models.wmr3.dynamics_run.simulate_dynamics`), the torques
 linear in time over the step (``tau + tau_rate (t - t0)``: a first-order hold
 that is exact for the lecture's ``a + b t`` profiles) and the disturbance
-wrench held; :func:`advance_kinematics` does the same for the direct
+wrench held; :class:`CarriedAdvance` is :func:`advance` with the solver
+carried across communication steps while the inputs continue the same torque
+profile (as in the monolithic run: no restart at each point);
+:func:`advance_kinematics` does the same for the direct
 kinematics. The outputs at a communication point:
 :mod:`wmr_models.wmr3.outputs`.
 """
@@ -19,13 +22,14 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from wmr_models.errors import ParameterError
-from wmr_models.integrate import dop853_step
+from wmr_models.integrate import CarriedDOP853, dop853_step
 from wmr_models.surfaces import GraphSurface, Surface
 from wmr_models.wmr3.constraints import consistent_state, state_rate
 from wmr_models.wmr3.dynamics import DisturbanceFn, WMR3Inertia, dynamics_rhs
 from wmr_models.wmr3.geometry import IX, Vec, WMR3Geometry
 
-__all__ = ["advance", "advance_kinematics", "check_on_terrain", "initial_state"]
+__all__ = ["CarriedAdvance", "advance", "advance_kinematics", "check_on_terrain",
+           "initial_state"]
 
 
 def initial_state(
@@ -121,3 +125,60 @@ def advance_kinematics(
     X, _ = dop853_step(rhs, t0, np.asarray(x, dtype=float), h, rtol, atol, None,
                        "wmr3 kinematics step")
     return X
+
+
+class CarriedAdvance:
+    """:func:`advance` with one DOP853 run carried across communication steps.
+
+    The run goes on while the step's inputs continue its torque profile: the
+    same ``tau_rate`` and disturbance wrench, and ``tau`` equal to the profile's
+    value at the step's start to 1e-12 (relative; the lecture's ``a + b t`` sent
+    as ``tau = a + b t_n``, ``tau_rate = b`` continues exactly up to rounding).
+    Any other change of the inputs, a new state ``X`` (a rollback) or
+    :meth:`reset` starts a new run at the step's start. The end state of each
+    step is the run's dense output there (within the tolerances; the FMU
+    option ``carry_solver``, README).
+    """
+
+    def __init__(self, geom: WMR3Geometry, ground: Surface, inertia: WMR3Inertia) -> None:
+        self.geom, self.ground, self.inertia = geom, ground, inertia
+        self._run = CarriedDOP853()
+        self._profile: tuple[float, Vec, Vec, Vec, Vec] | None = None
+
+    def reset(self) -> None:
+        self._run.reset()
+        self._profile = None
+
+    def _continues(self, t0: float, tau: Vec, rate: Vec, F: Vec, M: Vec) -> bool:
+        if self._profile is None:
+            return False
+        t_p, tau_p, rate_p, F_p, M_p = self._profile
+        now = tau_p + rate_p * (t0 - t_p)
+        return bool(np.array_equal(rate, rate_p) and np.array_equal(F, F_p)
+                    and np.array_equal(M, M_p)
+                    and np.all(np.abs(tau - now) <= 1e-12 * (1.0 + np.abs(tau))))
+
+    def __call__(self, t0: float, X: ArrayLike, h: float, tau: ArrayLike,
+                 tau_rate: ArrayLike = (0.0, 0.0, 0.0),
+                 wrench: tuple[ArrayLike, ArrayLike] | None = None, rtol: float = 1e-9,
+                 atol: float = 1e-11) -> Vec:
+        """X at t0 + h (s) (the arguments of :func:`advance`)."""
+        tau0 = np.asarray(tau, dtype=float).reshape(3)
+        rate = np.asarray(tau_rate, dtype=float).reshape(3)
+        F, M = (np.zeros(3), np.zeros(3)) if wrench is None else \
+            (np.asarray(w, dtype=float).reshape(3) for w in wrench)
+        same = self._continues(t0, tau0, rate, F, M)
+        if not same:
+            self._profile = (t0, tau0, rate, F, M)
+
+        def make_rhs():  # noqa: ANN202
+            t_p, tau_p, rate_p, F_p, M_p = self._profile
+            dist: DisturbanceFn | None = None
+            if np.any(F_p) or np.any(M_p):
+                def dist(t: float, _X: Vec) -> tuple[Vec, Vec]:
+                    return F_p, M_p
+            return dynamics_rhs(self.geom, self.ground, self.inertia,
+                                lambda t, _X: tau_p + rate_p * (t - t_p), dist)
+
+        return self._run.advance(same, make_rhs, t0, np.asarray(X, dtype=float), h, rtol, atol,
+                                 "wmr3 no-slip step")
