@@ -1,4 +1,4 @@
-<fmiModelDescription author="root" copyright="See Embedded FMU's copyrights." description="FMUContainer with Trajectory, Controller, OmniPlatform, WheelTraction1, WheelTraction2, WheelTraction3, TerrainContact, StabilityMonitor" fmiVersion="2.0" license="Proprietary" modelName="Omni3Flat" variableNamingConvention="structured">
+<fmiModelDescription author="wmr-fmi" copyright="See Embedded FMU's copyrights." description="FMUContainer with Trajectory, Controller, OmniPlatform, WheelTraction1, WheelTraction2, WheelTraction3, TerrainContact, StabilityMonitor" fmiVersion="2.0" license="Proprietary" modelName="Omni3Flat" variableNamingConvention="structured">
   <CoSimulation canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="false" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canSerializeFMUstate="false" modelIdentifier="Omni3Flat" needsExecutionTool="true" providesDirectionalDerivative="false" />
   <LogCategories>
     <Category description="Info log messages." name="Info" />
