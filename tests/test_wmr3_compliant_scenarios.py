@@ -38,11 +38,17 @@ def _params(name: str) -> dict:
     return tomllib.loads((ROOT / "scenarios" / name).read_text())["parameters"]
 
 
+#: WMR3NoSlip's own solver settings (no WMR3Platform counterpart)
+NOSLIP_SOLVER_OPTIONS = ("rtol", "atol", "carry_solver")
+
+
 @pytest.mark.parametrize("key", KEYS)
 def test_compliant_scenario_has_the_noslip_scenarios_inputs(key):
     noslip, comp = _params(f"wmr3_{key}.toml"), _params(f"wmr3_compliant_{key}.toml")
     for name, value in noslip.items():
         inst, var = name.split(".", 1)
+        if inst == "WMR3NoSlip" and var in NOSLIP_SOLVER_OPTIONS:
+            continue  # how the no-slip FMU integrates, not an input of the robot
         if inst == "WMR3NoSlip":
             targets = TERRAIN_INSTANCES if var.startswith("terrain") else ("WMR3Platform",)
         else:
