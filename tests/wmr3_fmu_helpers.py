@@ -11,48 +11,31 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 from wmr_fmi_tools.host import FMU_DIR, ensure_built, exclusive_build_lock  # noqa: E402
 
-
-def _newest_source() -> float:
-    files = [ROOT / "build_fmus.py"]
-    for base in (ROOT / "fmus", ROOT / "wmr_models"):
-        files += [p for p in base.rglob("*") if p.suffix in (".py", ".md", ".json")
-                  and "__pycache__" not in p.parts]
-    return max(p.stat().st_mtime for p in files)
-
 WMR3_FMUS = ("TorqueProfile", "WMR3NoSlip", "WMR3Kinematics")
 SSP = ROOT / "build" / "systems" / "wmr3_noslip.ssp"
+SSP_SOURCE = ROOT / "systems" / "wmr3_noslip.py"
 
 
-def _wmr3_fresh() -> bool:
-    newest = _newest_source()
+def _ssp_fresh() -> bool:
     fmus = [FMU_DIR / f"{n}.fmu" for n in WMR3_FMUS]
-    if not all(f.exists() and f.stat().st_mtime >= newest for f in fmus):
-        return False
-    src = ROOT / "systems" / "wmr3_noslip.py"
-    return SSP.exists() and SSP.stat().st_mtime >= max(src.stat().st_mtime,
+    return SSP.exists() and SSP.stat().st_mtime >= max(SSP_SOURCE.stat().st_mtime,
                                                        *(f.stat().st_mtime for f in fmus))
 
 
 def ensure_wmr3_built() -> Path:
-    """All FMUs current (one build: FMUs loaded into one process share one bundled
-    ``wmr_models``), plus ``build/systems/wmr3_noslip.ssp``."""
+    """All FMUs current, plus ``build/systems/wmr3_noslip.ssp``.
+
+    The FMUs come from :func:`ensure_built`, which rebuilds *all* of them when any is
+    stale (FMUs loaded into one process share one bundled ``wmr_models``: a partial
+    rebuild leaves the others stale); only the ``.ssp`` is built here.
+    """
     ensure_built()  # holds the build lock shared for this process from here on
-    if _wmr3_fresh():
+    if _ssp_fresh():
         return FMU_DIR
     with exclusive_build_lock():  # gives up this process's shared lock meanwhile
-        newest = _newest_source()
-        fmus = [FMU_DIR / f"{n}.fmu" for n in WMR3_FMUS]
-        if not all(f.exists() and f.stat().st_mtime >= newest for f in fmus):
-            proc = subprocess.run([sys.executable, str(ROOT / "build_fmus.py"), "--no-systems",
-                                   *WMR3_FMUS], capture_output=True, text=True, cwd=ROOT)
-            if proc.returncode != 0:
-                raise RuntimeError(f"build_fmus.py failed:\n{proc.stdout}\n{proc.stderr}")
-        ssp = ROOT / "build" / "systems" / "wmr3_noslip.ssp"
-        src = ROOT / "systems" / "wmr3_noslip.py"
-        if not ssp.exists() or ssp.stat().st_mtime < max(src.stat().st_mtime,
-                                                         *(f.stat().st_mtime for f in fmus)):
+        if not _ssp_fresh():
             code = ("from pathlib import Path; from systems.wmr3_noslip import build_system; "
-                    f"build_system(Path({str(FMU_DIR)!r}), Path({str(ssp)!r}))")
+                    f"build_system(Path({str(FMU_DIR)!r}), Path({str(SSP)!r}))")
             proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                                   cwd=ROOT)
             if proc.returncode != 0:

@@ -41,9 +41,18 @@ def _sources() -> list[Path]:
 _READ_LOCKS: dict[Path, Any] = {}
 
 
+def _built_names() -> list[str]:
+    """Every FMU ``build_fmus.py`` builds from ``fmus/`` (each ``fmus/<Name>/*_fmu.py``),
+    plus the LTI example: all are checked, because FMUs loaded into one process share
+    the first bundled ``wmr_models``, so one stale FMU poisons the others."""
+    from wmr_fmi_tools.builder import discover
+
+    return [*discover(ROOT / "fmus"), "LtiPdController"]
+
+
 def _fresh(fmu_dir: Path) -> bool:
     newest = max(p.stat().st_mtime for p in _sources())
-    fmus = [fmu_dir / f"{n}.fmu" for n in FMU_NAMES]
+    fmus = [fmu_dir / f"{n}.fmu" for n in _built_names()]
     return all(f.exists() and f.stat().st_mtime >= newest for f in fmus)
 
 
