@@ -91,9 +91,12 @@ def test_interrupted_case_says_so(box: Box):
     """SIGINT while a case integrates: exit 130, summary.json ``status: "interrupted"``."""
     import json
 
+    # a 600 s straight line (about a minute of integration): the interrupt always comes
+    # while it integrates; a wmr3 case at t_end=60 reached the terrain edge after ~2 s
+    # and finished first on a loaded machine
     code, out, err = interrupt_once_started(
-        box, ["wmr_models.cases.cli", "run", "wmr3-dynamics", "--out", box.out,
-              "--set", "t_end=60"], box.out, 0.5)  # box.out: run_case has started
+        box, ["wmr_models.cases.cli", "run", "omni-line-pid", "--out", box.out,
+              "--set", "t_end=600"], box.out, 0.5)  # box.out: run_case has started
     assert code == 130, err
     assert "Traceback" not in out + err and "interrupted" in err
     s = json.loads((box.out / "summary.json").read_text())
