@@ -39,6 +39,12 @@ import sys
 import pytest
 from hypothesis import settings
 
+# The project's wmr_models first, in every pytest process: a pythonfmu FMU imports the
+# wmr_models bundled in its resources (a temporary folder, deleted when the instance is
+# freed) unless one is already loaded, and a test that loaded an FMU before anything
+# imported wmr_models left later imports in that process pointing at a deleted folder.
+import wmr_models  # noqa: E402, F401
+
 settings.register_profile("ci", derandomize=True, deadline=None, database=None,
                           print_blob=True)
 settings.register_profile("dev", deadline=None)
