@@ -46,7 +46,7 @@ from fmpy.fmi2 import (
 
 from .errors import FMUError
 from .system import FMUInfo, VariableInfo
-from .values import CALL_SUFFIX, INT_TYPES, coerce_value, status_label
+from .values import CALL_SUFFIX, coerce_value, status_label
 
 #: callback structs (and logger closures) of every instance ever created (module docstring)
 KEEP_ALIVE: list = []
@@ -69,6 +69,18 @@ def _free(ptr):  # noqa: ANN001, ANN202
     _libc.free(ptr)
 
 
+def log_text(b: Any) -> str:
+    """A logger callback's C string as text (pythonfmu may pass NULL, e.g. for the category)."""
+    if b is None:
+        return ""
+    return b.decode("utf-8", "replace") if isinstance(b, bytes) else str(b)
+
+
+def problem_categories(info: FMUInfo) -> list[str]:
+    """The FMU's log categories kept when full logging is off (see ``PROBLEM_WORDS``)."""
+    return [c for c in info.log_categories if any(w in c.lower() for w in PROBLEM_WORDS)]
+
+
 def make_slave(name: str, info: FMUInfo, unzipdir: str, step_multiple: int = 1,
                logging_on: bool = False, log_size: int | None = 50) -> Slave:
     """The host of ``info``'s FMI version: :class:`Slave` (FMI 2.0) or
@@ -88,6 +100,11 @@ class Slave:
     ctypes functions (``slave.fn["fmi2DoStep"](slave.comp, t, h, 1)``) for the
     master's hot path; ``fmu`` is fmpy's ``FMU2Slave`` for everything else.
     """
+
+    #: prefix of the FMI function names and the name part of the FMU state calls
+    FMI = "fmi2"
+    STATE = "FMUstate"
+    STATE_TYPE = fmi2FMUstate
 
     def __init__(self, name: str, info: FMUInfo, unzipdir: str, step_multiple: int = 1,
                  logging_on: bool = False, log_size: int | None = 50) -> None:
@@ -110,8 +127,7 @@ class Slave:
             pass
         KEEP_ALIVE.append((cb, logger, self._logger))
         LOG_ROUTES[name] = self
-        problem_cats = [c for c in info.log_categories
-                        if any(w in c.lower() for w in PROBLEM_WORDS)]
+        problem_cats = problem_categories(info)
         self.fmu.instantiate(callbacks=cb, loggingOn=logging_on or bool(problem_cats))
         self.comp = self.fmu.component
         self.fn = self.fmu._functions
@@ -126,14 +142,8 @@ class Slave:
         self.busy = False
 
     def _logger(self, env, instance, status, category, message) -> None:  # noqa: ANN001
-        def text(b: Any) -> str:
-            # pythonfmu may pass NULL for the category (e.g. when logging a fatal error)
-            if b is None:
-                return ""
-            return b.decode("utf-8", "replace") if isinstance(b, bytes) else str(b)
-
-        target = LOG_ROUTES.get(text(instance), self)
-        target.log.append((int(status), text(category), text(message)))
+        target = LOG_ROUTES.get(log_text(instance), self)
+        target.log.append((int(status), log_text(category), log_text(message)))
 
     @property
     def messages(self) -> list[str]:
@@ -172,36 +182,31 @@ class Slave:
         self.check("fmi2ExitInitializationMode",
                    self.fn["fmi2ExitInitializationMode"](self.comp), time)
 
+    def type_suffix(self, type_name: str) -> str:
+        """Type part of the get/set calls (``fmi2SetReal``); fmpy's methods use the same."""
+        return CALL_SUFFIX.get(type_name, "String")
+
+    def raw_function(self, call: str) -> Any:
+        """The raw ctypes function ``call`` of this FMU's FMI version."""
+        return self.fn[call]
+
     def set_value(self, var: VariableInfo, value: Any) -> None:
         """Set one variable (value converted to its type; errors name the variable)."""
         v = coerce_value(var.type, value)
-        call = f"fmi2Set{CALL_SUFFIX.get(var.type, 'String')}"
+        suffix = self.type_suffix(var.type)
         try:
-            if var.type == "Real":
-                self.fmu.setReal([var.vr], [v])
-            elif var.type in INT_TYPES:
-                self.fmu.setInteger([var.vr], [v])
-            elif var.type == "Boolean":
-                self.fmu.setBoolean([var.vr], [v])
-            else:
-                self.fmu.setString([var.vr], [str(v)])
+            getattr(self.fmu, f"set{suffix}")([var.vr], [str(v) if suffix == "String" else v])
         except Exception as e:  # noqa: BLE001 - fmpy raises FMICallException
-            raise self.error(call, f"setting {v!r} failed: {e}", variable=var.name,
-                             status=getattr(e, "status", None)) from e
+            raise self.error(f"{self.FMI}Set{suffix}", f"setting {v!r} failed: {e}",
+                             variable=var.name, status=getattr(e, "status", None)) from e
 
     def get_value(self, var: VariableInfo) -> Any:
         """Get one variable (errors name the variable)."""
-        call = f"fmi2Get{CALL_SUFFIX.get(var.type, 'String')}"
+        suffix = self.type_suffix(var.type)
         try:
-            if var.type == "Real":
-                return self.fmu.getReal([var.vr])[0]
-            if var.type in INT_TYPES:
-                return self.fmu.getInteger([var.vr])[0]
-            if var.type == "Boolean":
-                return self.fmu.getBoolean([var.vr])[0]
-            return self.fmu.getString([var.vr])[0]
+            return getattr(self.fmu, f"get{suffix}")([var.vr])[0]
         except Exception as e:  # noqa: BLE001 - fmpy raises FMICallException
-            raise self.error(call, f"failed: {e}", variable=var.name,
+            raise self.error(f"{self.FMI}Get{suffix}", f"failed: {e}", variable=var.name,
                              status=getattr(e, "status", None)) from e
 
     def do_step(self, t: float, h: float) -> int:
@@ -211,17 +216,19 @@ class Slave:
             self.alive = False
         return s
 
-    def get_state(self, time: float | None = None) -> fmi2FMUstate:
-        st = fmi2FMUstate()
-        self.check("fmi2GetFMUstate", self.fn["fmi2GetFMUstate"](self.comp, ctypes.byref(st)),
-                   time)
+    def get_state(self, time: float | None = None) -> Any:
+        """``fmiXGetFMUstate`` into a new state handle."""
+        st = self.STATE_TYPE()
+        call = f"{self.FMI}Get{self.STATE}"
+        self.check(call, self.raw_function(call)(self.comp, ctypes.byref(st)), time)
         return st
 
-    def set_state(self, state: fmi2FMUstate, time: float | None = None) -> None:
-        self.check("fmi2SetFMUstate", self.fn["fmi2SetFMUstate"](self.comp, state), time)
+    def set_state(self, state: Any, time: float | None = None) -> None:
+        call = f"{self.FMI}Set{self.STATE}"
+        self.check(call, self.raw_function(call)(self.comp, state), time)
 
-    def free_state(self, state: fmi2FMUstate) -> None:
-        self.fn["fmi2FreeFMUstate"](self.comp, ctypes.byref(state))
+    def free_state(self, state: Any) -> None:
+        self.raw_function(f"{self.FMI}Free{self.STATE}")(self.comp, ctypes.byref(state))
 
     def free(self) -> None:
         """``fmi2Terminate`` and ``fmi2FreeInstance`` (library stays loaded; module docstring)."""

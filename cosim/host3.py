@@ -30,9 +30,9 @@ from typing import Any
 
 from fmpy.fmi3 import FMU3Slave, fmi3Boolean, fmi3Float64, fmi3FMUState
 
-from .host import KEEP_ALIVE, PROBLEM_WORDS, Slave
-from .system import FMUInfo, VariableInfo
-from .values import INT_TYPES, coerce_value
+from .host import KEEP_ALIVE, Slave, log_text, problem_categories
+from .system import FMUInfo
+from .values import INT_TYPES
 
 #: FMI 2.0 call name (what the master asks for) -> the FMI 3.0 function used
 FMI3_CALLS = {
@@ -67,6 +67,10 @@ def _boolean(f, get: bool):  # noqa: ANN001, ANN202 - through a C bool buffer
 class Slave3(Slave):
     """One instantiated FMI 3.0 co-simulation FMU (see the module docstring)."""
 
+    FMI = "fmi3"
+    STATE = "FMUState"
+    STATE_TYPE = fmi3FMUState
+
     def __init__(self, name: str, info: FMUInfo, unzipdir: str, step_multiple: int = 1,
                  logging_on: bool = False, log_size: int | None = 50) -> None:
         self.name = name
@@ -76,8 +80,7 @@ class Slave3(Slave):
         self.fmu = FMU3Slave(guid=info.guid, unzipDirectory=unzipdir,
                              modelIdentifier=info.model_identifier, instanceName=name)
         self._start: tuple[float, float | None, float | None] = (0.0, None, None)
-        problem_cats = [c for c in info.log_categories
-                        if any(w in c.lower() for w in PROBLEM_WORDS)]
+        problem_cats = problem_categories(info)
         self.fmu.instantiate(loggingOn=logging_on or bool(problem_cats),
                              logMessage=self._logger3)
         KEEP_ALIVE.append((self.fmu.logMessage, self._logger3))
@@ -104,12 +107,7 @@ class Slave3(Slave):
         self.busy = False
 
     def _logger3(self, env, status, category, message) -> None:  # noqa: ANN001
-        def text(b: Any) -> str:
-            if b is None:
-                return ""
-            return b.decode("utf-8", "replace") if isinstance(b, bytes) else str(b)
-
-        self.log.append((int(status), text(category), text(message)))
+        self.log.append((int(status), log_text(category), log_text(message)))
 
     def _do_step3(self, comp, t: float, h: float, no_set_prior: int) -> int:  # noqa: ANN001
         s = self._raw["fmi3DoStep"](comp, t, h, bool(no_set_prior), *self._flag_refs)
@@ -136,43 +134,12 @@ class Slave3(Slave):
         self.check("fmi3ExitInitializationMode",
                    self._raw["fmi3ExitInitializationMode"](self.comp), time)
 
-    def set_value(self, var: VariableInfo, value: Any) -> None:
-        v = coerce_value(var.type, value)
-        call = {"Real": "fmi3SetFloat64", "Boolean": "fmi3SetBoolean"}.get(
-            var.type, "fmi3SetInt32" if var.type in INT_TYPES else "fmi3SetString")
-        try:
-            if var.type == "Real":
-                self.fmu.setFloat64([var.vr], [v])
-            elif var.type in INT_TYPES:
-                self.fmu.setInt32([var.vr], [v])
-            elif var.type == "Boolean":
-                self.fmu.setBoolean([var.vr], [v])
-            else:
-                self.fmu.setString([var.vr], [str(v)])
-        except Exception as e:  # noqa: BLE001 - fmpy raises FMICallException
-            raise self.error(call, f"setting {v!r} failed: {e}", variable=var.name,
-                             status=getattr(e, "status", None)) from e
+    def type_suffix(self, type_name: str) -> str:
+        return {"Real": "Float64", "Boolean": "Boolean"}.get(
+            type_name, "Int32" if type_name in INT_TYPES else "String")
 
-    def get_value(self, var: VariableInfo) -> Any:
-        suffix = {"Real": "Float64", "Boolean": "Boolean"}.get(
-            var.type, "Int32" if var.type in INT_TYPES else "String")
-        try:
-            return getattr(self.fmu, f"get{suffix}")([var.vr])[0]
-        except Exception as e:  # noqa: BLE001
-            raise self.error(f"fmi3Get{suffix}", f"failed: {e}", variable=var.name,
-                             status=getattr(e, "status", None)) from e
-
-    def get_state(self, time: float | None = None) -> fmi3FMUState:
-        st = fmi3FMUState()
-        self.check("fmi3GetFMUState",
-                   self._raw["fmi3GetFMUState"](self.comp, ctypes.byref(st)), time)
-        return st
-
-    def set_state(self, state: fmi3FMUState, time: float | None = None) -> None:
-        self.check("fmi3SetFMUState", self._raw["fmi3SetFMUState"](self.comp, state), time)
-
-    def free_state(self, state: fmi3FMUState) -> None:
-        self._raw["fmi3FreeFMUState"](self.comp, ctypes.byref(state))
+    def raw_function(self, call: str) -> Any:
+        return self._raw[call]
 
     def free(self) -> None:
         """``fmi3Terminate`` and ``fmi3FreeInstance`` (library stays loaded, as for FMI 2.0)."""

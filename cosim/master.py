@@ -247,22 +247,18 @@ class Coupling:
     def _get(self, g: _Group) -> None:
         if g.slave.busy:
             return
-        if self.profile:
-            s = self._timed_call(g)
-        else:
-            s = g.fn(g.comp, g.vr, g.n, g.buf)
-        if s > 1:
-            g.slave.check(g.call, s, self.time, ", ".join(g.names))
+        self._call(g)
         if g.copy:
             self.v[g.idx] = g.view
 
     def _set(self, g: _Group) -> None:
         if g.copy:
             g.view[:] = self.v[g.idx]
-        if self.profile:
-            s = self._timed_call(g)
-        else:
-            s = g.fn(g.comp, g.vr, g.n, g.buf)
+        self._call(g)
+
+    def _call(self, g: _Group) -> None:
+        """The raw get/set call of ``g`` (timed when profiling); raises above warning."""
+        s = self._timed_call(g) if self.profile else g.fn(g.comp, g.vr, g.n, g.buf)
         if s > 1:
             g.slave.check(g.call, s, self.time, ", ".join(g.names))
 
