@@ -105,15 +105,11 @@ class Slave:
     FMI = "fmi2"
     STATE = "FMUstate"
     STATE_TYPE = fmi2FMUstate
+    FMU_CLASS: Any = FMU2Slave
 
     def __init__(self, name: str, info: FMUInfo, unzipdir: str, step_multiple: int = 1,
                  logging_on: bool = False, log_size: int | None = 50) -> None:
-        self.name = name
-        self.info = info
-        self.step_multiple = step_multiple
-        self.log: deque[tuple[int, str, str]] = deque(maxlen=log_size)
-        self.fmu = FMU2Slave(guid=info.guid, unzipDirectory=unzipdir,
-                             modelIdentifier=info.model_identifier, instanceName=name)
+        self.open_fmu(name, info, unzipdir, step_multiple, log_size)
         cb = fmi2CallbackFunctions()
         logger = fmi2CallbackLoggerTYPE(self._logger)
         cb.logger = logger
@@ -140,6 +136,16 @@ class Slave:
         #: True while a multi-rate step runs past the current macro time: its
         #: outputs are then held (not read) until the macro time reaches its end
         self.busy = False
+
+    def open_fmu(self, name: str, info: FMUInfo, unzipdir: str, step_multiple: int,
+                 log_size: int | None) -> None:
+        """Set the attributes every FMI version shares; ``fmu``: fmpy's (not instantiated)."""
+        self.name = name
+        self.info = info
+        self.step_multiple = step_multiple
+        self.log: deque[tuple[int, str, str]] = deque(maxlen=log_size)
+        self.fmu = self.FMU_CLASS(guid=info.guid, unzipDirectory=unzipdir,
+                                  modelIdentifier=info.model_identifier, instanceName=name)
 
     def _logger(self, env, instance, status, category, message) -> None:  # noqa: ANN001
         target = LOG_ROUTES.get(log_text(instance), self)

@@ -25,7 +25,6 @@ String (:func:`cosim.system` refuses an FMU with others).
 from __future__ import annotations
 
 import ctypes
-from collections import deque
 from typing import Any
 
 from fmpy.fmi3 import FMU3Slave, fmi3Boolean, fmi3Float64, fmi3FMUState
@@ -70,15 +69,11 @@ class Slave3(Slave):
     FMI = "fmi3"
     STATE = "FMUState"
     STATE_TYPE = fmi3FMUState
+    FMU_CLASS = FMU3Slave
 
     def __init__(self, name: str, info: FMUInfo, unzipdir: str, step_multiple: int = 1,
                  logging_on: bool = False, log_size: int | None = 50) -> None:
-        self.name = name
-        self.info = info
-        self.step_multiple = step_multiple
-        self.log: deque[tuple[int, str, str]] = deque(maxlen=log_size)
-        self.fmu = FMU3Slave(guid=info.guid, unzipDirectory=unzipdir,
-                             modelIdentifier=info.model_identifier, instanceName=name)
+        self.open_fmu(name, info, unzipdir, step_multiple, log_size)
         self._start: tuple[float, float | None, float | None] = (0.0, None, None)
         problem_cats = problem_categories(info)
         self.fmu.instantiate(loggingOn=logging_on or bool(problem_cats),
