@@ -1,7 +1,8 @@
 """Each FMU's ``DefaultExperiment`` is that of the reference system it belongs to.
 
 The values live in :mod:`wmr_fmi_tools.experiments`; here they are compared with
-the systems' own constants (``systems.omni3_flat``, ``systems.wmr3_noslip``),
+the systems' own constants (``systems.omni3_flat``, ``systems.wmr3_noslip``,
+``systems.wmr3_compliant``),
 read from the built model descriptions with FMPy (exact: the same decimal
 numbers), and FMPy's ``simulate_fmu``, told no step, is checked to use it.
 """
@@ -15,7 +16,7 @@ import sys
 import pytest
 from fmpy import read_model_description
 
-from systems import omni3_flat, wmr3_noslip
+from systems import omni3_flat, wmr3_compliant, wmr3_noslip
 from wmr_fmi_tools.host import ensure_built
 
 pytestmark = pytest.mark.fmu
@@ -24,6 +25,7 @@ OMNI = ("Trajectory", "ComputedTorqueController", "PIDController", "LQRControlle
         "LtiPdController", "OmniPlatform", "WheelTraction", "TerrainContact",
         "StabilityMonitor")
 WMR3 = ("TorqueProfile", "WMR3NoSlip")
+COMPLIANT = ("TorusContact", "WMR3Platform")
 
 
 @pytest.fixture(scope="module")
@@ -31,12 +33,14 @@ def fmu_dir():
     return ensure_built()
 
 
-@pytest.mark.parametrize("name", OMNI + WMR3)
+@pytest.mark.parametrize("name", OMNI + WMR3 + COMPLIANT)
 def test_default_experiment_is_the_reference_systems(fmu_dir, name):
     if name in OMNI:
         stop, step = omni3_flat.CIRCLE_STOP_TIME, omni3_flat.DEFAULT_STEP
-    else:
+    elif name in WMR3:
         stop, step = wmr3_noslip.STOP_TIME, wmr3_noslip.DEFAULT_STEP
+    else:
+        stop, step = wmr3_compliant.STOP_TIME, wmr3_compliant.DEFAULT_STEP
     de = read_model_description(str(fmu_dir / f"{name}.fmu")).defaultExperiment
     assert de is not None, f"{name}: no DefaultExperiment"
     assert (float(de.startTime), float(de.stopTime), float(de.stepSize)) == (0.0, stop, step)

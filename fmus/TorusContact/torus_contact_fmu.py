@@ -7,6 +7,7 @@ terrain of :func:`wmr_models.terrain.load_terrain` (see README.md).
 import numpy as np
 from wmr_fmu_base import WmrSlave, declare_terrain, terrain_from_parameters
 
+from wmr_fmi_tools.experiments import WMR3_COMPLIANT
 from wmr_models.compliant_contact import ContactLaw, evaluate_contact
 
 XYZ = "xyz"
@@ -17,6 +18,7 @@ FORCE = ("F_t", "F_lat")
 
 class TorusContact(WmrSlave):
     author = "wmr-fmi"
+    default_experiment = WMR3_COMPLIANT  # wmr_fmi_tools.experiments
     description = "Torus wheel on a terrain: contact point, gap, compliant normal force, slip"
     STATE = ("_uv", "_uv_next")
 

@@ -17,6 +17,7 @@ from wmr_fmu_base import (
     wmr3_robot_from_parameters,
 )
 
+from wmr_fmi_tools.experiments import WMR3_COMPLIANT
 from wmr_models.wmr3_platform import evaluate_platform, initial_platform_state, step
 
 XYZ = "xyz"
@@ -26,6 +27,7 @@ LOADS = TAU + tuple(f"{v}[{i}].{c}" for v in ("F_c", "p") for i in (1, 2, 3) for
 
 class WMR3Platform(WmrSlave):
     author = "wmr-fmi"
+    default_experiment = WMR3_COMPLIANT  # wmr_fmi_tools.experiments
     description = "Three-wheeled torus robot bodies (no contact constraints), contact forces in"
     STATE = ("_X",)
 

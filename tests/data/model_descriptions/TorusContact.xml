@@ -33,6 +33,7 @@
     <Category description="Log messages with fmi2Fatal status." name="logStatusFatal" />
     <Category description="Log all messages." name="logAll" />
   </LogCategories>
+  <DefaultExperiment startTime="0.0" stepSize="5e-05" stopTime="1.0" />
   <ModelVariables>
     <ScalarVariable causality="parameter" description="built-in terrain (plane, incline, two-planes, bump, two-hills, lecture) or an elevation file (grid or point CSV, .npy, .npz; relative paths: resources/ first)" name="terrain" valueReference="0" variability="fixed">
       <String start="plane" />
