@@ -31,6 +31,7 @@ from pathlib import Path
 
 from systems import build_systems
 from wmr_fmi_tools.builder import BuildError, build_fmu, discover
+from wmr_fmi_tools.host import LTI_EXAMPLE_NAME
 from wmr_fmi_tools.lti import build_lti_controller, load_system
 
 ROOT = Path(__file__).resolve().parent
@@ -40,7 +41,7 @@ BUILD_SYSTEMS = ROOT / "build" / "systems"
 #: FMI 3.0 builds of the same wrappers (``--fmi 3``)
 BUILD_FMUS3 = ROOT / "build" / "fmus3"
 #: the example controller generated from a python-control model (fmus/lti_controller/)
-LTI_EXAMPLE = ("LtiPdController", FMUS / "lti_controller" / "example_pd.py", "sys")
+LTI_EXAMPLE = (LTI_EXAMPLE_NAME, FMUS / "lti_controller" / "example_pd.py", "sys")
 
 __all__ = ["BuildError", "build_all", "build_fmu", "build_lti_from_spec", "discover_fmus"]
 

@@ -22,11 +22,14 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 FMU_DIR = ROOT / "build" / "fmus"
-#: every FMU build_fmus.py makes
+#: the flat-terrain (omni robot) FMUs, which the interface, state and libcosim tests
+#: run over; freshness covers every FMU build_fmus.py makes (:func:`_built_names`)
 FMU_NAMES = (
     "WheelTraction", "TerrainContact", "OmniPlatform", "Trajectory", "PIDController",
     "ComputedTorqueController", "LQRController", "StabilityMonitor", "LtiPdController",
 )
+#: the controller build_fmus.py generates from fmus/lti_controller/example_pd.py
+LTI_EXAMPLE_NAME = "LtiPdController"
 
 
 def _sources() -> list[Path]:
@@ -47,7 +50,7 @@ def _built_names() -> list[str]:
     the first bundled ``wmr_models``, so one stale FMU poisons the others."""
     from wmr_fmi_tools.builder import discover
 
-    return [*discover(ROOT / "fmus"), "LtiPdController"]
+    return [*discover(ROOT / "fmus"), LTI_EXAMPLE_NAME]
 
 
 def _fresh(fmu_dir: Path) -> bool:
