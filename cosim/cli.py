@@ -22,7 +22,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import os
 import sys
 import traceback
 import warnings
@@ -312,31 +311,15 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def console_main() -> None:
-    """Entry point of the ``wmr-cosim`` console script.
-
-    Results and summaries are written and flushed by :func:`main`; the process
-    then leaves with ``os._exit``, skipping interpreter finalization. pythonfmu
-    binaries stay loaded for the life of the process (unloading them corrupts
-    the heap), and tearing the interpreter down under them occasionally
-    aborted with "corrupted double-linked list" *after* a successful run,
-    turning its exit status into a crash. ``os._exit`` skips ``atexit``, so the
-    temporary folders are removed here first.
-    """
-    from .safefiles import cleanup_temp
-
+    """Entry point of the ``wmr-cosim`` console script: :func:`main`'s status through the
+    normal interpreter exit (``atexit`` handlers run; the temporary folders are removed by
+    :func:`~cosim.safefiles.temp_scope` in :func:`main` and by the ``atexit`` hook of
+    :mod:`cosim.safefiles`)."""
     try:
         rc = main()
-    except SystemExit as e:  # argparse errors and --help
-        rc = e.code if isinstance(e.code, int) else (0 if e.code is None else 2)
     except KeyboardInterrupt:
         rc = EXIT_INTERRUPTED
-    except BaseException as e:  # noqa: BLE001
-        print(f"error: internal error {type(e).__name__}: {e}", file=sys.stderr)
-        rc = EXIT_FAILED
-    cleanup_temp()
-    sys.stdout.flush()
-    sys.stderr.flush()
-    os._exit(int(rc))
+    sys.exit(int(rc))
 
 
 if __name__ == "__main__":

@@ -19,9 +19,8 @@ declared sizes bound the work. A corrupt entry (bad CRC, truncated data)
 raises the caller's error type naming the archive and the entry.
 
 **Temporary folders** come from :func:`make_temp_dir` and are removed by
-:func:`cleanup_temp` (called by both CLIs before ``os._exit``, from a
-:func:`temp_scope` on every exit path, and by an ``atexit`` hook for library
-users).
+:func:`cleanup_temp` (from a :func:`temp_scope` on every exit path of the CLIs,
+and by an ``atexit`` hook at the normal interpreter exit).
 """
 
 from __future__ import annotations

@@ -131,8 +131,8 @@ def test_interrupt_stops_at_step_boundary(box: Box):
     (["run", "{ssp}", "--out", "{out}", "--stop-time", "nan"], 2),
 ], ids=["ok-run", "failed-run", "validate", "invalid"])
 def test_console_script_leaves_no_temp(box: Box, args, rc):
-    """The console entry point ends with ``os._exit`` (no ``atexit``): the SSP and FMU
-    extraction folders must be gone anyway, whatever the exit status."""
+    """The console entry point ends through the normal interpreter exit: the SSP and FMU
+    extraction folders must be gone, whatever the exit status."""
     ssp = write_fault_ssp(box.inp / "faulty.ssp")
     argv = [a.format(ssp=ssp, out=box.out) for a in args]
     res = subprocess.run([sys.executable, "-m", "cosim.cli", *argv], cwd=box.cwd,

@@ -26,7 +26,7 @@ from pathlib import Path
 
 #: modules of this package bundled into every FMU (they import no host-side code)
 RUNTIME = ("__init__.py", "fmi_version.py", "fmi.py", "slave.py", "modeldesc.py", "faces.py",
-           "experiments.py", "requirements.py")
+           "experiments.py", "requirements.py", "hostexit.py")
 #: the line of ``fmi_version.py`` that selects the FMI version of a bundled copy
 FMI_LINE = "FMI_VERSION = 2\n"
 #: the module pythonfmu3 imports in an FMI 3.0 build: the wrapper's class on the FMI 3.0

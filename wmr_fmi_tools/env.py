@@ -8,6 +8,12 @@
   API but does not link libpython; a host that is not itself Python must load
   it first (``LD_PRELOAD``), otherwise it dies with SIGSEGV at instantiation
   and prints nothing (PITFALLS, "Measured later").
+- **the interpreter's home**: the embedded interpreter finds its standard
+  library from the program it runs in, not from the venv: in a clean
+  environment (``env -i``, a CI runner, a service) it takes the Python found on
+  ``PATH`` (e.g. ``/usr/bin/python3``, another version's standard library) and
+  numpy fails to import. ``PYTHONHOME`` (the base installation of this
+  interpreter, ``sys.base_prefix``) names the right one.
 - **the package path**: the embedded interpreter does not know a virtual
   environment, so its ``site-packages`` must be on ``PYTHONPATH``.
 - **what is missing**: each package the FMUs import (:data:`PACKAGES`) is
@@ -20,8 +26,11 @@
   error status.
 
 ``--shell`` prints only the ``export`` lines, for ``eval "$(...)"``:
-``LD_PRELOAD``, ``PYTHONPATH`` and, where ecospy and tbb are installed,
-``LD_LIBRARY_PATH`` (libtbb's folder first) and ``ECOS`` (the CLI's path).
+``LD_PRELOAD``, ``PYTHONHOME``, ``PYTHONPATH`` and, where ecospy and tbb are
+installed, ``LD_LIBRARY_PATH`` (libtbb's folder first) and ``ECOS`` (the CLI's
+path): everything a host started from an empty environment (``env -i
+HOME=$HOME PATH=/usr/bin:/bin``) needs. They are meant for the host's process:
+``PYTHONHOME`` also redirects any other Python started with them.
 """
 
 from __future__ import annotations
@@ -31,6 +40,7 @@ import importlib
 import importlib.metadata
 import importlib.util
 import os
+import shlex
 import site
 import sys
 import sysconfig
@@ -64,6 +74,23 @@ def package_path() -> list[str]:
     if site.ENABLE_USER_SITE and Path(user).is_dir():
         out.append(user)
     return out
+
+
+def python_home() -> str:
+    """``PYTHONHOME`` for this interpreter: its base installation (``sys.base_prefix``,
+    the same inside a venv), ``PREFIX:EXEC_PREFIX`` where the two differ."""
+    if sys.base_exec_prefix != sys.base_prefix:
+        return f"{sys.base_prefix}:{sys.base_exec_prefix}"
+    return sys.base_prefix
+
+
+def exports() -> list[str]:
+    """The ``export`` lines a non-Python host needs (module docstring), quoted for sh."""
+    lib = libpython()
+    out = [] if lib is None else [f"export LD_PRELOAD={shlex.quote(str(lib))}"]
+    out.append(f"export PYTHONHOME={shlex.quote(python_home())}")
+    out.append(f"export PYTHONPATH={shlex.quote(':'.join(package_path()))}")
+    return out + _ecos_exports()
 
 
 def tbb_library() -> Path | None:
@@ -105,8 +132,9 @@ def _ecos_exports() -> list[str]:
     tbb, ecos = tbb_library(), ecos_binary()
     if tbb is None or ecos is None:
         return []
-    return [f"export LD_LIBRARY_PATH={tbb.parent}${{LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}}",
-            f"export ECOS={ecos}"]
+    return [f"export LD_LIBRARY_PATH={shlex.quote(str(tbb.parent))}"
+            "${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}",
+            f"export ECOS={shlex.quote(str(ecos))}"]
 
 
 def _ecos_lines() -> list[str]:
@@ -136,24 +164,21 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--shell", action="store_true", help="print only the export lines")
     args = ap.parse_args(argv)
     lib, path, gone = libpython(), package_path(), missing()
-    exports = []
-    if lib is not None:
-        exports.append(f"export LD_PRELOAD={lib}")
-    exports.append(f"export PYTHONPATH={':'.join(path)}")
-    exports += _ecos_exports()
+    lines = exports()
     if args.shell:
-        print("\n".join(exports))
+        print("\n".join(lines))
         return 1 if gone or lib is None else 0
     print(f"python: {sys.executable} ({sys.version.split()[0]})")
     none = "NOT FOUND (a static Python build: a C host cannot run pythonfmu FMUs with it)"
     print(f"libpython to preload: {lib if lib else none}")
+    print(f"interpreter home (PYTHONHOME): {python_home()}")
     print(f"package path: {':'.join(path)}")
     for name, why in PACKAGES.items():
         state = f"MISSING ({gone[name]})" if name in gone else "ok"
         print(f"package {name}: {state}; needed by {why}")
     print("\n".join(_ecos_lines()))
     print("for a non-Python host (libcosim's cosim, Ecos' ecos, a C master):")
-    print("\n".join("  " + e for e in exports))
+    print("\n".join("  " + e for e in lines))
     return 1 if gone or lib is None else 0
 
 

@@ -26,6 +26,8 @@ and fills four hooks; everything pythonfmu gets wrong for us lives here once
   numpy, scipy and pythonfmu first, and ``__init__`` imports the packages in
   ``REQUIRES`` (LQRController: ``control``); the one message the host gets
   names the package and the fix (:mod:`wmr_fmi_tools.requirements`).
+* **A C host's exit**: :mod:`wmr_fmi_tools.hostexit` releases scipy's C++ state before
+  ``exit()`` (an instance registers it when created and when terminated).
 * **Errors**: a parameter outside its range is refused when it is set, and
   the library's own validation runs in ``exit_initialization_mode``; both log
   a ``logStatusError`` message that names the variable and the allowed range
@@ -59,6 +61,7 @@ from xml.etree.ElementTree import Element
 
 import numpy as np
 
+from . import hostexit
 from .fmi import CAUSALITY, FMI_VERSION, TYPES, VARIABILITY, Causality, SlaveBase, Status
 from .modeldesc import (
     UNIT_DEFINITIONS,
@@ -139,6 +142,7 @@ class WmrSlave(SlaveBase):
 
     def __init__(self, **kwargs: Any) -> None:
         require(self.REQUIRES, f"{type(self).__name__} FMU")
+        hostexit.prepare()  # a C host's exit() with scipy loaded (wmr_fmi_tools.hostexit)
         super().__init__(**kwargs)
         self._specs: dict[str, VarSpec] = {}
         self._val: dict[str, Any] = {}
@@ -310,6 +314,10 @@ class WmrSlave(SlaveBase):
         self._initial_state()
         self._initialized = True
         self._cache = None
+
+    def terminate(self) -> None:
+        hostexit.prepare()  # modules imported since the instance was created
+        super().terminate()
 
     def setup_experiment(self, start_time: float, stop_time=None, tolerance=None) -> None:
         self._time = float(start_time)
