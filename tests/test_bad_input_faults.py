@@ -10,7 +10,7 @@ temp folders, no temporary folder left, and the rows up to the failure kept
 in ``results.csv`` (step 0.1 s from 0: a fault in the step ending at 0.6 s
 keeps the 6 rows 0 .. 0.5 s).
 
-The interrupt and the ``os._exit`` cleanup need a real process: ``python -m
+The interrupt and the exit-time cleanup need a real process: ``python -m
 cosim.cli`` is started with ``TMPDIR`` in the sandbox, sent SIGINT while it
 runs, and must leave with 130, ``status: "interrupted"``, its rows, and an
 empty ``TMPDIR``.

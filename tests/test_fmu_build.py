@@ -2,10 +2,11 @@
 
 * Building from a process that has already loaded a pythonfmu FMU still gives
   an FMU with binaries/ (the build runs in a fresh interpreter: PITFALL 6).
-* The FMU runs on its bundled ``resources/wmr_models``: in a subprocess whose
-  import of the repository's ``wmr_models`` is blocked, WheelTraction and
-  OmniPlatform still instantiate and step, and the loaded module comes from
-  the FMU's extraction folder.
+* The FMU runs on its bundled ``resources/_wmr_<tag>/wmr_models``: in a
+  subprocess whose import of the repository's ``wmr_models`` is blocked,
+  WheelTraction and OmniPlatform still instantiate and step, the library they
+  loaded comes from the FMUs' extraction folders, and no top-level
+  ``wmr_models`` is imported at all.
 * ``build_systems`` calls ``systems/<name>.py:build_system(fmu_dir, out_ssp)``.
 """
 
@@ -19,6 +20,7 @@ from pathlib import Path
 import pytest
 
 from wmr_fmi_tools.builder import build_fmu
+from wmr_fmi_tools.bundle import bundled_packages
 from wmr_fmi_tools.host import Instance, ensure_built
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -41,8 +43,10 @@ def test_build_after_loading_an_fmu_still_has_binaries(fmu_dir, tmp_path):
     with zipfile.ZipFile(out) as zf:
         names = zf.namelist()
     assert "binaries/linux64/WheelTraction.so" in names
-    assert "resources/wmr_models/traction.py" in names
-    assert "resources/wmr_fmu_base.py" in names
+    (package,) = bundled_packages(names)
+    assert f"resources/{package}/wmr_models/traction.py" in names
+    assert not [n for n in names if n.startswith(("resources/wmr_models/",
+                                                  "resources/wmr_fmi_tools/"))]
     assert "documentation/README.md" in names
 
 
@@ -67,7 +71,9 @@ for name in ("WheelTraction", "OmniPlatform"):
     assert inst.step(0.01, 5) == 0
     print(name, inst.get1(inst.outputs[0]))
     inst.close()
-print("WMR_MODELS_FROM", sys.modules["wmr_models"].__file__)
+assert "wmr_models" not in sys.modules, sys.modules["wmr_models"].__file__
+print("WMR_MODELS_FROM", *sorted(m.__file__ for n, m in sys.modules.items()
+                                 if n.endswith(".wmr_models.traction")))
 # leave without interpreter teardown: pythonfmu's occasionally aborts at exit
 # ("corrupted double-linked list") after all output is written (tests/conftest.py)
 sys.stdout.flush()
@@ -82,9 +88,9 @@ def test_fmu_runs_on_its_bundled_library(fmu_dir):
                           capture_output=True, text=True, timeout=300, cwd="/")
     assert proc.returncode == 0, proc.stderr[-3000:]
     line = [s for s in proc.stdout.splitlines() if s.startswith("WMR_MODELS_FROM")][0]
-    origin = line.split(" ", 1)[1]
-    assert not origin.startswith(repo_lib)
-    assert "/resources/wmr_models/" in origin
+    origins = line.split()[1:]
+    assert origins and all("/resources/_wmr_" in o for o in origins), origins
+    assert not any(o.startswith(repo_lib) for o in origins)
 
 
 def test_build_systems_writes_a_readable_ssp(fmu_dir, tmp_path):

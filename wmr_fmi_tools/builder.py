@@ -3,11 +3,12 @@
 Each FMU is built by pythonfmu in a fresh interpreter
 (``python -m wmr_fmi_tools.builder SPEC``): a process that has loaded a
 pythonfmu FMU builds FMUs without binaries (PITFALL 6). With ``bundle=True``
-(the project's FMUs) the package ``wmr_models``, the FMU runtime of this
-package (:data:`RUNTIME`: the base class, the model-description patch, the
-faces) and the wrapper import ``wmr_fmu_base.py`` go into ``resources/``, so
-the FMU needs only numpy, scipy and python-control in the host's Python.
-After building, every FMU is checked with ``fmpy.validation.validate_fmu``.
+(the project's FMUs) every project module the wrapper imports (``wmr_models``,
+the FMU runtime of this package, ...) goes into ``resources/`` under a package
+name of the build's own, ``_wmr_<tag>`` (:mod:`wmr_fmi_tools.bundle`), so that
+FMUs of two builds in one process never share a module, and the FMU needs only
+numpy, scipy and python-control in the host's Python. After building, every
+FMU is checked with ``fmpy.validation.validate_fmu``.
 """
 
 from __future__ import annotations
@@ -24,9 +25,8 @@ from collections.abc import Callable, Iterable, Mapping
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
-#: modules of this package bundled into every FMU (they import no host-side code)
-RUNTIME = ("__init__.py", "fmi_version.py", "fmi.py", "slave.py", "modeldesc.py", "faces.py",
-           "experiments.py", "requirements.py", "hostexit.py")
+from wmr_fmi_tools.bundle import PREFIX, bundled_packages, project_names, rewrite, stage
+
 #: the line of ``fmi_version.py`` that selects the FMI version of a bundled copy
 FMI_LINE = "FMI_VERSION = 2\n"
 #: the module pythonfmu3 imports in an FMI 3.0 build: the wrapper's class on the FMI 3.0
@@ -86,26 +86,15 @@ def discover(fmus_dir: Path) -> dict[str, Path]:
     return found
 
 
-def _stage_runtime(tmp: Path, fmi: int = 2) -> list[Path]:
-    """Project files of a bundled FMU, staged in ``tmp`` (the runtime bound to FMI ``fmi``).
-
-    The files are found next to this package (never imported: a process that has loaded
-    an FMU has the FMU's bundled copies in ``sys.modules``).
-    """
-    pkg = tmp / "wmr_fmi_tools"
-    pkg.mkdir()
-    here = Path(__file__).resolve().parent
-    for name in RUNTIME:
-        shutil.copy2(here / name, pkg / name)
-    if fmi != 2:
-        path = pkg / "fmi_version.py"
-        text = path.read_text(encoding="utf-8")
+def _bind_fmi(fmi: int):
+    """The :func:`wmr_fmi_tools.bundle.stage` patch that binds the runtime to FMI ``fmi``."""
+    def patch(dotted: str, text: str) -> str:
+        if dotted != "wmr_fmi_tools.fmi_version" or fmi == 2:
+            return text
         if text.count(FMI_LINE) != 1:
-            raise BuildError(f"{here / path.name}: expected one line {FMI_LINE.strip()!r}")
-        path.write_text(text.replace(FMI_LINE, f"FMI_VERSION = {fmi}\n"), encoding="utf-8")
-    base = tmp / "wmr_fmu_base.py"
-    shutil.copy2(here.parent / "wmr_fmu_base.py", base)
-    return [here.parent / "wmr_models", pkg, base]
+            raise BuildError(f"{dotted}: expected one line {FMI_LINE.strip()!r}")
+        return text.replace(FMI_LINE, f"FMI_VERSION = {fmi}\n")
+    return patch
 
 
 def _build_here(spec: BuildSpec) -> Path:
@@ -120,12 +109,12 @@ def _build_here(spec: BuildSpec) -> Path:
             doc.mkdir()
             shutil.copy2(readme, doc / "README.md")
         files = [Path(e) for e in spec.extra]
+        script = Path(spec.script)
         if spec.bundle:
-            stage = Path(tmp) / "stage"
-            stage.mkdir()
-            files = [*_stage_runtime(stage), *files]
+            staged = stage(script, Path(tmp) / "stage", patch=_bind_fmi(2))
+            script, files = staged.script, [staged.package, *files]
         out = FmuBuilder.build_FMU(
-            Path(spec.script),
+            script,
             dest=Path(spec.dest) / f"{spec.name}.fmu",
             project_files=files,
             documentation_folder=doc,
@@ -136,31 +125,33 @@ def _build_here(spec: BuildSpec) -> Path:
 
 
 def _build_fmi3(spec: BuildSpec) -> Path:
-    """An FMI 3.0 build with pythonfmu3: the staged runtime bound to FMI 3.0, the wrapper
-    script unchanged, and the entry module :data:`FMI3_ENTRY` (a fresh child process)."""
+    """An FMI 3.0 build with pythonfmu3: the staged project code bound to FMI 3.0, the
+    staged wrapper, and the entry module :data:`FMI3_ENTRY` (a fresh child process)."""
     if not spec.bundle:
         raise BuildError(f"{spec.name}: FMI 3.0 builds bundle the project runtime")
     script = Path(spec.script)
     with tempfile.TemporaryDirectory(prefix=f"wmrfmu3_{spec.name}_") as tmp:
-        stage = Path(tmp) / "stage"
-        stage.mkdir()
-        files = _stage_runtime(stage, fmi=3)
-        entry = stage / f"{script.stem}_fmi3.py"
-        entry.write_text(FMI3_ENTRY.format(name=spec.name, script=script.name,
-                                           module=script.stem), encoding="utf-8")
+        work = Path(tmp) / "stage"
+        staged = stage(script, work, fmi=3, patch=_bind_fmi(3))
+        entry = work / f"{staged.script.stem}_fmi3.py"
+        text = FMI3_ENTRY.format(name=spec.name, script=script.name,
+                                 module=staged.script.stem)
+        entry.write_text(rewrite(text, staged.package.name, project_names(), entry.name),
+                         encoding="utf-8")
+        files = [staged.package, staged.script]
         doc = None
         if spec.readme and Path(spec.readme).exists():
             doc = Path(tmp) / "documentation"
             doc.mkdir()
             shutil.copy2(spec.readme, doc / "README.md")
         args = {"script_file": str(entry), "dest": spec.dest,
-                "project_files": [str(f) for f in (*files, script, *map(Path, spec.extra))],
+                "project_files": [str(f) for f in (*files, *map(Path, spec.extra))],
                 "documentation_folder": str(doc) if doc else None,
                 "canGetAndSetFMUState": spec.state, "canSerializeFMUState": spec.serialize,
                 # pythonfmu3 0.3.4 writes the last common option's value here instead
                 "canHandleVariableCommunicationStepSize": True}
         proc = subprocess.run([sys.executable, "-c", _FMI3_CHILD, json.dumps(args)],
-                              capture_output=True, text=True, cwd=stage)
+                              capture_output=True, text=True, cwd=work)
         if proc.returncode != 0:
             raise BuildError(f"building {spec.name} (FMI 3.0) from {script} failed:\n"
                              f"{proc.stdout}\n{proc.stderr}")
@@ -182,8 +173,14 @@ def check_fmu(fmu: Path, name: str, bundled: bool = True) -> None:
         names = zf.namelist()
     if not any(n.startswith("binaries/") for n in names):
         raise BuildError(f"{fmu.name}: no binaries/ in the FMU (built in a dirty process?)")
-    if bundled and "resources/wmr_models/__init__.py" not in names:
-        raise BuildError(f"{fmu.name}: wmr_models is not bundled under resources/")
+    if bundled and not bundled_packages(names):
+        raise BuildError(f"{fmu.name}: no project package {PREFIX}<tag> under "
+                         "resources/ (built without bundle=True?)")
+    loose = sorted({n.split("/")[1] for n in names if n.startswith("resources/")
+                    and n.count("/") > 1 and n.split("/")[1] in project_names()})
+    if bundled and loose:
+        raise BuildError(f"{fmu.name}: project package(s) {loose} bundled under their own "
+                         "name (FMUs of two builds would share them)")
 
 
 def build_fmu(name: str, script: Path, dest: Path, extra: list[Path] | tuple[Path, ...] = (),
