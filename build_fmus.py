@@ -18,7 +18,7 @@ and the whole robots as one FMU each, ``build/fmus/Omni3Flat.fmu`` and
 ``build/fmus/WMR3NoSlipRobot.fmu``
 (fmu-manipulation-toolbox's container of the FMUs with the system's
 connections and parameters; ``container`` builds it alone, with another
-controller: :func:`systems.omni3_flat.build_container`).
+controller: :func:`wmr_apps.systems.omni3_flat.build_container`).
 """
 
 from __future__ import annotations
@@ -29,7 +29,7 @@ import sys
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-from systems import build_systems
+from wmr_apps.systems import build_systems
 from wmr_fmi_tools.builder import BuildError, build_fmu, discover
 from wmr_fmi_tools.host import LTI_EXAMPLE_NAME
 from wmr_fmi_tools.lti import build_lti_controller, load_system
@@ -81,7 +81,7 @@ def build_lti_from_spec(spec: str, name: str, dest: Path = BUILD_FMUS, **kw) -> 
 
 
 def _container_main(argv: list[str]) -> int:
-    from systems.omni3_flat import CONTAINER_NAME, build_container
+    from wmr_apps.systems.omni3_flat import CONTAINER_NAME, build_container
 
     ap = argparse.ArgumentParser(prog="build_fmus.py container",
                                  description="the omni robot (omni3_flat) as one FMU")
@@ -135,7 +135,7 @@ def main(argv: list[str] | None = None) -> int:
     if not a.no_systems and not a.names and a.fmi == 2:
         for ssp in build_systems(dest, BUILD_SYSTEMS):
             print(f"built {ssp.relative_to(ROOT) if ssp.is_relative_to(ROOT) else ssp}")
-        from systems import omni3_flat, wmr3_noslip
+        from wmr_apps.systems import omni3_flat, wmr3_noslip
 
         for fmu in (omni3_flat.build_container(dest), wmr3_noslip.build_container(dest)):
             print(f"built {fmu.relative_to(ROOT) if fmu.is_relative_to(ROOT) else fmu}")

@@ -4,15 +4,15 @@ Writes ``bench/out/results.json`` and ``bench/out/error_vs_step.png``. All
 ratios come from one run on one machine. Parts:
 
 All parts use the reference parameters of the monolithic lecture cases
-(``wmr_models.cases.omni_cases``: circle R = 2 m at 0.75 m/s, tau_max = 10 N m,
+(``wmr_apps.cases.omni_cases``: circle R = 2 m at 0.75 m/s, tau_max = 10 N m,
 peaked adhesion mu_peak 0.8 / slip_peak 0.1 / slide_ratio 0.7, v_eps 0.1 m/s),
-which ``build/systems/omni3_flat.ssp`` carries (systems/omni3_flat.py).
+which ``build/systems/omni3_flat.ssp`` carries (wmr_apps/systems/omni3_flat.py).
 
 1. accuracy: omni3_flat (computed torque, reference circle) co-simulated with
    Jacobi and Gauss-Seidel at h = 1, 0.5, 0.25, 0.125 ms vs the monolithic
    LSODA reference (``wmr_models.omni_sim``, rtol 1e-8); max position and
    traction-force error, observed order (plot ``error_vs_step.png``). At 1 ms
-   the coupling chatters (module docstring of systems/omni3_flat.py); the
+   the coupling chatters (module docstring of wmr_apps/systems/omni3_flat.py); the
    order is fitted on the non-chattering steps.
 2. libcosim cross-check: the same ``omni3_flat.ssp`` run by libcosim (Jacobi,
    same step) vs our Jacobi with ``exchange="direct"`` (libcosim's exchange),
@@ -60,7 +60,7 @@ ROOT = Path(__file__).resolve().parents[1]
 SSP = ROOT / "build" / "systems" / "omni3_flat.ssp"
 OUT = Path(__file__).resolve().parent / "out"
 CIRCLE = {"Trajectory.shape": 2, "Trajectory.radius": 2.0, "Trajectory.speed": 0.75}
-#: the coupling default of systems/omni3_flat.py (no traction chatter)
+#: the coupling default of wmr_apps/systems/omni3_flat.py (no traction chatter)
 H_DEFAULT = 2.5e-4
 NAMES_F = [f"WheelTraction{i}.F_t" for i in (1, 2, 3)]
 
@@ -89,7 +89,7 @@ def ours(T: float, h: float, alg: str = "jacobi", opts: dict | None = None,
 
 def monolithic(T: float, dt_out: float = 1e-3):
     """The reference circle of ``wmr-cases run omni-circle-model-based``, monolithic."""
-    from wmr_models.cases import omni_cases as oc
+    from wmr_apps.cases import omni_cases as oc
     from wmr_models.omni_sim import simulate
 
     P = oc.CIRCLE_DEFAULTS

@@ -33,6 +33,7 @@ import numpy as np
 
 from bench.compliant_wmr3 import plot
 from cosim import load_scenario, run_scenario
+from wmr_apps.views import register_views
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "bench" / "out"
@@ -58,6 +59,7 @@ def run(name: str, out: Path, stop_time: float | None = None):
     Taken from ``REUSE[0]/NAME/`` instead when that holds a finished run of it
     (status ok, final time = ``stop_time`` or the scenario's)."""
     stem = name.removesuffix(".toml")
+    register_views()  # the scenarios' [animation] table, as wmr-cosim reads them
     sc = load_scenario(SCEN / name)
     want = stop_time if stop_time is not None else sc.stop_time
     old = REUSE[0] / stem if REUSE else None

@@ -2,7 +2,7 @@
 
     python -m bench.container [--stop 1.0] [--rounds 2]
 
-The same 1 s of the circle (``systems/omni3_flat.py``, h = 0.25 ms, 4000
+The same 1 s of the circle (``wmr_apps/systems/omni3_flat.py``, h = 0.25 ms, 4000
 steps) three ways, each timed around the run only (FMU loading included, the
 interpreter start not), each in a fresh process, in alternating rounds:
 
@@ -40,7 +40,7 @@ _MASTER = """
 import json, os, sys, time, warnings
 from pathlib import Path
 from cosim import simulate
-from systems import omni3_flat as m
+from wmr_apps.systems import omni3_flat as m
 s = m.omni3_flat_system(Path(sys.argv[1]))
 opts = json.loads(sys.argv[3])
 warnings.simplefilter("ignore")

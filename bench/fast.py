@@ -117,8 +117,8 @@ def per_fmu_costs(ssp: Path, T: float, h: float, params: dict) -> dict:
 
 def reference(T: float, period: float | None, dt_out: float):
     """The monolithic circle of the reference parameters (sampled controller if ``period``)."""
-    from wmr_models.cases.omni_cases import CIRCLE_DEFAULTS as P
-    from wmr_models.cases.omni_cases import case_trajectory, omni_scenario
+    from wmr_apps.cases.omni_cases import CIRCLE_DEFAULTS as P
+    from wmr_apps.cases.omni_cases import case_trajectory, omni_scenario
     from wmr_models.omni_sim import simulate, simulate_sampled
 
     sc = omni_scenario(P, case_trajectory("circle", P), controller="computed_torque", t_end=T,

@@ -29,7 +29,7 @@ MUS = [0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1]
 
 
 def _timed(executor, runs, revolutions: float) -> dict:
-    from wmr_models.cases.sweep import CaseModel
+    from wmr_apps.cases.sweep import CaseModel
     from wmr_sweep import run_sweep
 
     model = CaseModel("omni-circle-model-based", {"revolutions": repr(revolutions)})

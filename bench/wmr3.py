@@ -63,7 +63,9 @@ def cosim_run(key: str):
     from cosim.recording import read_results
     from cosim.scenario import apply_overrides, load_scenario
     from cosim.ssp import read_ssp
+    from wmr_apps.views import register_views
 
+    register_views()  # the scenario's [animation] table, as wmr-cosim reads it
     sc = load_scenario(ROOT / "scenarios" / f"wmr3_{key}.toml")
     t0 = time.perf_counter()
     system = read_ssp(sc.ssp)

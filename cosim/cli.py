@@ -15,6 +15,11 @@ check; summary.json says why, results.csv keeps the rows up to the failure);
 rows and writes ``status: "interrupted"``). Every error is one line on stderr
 (``error: ...``) naming the file, instance, variable, FMI call and time where
 they apply; ``--debug`` adds the Python traceback.
+
+The ``run`` options of the registered views (:mod:`cosim.views`, e.g.
+``--animate``, ``--rerun``) are added by the application that registers them:
+``wmr-cosim`` is :mod:`wmr_apps.cosim_cli`, which registers the robot views and
+runs :func:`main`.
 """
 
 from __future__ import annotations
@@ -43,6 +48,7 @@ from .scenario import (
     parse_assignment,
     run_scenario,
 )
+from .views import view_files
 
 EXIT_OK, EXIT_FAILED, EXIT_INVALID, EXIT_INTERRUPTED = 0, 1, 2, 130
 
@@ -154,7 +160,8 @@ def cmd_run(args: argparse.Namespace) -> int:
                        step_size=args.step, stop_time=args.stop_time, algorithm_options=opts,
                        progress=not args.no_progress, profile=args.profile,
                        nonfinite=args.nonfinite, fmu_log=args.fmu_log,
-                       animate=args.animate, rerun=args.rerun, real_time=args.real_time)
+                       views={o: getattr(args, o) for o in view_files()},
+                       real_time=args.real_time)
     s = res.summary
     print(f"{s['status']}: {sc.name} -> {out}  ({s.get('rows', 0)} rows, "
           f"{s.get('wall_time_s', 0):.2f} s wall)")
@@ -164,7 +171,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     if "real_time" in s:
         print(f"  real time x{s['real_time']['factor']:g}: largest lag "
               f"{s['real_time']['max_lag_s'] * 1e3:.1f} ms")
-    for key in ("animation", "recording"):
+    for key in [f.summary_key for _, f in view_files().values()]:
         if key in s:
             print(f"  {key}: {s[key]}")
     for w in [] if args.quiet else s.get("warnings", []):
@@ -252,11 +259,12 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--nonfinite", choices=NONFINITE_MODES,
                    help="a NaN/inf recorded output stops the run (default) or is flagged")
     r.add_argument("--no-progress", action="store_true", help="no progress bar")
-    r.add_argument("--animate", type=Path, nargs="?", const=Path("animation.gif"),
-                   metavar="FILE", help="write an animation of the robot named by the "
-                   "scenario's [animation] table (.gif or .mp4; default OUT/animation.gif)")
-    r.add_argument("--rerun", type=Path, metavar="FILE.rrd",
-                   help="write a 3-D recording for the Rerun viewer (relative: inside OUT)")
+    for _, vf in view_files().values():  # registered by the application (cosim.views)
+        if vf.default is None:
+            r.add_argument(f"--{vf.option}", type=Path, metavar="FILE", help=vf.help)
+        else:
+            r.add_argument(f"--{vf.option}", type=Path, nargs="?", const=Path(vf.default),
+                           metavar="FILE", help=vf.help)
     r.add_argument("--real-time", type=_float_arg(True), nargs="?", const=1.0,
                    metavar="FACTOR", help="pace the run at FACTOR x real time (default 1)")
     r.add_argument("--profile", action="store_true", help="time the FMU calls")

@@ -56,7 +56,6 @@ from pathlib import Path
 from typing import Any
 
 from .algorithms import METHODS
-from .animation import animation_columns, check_spec, motion_from_results
 from .errors import CosimError, ScenarioError
 from .master import LoopOptions
 from .metrics import (
@@ -73,12 +72,12 @@ from .run import NONFINITE_MODES, RunResult, simulate
 from .safefiles import inside, safe_name, temp_scope
 from .ssp import read_ssp
 from .system import ResolvedSystem, System, Value
+from .views import ScenarioView, registered, view_files
 
 _SCENARIO_KEYS = {"name", "description", "ssp", "start_time", "stop_time", "step_size",
                   "algorithm", "algorithm_options", "record_every", "record", "loop",
                   "nonfinite"}
-_TOP_KEYS = {"scenario", "parameters", "swap", "metrics", "plots", "sweep", "events",
-             "animation"}
+_TOP_KEYS = {"scenario", "parameters", "swap", "metrics", "plots", "sweep", "events"}
 
 
 @dataclass
@@ -106,9 +105,9 @@ class Scenario:
     nonfinite: str = "stop"
     #: [[events]]: conditions reported as warnings when they hold (e.g. lift-off)
     events: list[dict[str, Any]] = field(default_factory=list)
-    #: [animation]: which recorded columns are the robot's contacts, CoM, xi
-    #: (cosim.animation), for ``--animate`` / ``--rerun``
-    animation: dict[str, Any] = field(default_factory=dict)
+    #: the view tables (e.g. [animation]) by name, each checked by its registered
+    #: cosim.views.ViewTable: what ``--animate`` / ``--rerun`` ... draw
+    views: dict[str, ScenarioView] = field(default_factory=dict)
 
 
 def _fail(p: Path, msg: str) -> ScenarioError:
@@ -225,9 +224,12 @@ def load_scenario(path: str | Path) -> Scenario:
         raise ScenarioError(f"scenario {p}: not a UTF-8 text file ({e.reason})") from e
     except tomllib.TOMLDecodeError as e:
         raise ScenarioError(f"scenario {p}: not valid TOML ({e})") from e
-    unknown = set(doc) - _TOP_KEYS
+    known = _TOP_KEYS | set(registered())
+    unknown = set(doc) - known
     if unknown:
-        raise _fail(p, f"unknown table(s) {sorted(unknown)}; known {sorted(_TOP_KEYS)}")
+        raise _fail(p, f"unknown table(s) {sorted(unknown)}; known {sorted(known)} (a view "
+                       "table such as [animation] is known once the application registers "
+                       "its views: run the scenario with wmr-cosim)")
     sc = _typed(p, "[scenario]", doc.get("scenario", {}), dict, "a table")
     unknown = set(sc) - _SCENARIO_KEYS
     if unknown:
@@ -249,8 +251,8 @@ def load_scenario(path: str | Path) -> Scenario:
         metrics=list(doc.get("metrics", [])), plots=list(doc.get("plots", [])),
         sweep=_check_sweep(p, doc.get("sweep", {})), source=p,
         nonfinite=sc.get("nonfinite", "stop"), events=list(doc.get("events", [])),
-        animation=check_spec(doc["animation"], f"scenario {p}: [animation]")
-        if "animation" in doc else {},
+        views={name: ScenarioView(t, t.check(doc[name], f"scenario {p}: [{name}]"))
+               for name, t in registered().items() if name in doc},
     )
 
 
@@ -319,12 +321,11 @@ def run_scenario(sc: Scenario, out_dir: str | Path, *, parameters: dict[str, Val
                  algorithm_options: dict[str, Any] | None = None, progress: bool = False,
                  raise_on_error: bool = False, profile: bool = False,
                  nonfinite: str | None = None, fmu_log: bool = False,
-                 animate: Path | None = None, rerun: Path | None = None,
-                 real_time: float | None = None) -> RunResult:
+                 views: dict[str, Path] | None = None, real_time: float | None = None) -> RunResult:
     """Run a scenario, then compute its metrics and plots into ``summary.json`` / PNGs.
 
-    ``animate`` (``.gif``/``.mp4``) and ``rerun`` (``.rrd``): an animation and a
-    Rerun recording of the robot named by the scenario's ``[animation]`` table
+    ``views``: {file option: path} of the registered view files (:mod:`cosim.views`,
+    e.g. ``{"animate": "robot.gif"}``), drawn from the scenario's view table
     (relative paths inside ``out_dir``); ``real_time``: pacing factor (cosim.run).
 
     The SSP's extraction folder is removed when this returns (whatever the exit).
@@ -336,7 +337,7 @@ def run_scenario(sc: Scenario, out_dir: str | Path, *, parameters: dict[str, Val
                              algorithm_options=algorithm_options, progress=progress,
                              raise_on_error=raise_on_error, profile=profile,
                              nonfinite=nonfinite, fmu_log=fmu_log,
-                             views=_view_paths(sc, Path(out_dir), animate, rerun),
+                             views=_view_paths(sc, Path(out_dir), views or {}),
                              real_time=real_time)
 
 
@@ -345,10 +346,10 @@ def _check_columns(sc: Scenario, resolved: ResolvedSystem) -> None:
     infos = resolved.infos
     cols = set(sc.record) if sc.record is not None else \
         {f"{i}.{o}" for i in resolved.system.instances for o in infos[i].outputs}
-    if sc.animation:
-        missing = sorted(set(animation_columns(sc.animation)) - cols)
+    for name, view in sc.views.items():
+        missing = sorted(set(view.table.columns(view.spec)) - cols)
         if missing:
-            raise ScenarioError(f"scenario {sc.source or sc.name}: [animation] uses "
+            raise ScenarioError(f"scenario {sc.source or sc.name}: [{name}] uses "
                                 f"{', '.join(missing)}, which is not recorded")
     for what, specs in (("metric", sc.metrics), ("plot", sc.plots), ("event", sc.events)):
         for spec in specs:
@@ -395,44 +396,39 @@ def _run_scenario(sc: Scenario, out: Path, *, parameters: dict[str, Value] | Non
     return res
 
 
-def _view_paths(sc: Scenario, out: Path, animate: Path | None,
-                rerun: Path | None) -> dict[str, Path]:
-    """The animation / recording files, checked before the run (inside ``out``)."""
-    views: dict[str, Path] = {}
-    for key, path, suffixes in (("animate", animate, (".gif", ".mp4")),
-                                ("rerun", rerun, (".rrd",))):
+def _view_paths(sc: Scenario, out: Path, asked: dict[str, Path | None]) -> dict[str, Path]:
+    """The view files asked for (option -> path), checked before the run (inside ``out``)."""
+    files = view_files()
+    paths: dict[str, Path] = {}
+    for option, path in asked.items():
         if path is None:
             continue
-        if not sc.animation:
-            raise ScenarioError(f"--{key}: scenario {sc.source or sc.name} has no [animation] "
-                                "table naming the robot's recorded contacts and CoM "
-                                "(see cosim.animation)")
-        if Path(path).suffix.lower() not in suffixes:
-            raise ScenarioError(f"--{key} {path}: the file must end in {' or '.join(suffixes)}")
-        views[key] = Path(path) if Path(path).is_absolute() else out / path
-    return views
+        if option not in files:
+            raise ScenarioError(f"--{option}: no view of that name is registered "
+                                f"(registered: {sorted(files) or 'none'})")
+        table, vf = files[option]
+        if table.name not in sc.views:
+            raise ScenarioError(f"--{option}: scenario {sc.source or sc.name} has no "
+                                f"[{table.name}] table {table.about}".rstrip())
+        if Path(path).suffix.lower() not in vf.suffixes:
+            raise ScenarioError(f"--{option} {path}: the file must end in "
+                                f"{' or '.join(vf.suffixes)}")
+        paths[option] = Path(path) if Path(path).is_absolute() else out / path
+    return paths
 
 
 def _write_views(sc: Scenario, res: RunResult, out: Path, views: dict[str, Path]) -> None:
-    """Draw the run's animation / Rerun recording (also of a failed run's partial rows)."""
+    """Draw the run's view files (also from a failed run's partial rows)."""
     if not views:
         return
-    from wmr_models.animation import AnimationError
-
-    summary = res.summary
-    try:
-        motion = motion_from_results(read_results(out / "results.csv"), sc.animation)
-        if "animate" in views:
-            from wmr_models.animation import animate
-
-            summary["animation_frames"] = animate(motion, views["animate"])
-            summary["animation"] = str(views["animate"])
-        if "rerun" in views:
-            from wmr_models.rerun_log import write_recording
-
-            summary["recording"] = str(write_recording(motion, views["rerun"]))
-    except (AnimationError, ScenarioError) as e:
-        summary.setdefault("warnings", []).append(f"no animation/recording: {e}")
+    data = read_results(out / "results.csv")
+    for option, path in views.items():
+        view, vf = next((v, f) for v in sc.views.values() for f in v.table.files
+                        if f.option == option)  # there: checked by _view_paths
+        try:
+            res.summary.update(vf.write(data, view.spec, path))
+        except (*view.table.errors, ScenarioError) as e:
+            res.summary.setdefault("warnings", []).append(f"no {option} view: {e}")
 
 
 def _judge(sc: Scenario, res: RunResult, out: Path) -> None:

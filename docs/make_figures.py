@@ -5,7 +5,7 @@ Usage (from the repository root, with the project installed, e.g. ``make venv``)
     .venv/bin/python docs/make_figures.py            # every case, about 5 min on 2 cores
     .venv/bin/python docs/make_figures.py --only wmr3-stability-incline
 
-Each case runs once through ``wmr_models.cases.cli.run_case`` (the same code as
+Each case runs once through ``wmr_apps.cases.cli.run_case`` (the same code as
 ``wmr-cases run``) into a temporary folder; the PNGs docs/figures.md shows are
 copied to ``docs/img/`` under the lecture's figure numbers, and the summaries to
 ``docs/img/summaries.json`` (the numbers docs/figures.md quotes).
@@ -19,7 +19,7 @@ import shutil
 import tempfile
 from pathlib import Path
 
-from wmr_models.cases.cli import run_case
+from wmr_apps.cases.cli import run_case
 
 IMG = Path(__file__).resolve().parent / "img"
 

@@ -44,6 +44,11 @@ from hypothesis import settings
 # freed) unless one is already loaded, and a test that loaded an FMU before anything
 # imported wmr_models left later imports in that process pointing at a deleted folder.
 import wmr_models  # noqa: E402, F401
+from wmr_apps.views import register_views  # noqa: E402
+
+# The tests run the master as `wmr-cosim` does: with the robot views registered (the
+# scenarios' [animation] table, --animate, --rerun; wmr_apps.cosim_cli).
+register_views()
 
 settings.register_profile("ci", derandomize=True, deadline=None, database=None,
                           print_blob=True)

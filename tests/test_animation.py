@@ -13,7 +13,7 @@ import math
 import numpy as np
 import pytest
 
-from wmr_models.animation import AnimationError, RobotMotion, animate
+from wmr_apps.animation import AnimationError, RobotMotion, animate
 
 PIL = pytest.importorskip("PIL.Image")
 
@@ -110,7 +110,7 @@ def test_unknown_format_is_refused(tmp_path):
 
 def test_rerun_recording_entities_and_time_range(tmp_path):
     pytest.importorskip("rerun")
-    from wmr_models.rerun_log import read_entities, write_recording
+    from wmr_apps.rerun_log import read_entities, write_recording
 
     m = _motion(12)
     out = tmp_path / "run.rrd"
@@ -133,7 +133,7 @@ def test_rerun_recording_entities_and_time_range(tmp_path):
 
 def test_wmr_cases_animates_a_wmr3_run(tmp_path, capsys):
     """n_out samples of a wmr3 run -> n_out frames; the recording spans the run's time."""
-    from wmr_models.cases.cli import main
+    from wmr_apps.cases.cli import main
 
     rc = main(["run", "wmr3-stability-plane", "--out", str(tmp_path), "--set", "t_end=0.2",
                "--set", "n_out=6", "--animate", "--rerun", "run.rrd"])
@@ -142,7 +142,7 @@ def test_wmr_cases_animates_a_wmr3_run(tmp_path, capsys):
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["animation_frames"] == 6 and "_motion" not in summary
     if importlib.util.find_spec("rerun") is not None:
-        from wmr_models.rerun_log import read_entities
+        from wmr_apps.rerun_log import read_entities
 
         ent = read_entities(tmp_path / "run.rrd")
         assert ent["/world/contacts"][0] == 6
@@ -151,7 +151,7 @@ def test_wmr_cases_animates_a_wmr3_run(tmp_path, capsys):
 
 
 def test_wmr_cases_animates_the_direct_kinematics(tmp_path, capsys):
-    from wmr_models.cases.cli import main
+    from wmr_apps.cases.cli import main
 
     rc = main(["run", "wmr3-direct-kinematics", "--out", str(tmp_path), "--set", "t_end=0.5",
                "--set", "n_out=7", "--animate"])
@@ -161,7 +161,7 @@ def test_wmr_cases_animates_the_direct_kinematics(tmp_path, capsys):
 
 def test_wmr_cases_animates_an_omni_run(tmp_path, capsys):
     """The omni line: one frame per output sample (fewer than max_frames here)."""
-    from wmr_models.cases.cli import main
+    from wmr_apps.cases.cli import main
 
     rc = main(["run", "omni-line-pid", "--out", str(tmp_path), "--set", "t_end=0.3",
                "--animate", "line.gif"])
@@ -176,7 +176,7 @@ def test_wmr_cases_animates_an_omni_run(tmp_path, capsys):
     (["--rerun", "a.gif"], "--rerun a.gif: the file must end in .rrd"),
 ])
 def test_wmr_cases_view_options_checked_before_the_run(tmp_path, capsys, args, message):
-    from wmr_models.cases.cli import main
+    from wmr_apps.cases.cli import main
 
     assert main(["run", "omni-line-pid", "--out", str(tmp_path / "o"), *args]) == 2
     assert message in capsys.readouterr().err

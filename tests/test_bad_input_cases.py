@@ -1,6 +1,6 @@
 """Bad parameters of the monolithic ``wmr-cases``: refused before anything runs.
 
-Every case's parameters pass :func:`wmr_models.cases.limits.check_params`
+Every case's parameters pass :func:`wmr_apps.cases.limits.check_params`
 (physical ranges, finite numbers, known choices). Each bad ``--set`` must give
 exit status 2 and one ``error:`` line naming the case or key and the range,
 no traceback, nothing written (not even the output folder), no temp left
@@ -16,9 +16,9 @@ from pathlib import Path
 import pytest
 from badinput_fixtures.harness import Box, check_cli, interrupt_once_started, make_box
 
-from wmr_models.cases import all_cases, coerce_params
-from wmr_models.cases.cli import main
-from wmr_models.cases.limits import RANGES
+from wmr_apps.cases import all_cases, coerce_params
+from wmr_apps.cases.cli import main
+from wmr_apps.cases.limits import RANGES
 
 
 @pytest.fixture()
@@ -95,7 +95,7 @@ def test_interrupted_case_says_so(box: Box):
     # while it integrates; a wmr3 case at t_end=60 reached the terrain edge after ~2 s
     # and finished first on a loaded machine
     code, out, err = interrupt_once_started(
-        box, ["wmr_models.cases.cli", "run", "omni-line-pid", "--out", box.out,
+        box, ["wmr_apps.cases.cli", "run", "omni-line-pid", "--out", box.out,
               "--set", "t_end=600"], box.out, 0.5)  # box.out: run_case has started
     assert code == 130, err
     assert "Traceback" not in out + err and "interrupted" in err

@@ -13,7 +13,7 @@ import math
 import numpy as np
 import pytest
 
-from wmr_models.cases.wmr3_cases import lecture_like_terrain
+from wmr_apps.cases.wmr3_cases import lecture_like_terrain
 from wmr_models.compliant_contact import (
     ContactLaw,
     contact_velocities,

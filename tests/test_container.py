@@ -1,7 +1,7 @@
 """The whole omni robot as one FMU (``Omni3Flat.fmu``, fmu-manipulation-toolbox's container).
 
 The container is checked against our master running the same system
-(``systems/omni3_flat.py``: the same FMUs, parameters and step) with the
+(``wmr_apps/systems/omni3_flat.py``: the same FMUs, parameters and step) with the
 container's exchange scheme (``wmr_fmi_tools.container``): Jacobi with the
 direct exchange and two initial passes. The pose, torques and F_t are
 compared to 1e-9 m / 1e-9 N.m / 1e-6 N: the issue's bound; the schemes are
@@ -28,7 +28,7 @@ import numpy as np
 import pytest
 
 from cosim import simulate
-from systems import omni3_flat as m
+from wmr_apps.systems import omni3_flat as m
 from wmr_fmi_tools.host import ensure_built
 
 pytestmark = pytest.mark.fmu
@@ -155,10 +155,10 @@ def test_controller_swap_when_building(tmp_path):
 
 @pytest.mark.slow
 def test_wmr3_noslip_container_matches_our_master(tmp_path):
-    """The three-wheeled robot (systems/wmr3_noslip.py) as one FMU, 2 s of the lecture's
+    """The three-wheeled robot (wmr_apps/systems/wmr3_noslip.py) as one FMU, 2 s of the lecture's
     plane path at h = 0.05 s, in FMPy: pose and torques equal our master's direct Jacobi
     (init_passes=2) to 1e-9 (m, rad, N.m); xi one step shifted, as on omni3_flat."""
-    from systems import wmr3_noslip as w
+    from wmr_apps.systems import wmr3_noslip as w
 
     fmu = w.build_container(ensure_built(), tmp_path / f"{w.CONTAINER_NAME}.fmu")
     out = tmp_path / "w3.npz"

@@ -29,7 +29,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from systems.wmr3_compliant import DEFAULT_STEP, TORQUES, TRACTION, wmr3_compliant_system
+from wmr_apps.systems.wmr3_compliant import DEFAULT_STEP, TORQUES, TRACTION, wmr3_compliant_system
 from wmr_fmi_tools.host import ensure_built
 
 # The host's wmr_models first (module level, before any FMU is loaded): an FMU loaded

@@ -71,7 +71,7 @@ def test_omni_direct_with_two_init_passes_equals_libcosim(tmp_path):
     from pathlib import Path
 
     root = Path(__file__).resolve().parents[1]
-    from systems import omni3_flat as m
+    from wmr_apps.systems import omni3_flat as m
 
     s = m.omni3_flat_system(root / "build" / "fmus")
     T, h = 0.1, 1e-3

@@ -21,7 +21,7 @@ pytestmark = NEEDS_ROBOT_FMUS
 
 @pytest.fixture(scope="module")
 def ssp(tmp_path_factory):
-    from systems import omni3_flat as m
+    from wmr_apps.systems import omni3_flat as m
 
     return m.build_system(FMUS, tmp_path_factory.mktemp("sys") / "omni3_flat.ssp")
 
@@ -37,7 +37,7 @@ def test_ssp_is_schema_valid_and_has_the_loop(ssp):
         warnings.simplefilter("ignore")
         r = s.validate()
     # the traction Jacobian inputs stay 0 in the plain (zero-order-hold) system; the
-    # linearised variant connects them (systems/omni3_flat.py)
+    # linearised variant connects them (wmr_apps/systems/omni3_flat.py)
     jac = {f"OmniPlatform.dF_t_{d}[{i}]" for d in ("domega", "dv_roll") for i in (1, 2, 3)}
     # WheelTraction's lateral slip input (combined slip, issue 10) stays 0 on the omni robot
     v_lat = {f"WheelTraction{i}.v_lat" for i in (1, 2, 3)}
@@ -57,11 +57,11 @@ def test_circle_close_to_monolithic(ssp):
     """1 s of the reference circle through the plain ``simulate`` API.
 
     Same parameters on both sides (the SSP carries the reference choices of
-    wmr_models.cases.omni_cases) and the SSP's default step (0.25 ms); the
+    wmr_apps.cases.omni_cases) and the SSP's default step (0.25 ms); the
     zero-order-hold coupling error is O(h): 4 h x 1 m/s = 1 mm is the bound.
     """
     from cosim import read_ssp, simulate
-    from wmr_models.cases import omni_cases as oc
+    from wmr_apps.cases import omni_cases as oc
     from wmr_models.omni_sim import simulate as mono
 
     T = 1.0
@@ -93,7 +93,7 @@ def test_lqr_swap_into_the_robot_system(ssp, tmp_path):
     """
     from cosim import read_ssp, simulate
     from cosim.scenario import apply_overrides
-    from wmr_models.cases import omni_cases as oc
+    from wmr_apps.cases import omni_cases as oc
     from wmr_models.omni_sim import simulate as mono
     from wmr_models.trajectory import Shape, Trajectory
 

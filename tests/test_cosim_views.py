@@ -1,4 +1,4 @@
-"""wmr-cosim run --animate / --rerun / --real-time / -q, and cosim.animation.
+"""wmr-cosim run --animate / --rerun / --real-time / -q, and wmr_apps.views (cosim.views).
 
 The robot test runs the omni3_flat scenario for a few macro steps: the
 animation must have one frame per recorded row (fewer than max_frames), the
@@ -17,10 +17,10 @@ import numpy as np
 import pytest
 from cosim_fixtures.helpers import decay_ssp as decay_ssp_file
 
-from cosim.animation import animation_columns, check_spec, motion_from_results
 from cosim.cli import main
 from cosim.errors import ScenarioError
 from cosim.recording import read_results
+from wmr_apps.views import animation_columns, check_spec, motion_from_results
 
 ROOT = Path(__file__).resolve().parents[1]
 FMUS = ROOT / "build" / "fmus"
@@ -112,7 +112,7 @@ def test_omni_cosim_animation_and_recording(tmp_path, capsys):
     s = json.loads((out / "summary.json").read_text())
     assert s["animation_frames"] == rows
     if (out / "robot.rrd").exists():
-        from wmr_models.rerun_log import read_entities
+        from wmr_apps.rerun_log import read_entities
 
         ent = read_entities(out / "robot.rrd")
         n, t0, t1 = ent["/series/xi"]
@@ -127,7 +127,7 @@ def test_warnings_are_single_lines_without_source(tmp_path, quiet):
     import subprocess
     import sys
 
-    cmd = [sys.executable, "-c", "from cosim.cli import console_main; console_main()", "run",
+    cmd = [sys.executable, "-m", "wmr_apps.cosim_cli", "run",
            str(ROOT / "scenarios" / "omni3_ct_circle.toml"), "--out", str(tmp_path / "w"),
            "--stop-time", "0.001", "--no-progress", *(["-q"] if quiet else [])]
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=ROOT)
@@ -137,7 +137,7 @@ def test_warnings_are_single_lines_without_source(tmp_path, quiet):
         assert lines == []
     else:
         # F_dist.x/y, M_dist.z and the six traction Jacobian inputs, which the plain
-        # (zero-order-hold) system leaves at 0 (systems/omni3_flat.py), and the three
+        # (zero-order-hold) system leaves at 0 (wmr_apps/systems/omni3_flat.py), and the three
         # WheelTraction v_lat inputs (lateral slip, 0 on the omni robot)
         assert len(lines) == 12 and all(ln.startswith(("warning: input OmniPlatform.",
                                                        "warning: input WheelTraction"))
@@ -158,12 +158,12 @@ def test_every_scenario_animation_table_names_existing_outputs(path):
     from cosim.ssp import read_ssp
 
     sc = load_scenario(path)
-    assert sc.animation, f"{path.name} has no [animation] table"
+    assert "animation" in sc.views, f"{path.name} has no [animation] table"
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         resolved = read_ssp(sc.ssp).validate()
     outputs = {f"{i}.{o}" for i, info in resolved.infos.items() for o in info.outputs}
-    assert set(animation_columns(sc.animation)) <= outputs
+    assert set(animation_columns(sc.views["animation"].spec)) <= outputs
 
 
 @pytest.mark.fmu
@@ -176,3 +176,31 @@ def test_wmr3_cosim_animation(tmp_path, capsys):
 
     rows = len(read_results(out / "results.csv")["time"])
     assert rows >= 3 and Image.open(out / "animation.gif").n_frames == rows
+
+
+def test_the_master_alone_knows_no_robot_view(tmp_path):
+    """Without the application's registration (a fresh ``python -m cosim.cli``), a robot
+    scenario's [animation] table is an unknown table and ``--animate`` no option: the
+    robot views come from wmr_apps, not from the master."""
+    import subprocess
+    import sys
+
+    def cosim_alone(*args: str) -> subprocess.CompletedProcess:
+        return subprocess.run([sys.executable, "-m", "cosim.cli", *args], cwd=ROOT,
+                              capture_output=True, text=True, timeout=120)
+
+    p = cosim_alone("run", str(ROOT / "scenarios" / "wmr3_plane.toml"), "--out",
+                    str(tmp_path / "x"))
+    assert p.returncode == 2 and "unknown table(s) ['animation']" in p.stderr, p.stderr
+    assert "wmr-cosim" in p.stderr  # the message names the fix
+    h = cosim_alone("run", "--help")
+    assert h.returncode == 0 and "--real-time" in h.stdout and "--animate" not in h.stdout
+
+
+def test_a_view_option_is_registered_once():
+    from cosim.views import ViewFile, ViewTable, register
+
+    other = ViewTable(name="other", check=check_spec, columns=animation_columns,
+                      files=(ViewFile("animate", (".gif",), lambda d, s, p: {}),))
+    with pytest.raises(ValueError, match=r"'animate'.*taken by \[animation\]"):
+        register(other)

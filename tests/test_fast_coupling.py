@@ -31,7 +31,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from systems import omni3_flat
+from wmr_apps.systems import omni3_flat
 
 ROOT = Path(__file__).resolve().parents[1]
 FMUS = ROOT / "build" / "fmus"
@@ -74,8 +74,8 @@ def _cosim(ssp: Path, T: float, h: float, params=None, multiples=None, loop=None
 
 
 def _reference(T: float, dt_out: float, period: float | None = None, sigma: float = 0.0):
-    from wmr_models.cases.omni_cases import CIRCLE_DEFAULTS as P
-    from wmr_models.cases.omni_cases import case_trajectory, omni_scenario
+    from wmr_apps.cases.omni_cases import CIRCLE_DEFAULTS as P
+    from wmr_apps.cases.omni_cases import case_trajectory, omni_scenario
     from wmr_models.omni_sim import simulate, simulate_sampled
 
     sc = omni_scenario(P, case_trajectory("circle", P), controller="computed_torque", t_end=T,

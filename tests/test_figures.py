@@ -13,7 +13,7 @@ import math
 import numpy as np
 import pytest
 
-from wmr_models.cases.wmr3_cases import lecture_like_terrain
+from wmr_apps.cases.wmr3_cases import lecture_like_terrain
 from wmr_models.errors import SimulationError
 from wmr_models.wmr3 import (
     ACTUATED,
@@ -89,7 +89,7 @@ def test_inverse_gain_beyond_zero_dynamics_is_refused(terrain, x0):
 def test_on_reference_start_is_consistent_with_the_reference():
     """The sweep's start: pose, velocity of the reference at t = 0 and wheels rolling
     without slip (closed form: slip ratio (r theta' - v) / max(...) = 0 to rounding)."""
-    from wmr_models.cases.omni_cases import (
+    from wmr_apps.cases.omni_cases import (
         SWEEP_DEFAULTS,
         circle_path,
         omni_scenario,
@@ -125,7 +125,7 @@ def test_incline_weight_only_gives_the_lectures_trend(tmp_path):
     accelerates (2.5 m/s at 4 s) while turning; the weight alone on the same poses
     shifts the same way and rises. Bands: figures rounded to 1 N in the README; the
     rise (6 N) and the fall (38 N) are far above the solver's effect (< 0.01 N)."""
-    from wmr_models.cases.cli import run_case
+    from wmr_apps.cases.cli import run_case
 
     s = run_case("wmr3-stability-incline", tmp_path)
     assert s["status"] == "ok", s.get("error")
@@ -141,7 +141,7 @@ def test_incline_weight_only_gives_the_lectures_trend(tmp_path):
 
 
 def test_bad_start_rejected_before_the_run():
-    from wmr_models.cases import coerce_params, get_case
+    from wmr_apps.cases import coerce_params, get_case
 
     with pytest.raises(ValueError, match="start"):
         coerce_params(get_case("omni-mu-sweep"), {"start": "moving"})

@@ -31,7 +31,7 @@ import pytest
 
 from cosim import simulate
 from cosim.ssp import write_ssp
-from systems import omni3_flat as m
+from wmr_apps.systems import omni3_flat as m
 from wmr_fmi_tools.builder import build_fmu, discover
 from wmr_fmi_tools.host import ensure_built, read_csv, run_scenario
 from wmr_fmi_tools.references import SCENARIOS, reference_path

@@ -88,9 +88,9 @@ def test_fmu_runs_on_its_bundled_library(fmu_dir):
 
 
 def test_build_systems_writes_a_readable_ssp(fmu_dir, tmp_path):
-    """``systems.build_systems`` runs each system's ``build_system`` in a child process."""
+    """``wmr_apps.systems.build_systems`` runs each system's ``build_system`` in a child process."""
     from cosim import read_ssp
-    from systems import build_systems
+    from wmr_apps.systems import build_systems
 
     outs = {p.stem: p for p in build_systems(fmu_dir, tmp_path / "systems")}
     assert outs["omni3_flat"] == tmp_path / "systems" / "omni3_flat.ssp"

@@ -1,8 +1,8 @@
 """Each FMU's ``DefaultExperiment`` is that of the reference system it belongs to.
 
 The values live in :mod:`wmr_fmi_tools.experiments`; here they are compared with
-the systems' own constants (``systems.omni3_flat``, ``systems.wmr3_noslip``,
-``systems.wmr3_compliant``),
+the systems' own constants (``wmr_apps.systems.omni3_flat``, ``wmr_apps.systems.wmr3_noslip``,
+``wmr_apps.systems.wmr3_compliant``),
 read from the built model descriptions with FMPy (exact: the same decimal
 numbers), and FMPy's ``simulate_fmu``, told no step, is checked to use it.
 """
@@ -16,7 +16,7 @@ import sys
 import pytest
 from fmpy import read_model_description
 
-from systems import omni3_flat, wmr3_compliant, wmr3_noslip
+from wmr_apps.systems import omni3_flat, wmr3_compliant, wmr3_noslip
 from wmr_fmi_tools.host import ensure_built
 
 pytestmark = pytest.mark.fmu

@@ -260,7 +260,7 @@ def test_hand_written_csv_runs_through_the_fmu_system(fmu_dir, tmp_path):
     incline of the same slope: the degree-5 spline of linear data is that plane to
     rounding, so the trajectories agree to the integrators' reproducibility (1e-8 m)."""
     from cosim import simulate
-    from systems.wmr3_noslip import wmr3_noslip_system
+    from wmr_apps.systems.wmr3_noslip import wmr3_noslip_system
 
     ramp = _ramp_csv(tmp_path / "ramp.csv", math.tan(0.1))
     res = {}
@@ -316,7 +316,7 @@ def test_ssp_in_libcosim_equals_our_jacobi(fmu_dir, tmp_path):
     pytest.importorskip("libcosimpy")
     from cosim import simulate
     from cosim.ssp import write_ssp
-    from systems.wmr3_noslip import wmr3_noslip_system
+    from wmr_apps.systems.wmr3_noslip import wmr3_noslip_system
 
     s = wmr3_noslip_system(fmu_dir)
     s.set_parameter("WMR3NoSlip", "terrain", "bump")

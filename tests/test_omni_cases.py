@@ -3,7 +3,7 @@
 The bounds assert the physics the lecture reports (Balakrishna and Ghosal 1995):
 PID is poor and worse than the model-based law; tracking degrades as the peak
 adhesion falls; slip saturates at low adhesion. The absolute numbers depend on
-our reconstruction of the unstated speeds (see wmr_models/cases/omni_cases.py);
+our reconstruction of the unstated speeds (see wmr_apps/cases/omni_cases.py);
 they are checked against the lecture's values within a factor of two.
 """
 
@@ -14,8 +14,8 @@ import json
 import numpy as np
 import pytest
 
-from wmr_models.cases import coerce_params, get_case
-from wmr_models.cases.cli import main, run_case
+from wmr_apps.cases import coerce_params, get_case
+from wmr_apps.cases.cli import main, run_case
 
 pytestmark = pytest.mark.slow
 

@@ -25,8 +25,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from wmr_models.cases.cli import run_case
-from wmr_models.cases.omni_cases import CURVE_DEFAULTS, LINE_DEFAULTS, omni_scenario
+from wmr_apps.cases.cli import run_case
+from wmr_apps.cases.omni_cases import CURVE_DEFAULTS, LINE_DEFAULTS, omni_scenario
 from wmr_models.omni_sim import simulate
 from wmr_models.stability import force_angle_measure_series
 from wmr_models.trajectory import Shape, Trajectory
@@ -199,7 +199,7 @@ def test_why_the_sweeps_differ_at_high_adhesion() -> None:
     5.1 s; unlimited torque from rest 9.3 mm; a start on the reference with 10 N m
     8.4e-5 m. Bands: the quoted rounding (0.1 s, 0.01 m, 0.1 mm, 0.1e-5 m); the solver
     (rtol 1e-8, output every 10 ms) moves them by less than the output step."""
-    from wmr_models.cases.omni_cases import (
+    from wmr_apps.cases.omni_cases import (
         REST_SWEEP_DEFAULTS,
         circle_path,
         radial_error,

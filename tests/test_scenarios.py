@@ -1,7 +1,7 @@
 """The scenarios/*.toml co-simulations vs the monolithic reference (wmr_models.omni_sim).
 
 Needs build/fmus (``python build_fmus.py``); the SSP is rebuilt here from
-systems/omni3_flat.py so the tests never run a stale build/systems copy.
+wmr_apps/systems/omni3_flat.py so the tests never run a stale build/systems copy.
 
 Tolerances (default coupling: Jacobi, consistent exchange, h = 0.25 ms):
 
@@ -41,7 +41,7 @@ pytestmark = NEEDS_ROBOT_FMUS
 
 
 def _omni3_module():
-    from systems import omni3_flat as m
+    from wmr_apps.systems import omni3_flat as m
 
     return m
 
@@ -75,7 +75,7 @@ def _cosim(sc, names, *, stop_time=None, step_size=None, parameters=None, record
 
 def _mono(case: str, t_end: float, **over):
     """The monolithic reference with the parameters of the lecture case ``case``."""
-    from wmr_models.cases import omni_cases as oc
+    from wmr_apps.cases import omni_cases as oc
     from wmr_models.omni_sim import simulate
 
     p = {"line": oc.LINE_DEFAULTS, "circle": oc.CIRCLE_DEFAULTS, "curve": oc.CURVE_DEFAULTS}[case]
@@ -101,8 +101,8 @@ POS_F = ["OmniPlatform.x", "OmniPlatform.y"] + [f"WheelTraction{i}.F_t" for i in
 
 # ----------------------------------------------------------------- parameters
 def test_scenarios_use_the_reference_parameters():
-    """Every scenario and the SSP defaults match wmr_models.cases.omni_cases."""
-    from wmr_models.cases import omni_cases as oc
+    """Every scenario and the SSP defaults match wmr_apps.cases.omni_cases."""
+    from wmr_apps.cases import omni_cases as oc
 
     m = _omni3_module()
     rd = oc.ROBOT_DEFAULTS
@@ -209,7 +209,7 @@ def test_sweep_failed_cosim_run_is_a_row(ssp, tmp_path):
 # ----------------------------------------------------------------- vs monolithic
 @pytest.mark.slow
 def test_pid_line_matches_monolithic(ssp):
-    from wmr_models.cases import omni_cases as oc
+    from wmr_apps.cases import omni_cases as oc
 
     sc = _scenario("omni3_pid_line", ssp)
     names = POS_F + ["Trajectory.x_ref", "Trajectory.y_ref"]

@@ -17,7 +17,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 #: The project's Python: packages, tools, tests, benchmarks and the top-level scripts.
-FOLDERS = ("wmr_models", "cosim", "fmus", "wmr_fmi_tools", "systems", "bench", "wmr_sweep",
+FOLDERS = ("wmr_models", "cosim", "fmus", "wmr_fmi_tools", "wmr_apps", "bench", "wmr_sweep",
            "tests")
 #: Top-level names of the project's modules (for ``m._x``: other libraries' private
 #: attributes such as ``os._exit`` are their business).

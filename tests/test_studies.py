@@ -1,4 +1,4 @@
-"""The two shipped studies (wmr_models/cases/studies.py), on tiny designs.
+"""The two shipped studies (wmr_apps/cases/studies.py), on tiny designs.
 
 Physics asserted where the design is cheap enough: on the same seeded
 terrain shape and torque, the rougher terrain gives the smaller minimum
@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from wmr_models.cases.cli import run_case
+from wmr_apps.cases.cli import run_case
 from wmr_sweep import monte_carlo, read_table
 
 
@@ -46,7 +46,7 @@ def test_mu_montecarlo_percentiles_come_from_the_table(tmp_path):
 
 
 def test_study_rejects_a_scheduler_for_a_plain_case(tmp_path, capsys):
-    from wmr_models.cases.cli import main
+    from wmr_apps.cases.cli import main
 
     assert main(["run", "omni-line-pid", "--out", str(tmp_path), "--scheduler", "tcp://x:1"]) == 2
     assert "scheduler" in capsys.readouterr().err

@@ -151,7 +151,7 @@ def test_wmr_models_and_engine_import_without_dask_or_pyarrow(tmp_path):
     code = (
         "import sys; sys.modules['dask'] = None; sys.modules['distributed'] = None; "
         "sys.modules['pyarrow'] = None\n"
-        "import wmr_models, wmr_models.cases as c; c.all_cases()\n"
+        "import wmr_models, wmr_apps.cases as c; c.all_cases()\n"
         "from wmr_sweep import run_sweep, grid, SerialExecutor\n"
         "from wmr_sweep.testing import toy_model\n"
         f"r = run_sweep(toy_model, grid({{'w': [1.0, 2.0]}}), {str(tmp_path)!r}, "
@@ -164,7 +164,7 @@ def test_wmr_models_and_engine_import_without_dask_or_pyarrow(tmp_path):
 
 # ----------------------------------------------------------------- wmr-cases sweep
 def test_cases_sweep_cli_records_model_errors_and_rejects_bad_keys(tmp_path, capsys):
-    from wmr_models.cases.cli import main
+    from wmr_apps.cases.cli import main
 
     assert main(["sweep", "wmr3-tipover-point", "--out", str(tmp_path / "x"),
                  "--grid", "nope=1,2"]) == 2
@@ -192,7 +192,7 @@ def test_dask_local_cluster_gives_the_serial_table_on_a_real_case(tmp_path):
     """2-worker LocalCluster vs serial on the omni circle case (LSODA is deterministic:
     the metrics must be bit-identical), plus a Dask worker killed once (retried)
     and a run that times out in a Dask worker thread."""
-    from wmr_models.cases.sweep import CaseModel
+    from wmr_apps.cases.sweep import CaseModel
     from wmr_sweep import DaskExecutor
 
     runs = monte_carlo({"mu_peak": {"uniform": [0.1, 0.8]},
@@ -219,7 +219,7 @@ def test_dask_local_cluster_gives_the_serial_table_on_a_real_case(tmp_path):
 def test_cases_sweep_cli_interrupted_then_resumed(tmp_path):
     """A real interrupt (SIGINT) of `wmr-cases sweep` on the process pool, then --resume."""
     out = tmp_path / "s"
-    cmd = [sys.executable, "-m", "wmr_models.cases.cli", "sweep", "wmr3-tipover-point",
+    cmd = [sys.executable, "-m", "wmr_apps.cases.cli", "sweep", "wmr3-tipover-point",
            "--out", str(out), "--workers", "2", "--no-progress", "--set", "t_end=0.3",
            "--set", "n_out=7", "--grid", "roughness=0.0,0.1,0.2,0.3", "--grid", "torque=1,3"]
     p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE)

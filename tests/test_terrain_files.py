@@ -127,7 +127,7 @@ def test_wmr_cases_runs_a_hand_written_csv_like_the_builtin_incline(tmp_path: Pa
     res = {}
     for tag, extra in (("builtin", []), ("file", ["--set", f"terrain={ramp}"])):
         out = tmp_path / tag
-        cmd = [sys.executable, "-m", "wmr_models.cases.cli", "run", "wmr3-stability-incline",
+        cmd = [sys.executable, "-m", "wmr_apps.cases.cli", "run", "wmr3-stability-incline",
                "--out", str(out), "--set", "t_end=1.0", "--set", "n_out=11", *extra]
         subprocess.run(cmd, check=True, capture_output=True, text=True)
         res[tag] = json.loads((out / "summary.json").read_text())
@@ -141,7 +141,7 @@ def test_wmr_cases_runs_a_hand_written_csv_like_the_builtin_incline(tmp_path: Pa
 def test_wmr_cases_reports_a_bad_terrain_file(tmp_path: Path) -> None:
     bad = tmp_path / "bad.csv"
     bad.write_text("y\\x,0,1\n0,0,0\n1,0\n")
-    cmd = [sys.executable, "-m", "wmr_models.cases.cli", "run", "wmr3-stability-plane",
+    cmd = [sys.executable, "-m", "wmr_apps.cases.cli", "run", "wmr3-stability-plane",
            "--out", str(tmp_path / "o"), "--set", f"terrain={bad}"]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     assert proc.returncode != 0

@@ -196,7 +196,7 @@ def test_gruebler_counts_of_the_lecture_configurations() -> None:
 
 @pytest.mark.slow
 def test_torus_cases_run_and_report_their_metrics(tmp_path) -> None:
-    from wmr_models.cases.cli import run_case
+    from wmr_apps.cases.cli import run_case
 
     kin = run_case("torus-single-kinematics", tmp_path / "kin")
     assert kin["status"] == "ok" and kin["completed"]

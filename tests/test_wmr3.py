@@ -321,7 +321,7 @@ def test_steering_inertia_and_damping_on_a_plane():
     ],
 )
 def test_cases_run(name, tmp_path):
-    from wmr_models.cases.cli import run_case
+    from wmr_apps.cases.cli import run_case
 
     s = run_case(name, tmp_path)
     assert s["status"] == "ok", s.get("error")

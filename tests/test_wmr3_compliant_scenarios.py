@@ -62,7 +62,7 @@ def test_compliant_scenario_has_the_noslip_scenarios_inputs(key):
 def test_compliant_scenario_runs_and_carries_the_weight(key, tmp_path):
     ensure_built()
     out = tmp_path / key
-    proc = subprocess.run([sys.executable, "-m", "cosim.cli", "run",
+    proc = subprocess.run([sys.executable, "-m", "wmr_apps.cosim_cli", "run",
                            str(ROOT / "scenarios" / f"wmr3_compliant_{key}.toml"),
                            "--stop-time", "0.15", "--out", str(out), "--no-progress", "-q"],
                           cwd=ROOT, capture_output=True, text=True, timeout=900)  # fmt: skip

@@ -62,10 +62,11 @@ def built() -> Path:
 @pytest.mark.parametrize("key", sorted(CASES))
 def test_scenario_matches_monolithic_case(built, key, tmp_path):
     cs_out, mono_out = tmp_path / "cosim", tmp_path / "mono"
-    subprocess.run([sys.executable, "-m", "cosim.cli", "run", str(ROOT / "scenarios" /
-                    f"wmr3_{key}.toml"), "--out", str(cs_out)], check=True, cwd=ROOT,
+    subprocess.run([sys.executable, "-m", "wmr_apps.cosim_cli", "run",
+                    str(ROOT / "scenarios" / f"wmr3_{key}.toml"), "--out", str(cs_out)],
+                   check=True, cwd=ROOT,
                    capture_output=True, text=True)
-    subprocess.run([sys.executable, "-m", "wmr_models.cases.cli", "run", CASES[key], "--out",
+    subprocess.run([sys.executable, "-m", "wmr_apps.cases.cli", "run", CASES[key], "--out",
                     str(mono_out)], check=True, cwd=ROOT, capture_output=True, text=True)
     cs = _read(cs_out / "results.csv")
     mono = _read(mono_out / "timeseries.csv")

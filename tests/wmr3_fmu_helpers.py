@@ -13,7 +13,7 @@ from wmr_fmi_tools.host import FMU_DIR, ensure_built, exclusive_build_lock  # no
 
 WMR3_FMUS = ("TorqueProfile", "WMR3NoSlip", "WMR3Kinematics")
 SSP = ROOT / "build" / "systems" / "wmr3_noslip.ssp"
-SSP_SOURCE = ROOT / "systems" / "wmr3_noslip.py"
+SSP_SOURCE = ROOT / "wmr_apps" / "systems" / "wmr3_noslip.py"
 
 
 def _ssp_fresh() -> bool:
@@ -34,7 +34,8 @@ def ensure_wmr3_built() -> Path:
         return FMU_DIR
     with exclusive_build_lock():  # gives up this process's shared lock meanwhile
         if not _ssp_fresh():
-            code = ("from pathlib import Path; from systems.wmr3_noslip import build_system; "
+            code = ("from pathlib import Path; "
+                    "from wmr_apps.systems.wmr3_noslip import build_system; "
                     f"build_system(Path({str(FMU_DIR)!r}), Path({str(SSP)!r}))")
             proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                                   cwd=ROOT)

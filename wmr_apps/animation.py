@@ -4,7 +4,7 @@ One record, :class:`RobotMotion`, holds what a run sampled (times, contact
 points, CoM, optionally wheel centres, contact forces, the force-angle margin
 and its critical axis); :func:`animate` draws it as a top view and writes a GIF
 (matplotlib's Pillow writer, always available) or an MP4 (ffmpeg, taken from
-``imageio-ffmpeg`` when that package is installed). :mod:`wmr_models.rerun_log`
+``imageio-ffmpeg`` when that package is installed). :mod:`wmr_apps.rerun_log`
 writes the same record as a 3-D Rerun recording.
 
 What a frame shows (choices of ours, the notes draw no such picture):

@@ -1,6 +1,6 @@
 """A 3-D recording of a robot's motion for the Rerun viewer (``rerun-sdk``, optional).
 
-:func:`write_recording` logs a :class:`wmr_models.animation.RobotMotion` into an
+:func:`write_recording` logs a :class:`wmr_apps.animation.RobotMotion` into an
 ``.rrd`` file that ``rerun FILE.rrd`` opens. Entities (all in {0}, z up,
 timeline ``time`` in seconds of simulated time):
 
@@ -29,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-from wmr_models.animation import AnimationError, HeightFn, RobotMotion, view_extent
+from wmr_apps.animation import AnimationError, HeightFn, RobotMotion, view_extent
 
 
 def _rerun():

@@ -1,6 +1,10 @@
-"""Animations and Rerun recordings of a co-simulation, from its recorded columns.
+"""The robot views of a co-simulation: animations and Rerun recordings from its recorded columns.
 
-The master knows no robots: a scenario says which recorded variables are the
+The master knows no robots (:mod:`cosim.views` is a registry): this module
+registers :data:`ANIMATION`, the ``[animation]`` table and its two files
+(``--animate FILE.gif|.mp4``, ``--rerun FILE.rrd``); ``wmr-cosim``
+(:mod:`wmr_apps.cosim_cli`) calls :func:`register_views` before the master's CLI
+runs. A scenario says which recorded variables are the
 contact points, the CoM and (optionally) the force-angle margin, in an
 ``[animation]`` table::
 
@@ -18,18 +22,22 @@ contact points, the CoM and (optionally) the force-angle margin, in an
 
 :func:`animation_columns` lists the columns this needs (the scenario records
 them), :func:`motion_from_results` builds the
-:class:`wmr_models.animation.RobotMotion` that :func:`wmr_models.animation.animate`
-and :func:`wmr_models.rerun_log.write_recording` draw.
+:class:`wmr_apps.animation.RobotMotion` that :func:`wmr_apps.animation.animate`
+and :func:`wmr_apps.rerun_log.write_recording` draw.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from .errors import ScenarioError
+from cosim.errors import ScenarioError
+from cosim.views import ViewFile, ViewTable, register
+from wmr_apps.animation import AnimationError, RobotMotion, animate
+from wmr_apps.rerun_log import write_recording
 
 _VECTOR_LISTS = ("contacts", "forces", "centres")
 _SCALAR_LISTS = ("normal_load", "slip")
@@ -77,9 +85,7 @@ def animation_columns(spec: Mapping[str, Any]) -> list[str]:
 
 
 def motion_from_results(data: Mapping[str, np.ndarray], spec: Mapping[str, Any]):
-    """A :class:`~wmr_models.animation.RobotMotion` from recorded columns ``data``."""
-    from wmr_models.animation import RobotMotion
-
+    """A :class:`~wmr_apps.animation.RobotMotion` from recorded columns ``data``."""
     missing = [c for c in ["time", *animation_columns(spec)] if c not in data]
     if missing:
         raise ScenarioError(f"[animation] needs recorded columns that the run lacks: {missing}")
@@ -108,3 +114,34 @@ def motion_from_results(data: Mapping[str, np.ndarray], spec: Mapping[str, Any])
         if key in spec:
             kw[key] = scalars(spec[key])
     return RobotMotion(**kw)
+
+
+def write_animation(data: Mapping[str, np.ndarray], spec: Mapping[str, Any],
+                    path: Path) -> dict[str, Any]:
+    """``--animate``: the robot's animation (.gif / .mp4) into ``path``."""
+    frames = animate(motion_from_results(data, spec), path)
+    return {"animation_frames": frames, "animation": str(path)}
+
+
+def write_rerun(data: Mapping[str, np.ndarray], spec: Mapping[str, Any],
+                path: Path) -> dict[str, Any]:
+    """``--rerun``: a 3-D recording for the Rerun viewer into ``path``."""
+    return {"recording": str(write_recording(motion_from_results(data, spec), path))}
+
+
+#: the ``[animation]`` table and the files drawn from it
+ANIMATION = ViewTable(
+    name="animation", check=check_spec, columns=animation_columns,
+    about="naming the robot's recorded contacts and CoM (see wmr_apps.views)",
+    errors=(AnimationError,),
+    files=(ViewFile("animate", (".gif", ".mp4"), write_animation, default="animation.gif",
+                    summary_key="animation",
+                    help="write an animation of the robot named by the scenario's "
+                         "[animation] table (.gif or .mp4; default OUT/animation.gif)"),
+           ViewFile("rerun", (".rrd",), write_rerun, summary_key="recording",
+                    help="write a 3-D recording for the Rerun viewer (relative: inside OUT)")))
+
+
+def register_views() -> None:
+    """Register the robot views with the master (:mod:`cosim.views`); idempotent."""
+    register(ANIMATION)

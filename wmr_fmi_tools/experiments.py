@@ -5,15 +5,15 @@ that a tool which runs an FMU or one of our systems without being told a step
 (FMPy's ``simulate_fmu`` falls back to stop/100, the container tools report
 None) uses the step at which the system is right:
 
-- :data:`OMNI3_FLAT`: ``systems/omni3_flat.py`` (one revolution of the
+- :data:`OMNI3_FLAT`: ``wmr_apps/systems/omni3_flat.py`` (one revolution of the
   reference circle, 16.755 s, at h = 0.25 ms, the step at which the
   slip-traction coupling does not chatter). Written by the omni robot's
   FMUs: Trajectory, the controllers (also the LTI controllers), OmniPlatform,
   WheelTraction, TerrainContact and StabilityMonitor (which the wmr3 system
   uses too; it has no state, and the smaller step is safe in both).
-- :data:`WMR3_NOSLIP`: ``systems/wmr3_noslip.py`` (10 s at h = 0.05 s).
+- :data:`WMR3_NOSLIP`: ``wmr_apps/systems/wmr3_noslip.py`` (10 s at h = 0.05 s).
   Written by TorqueProfile and WMR3NoSlip.
-- :data:`WMR3_COMPLIANT`: ``systems/wmr3_compliant.py`` (1 s at h = 5e-5 s,
+- :data:`WMR3_COMPLIANT`: ``wmr_apps/systems/wmr3_compliant.py`` (1 s at h = 5e-5 s,
   the step at which the explicit exchange of the lateral slip loop is stable).
   Written by TorusContact and WMR3Platform, which are in no other system; the
   compliant system's WheelTraction, TorqueProfile and StabilityMonitor keep
@@ -29,9 +29,9 @@ from __future__ import annotations
 
 from .fmi import DefaultExperiment
 
-#: systems/omni3_flat.py: CIRCLE_STOP_TIME, DEFAULT_STEP
+#: wmr_apps/systems/omni3_flat.py: CIRCLE_STOP_TIME, DEFAULT_STEP
 OMNI3_FLAT = DefaultExperiment(start_time=0.0, stop_time=16.755, step_size=2.5e-4)
-#: systems/wmr3_noslip.py: STOP_TIME, DEFAULT_STEP
+#: wmr_apps/systems/wmr3_noslip.py: STOP_TIME, DEFAULT_STEP
 WMR3_NOSLIP = DefaultExperiment(start_time=0.0, stop_time=10.0, step_size=0.05)
-#: systems/wmr3_compliant.py: STOP_TIME, DEFAULT_STEP
+#: wmr_apps/systems/wmr3_compliant.py: STOP_TIME, DEFAULT_STEP
 WMR3_COMPLIANT = DefaultExperiment(start_time=0.0, stop_time=1.0, step_size=5e-5)

@@ -1,7 +1,7 @@
 """Sweep engine: grid, list and Monte Carlo designs over any parameters, run serially,
 on a local process pool or on Dask distributed, into one results table.
 
-Generic: it knows neither FMI nor robots (``cosim`` and ``wmr_models.cases`` call
+Generic: it knows neither FMI nor robots (``cosim`` and ``wmr_apps.cases`` call
 it with their own model functions). ``dask`` is imported only when the Dask
 executor is used; ``pyarrow`` only to write Parquet (CSV otherwise).
 """

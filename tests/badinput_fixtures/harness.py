@@ -1,6 +1,6 @@
 """A sandbox for the bad-input tests and the checks every case makes.
 
-Each case runs a CLI (in process: ``cosim.cli.main`` / ``wmr_models.cases.cli.main``)
+Each case runs a CLI (in process: ``cosim.cli.main`` / ``wmr_apps.cases.cli.main``)
 in a sandbox ``root/`` with ``in/`` (the inputs), ``out/`` (the output folder),
 ``tmp/`` (``tempfile``'s folder for the run) and ``cwd/`` (the working folder),
 and asserts the contract of issue 12:

@@ -19,10 +19,10 @@ CaseFn = Callable[[Path, Mapping[str, Any]], dict[str, Any]]
 
 #: Topic modules that register cases when imported (add yours here).
 _CASE_MODULES: tuple[str, ...] = (
-    "wmr_models.cases.omni_cases",
-    "wmr_models.cases.torus_cases",
-    "wmr_models.cases.wmr3_cases",
-    "wmr_models.cases.studies",
+    "wmr_apps.cases.omni_cases",
+    "wmr_apps.cases.torus_cases",
+    "wmr_apps.cases.wmr3_cases",
+    "wmr_apps.cases.studies",
 )
 
 _REGISTRY: dict[str, Case] = {}
@@ -74,10 +74,10 @@ def coerce_params(case: Case, overrides: Mapping[str, str]) -> dict[str, Any]:
 
     Unknown keys raise ``KeyError`` naming the allowed keys; values that do not
     parse, and values outside their physical range
-    (:func:`wmr_models.cases.limits.check_params`), raise ``ValueError`` naming
+    (:func:`wmr_apps.cases.limits.check_params`), raise ``ValueError`` naming
     the key and what is expected.
     """
-    from wmr_models.cases.limits import check_params
+    from wmr_apps.cases.limits import check_params
 
     params: dict[str, Any] = dict(case.defaults)
     for key, text in overrides.items():

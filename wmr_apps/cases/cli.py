@@ -10,7 +10,7 @@ failure, ``error`` (and ``partial`` results where the solver got part-way).
 ``--animate`` writes an animation of the robot (GIF, or MP4 for a ``.mp4``
 name; default ``DIR/animation.gif``), ``--rerun`` a 3-D recording for the
 Rerun viewer (``rerun FILE.rrd``); both only for cases that move a robot
-(:mod:`wmr_models.cases.motion`).
+(:mod:`wmr_apps.cases.motion`).
 
 Exit status: 0 ok; 1 the case failed (summary.json says why); 2 invalid input
 (unknown case or parameter, a value that does not parse or is outside its
@@ -30,8 +30,8 @@ import traceback
 from pathlib import Path
 from typing import Any
 
-from wmr_models.cases import all_cases, coerce_params, get_case
-from wmr_models.cases.motion import HEIGHT_KEY, MOTION_KEY
+from wmr_apps.cases import all_cases, coerce_params, get_case
+from wmr_apps.cases.motion import HEIGHT_KEY, MOTION_KEY
 from wmr_models.errors import WMRError
 
 
@@ -68,13 +68,13 @@ def _views(summary: dict[str, Any], motion: Any, height: Any, animate: Path | No
     if callable(motion):
         motion = motion()
     if animate is not None:
-        from wmr_models.animation import animate as draw
+        from wmr_apps.animation import animate as draw
 
         animate.parent.mkdir(parents=True, exist_ok=True)
         summary["animation_frames"] = draw(motion, animate, height=height)
         summary["animation"] = str(animate)
     if rerun is not None:
-        from wmr_models.rerun_log import write_recording
+        from wmr_apps.rerun_log import write_recording
 
         rerun.parent.mkdir(parents=True, exist_ok=True)
         summary["recording"] = str(write_recording(motion, rerun, height=height))
@@ -129,10 +129,10 @@ def _parser() -> argparse.ArgumentParser:
     p_run.add_argument("--rerun", type=Path, metavar="FILE.rrd",
                        help="write a 3-D recording for the Rerun viewer (relative: inside OUT)")
     p_run.add_argument("--debug", action="store_true", help="print Python tracebacks")
-    from wmr_models.cases import studies, sweep
+    from wmr_apps.cases import studies, sweep
 
     studies.add_run_arguments(p_run)  # executor options of the studies
-    sweep.add_parser(sub)  # wmr-cases sweep (wmr_models/cases/sweep.py)
+    sweep.add_parser(sub)  # wmr-cases sweep (wmr_apps/cases/sweep.py)
     return parser
 
 
@@ -154,7 +154,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.cmd == "list":
         return _list()
     if args.cmd == "sweep":
-        from wmr_models.cases.sweep import cmd_sweep
+        from wmr_apps.cases.sweep import cmd_sweep
 
         try:
             base = _parse_sets(args.set)
@@ -162,7 +162,7 @@ def main(argv: list[str] | None = None) -> int:
             _error(exc)
             return 2
         return cmd_sweep(args, base)
-    from wmr_models.cases.studies import run_argument_sets
+    from wmr_apps.cases.studies import run_argument_sets
 
     args.set = [*args.set, *run_argument_sets(args)]
     try:

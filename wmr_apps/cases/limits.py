@@ -1,6 +1,6 @@
 """Physical ranges of the ``wmr-cases`` parameters, checked before a case runs.
 
-:func:`check_params` is called by :func:`wmr_models.cases.coerce_params`, so
+:func:`check_params` is called by :func:`wmr_apps.cases.coerce_params`, so
 every case's parameters pass through it: every number must be finite, and
 the parameters named in :data:`RANGES` (by name, for every case that has
 them; :data:`CASE_RANGES` overrides a name for one case) must lie in their

@@ -1,4 +1,4 @@
-"""The motion of a case's robot as a :class:`wmr_models.animation.RobotMotion`.
+"""The motion of a case's robot as a :class:`wmr_apps.animation.RobotMotion`.
 
 A case that moves a robot puts its motion into its summary under the key
 ``MOTION_KEY`` (a :class:`RobotMotion`, or a function without arguments that
@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from wmr_models.animation import HeightFn, RobotMotion
+from wmr_apps.animation import HeightFn, RobotMotion
 
 MOTION_KEY = "_motion"
 HEIGHT_KEY = "_height"

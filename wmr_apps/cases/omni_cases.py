@@ -40,9 +40,9 @@ from typing import Any
 
 import numpy as np
 
+from wmr_apps.cases import register
+from wmr_apps.cases.motion import MOTION_KEY, omni_motion
 from wmr_models import controllers as ctl
-from wmr_models.cases import register
-from wmr_models.cases.motion import MOTION_KEY, omni_motion
 from wmr_models.errors import ParameterError, SimulationError
 from wmr_models.omni import OmniRobot, PlatformInertia, world_to_body_velocity
 from wmr_models.omni_sim import OmniResult, OmniScenario, initial_state, simulate

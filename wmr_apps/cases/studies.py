@@ -41,7 +41,7 @@ from typing import Any
 
 import numpy as np
 
-from wmr_models.cases import register
+from wmr_apps.cases import register
 
 EXECUTOR_DEFAULTS: dict[str, Any] = {"executor": "process", "workers": 0, "scheduler": "",
                                      "dask_local": False, "retries": 2, "timeout_s": 0.0,
@@ -58,7 +58,7 @@ def _plt():
 
 
 def _sweep(case: str, runs: list, out: Path, p: Mapping[str, Any], base: Mapping[str, str]):
-    from wmr_models.cases.sweep import run_case_sweep
+    from wmr_apps.cases.sweep import run_case_sweep
     from wmr_sweep.cli import make_executor
 
     kind = None if p["executor"] == "process" else p["executor"]  # a scheduler implies Dask

@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from wmr_models.cases import coerce_params, get_case
+from wmr_apps.cases import coerce_params, get_case
 
 _NOT_METRICS = ("case", "params", "status", "error", "wall_time_s", "plots", "partial")
 
@@ -50,7 +50,7 @@ class CaseModel:
         coerce_params(get_case(self.name), self.overrides(params))
 
     def __call__(self, params: dict[str, Any], run_dir: Path) -> dict[str, Any]:
-        from wmr_models.cases.cli import run_case
+        from wmr_apps.cases.cli import run_case
 
         summary = run_case(self.name, run_dir, self.overrides(params))
         return {k: v for k, v in summary.items() if k not in _NOT_METRICS}

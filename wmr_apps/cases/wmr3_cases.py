@@ -63,8 +63,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from wmr_models.cases import register  # noqa: E402
-from wmr_models.cases.motion import (  # noqa: E402
+from wmr_apps.cases import register  # noqa: E402
+from wmr_apps.cases.motion import (  # noqa: E402
     HEIGHT_KEY,
     MOTION_KEY,
     surface_height,

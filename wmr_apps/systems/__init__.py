@@ -11,8 +11,9 @@ from collections.abc import Mapping
 from pathlib import Path
 
 #: system name -> module with ``build_system(fmu_dir, out_ssp)``
-SYSTEMS = {"omni3_flat": "systems.omni3_flat", "wmr3_noslip": "systems.wmr3_noslip",
-           "wmr3_compliant": "systems.wmr3_compliant"}
+SYSTEMS = {"omni3_flat": "wmr_apps.systems.omni3_flat",
+           "wmr3_noslip": "wmr_apps.systems.wmr3_noslip",
+           "wmr3_compliant": "wmr_apps.systems.wmr3_compliant"}
 
 
 def build_systems(fmu_dir: Path, out_dir: Path,

@@ -8,7 +8,7 @@ Choices made here:
 - The geometry and mass are written once (:data:`GEOMETRY`) into every
   instance that needs them (platform, terrain, wheels, stability monitor),
   so the SSP is the single source of truth.
-- The reference choices of the monolithic cases (``wmr_models.cases.omni_cases``)
+- The reference choices of the monolithic cases (``wmr_apps.cases.omni_cases``)
   are written too, so co-simulation and monolithic runs are comparable:
   adhesion (:data:`TRACTION`: peaked curve, mu_peak 0.8, slip_peak 0.1,
   slide_ratio 0.7, v_eps 0.1 m/s) on every wheel, and the actuator limit
@@ -74,8 +74,8 @@ from pathlib import Path
 
 from cosim import CosimWarning, System
 from cosim.ssp import write_ssp
+from wmr_apps.cases import omni_cases as oc
 from wmr_fmi_tools.faces import MEASURED_SIGNALS, REFERENCE_SIGNALS
-from wmr_models.cases import omni_cases as oc
 from wmr_models.trajectory import Shape
 
 #: the lecture's robot (the library's record, wmr_models.omni.OmniRobot())
@@ -85,7 +85,7 @@ GEOMETRY = {
     "h_com": oc.LECTURE_ROBOT.h_com, "L": oc.LECTURE_ROBOT.geometry.L,
     "a": oc.LECTURE_ROBOT.geometry.a,
 }
-#: adhesion and regularisation of the reference cases (wmr_models.cases.omni_cases)
+#: adhesion and regularisation of the reference cases (wmr_apps.cases.omni_cases)
 TRACTION = {k: oc.ROBOT_DEFAULTS[k] for k in ("mu_peak", "slip_peak", "slide_ratio", "v_eps")}
 #: motor torque limit of the reference cases [N m]
 TAU_MAX = oc.ROBOT_DEFAULTS["tau_max"]
@@ -228,6 +228,6 @@ def build_system(fmu_dir: Path, out_ssp: Path, controller: str = "ComputedTorque
 if __name__ == "__main__":
     import sys
 
-    root = Path(__file__).resolve().parents[1]
+    root = Path(__file__).resolve().parents[2]
     print(build_system(root / "build" / "fmus", Path(sys.argv[1]) if len(sys.argv) > 1 else
                        root / "build" / "systems" / "omni3_flat.ssp"))

@@ -32,7 +32,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from cosim import System
-from systems.wmr3_parts import (
+from wmr_apps.systems.wmr3_parts import (
     ROBOT_MASS,
     TORQUES,
     connect_monitor,

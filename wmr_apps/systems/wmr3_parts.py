@@ -57,6 +57,6 @@ def write_validated(s: System, out_ssp: Path) -> Path:
 def main(build_system: Callable[[Path, Path], Path], name: str) -> None:
     """``python -m systems.<name> [OUT.ssp]``: build from build/fmus/ (default
     build/systems/<name>.ssp)."""
-    root = Path(__file__).resolve().parents[1]
+    root = Path(__file__).resolve().parents[2]
     out = Path(sys.argv[1]) if len(sys.argv) > 1 else root / "build" / "systems" / f"{name}.ssp"
     print(build_system(root / "build" / "fmus", out))

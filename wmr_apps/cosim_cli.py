@@ -1,0 +1,27 @@
+"""``wmr-cosim``: the master's CLI (:mod:`cosim.cli`) with the robot views registered.
+
+The master knows no robots; this entry registers :mod:`wmr_apps.views`
+(``--animate``, ``--rerun`` and the scenarios' ``[animation]`` table) and then
+runs :func:`cosim.cli.main` / :func:`cosim.cli.console_main` unchanged.
+"""
+
+from __future__ import annotations
+
+from cosim import cli
+from wmr_apps.views import register_views
+
+
+def main(argv: list[str] | None = None) -> int:
+    """:func:`cosim.cli.main` with the robot views registered."""
+    register_views()
+    return cli.main(argv)
+
+
+def console_main() -> None:
+    """Entry point of the ``wmr-cosim`` console script (:func:`cosim.cli.console_main`)."""
+    register_views()
+    cli.console_main()
+
+
+if __name__ == "__main__":
+    console_main()
