@@ -458,6 +458,49 @@ class GraphSurface(ParametricSurface):
         x0, x1, y0, y1 = self.bounds
         return (x0 + margin <= x <= x1 - margin) and (y0 + margin <= y <= y1 - margin)
 
+    def point(self, u: float, v: float) -> Vec:
+        """Surface point (u, v, h(u, v)) (m): the height alone."""
+        return np.array([u, v, self.height(u, v)], dtype=float)
+
+    def frame_and_forms(self, u: float, v: float) -> tuple[Partials, Vec, Forms]:
+        """Partials, frame and forms of the graph in closed form (scalar code; equal to the
+        generic :meth:`ParametricSurface.frame_and_forms` to rounding, tested).
+
+        With f_u = (1, 0, h_u), f_v = (0, 1, h_v): |f_u| = a = sqrt(1 + h_u^2),
+        |f_u x f_v| = w = sqrt(1 + h_u^2 + h_v^2), n = (-h_u, -h_v, 1)/w, x = f_u/a,
+        y = n x x = (-h_u h_v, a^2, h_v)/(a w); M = [[a, h_u h_v/a], [0, w/a]];
+        II = (h_uu, h_uv, h_vv)/w.
+        """
+        h, hu, hv, huu, huv, hvv = self.height_partials(u, v)
+        a = math.sqrt(1.0 + hu * hu)
+        w = math.sqrt(1.0 + hu * hu + hv * hv)
+        aw = a * w
+        E = np.array(
+            [[1.0 / a, -hu * hv / aw, -hu / w], [0.0, a / w, -hv / w], [hu / a, hv / aw, 1.0 / w]]
+        )
+        m01, m11 = hu * hv / a, w / a
+        # M^-1 = [[i00, i01], [0, i11]]
+        i00, i01, i11 = 1.0 / a, -m01 / (a * m11), 1.0 / m11
+        L, Mm, N = huu / w, huv / w, hvv / w
+        k01 = -i00 * (L * i01 + Mm * i11)
+        K = np.array(
+            [[-i00 * i00 * L, k01], [k01, -(i01 * i01 * L + 2.0 * i01 * i11 * Mm + i11 * i11 * N)]]
+        )
+        # T = [y . f_uu, y . f_uv] / |f_u| M^-1, y . f_uu = y_z h_uu, y_z = h_v / (a w)
+        yz = hv / aw
+        t0, t1 = yz * huu / a, yz * huv / a
+        T = np.array([[t0 * i00, t0 * i01 + t1 * i11]])
+        M = np.array([[a, m01], [0.0, m11]])
+        p = Partials(
+            np.array([u, v, h], dtype=float),
+            np.array([1.0, 0.0, hu]),
+            np.array([0.0, 1.0, hv]),
+            np.array([0.0, 0.0, huu]),
+            np.array([0.0, 0.0, huv]),
+            np.array([0.0, 0.0, hvv]),
+        )
+        return p, E, Forms(M, K, T)
+
     def partials(self, u: float, v: float) -> Partials:
         h, hu, hv, huu, huv, hvv = self.height_partials(u, v)
         return Partials(

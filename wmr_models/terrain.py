@@ -71,6 +71,7 @@ from wmr_models.elevation import (
     synthetic_elevation,
 )
 from wmr_models.errors import ParameterError, WMRError
+from wmr_models.spline_patches import SplinePatches
 from wmr_models.surfaces import GraphSurface, HeightPartials, Plane, Surface
 
 __all__ = [
@@ -112,7 +113,10 @@ class BSplineTerrain(GraphSurface):
 
     Build with :meth:`fit`, :meth:`from_grid` or :meth:`from_scattered`.
     ``spline`` is any :class:`scipy.interpolate.BivariateSpline`;
-    ``bounds`` (m) is the data's bounding box.
+    ``bounds`` (m) is the data's bounding box. scipy fits the spline and stays the
+    reference; points are evaluated from its knots and coefficients in scalar code
+    (:class:`~wmr_models.spline_patches.SplinePatches`, equal to ``spline.ev`` to
+    rounding).
     """
 
     spline: interpolate.BivariateSpline
@@ -122,6 +126,7 @@ class BSplineTerrain(GraphSurface):
     def __post_init__(self) -> None:
         if self.degree < 4:
             raise ParameterError("BSplineTerrain.degree", self.degree, ">= 4 (C3 or better)")
+        object.__setattr__(self, "_patches", SplinePatches.from_spline(self.spline))
 
     @classmethod
     def fit(
@@ -204,7 +209,7 @@ class BSplineTerrain(GraphSurface):
                 ) from exc
         return cls(spl, (x0, x1, y0, y1), k)
 
-    def height_partials(self, x: float, y: float) -> HeightPartials:
+    def _check_inside(self, x: float, y: float) -> None:
         x0, x1, y0, y1 = self.bounds
         tol = 1e-9 * max(1.0, x1 - x0, y1 - y0)
         if not (x0 - tol <= x <= x1 + tol and y0 - tol <= y <= y1 + tol):
@@ -212,15 +217,16 @@ class BSplineTerrain(GraphSurface):
                 f"terrain evaluated at (x, y) = ({x:.6g}, {y:.6g}) m, outside its data domain "
                 f"[{x0:g}, {x1:g}] x [{y0:g}, {y1:g}] m"
             )
-        ev = self.spline.ev
-        return (
-            float(ev(x, y)),
-            float(ev(x, y, dx=1)),
-            float(ev(x, y, dy=1)),
-            float(ev(x, y, dx=2)),
-            float(ev(x, y, dx=1, dy=1)),
-            float(ev(x, y, dy=2)),
-        )
+
+    def height_partials(self, x: float, y: float) -> HeightPartials:
+        x, y = float(x), float(y)
+        self._check_inside(x, y)
+        return self._patches.partials(x, y)
+
+    def height(self, x: float, y: float) -> float:
+        x, y = float(x), float(y)
+        self._check_inside(x, y)
+        return self._patches.height(x, y)
 
 
 def _check_degree(degree: int) -> int:
