@@ -22,7 +22,7 @@ $(STAMP): pyproject.toml
 
 venv: $(STAMP)
 
-$(FMU_STAMP): $(STAMP) build_fmus.py wmr_fmu_base.py $(shell find fmus wmr_models wmr_fmi_tools wmr_apps/systems wmr_apps/cases \( -name '*.py' -o -name '*.md' -o -name '*.json' \) -not -path '*/__pycache__/*' 2>/dev/null)
+$(FMU_STAMP): $(STAMP) build_fmus.py $(shell find fmus wmr_models wmr_fmi_tools wmr_apps/systems wmr_apps/cases \( -name '*.py' -o -name '*.md' -o -name '*.json' \) -not -path '*/__pycache__/*' 2>/dev/null)
 	$(BIN)/python build_fmus.py
 	touch $(FMU_STAMP)
 

@@ -29,7 +29,9 @@ import sys
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-from wmr_apps.systems import build_systems
+from cosim import CosimError
+from wmr_apps.systems import build_systems, omni3_flat, wmr3_noslip
+from wmr_apps.systems.omni3_flat import CONTAINER_NAME, build_container
 from wmr_fmi_tools.builder import BuildError, build_fmu, discover
 from wmr_fmi_tools.host import LTI_EXAMPLE_NAME
 from wmr_fmi_tools.lti import build_lti_controller, load_system
@@ -81,8 +83,6 @@ def build_lti_from_spec(spec: str, name: str, dest: Path = BUILD_FMUS, **kw) -> 
 
 
 def _container_main(argv: list[str]) -> int:
-    from wmr_apps.systems.omni3_flat import CONTAINER_NAME, build_container
-
     ap = argparse.ArgumentParser(prog="build_fmus.py container",
                                  description="the omni robot (omni3_flat) as one FMU")
     ap.add_argument("--controller", default="ComputedTorqueController",
@@ -92,7 +92,6 @@ def _container_main(argv: list[str]) -> int:
     ap.add_argument("--out", default=None,
                     help=f"output FMU (default: FMU_DIR/{CONTAINER_NAME}.fmu)")
     a = ap.parse_args(argv)
-    from cosim import CosimError
 
     try:
         print(build_container(Path(a.fmu_dir), Path(a.out) if a.out else None, a.controller))
@@ -135,7 +134,6 @@ def main(argv: list[str] | None = None) -> int:
     if not a.no_systems and not a.names and a.fmi == 2:
         for ssp in build_systems(dest, BUILD_SYSTEMS):
             print(f"built {ssp.relative_to(ROOT) if ssp.is_relative_to(ROOT) else ssp}")
-        from wmr_apps.systems import omni3_flat, wmr3_noslip
 
         for fmu in (omni3_flat.build_container(dest), wmr3_noslip.build_container(dest)):
             print(f"built {fmu.relative_to(ROOT) if fmu.is_relative_to(ROOT) else fmu}")

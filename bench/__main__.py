@@ -56,6 +56,14 @@ from pathlib import Path
 
 import numpy as np
 
+from bench import fast, sweeps
+from bench.libcosim import libcosim_on
+from cosim import read_ssp, simulate
+from cosim.scenario import apply_overrides
+from cosim.ssp import write_ssp
+from wmr_apps.cases import omni_cases as oc
+from wmr_models.omni_sim import simulate as simulate_monolithic
+
 ROOT = Path(__file__).resolve().parents[1]
 SSP = ROOT / "build" / "systems" / "omni3_flat.ssp"
 OUT = Path(__file__).resolve().parent / "out"
@@ -66,9 +74,6 @@ NAMES_F = [f"WheelTraction{i}.F_t" for i in (1, 2, 3)]
 
 
 def _system(params: dict):
-    from cosim import read_ssp
-    from cosim.scenario import apply_overrides
-
     s = read_ssp(SSP)
     apply_overrides(s, params, {})
     return s
@@ -76,8 +81,6 @@ def _system(params: dict):
 
 def ours(T: float, h: float, alg: str = "jacobi", opts: dict | None = None,
          profile: bool = False, params: dict | None = None, record=None):
-    from cosim import simulate
-
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         s = _system(params or CIRCLE)
@@ -89,12 +92,9 @@ def ours(T: float, h: float, alg: str = "jacobi", opts: dict | None = None,
 
 def monolithic(T: float, dt_out: float = 1e-3):
     """The reference circle of ``wmr-cases run omni-circle-model-based``, monolithic."""
-    from wmr_apps.cases import omni_cases as oc
-    from wmr_models.omni_sim import simulate
-
     P = oc.CIRCLE_DEFAULTS
-    return simulate(oc.omni_scenario(P, oc.case_trajectory("circle", P), t_end=T,
-                                     dt_out=dt_out))
+    return simulate_monolithic(oc.omni_scenario(P, oc.case_trajectory("circle", P), t_end=T,
+                                                dt_out=dt_out))
 
 
 def _errors(d: dict, ref) -> tuple[float, float]:
@@ -151,8 +151,6 @@ def accuracy(T: float, steps: list[float]) -> dict:
 
 def _libcosim_dir(num_workers: int | None) -> str:
     """Extract omni3_flat.ssp with the circle parameters (and worker threads) set."""
-    from cosim.ssp import write_ssp
-
     d = tempfile.mkdtemp(prefix="lc-")
     s = _system(CIRCLE)
     p = write_ssp(s, Path(d) / "x.ssp", num_worker_threads=num_workers)
@@ -163,35 +161,6 @@ def _libcosim_dir(num_workers: int | None) -> str:
 
 def libcosim(T: float, h: float, num_workers: int | None = 0, names=()):
     return libcosim_on(_libcosim_dir(num_workers), T, h, names)
-
-
-def libcosim_on(ssp_dir: str, T: float, h: float, names=()):
-    """Run an extracted SSP with libcosim; ``(series, wall of simulate_until)``."""
-    from libcosimpy.CosimEnums import CosimVariableType
-    from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-    from libcosimpy.CosimObserver import CosimObserver
-
-    log_output_level(CosimLogLevel.ERROR)
-    ex = CosimExecution.from_ssp_file(ssp_dir, step_size=int(round(h * 1e9)))
-    obs = CosimObserver.create_time_series(buffer_size=int(round(T / h)) + 10)
-    ex.add_observer(obs)
-    refs = []
-    for name in names:
-        inst, _, var = name.partition(".")
-        idx = ex.slave_index_from_instance_name(inst)
-        vr = next(v.reference for v in ex.slave_variables(idx) if v.name.decode() == var)
-        obs.start_time_series(idx, vr, CosimVariableType.REAL)
-        refs.append((idx, vr))
-    t0 = time.perf_counter()
-    ex.simulate_until(int(round(T * 1e9)))
-    wall = time.perf_counter() - t0
-    n = int(round(T / h)) + 1
-    series = {}
-    for name, (idx, vr) in zip(names, refs, strict=True):
-        t_ns, _, vals = obs.time_series_real_samples(idx, vr, 0, n)
-        series[name] = (np.array(t_ns) * 1e-9, np.array(vals))
-    return series, wall
 
 
 def fmpy_loop(T: float, h: float) -> float:
@@ -212,7 +181,6 @@ def main(argv: list[str] | None = None) -> int:
                     help="only the sweep engine speed-up (bench/sweeps.py)")
     args = ap.parse_args(argv)
     OUT.mkdir(parents=True, exist_ok=True)
-    from bench import fast, sweeps
 
     if args.sweeps_only:
         return sweeps.main([])

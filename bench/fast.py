@@ -37,6 +37,17 @@ from unittest import mock
 
 import numpy as np
 
+from bench.libcosim import libcosim_on
+from cosim import master as M
+from cosim import read_ssp, simulate
+from cosim.loops import LoopOptions
+from cosim.scenario import apply_overrides
+from cosim.ssp import write_ssp
+from wmr_apps.cases.omni_cases import CIRCLE_DEFAULTS as P
+from wmr_apps.cases.omni_cases import case_trajectory, omni_scenario
+from wmr_models.omni_sim import simulate as simulate_monolithic
+from wmr_models.omni_sim import simulate_sampled
+
 ROOT = Path(__file__).resolve().parents[1]
 SSP_FAST = ROOT / "build" / "systems" / "omni3_flat_linearised.ssp"
 SSP_PLAIN = ROOT / "build" / "systems" / "omni3_flat.ssp"
@@ -49,9 +60,6 @@ def _scenario() -> dict:
 
 
 def _system(ssp: Path, params: dict):
-    from cosim import read_ssp
-    from cosim.scenario import apply_overrides
-
     s = read_ssp(ssp)
     apply_overrides(s, params, {})
     return s
@@ -59,9 +67,6 @@ def _system(ssp: Path, params: dict):
 
 def cosim_run(ssp: Path, T: float, h: float, params: dict, profile: bool = False):
     """One run; returns (RunResult, cpu seconds of the whole simulate call)."""
-    from cosim import simulate
-    from cosim.loops import LoopOptions
-
     loop = LoopOptions(**_scenario()["scenario"].get("loop", {}))
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
@@ -83,8 +88,6 @@ def loop_cpu_seconds(ssp: Path, T: float, h: float, params: dict) -> float:
 
 def per_fmu_costs(ssp: Path, T: float, h: float, params: dict) -> dict:
     """us per macro step spent in each instance's FMU calls (do_step, get, set)."""
-    from cosim import master as M
-
     acc: dict[str, float] = defaultdict(float)
     calls: dict[str, int] = defaultdict(int)
     orig_get, orig_set, orig_step = M.Coupling._get, M.Coupling._set, M.Coupling.do_step
@@ -117,14 +120,10 @@ def per_fmu_costs(ssp: Path, T: float, h: float, params: dict) -> dict:
 
 def reference(T: float, period: float | None, dt_out: float):
     """The monolithic circle of the reference parameters (sampled controller if ``period``)."""
-    from wmr_apps.cases.omni_cases import CIRCLE_DEFAULTS as P
-    from wmr_apps.cases.omni_cases import case_trajectory, omni_scenario
-    from wmr_models.omni_sim import simulate, simulate_sampled
-
     sc = omni_scenario(P, case_trajectory("circle", P), controller="computed_torque", t_end=T,
                        dt_out=dt_out)
     t0 = time.perf_counter()
-    res = simulate_sampled(sc, period) if period else simulate(sc)
+    res = simulate_sampled(sc, period) if period else simulate_monolithic(sc)
     return res, time.perf_counter() - t0
 
 
@@ -138,9 +137,6 @@ def errors(t, x, y, F: list, ref) -> dict:
 def _libcosim(ssp: Path, T: float, h: float, params: dict):
     import tempfile
     import zipfile
-
-    from bench.__main__ import libcosim_on
-    from cosim.ssp import write_ssp
 
     d = tempfile.mkdtemp(prefix="lc-fast-")
     p = write_ssp(_system(ssp, params), Path(d) / "x.ssp", num_worker_threads=0)

@@ -24,14 +24,14 @@ import tempfile
 import time
 from pathlib import Path
 
+from wmr_apps.cases.sweep import CaseModel
+from wmr_sweep import DaskExecutor, ProcessExecutor, grid, run_sweep
+
 OUT = Path(__file__).resolve().parent / "out"
 MUS = [0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1]
 
 
 def _timed(executor, runs, revolutions: float) -> dict:
-    from wmr_apps.cases.sweep import CaseModel
-    from wmr_sweep import run_sweep
-
     model = CaseModel("omni-circle-model-based", {"revolutions": repr(revolutions)})
     with tempfile.TemporaryDirectory() as d:
         t0 = time.perf_counter()
@@ -46,8 +46,6 @@ def _timed(executor, runs, revolutions: float) -> dict:
 
 
 def run(revolutions: float = 0.25, rounds: int = 2) -> dict:
-    from wmr_sweep import DaskExecutor, ProcessExecutor, grid
-
     runs = grid({"mu_peak": MUS})
     makers = {"pool_1": lambda: ProcessExecutor(1), "pool_2": lambda: ProcessExecutor(2),
               "dask_local_2": lambda: DaskExecutor(local=True, workers=2)}

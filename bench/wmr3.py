@@ -25,6 +25,14 @@ import time
 import warnings
 from pathlib import Path
 
+from cosim import simulate
+from cosim.recording import read_results
+from cosim.scenario import apply_overrides, load_scenario
+from cosim.ssp import read_ssp
+from wmr_apps.views import register_views
+from wmr_models.terrain import load_terrain
+from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia, consistent_state, simulate_dynamics
+
 ROOT = Path(__file__).resolve().parents[1]
 OUT = Path(__file__).resolve().parent / "out"
 #: scenario key -> (terrain, shape, start pose, torque a, torque b)
@@ -43,9 +51,6 @@ def monolithic(key: str, T: float, h: float):
     """(wall time (s), run) of the monolithic run recorded every h up to T."""
     import numpy as np
 
-    from wmr_models.terrain import load_terrain
-    from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia, consistent_state, simulate_dynamics
-
     ter_name, shape, (x0, y0), a, b = SETUPS[key]
     a, b = np.array(a), np.array(b)
     t0 = time.perf_counter()
@@ -59,12 +64,6 @@ def monolithic(key: str, T: float, h: float):
 
 def cosim_run(key: str):
     """(loop wall s, total wall s, stop time, step, recorded data) of the co-simulation."""
-    from cosim import simulate
-    from cosim.recording import read_results
-    from cosim.scenario import apply_overrides, load_scenario
-    from cosim.ssp import read_ssp
-    from wmr_apps.views import register_views
-
     register_views()  # the scenario's [animation] table, as wmr-cosim reads it
     sc = load_scenario(ROOT / "scenarios" / f"wmr3_{key}.toml")
     t0 = time.perf_counter()

@@ -40,7 +40,7 @@ from .algorithms import METHODS
 from .errors import CosimError, CosimWarning, ScenarioError
 from .plan import make_plan
 from .run import NONFINITE_MODES
-from .safefiles import temp_scope
+from .safefiles import cleanup_temp, temp_scope
 from .scenario import (
     Scenario,
     apply_overrides,
@@ -48,6 +48,8 @@ from .scenario import (
     parse_assignment,
     run_scenario,
 )
+from .ssp import read_ssp
+from .sweep import run_scenario_sweep
 from .views import view_files
 
 EXIT_OK, EXIT_FAILED, EXIT_INVALID, EXIT_INTERRUPTED = 0, 1, 2, 130
@@ -99,7 +101,6 @@ def _overrides(args: argparse.Namespace) -> tuple[dict, dict]:
 
 
 def _system(args: argparse.Namespace):  # noqa: ANN202
-    from .ssp import read_ssp
 
     sc = _target(args.target)
     system = read_ssp(sc.ssp)
@@ -142,13 +143,11 @@ def cmd_run(args: argparse.Namespace) -> int:
             opts[k] = parse_value(v)
     out = _out_dir(args, sc)
     if sc.sweep:
-        from .scenario import run_sweep
-
         try:
             ex = sweep_options(args)
         except ValueError as e:
             raise ScenarioError(str(e)) from e
-        sw = run_sweep(sc, out, parameters=params, swap=swap, algorithm=args.algorithm,
+        sw = run_scenario_sweep(sc, out, parameters=params, swap=swap, algorithm=args.algorithm,
                        step_size=args.step, stop_time=args.stop_time, algorithm_options=opts,
                        progress=not args.no_progress, nonfinite=args.nonfinite,
                        fmu_log=args.fmu_log, **ex)
@@ -330,8 +329,6 @@ def console_main() -> None:
     turning its exit status into a crash. ``os._exit`` skips ``atexit``, so the
     temporary folders are removed here first.
     """
-    from .safefiles import cleanup_temp
-
     try:
         rc = main()
     except SystemExit as e:  # argparse errors and --help

@@ -11,12 +11,20 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import TYPE_CHECKING
 
-from .errors import Problem
-from .system import split_endpoint
+from .errors import CosimError, Problem
 from .values import INT_TYPES
 
 if TYPE_CHECKING:
     from .system import Connection, FMUInfo, System, SystemConnector, VariableInfo
+
+
+def split_endpoint(endpoint: str) -> tuple[str, str]:
+    """``"inst.var.x"`` -> ``("inst", "var.x")``."""
+    inst, sep, var = endpoint.partition(".")
+    if not sep or not inst or not var:
+        raise CosimError(f"endpoint {endpoint!r} is not of the form INSTANCE.VARIABLE")
+    return inst, var
+
 
 
 def check_connectors(system: System, infos: Mapping[str, FMUInfo],

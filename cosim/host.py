@@ -81,17 +81,6 @@ def problem_categories(info: FMUInfo) -> list[str]:
     return [c for c in info.log_categories if any(w in c.lower() for w in PROBLEM_WORDS)]
 
 
-def make_slave(name: str, info: FMUInfo, unzipdir: str, step_multiple: int = 1,
-               logging_on: bool = False, log_size: int | None = 50) -> Slave:
-    """The host of ``info``'s FMI version: :class:`Slave` (FMI 2.0) or
-    :class:`cosim.host3.Slave3` (FMI 3.0, same interface)."""
-    if info.fmi_version.startswith("3"):
-        from .host3 import Slave3
-
-        return Slave3(name, info, unzipdir, step_multiple, logging_on, log_size)
-    return Slave(name, info, unzipdir, step_multiple, logging_on, log_size)
-
-
 class Slave:
     """One instantiated FMU with its log, raw FMI functions and step multiple.
 

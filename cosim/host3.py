@@ -33,6 +33,15 @@ from .host import KEEP_ALIVE, Slave, log_text, problem_categories
 from .system import FMUInfo
 from .values import INT_TYPES
 
+
+def make_slave(name: str, info: FMUInfo, unzipdir: str, step_multiple: int = 1,
+               logging_on: bool = False, log_size: int | None = 50) -> Slave:
+    """The host of ``info``'s FMI version: :class:`cosim.host.Slave` (FMI 2.0) or
+    :class:`Slave3` (FMI 3.0, same interface)."""
+    if info.fmi_version.startswith("3"):
+        return Slave3(name, info, unzipdir, step_multiple, logging_on, log_size)
+    return Slave(name, info, unzipdir, step_multiple, logging_on, log_size)
+
 #: FMI 2.0 call name (what the master asks for) -> the FMI 3.0 function used
 FMI3_CALLS = {
     "fmi2GetReal": "fmi3GetFloat64", "fmi2SetReal": "fmi3SetFloat64",

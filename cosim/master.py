@@ -45,7 +45,8 @@ from pathlib import Path
 import numpy as np
 
 from .errors import AlgebraicLoopError, FMUError
-from .host import Slave, make_slave
+from .host import Slave
+from .host3 import make_slave
 from .loops import LoopOptions, LoopStats
 from .loops import solve as solve_loop
 from .plan import Batch, LoopPlan, Op, Plan, make_plan

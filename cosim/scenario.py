@@ -55,6 +55,8 @@ from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
+from wmr_sweep import DesignError, Run, from_spec
+
 from .algorithms import METHODS
 from .errors import CosimError, ScenarioError
 from .master import LoopOptions
@@ -266,8 +268,6 @@ def _check_sweep(p: Path, sw: dict[str, Any]) -> dict[str, Any]:
         if not (isinstance(sw["values"], list) and
                 all(isinstance(v, bool | int | float | str) for v in sw["values"])):
             raise _fail(p, "[sweep] values must be a list of numbers, Booleans or strings")
-    from .sweep import design_of
-
     try:
         runs = design_of(sw)
     except ScenarioError as e:
@@ -278,13 +278,13 @@ def _check_sweep(p: Path, sw: dict[str, Any]) -> dict[str, Any]:
     return dict(sw)
 
 
-def run_sweep(sc: Scenario, out_dir: str | Path, **kw: Any) -> dict[str, Any]:
-    """Run ``sc`` once per run of its ``[sweep]`` design on the sweep engine; see
-    :func:`cosim.sweep.run_scenario_sweep` (executors, table ``out_dir/sweep.parquet``,
-    runs in ``out_dir/runs/<run_id>/``, ``out_dir/sweep_summary.json``)."""
-    from .sweep import run_scenario_sweep
-
-    return run_scenario_sweep(sc, out_dir, **kw)
+def design_of(spec: dict[str, Any]) -> list[Run]:
+    """The runs of a ``[sweep]`` table (:func:`wmr_sweep.from_spec`); a bad table raises
+    ScenarioError. The sweep itself runs in :func:`cosim.sweep.run_scenario_sweep`."""
+    try:
+        return from_spec(spec)
+    except DesignError as exc:
+        raise ScenarioError(f"[sweep]: {exc}") from exc
 
 
 def parse_assignment(text: str, what: str) -> tuple[str, str]:

@@ -11,7 +11,8 @@ over ``instance.variable`` parameters::
     grid = {"WheelTraction1.mu_peak" = [0.8, 0.2], "Trajectory.speed" = [0.5, 0.75]}
     tie = {"WheelTraction1.mu_peak" = ["WheelTraction2.mu_peak", "WheelTraction3.mu_peak"]}
 
-Each run is :func:`cosim.scenario.run_scenario` into ``OUT/runs/<run_id>/``
+:func:`run_scenario_sweep` runs them (``wmr-cosim run`` of a scenario with a
+``[sweep]``). Each run is :func:`cosim.scenario.run_scenario` into ``OUT/runs/<run_id>/``
 (results.csv, summary.json, plots); a run whose co-simulation fails is a
 failed row with the master's message. The table ``OUT/sweep.parquet`` (or
 ``.csv``) has the parameters, status, error, the scenario's metrics and
@@ -24,20 +25,21 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from wmr_sweep import ProcessExecutor, SerialExecutor, SweepError, run_sweep
+
 from .errors import CosimError, ScenarioError
 from .recording import write_summary
+from .scenario import Scenario, design_of, run_scenario
 
 
 @dataclass(frozen=True)
 class ScenarioModel:
     """Sweep model: one scenario run with the designed parameters (picklable)."""
 
-    scenario: Any
+    scenario: Scenario
     options: dict[str, Any] = field(default_factory=dict)
 
     def __call__(self, params: dict[str, Any], run_dir: Path) -> dict[str, Any]:
-        from .scenario import run_scenario
-
         kw = dict(self.options)
         kw["parameters"] = {**(kw.get("parameters") or {}), **params}
         res = run_scenario(self.scenario, run_dir, **kw)
@@ -53,17 +55,7 @@ class ScenarioModel:
         return out
 
 
-def design_of(spec: dict[str, Any]):
-    """The runs of a ``[sweep]`` table; a bad table raises ScenarioError."""
-    from wmr_sweep import DesignError, from_spec
-
-    try:
-        return from_spec(spec)
-    except DesignError as exc:
-        raise ScenarioError(f"[sweep]: {exc}") from exc
-
-
-def run_scenario_sweep(sc: Any, out_dir: str | Path, *, workers: int | None = None,
+def run_scenario_sweep(sc: Scenario, out_dir: str | Path, *, workers: int | None = None,
                        executor: Any = None, timeout_s: float | None = None,
                        resume: bool = False, rerun_failed: bool = False,
                        table_format: str = "auto", progress: bool = True,
@@ -73,8 +65,6 @@ def run_scenario_sweep(sc: Any, out_dir: str | Path, *, workers: int | None = No
     ``executor`` (a :mod:`wmr_sweep.executors` instance) wins over ``workers``
     (a local process pool of that many processes; 1 = serial in this process).
     """
-    from wmr_sweep import ProcessExecutor, SerialExecutor, SweepError, run_sweep
-
     runs = design_of(sc.sweep)
     if executor is None:
         if workers is not None and int(workers) < 1:

@@ -44,7 +44,9 @@ from typing import Any
 
 from fmpy import read_model_description
 
+from .connectors import check_connectors, split_endpoint
 from .errors import CosimError, CosimWarning, Problem, SystemValidationError
+from .safefiles import check_archive, open_archive
 from .values import INT_TYPES, Value, parse_start, value_fits
 
 
@@ -88,7 +90,7 @@ class FMUInfo:
     default_step: float | None
     #: the log categories the FMU declares (``LogCategories``)
     log_categories: tuple[str, ...] = ()
-    #: ``fmiVersion`` of the model description ("2.0" or "3.0"; cosim.host.make_slave)
+    #: ``fmiVersion`` of the model description ("2.0" or "3.0"; cosim.host3.make_slave)
     fmi_version: str = "2.0"
 
     @property
@@ -112,8 +114,6 @@ def _model_description(path: str):  # noqa: ANN202 - fmpy's ModelDescription
     """fmpy's model description of the FMU ``path``, with errors that say what is wrong."""
     import xml.etree.ElementTree as ET
     import zipfile
-
-    from .safefiles import check_archive, open_archive
 
     if Path(path).is_dir():
         raise CosimError(f"FMU {path} is a folder; give the .fmu file")
@@ -295,14 +295,6 @@ class ResolvedSystem:
     system_outputs: Mapping[str, str] = field(default_factory=dict)
 
 
-def split_endpoint(endpoint: str) -> tuple[str, str]:
-    """``"inst.var.x"`` -> ``("inst", "var.x")``."""
-    inst, sep, var = endpoint.partition(".")
-    if not sep or not inst or not var:
-        raise CosimError(f"endpoint {endpoint!r} is not of the form INSTANCE.VARIABLE")
-    return inst, var
-
-
 def unit_conversion(
     src_unit: str | None, src_info: FMUInfo, dst_unit: str | None, dst_info: FMUInfo
 ) -> tuple[float, float] | str:
@@ -469,8 +461,6 @@ class System:
             rc = self._resolve(c, infos, problems)
             if rc is not None:
                 resolved.append(rc)
-        from .connectors import check_connectors
-
         sys_in, sys_out = check_connectors(self, infos, driven, problems)
         if problems:
             raise SystemValidationError(problems)

@@ -29,7 +29,7 @@ import numpy as np
 def run_scenarios(spec_path: str, dest: str) -> None:
     from fmpy import extract
 
-    from cosim.host import make_slave
+    from cosim.host3 import make_slave
     from cosim.system import load_fmu_info
 
     spec = json.loads(Path(spec_path).read_text())

@@ -42,7 +42,8 @@ def test_build_after_loading_an_fmu_still_has_binaries(fmu_dir, tmp_path):
         names = zf.namelist()
     assert "binaries/linux64/WheelTraction.so" in names
     assert "resources/wmr_models/traction.py" in names
-    assert "resources/wmr_fmu_base.py" in names
+    assert "resources/wmr_fmi_tools/__init__.py" in names  # checks the host's packages
+    assert not any(n.startswith("resources/wmr_fmu_base") for n in names)  # no shim
     assert "documentation/README.md" in names
 
 

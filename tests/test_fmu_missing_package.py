@@ -105,7 +105,7 @@ def test_a_controller_that_does_not_need_control_still_instantiates(tmp_path):
 
 
 def test_any_fmu_without_scipy_names_it(tmp_path):
-    '''scipy is checked by wmr_fmu_base, before the wrapper imports wmr_models.'''
+    '''scipy is checked by wmr_fmi_tools' import, before the wrapper imports wmr_models.'''
     outcome, log, stderr = instantiate_without("scipy", "Trajectory", tmp_path)
     assert outcome == "Exception: Failed to instantiate model"
     assert len(log) == 1 and log[0][0] == FMI2_FATAL

@@ -175,7 +175,7 @@ def test_default_coupling_does_not_chatter(ssp):
 
 
 def test_sweep_runs_in_a_process_pool(ssp, tmp_path):
-    from cosim.scenario import run_sweep
+    from cosim.sweep import run_scenario_sweep as run_sweep
 
     sc = _scenario("omni3_mu_sweep", ssp)
     sc.sweep = {**sc.sweep, "values": [0.8, 0.1]}
@@ -196,7 +196,7 @@ def test_sweep_runs_in_a_process_pool(ssp, tmp_path):
 def test_sweep_failed_cosim_run_is_a_row(ssp, tmp_path):
     """A run whose FMU refuses a parameter (mu_peak < 0) is a failed row with the master's
     message; the other run completes (serial executor: in this process)."""
-    from cosim.scenario import run_sweep
+    from cosim.sweep import run_scenario_sweep as run_sweep
 
     sc = _scenario("omni3_mu_sweep", ssp)
     sc.sweep = {**sc.sweep, "values": [-1.0, 0.8]}

@@ -5,8 +5,8 @@ Each FMU is built by pythonfmu in a fresh interpreter
 pythonfmu FMU builds FMUs without binaries (PITFALL 6). With ``bundle=True``
 (the project's FMUs) the package ``wmr_models``, the FMU runtime of this
 package (:data:`RUNTIME`: the base class, the model-description patch, the
-faces) and the wrapper import ``wmr_fmu_base.py`` go into ``resources/``, so
-the FMU needs only numpy, scipy and python-control in the host's Python.
+faces; the package's ``__init__`` checks the host's packages) go into
+``resources/``, so the FMU needs only numpy, scipy and python-control in the host's Python.
 After building, every FMU is checked with ``fmpy.validation.validate_fmu``.
 """
 
@@ -103,9 +103,7 @@ def _stage_runtime(tmp: Path, fmi: int = 2) -> list[Path]:
         if text.count(FMI_LINE) != 1:
             raise BuildError(f"{here / path.name}: expected one line {FMI_LINE.strip()!r}")
         path.write_text(text.replace(FMI_LINE, f"FMI_VERSION = {fmi}\n"), encoding="utf-8")
-    base = tmp / "wmr_fmu_base.py"
-    shutil.copy2(here.parent / "wmr_fmu_base.py", base)
-    return [here.parent / "wmr_models", pkg, base]
+    return [here.parent / "wmr_models", pkg]
 
 
 def _build_here(spec: BuildSpec) -> Path:

@@ -18,6 +18,15 @@ from pathlib import Path
 
 import numpy as np
 
+from wmr_models.compliant_contact import ContactLaw, evaluate_contact
+from wmr_models.terrain import load_terrain
+from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia
+from wmr_models.wmr3_platform import (
+    evaluate_platform,
+    initial_platform_state,
+    platform_accelerations,
+)
+
 from .host import ROOT, Scenario, write_csv
 
 XYZ = "xyz"
@@ -68,9 +77,6 @@ SCENARIOS = {
 
 
 def ref_torus_contact(sc: Scenario) -> np.ndarray:
-    from wmr_models.compliant_contact import ContactLaw, evaluate_contact
-    from wmr_models.terrain import load_terrain
-
     ter = load_terrain(sc.params["terrain"])
     law = ContactLaw()
     rows = []
@@ -94,14 +100,6 @@ def _platform_loads(u):
 
 def ref_wmr3_platform(sc: Scenario) -> np.ndarray:
     from scipy.integrate import solve_ivp
-
-    from wmr_models.terrain import load_terrain
-    from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia
-    from wmr_models.wmr3_platform import (
-        evaluate_platform,
-        initial_platform_state,
-        platform_accelerations,
-    )
 
     geom, ine = WMR3Geometry(), WMR3Inertia()
     p = sc.params

@@ -41,7 +41,7 @@ import tempfile
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
-from cosim import System
+from cosim import CosimWarning, System
 
 from .builder import BuildError
 from .modeldesc import patch_fmu
@@ -107,8 +107,6 @@ def build_container(system: System, dest: Path, outputs: Mapping[str, str],
     model name. ``check``: ``fmpy.validation.validate_fmu`` must find nothing.
     """
     import warnings
-
-    from cosim import CosimWarning
 
     dest = Path(dest)
     name = name or dest.stem

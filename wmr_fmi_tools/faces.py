@@ -30,7 +30,10 @@ from typing import Any
 import numpy as np
 
 from wmr_models import controllers as ctl
-from wmr_models.omni import OmniRobot
+from wmr_models.omni import OmniGeometry, OmniRobot, PlatformInertia
+from wmr_models.terrain import BUILTIN_TERRAINS, TERRAIN_PARAMETERS, load_terrain
+from wmr_models.torus_wheel import TorusWheel
+from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia
 
 from .slave import WmrSlave
 
@@ -177,8 +180,6 @@ def robot_from_parameters(slave: WmrSlave, h_com: float = 0.0):
     Without inertia parameters the lecture's mass properties are used (they do
     not enter the kinematic maps).
     """
-    from wmr_models.omni import OmniGeometry, OmniRobot, PlatformInertia
-
     geo = OmniGeometry(r=slave.p("r"), L=tuple(slave.vec("L[{}]")), a=tuple(slave.vec("a[{}]")))
     if "M_p" in slave.specs:
         inertia = PlatformInertia(M_p=slave.p("M_p"), I_p=slave.p("I_p"),
@@ -251,8 +252,6 @@ class IntegralErrorController(ControllerSlave):
 def declare_terrain(slave: WmrSlave, default: str = "plane") -> None:
     """Register the ``terrain`` String parameter and every built-in's ``terrain_*`` shape
     parameter (INTERFACES.md, "Terrain"; :func:`wmr_models.terrain.load_terrain`)."""
-    from wmr_models.terrain import BUILTIN_TERRAINS, TERRAIN_PARAMETERS
-
     slave.parameter("terrain", default, None, description=(
         f"built-in terrain ({', '.join(BUILTIN_TERRAINS)}) or an elevation file (grid or "
         "point CSV, .npy, .npz; relative paths: resources/ first)"), kind="String")
@@ -269,8 +268,6 @@ def declare_terrain(slave: WmrSlave, default: str = "plane") -> None:
 
 def terrain_from_parameters(slave: WmrSlave):
     """The terrain surface named by the parameters of :func:`declare_terrain`."""
-    from wmr_models.terrain import load_terrain
-
     shape = {k: slave.p(k) for k in slave.specs if k.startswith("terrain_")}
     search = [slave.resources] if slave.resources else []
     return load_terrain(slave.p("terrain"), shape, search=search)
@@ -291,9 +288,6 @@ def declare_wmr3_geometry(slave: WmrSlave) -> None:
 
 def wmr3_geometry_from_parameters(slave: WmrSlave):
     """:class:`wmr_models.wmr3.WMR3Geometry` from :func:`declare_wmr3_geometry`'s parameters."""
-    from wmr_models.torus_wheel import TorusWheel
-    from wmr_models.wmr3 import WMR3Geometry
-
     wheel = TorusWheel(r1=slave.p("r1"), r2=slave.p("r2"), mass=slave.p("wheel_mass"))
     return WMR3Geometry(slave.p("axle_length"), slave.p("front_offset"), wheel)
 
@@ -322,8 +316,6 @@ def declare_wmr3_torques(slave: WmrSlave) -> None:
 def wmr3_inertia_from_parameters(slave: WmrSlave):
     """:class:`wmr_models.wmr3.WMR3Inertia` from :func:`declare_wmr3_inertia`'s
     parameters."""
-    from wmr_models.wmr3 import WMR3Inertia
-
     return WMR3Inertia(
         platform_mass=slave.p("platform_mass"), tilt_stiffness=slave.p("k_s"),
         tilt_damping=slave.p("c_s"), gravity=slave.p("g"),

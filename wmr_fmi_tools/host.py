@@ -20,6 +20,10 @@ from typing import Any
 
 import numpy as np
 
+from cosim.host3 import make_slave
+from cosim.system import load_fmu_info
+from wmr_fmi_tools.builder import discover
+
 ROOT = Path(__file__).resolve().parents[1]
 FMU_DIR = ROOT / "build" / "fmus"
 #: the flat-terrain (omni robot) FMUs, which the interface, state and libcosim tests
@@ -33,7 +37,7 @@ LTI_EXAMPLE_NAME = "LtiPdController"
 
 
 def _sources() -> list[Path]:
-    out = [ROOT / "build_fmus.py", ROOT / "wmr_fmu_base.py"]
+    out = [ROOT / "build_fmus.py"]
     for base in (ROOT / "fmus", ROOT / "wmr_models", ROOT / "wmr_fmi_tools"):
         out += [p for p in base.rglob("*") if p.suffix in (".py", ".md", ".json")
                 and "__pycache__" not in p.parts]
@@ -48,8 +52,6 @@ def _built_names() -> list[str]:
     """Every FMU ``build_fmus.py`` builds from ``fmus/`` (each ``fmus/<Name>/*_fmu.py``),
     plus the LTI example: all are checked, because FMUs loaded into one process share
     the first bundled ``wmr_models``, so one stale FMU poisons the others."""
-    from wmr_fmi_tools.builder import discover
-
     return [*discover(ROOT / "fmus"), LTI_EXAMPLE_NAME]
 
 
@@ -149,9 +151,6 @@ class Instance:
 
     def __post_init__(self) -> None:
         from fmpy import extract, read_model_description
-
-        from cosim.host import make_slave
-        from cosim.system import load_fmu_info
 
         self.md = read_model_description(str(self.path))
         self.info = load_fmu_info(self.path)

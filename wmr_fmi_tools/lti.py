@@ -26,6 +26,8 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
+from wmr_models.lti import LtiModel, from_control, on_face
+
 from .builder import build_fmu
 from .faces import CONTROLLER_INPUTS
 
@@ -78,8 +80,6 @@ def build_lti_controller(
     Returns the path of the FMU. Raises :class:`wmr_models.errors.ParameterError`
     if the system does not fit the face, ``ValueError`` for a bad name.
     """
-    from wmr_models.lti import LtiModel, from_control, on_face
-
     if not name.isidentifier() or not name[0].isupper():
         raise ValueError(f"name {name!r}: use a Python identifier starting with a capital letter")
     model = system if isinstance(system, LtiModel) else from_control(system)

@@ -20,6 +20,15 @@ from pathlib import Path
 
 import numpy as np
 
+from wmr_models.terrain import load_terrain
+from wmr_models.wmr3 import (
+    WMR3Geometry,
+    WMR3Inertia,
+    consistent_state,
+    simulate_direct_kinematics,
+    simulate_dynamics,
+)
+
 ROOT = Path(__file__).resolve().parents[1]
 
 
@@ -52,9 +61,6 @@ REFERENCES = {"WMR3NoSlip": NOSLIP, "WMR3Kinematics": KINEMATICS, "TorqueProfile
 
 
 def ref_noslip(r: Wmr3Reference) -> np.ndarray:
-    from wmr_models.terrain import load_terrain
-    from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia, consistent_state, simulate_dynamics
-
     g, inertia = WMR3Geometry(), WMR3Inertia()
     ter = load_terrain(r.params["terrain"])
     x0 = consistent_state(g, ter, r.params["x_c0"], r.params["y_c0"], r.params["gamma0"])
@@ -68,9 +74,6 @@ def ref_noslip(r: Wmr3Reference) -> np.ndarray:
 
 
 def ref_kinematics(r: Wmr3Reference) -> np.ndarray:
-    from wmr_models.terrain import load_terrain
-    from wmr_models.wmr3 import WMR3Geometry, consistent_state, simulate_direct_kinematics
-
     g = WMR3Geometry()
     ter = load_terrain(r.params["terrain"])
     x0 = consistent_state(g, ter, r.params["x_c0"], r.params["y_c0"], r.params["gamma0"])

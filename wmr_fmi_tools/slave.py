@@ -22,10 +22,11 @@ and fills four hooks; everything pythonfmu gets wrong for us lives here once
   time and every attribute named in ``STATE`` (numpy arrays included) as
   JSON-compatible data; floats round-trip exactly (``repr``), so a rollback
   reproduces a step bit for bit.
-* **Missing host packages** fail the instantiation: ``wmr_fmu_base`` imports
-  numpy, scipy and pythonfmu first, and ``__init__`` imports the packages in
-  ``REQUIRES`` (LQRController: ``control``); the one message the host gets
-  names the package and the fix (:mod:`wmr_fmi_tools.requirements`).
+* **Missing host packages** fail the instantiation: the package's import
+  (``wmr_fmi_tools/__init__.py``) imports numpy, scipy and pythonfmu first, and
+  :meth:`WmrSlave.__init__` imports the packages in ``REQUIRES`` (LQRController:
+  ``control``); the one message the host gets names the package and the fix
+  (:mod:`wmr_fmi_tools.requirements`).
 * **Errors**: a parameter outside its range is refused when it is set, and
   the library's own validation runs in ``exit_initialization_mode``; both log
   a ``logStatusError`` message that names the variable and the allowed range
@@ -45,8 +46,8 @@ the ``time`` variable (causality ``independent``) FMI 3.0 requires, the
 (``repr``) Float64 start values and the FMI 3.0 ``ModelStructure`` (by value
 reference). ``do_step`` returning False is ``fmi3Discard`` there too.
 
-This module is bundled into every FMU (``resources/wmr_fmi_tools/``, imported
-through ``resources/wmr_fmu_base.py``); all FMUs loaded into one Python
+This module is bundled into every FMU (``resources/wmr_fmi_tools/``, imported by
+the wrapper: ``from wmr_fmi_tools.slave import WmrSlave``); all FMUs loaded into one Python
 process share the first copy imported.
 """
 

@@ -14,6 +14,7 @@ import math
 
 import numpy as np
 
+from wmr_models.errors import SimulationError
 from wmr_models.omni import OmniGeometry, OmniRobot, PlaneGravity, load_transfer_matrix
 
 __all__ = ["ScalarLoadTransfer", "ScalarSlipDynamics", "rk4_scalar"]
@@ -173,8 +174,6 @@ class ScalarSlipDynamics:
             o3 += w6 * (a[8] + 2.0 * b[8] + 2.0 * c[8] + d[8])
         out = [x, y, p, u, w, z, o1, o2, o3]
         if not all(math.isfinite(v) for v in out):
-            from wmr_models.errors import SimulationError
-
             raise SimulationError(f"RK4 produced a non-finite state after h = {h!r}", partial=out)
         return out
 
@@ -252,8 +251,6 @@ def rk4_scalar(rate, x0: list, h: float, n: int = 1) -> list:
     classical RK4 sub-steps. Raises :class:`wmr_models.errors.SimulationError`
     if the state becomes non-finite.
     """
-    from wmr_models.errors import SimulationError
-
     if n < 1:
         raise ValueError(f"n = {n}: the number of RK4 sub-steps must be >= 1")
     x = list(x0)

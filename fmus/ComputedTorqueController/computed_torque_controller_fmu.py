@@ -4,9 +4,8 @@ Thin wrapper of :func:`wmr_models.controllers.computed_torque` (in its scalar fo
 :class:`wmr_models.controllers.ScalarComputedTorque`; see README.md).
 """
 
-from wmr_fmu_base import CONTROLLER_INPUTS, CONTROLLER_OUTPUTS, ControllerSlave
-
 from wmr_fmi_tools.experiments import OMNI3_FLAT
+from wmr_fmi_tools.faces import CONTROLLER_INPUTS, CONTROLLER_OUTPUTS, ControllerSlave
 from wmr_models import controllers as ctl
 
 

@@ -3,9 +3,8 @@
 Thin wrapper of :func:`wmr_models.controllers.lqr_torques` (see README.md).
 """
 
-from wmr_fmu_base import IntegralErrorController, robot_from_parameters
-
 from wmr_fmi_tools.experiments import OMNI3_FLAT
+from wmr_fmi_tools.faces import IntegralErrorController, robot_from_parameters
 from wmr_models import controllers as ctl
 
 

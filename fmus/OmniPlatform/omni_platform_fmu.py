@@ -6,9 +6,9 @@ communication step with :func:`wmr_models.omni_scalar.rk4_scalar` (inputs held
 constant: zero-order hold). See README.md.
 """
 
-from wmr_fmu_base import WmrSlave, declare_robot_parameters, robot_from_parameters
-
 from wmr_fmi_tools.experiments import OMNI3_FLAT
+from wmr_fmi_tools.faces import declare_robot_parameters, robot_from_parameters
+from wmr_fmi_tools.slave import WmrSlave
 from wmr_models.omni import world_to_body_velocity
 from wmr_models.omni_scalar import ScalarSlipDynamics, rk4_scalar
 

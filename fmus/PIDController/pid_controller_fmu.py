@@ -3,9 +3,8 @@
 Thin wrapper of :func:`wmr_models.controllers.pid_torques` (see README.md).
 """
 
-from wmr_fmu_base import CONTROLLER_INPUTS, IntegralErrorController
-
 from wmr_fmi_tools.experiments import OMNI3_FLAT
+from wmr_fmi_tools.faces import CONTROLLER_INPUTS, IntegralErrorController
 from wmr_models import controllers as ctl
 
 #: the PID law does not use the reference acceleration

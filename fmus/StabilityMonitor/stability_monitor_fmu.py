@@ -4,9 +4,9 @@ Thin wrapper of :func:`wmr_models.stability.force_angle_measure` (in its
 three-contact scalar form :func:`wmr_models.stability.force_angle_3`; see README.md).
 """
 
-from wmr_fmu_base import LECTURE_ROBOT, WmrSlave
-
 from wmr_fmi_tools.experiments import OMNI3_FLAT
+from wmr_fmi_tools.faces import LECTURE_ROBOT
+from wmr_fmi_tools.slave import WmrSlave
 from wmr_models.stability import force_angle_3
 
 XYZ = "xyz"

@@ -7,9 +7,9 @@ Thin wrapper of :func:`wmr_models.omni.normal_loads` (in its scalar form
 
 import math
 
-from wmr_fmu_base import LECTURE_ROBOT, WmrSlave, declare_face, wheel_layout_face
-
 from wmr_fmi_tools.experiments import OMNI3_FLAT
+from wmr_fmi_tools.faces import LECTURE_ROBOT, declare_face, wheel_layout_face
+from wmr_fmi_tools.slave import WmrSlave
 from wmr_models.omni import OmniGeometry, PlaneGravity
 from wmr_models.omni_scalar import ScalarLoadTransfer
 

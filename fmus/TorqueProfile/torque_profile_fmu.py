@@ -3,9 +3,8 @@
 No physics: a linear function of the FMU's time (see README.md).
 """
 
-from wmr_fmu_base import WmrSlave
-
 from wmr_fmi_tools.experiments import WMR3_NOSLIP
+from wmr_fmi_tools.slave import WmrSlave
 
 #: lecture, curved path on a plane: tau = (-0.5, -0.75, -0.004 t) N m
 A_LECTURE = (-0.5, -0.75, 0.0)

@@ -5,9 +5,10 @@ terrain of :func:`wmr_models.terrain.load_terrain` (see README.md).
 """
 
 import numpy as np
-from wmr_fmu_base import WmrSlave, declare_terrain, terrain_from_parameters
 
 from wmr_fmi_tools.experiments import WMR3_COMPLIANT
+from wmr_fmi_tools.faces import declare_terrain, terrain_from_parameters
+from wmr_fmi_tools.slave import WmrSlave
 from wmr_models.compliant_contact import ContactLaw, evaluate_contact
 
 XYZ = "xyz"

@@ -3,9 +3,9 @@
 Thin wrapper of :class:`wmr_models.trajectory.Trajectory` (see README.md).
 """
 
-from wmr_fmu_base import CONTROLLER_REFS, WmrSlave, declare_face, reference_outputs
-
 from wmr_fmi_tools.experiments import OMNI3_FLAT
+from wmr_fmi_tools.faces import CONTROLLER_REFS, declare_face, reference_outputs
+from wmr_fmi_tools.slave import WmrSlave
 from wmr_models.trajectory import Trajectory as TrajectoryModel
 
 

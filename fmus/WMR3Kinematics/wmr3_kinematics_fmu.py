@@ -4,15 +4,14 @@ Thin wrapper of :func:`wmr_models.wmr3.stepping.advance_kinematics` and
 :func:`wmr_models.wmr3.contact_points` (see README.md).
 """
 
-from wmr_fmu_base import (
-    WmrSlave,
+from wmr_fmi_tools.faces import (
     declare_wmr3_pose,
     declare_wmr3_robot,
     declare_wmr3_wheel_points,
     wmr3_pose_outputs,
     wmr3_robot_from_parameters,
 )
-
+from wmr_fmi_tools.slave import WmrSlave
 from wmr_models.wmr3 import IX, consistent_state
 from wmr_models.wmr3.outputs import kinematic_outputs
 from wmr_models.wmr3.stepping import advance_kinematics, check_on_terrain

@@ -6,8 +6,9 @@ outputs at a communication point) on the terrain of
 """
 
 import numpy as np
-from wmr_fmu_base import (
-    WmrSlave,
+
+from wmr_fmi_tools.experiments import WMR3_NOSLIP
+from wmr_fmi_tools.faces import (
     declare_wmr3_joints,
     declare_wmr3_net_load,
     declare_wmr3_pose,
@@ -17,8 +18,7 @@ from wmr_fmu_base import (
     wmr3_pose_outputs,
     wmr3_robot_from_parameters,
 )
-
-from wmr_fmi_tools.experiments import WMR3_NOSLIP
+from wmr_fmi_tools.slave import WmrSlave
 from wmr_models.wmr3 import IX
 from wmr_models.wmr3.outputs import combine, load_outputs, state_outputs
 from wmr_models.wmr3.stepping import CarriedAdvance, advance, check_on_terrain, initial_state

@@ -6,8 +6,9 @@ and the contact forces F_c[i] at the points p[i] (see README.md).
 """
 
 import numpy as np
-from wmr_fmu_base import (
-    WmrSlave,
+
+from wmr_fmi_tools.experiments import WMR3_COMPLIANT
+from wmr_fmi_tools.faces import (
     declare_wmr3_joints,
     declare_wmr3_net_load,
     declare_wmr3_pose,
@@ -16,8 +17,7 @@ from wmr_fmu_base import (
     wmr3_pose_outputs,
     wmr3_robot_from_parameters,
 )
-
-from wmr_fmi_tools.experiments import WMR3_COMPLIANT
+from wmr_fmi_tools.slave import WmrSlave
 from wmr_models.wmr3_platform import evaluate_platform, initial_platform_state, step
 
 XYZ = "xyz"

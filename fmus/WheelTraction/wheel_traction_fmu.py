@@ -8,9 +8,9 @@ held). With a lateral sliding velocity ``v_lat`` != 0 (and sigma = 0):
 ``v_lat = 0`` the outputs are the longitudinal model's, bit for bit. See README.md.
 """
 
-from wmr_fmu_base import LECTURE_ROBOT, WmrSlave
-
 from wmr_fmi_tools.experiments import OMNI3_FLAT
+from wmr_fmi_tools.faces import LECTURE_ROBOT
+from wmr_fmi_tools.slave import WmrSlave
 from wmr_models.traction import (
     V_EPS_DEFAULT,
     TractionModel,

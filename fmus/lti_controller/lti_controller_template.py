@@ -9,9 +9,10 @@ import json
 import os
 
 import numpy as np
-from wmr_fmu_base import CONTROLLER_INPUTS, WmrSlave, declare_controller_inputs
 
 from wmr_fmi_tools.experiments import OMNI3_FLAT
+from wmr_fmi_tools.faces import CONTROLLER_INPUTS, declare_controller_inputs
+from wmr_fmi_tools.slave import WmrSlave
 from wmr_models.controllers import saturate
 from wmr_models.lti import LtiModel
 

@@ -15,6 +15,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from wmr_apps.cases.limits import check_params
+
 CaseFn = Callable[[Path, Mapping[str, Any]], dict[str, Any]]
 
 #: Topic modules that register cases when imported (add yours here).
@@ -77,8 +79,6 @@ def coerce_params(case: Case, overrides: Mapping[str, str]) -> dict[str, Any]:
     (:func:`wmr_apps.cases.limits.check_params`), raise ``ValueError`` naming
     the key and what is expected.
     """
-    from wmr_apps.cases.limits import check_params
-
     params: dict[str, Any] = dict(case.defaults)
     for key, text in overrides.items():
         if key not in case.defaults:

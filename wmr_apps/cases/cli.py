@@ -23,29 +23,17 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
-import time
 import traceback
 from pathlib import Path
-from typing import Any
 
-from wmr_apps.cases import all_cases, coerce_params, get_case
-from wmr_apps.cases.motion import HEIGHT_KEY, MOTION_KEY
+from wmr_apps.cases import all_cases, coerce_params, get_case, studies, sweep
+from wmr_apps.cases.runner import jsonable, run_case
+from wmr_apps.cases.studies import run_argument_sets
+from wmr_apps.cases.sweep import cmd_sweep
 from wmr_models.errors import WMRError
 
-
-def _jsonable(obj: Any) -> Any:
-    """Convert numpy scalars/arrays and non-finite floats to JSON-safe values."""
-    if isinstance(obj, dict):
-        return {str(k): _jsonable(v) for k, v in obj.items()}
-    if isinstance(obj, list | tuple):
-        return [_jsonable(v) for v in obj]
-    if hasattr(obj, "tolist"):
-        return _jsonable(obj.tolist())
-    if isinstance(obj, float) and not math.isfinite(obj):
-        return None
-    return obj
+__all__ = ["main", "run_case"]  # run_case: wmr_apps.cases.runner, the one run of a case
 
 
 def _parse_sets(items: list[str]) -> dict[str, str]:
@@ -56,63 +44,6 @@ def _parse_sets(items: list[str]) -> dict[str, str]:
         k, v = item.split("=", 1)
         out[k.strip()] = v.strip()
     return out
-
-
-def _views(summary: dict[str, Any], motion: Any, height: Any, animate: Path | None,
-           rerun: Path | None) -> None:
-    """Write the animation / Rerun recording of ``motion``; note them in ``summary``."""
-    if motion is None:
-        if animate or rerun:
-            summary["views_warning"] = "this case moves no robot: no animation or recording"
-        return
-    if callable(motion):
-        motion = motion()
-    if animate is not None:
-        from wmr_apps.animation import animate as draw
-
-        animate.parent.mkdir(parents=True, exist_ok=True)
-        summary["animation_frames"] = draw(motion, animate, height=height)
-        summary["animation"] = str(animate)
-    if rerun is not None:
-        from wmr_apps.rerun_log import write_recording
-
-        rerun.parent.mkdir(parents=True, exist_ok=True)
-        summary["recording"] = str(write_recording(motion, rerun, height=height))
-
-
-def run_case(name: str, out: Path, overrides: dict[str, str] | None = None, *,
-             animate: Path | None = None, rerun: Path | None = None) -> dict[str, Any]:
-    """Run case ``name`` into ``out`` and return the summary written to ``summary.json``.
-
-    ``animate`` / ``rerun``: files for an animation and a Rerun recording of the
-    robot's motion (cases that move a robot only).
-    """
-    case = get_case(name)
-    params = coerce_params(case, overrides or {})
-    out.mkdir(parents=True, exist_ok=True)
-    summary: dict[str, Any] = {"case": name, "params": params}
-    t0 = time.perf_counter()
-    try:
-        metrics = case.run(out, params)
-        motion, height = metrics.pop(MOTION_KEY, None), metrics.pop(HEIGHT_KEY, None)
-        summary.update(metrics)
-        _views(summary, motion, height, animate, rerun)
-        summary["status"] = "ok"
-    except KeyboardInterrupt:
-        summary["status"] = "interrupted"
-        summary["error"] = "interrupted by the user (Ctrl-C)"
-        raise
-    except Exception as exc:
-        summary["status"] = "failed"
-        summary["error"] = f"{type(exc).__name__}: {exc}"
-        partial = getattr(exc, "partial", None)
-        if isinstance(partial, dict):
-            summary["partial"] = partial
-        raise
-    finally:
-        summary["wall_time_s"] = time.perf_counter() - t0
-        (out / "summary.json").write_text(json.dumps(_jsonable(summary), indent=2) + "\n")
-    return summary
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -129,8 +60,6 @@ def _parser() -> argparse.ArgumentParser:
     p_run.add_argument("--rerun", type=Path, metavar="FILE.rrd",
                        help="write a 3-D recording for the Rerun viewer (relative: inside OUT)")
     p_run.add_argument("--debug", action="store_true", help="print Python tracebacks")
-    from wmr_apps.cases import studies, sweep
-
     studies.add_run_arguments(p_run)  # executor options of the studies
     sweep.add_parser(sub)  # wmr-cases sweep (wmr_apps/cases/sweep.py)
     return parser
@@ -154,15 +83,12 @@ def main(argv: list[str] | None = None) -> int:
     if args.cmd == "list":
         return _list()
     if args.cmd == "sweep":
-        from wmr_apps.cases.sweep import cmd_sweep
-
         try:
             base = _parse_sets(args.set)
         except ValueError as exc:
             _error(exc)
             return 2
         return cmd_sweep(args, base)
-    from wmr_apps.cases.studies import run_argument_sets
 
     args.set = [*args.set, *run_argument_sets(args)]
     try:
@@ -188,7 +114,7 @@ def main(argv: list[str] | None = None) -> int:
                f"see {args.out / 'summary.json'}")
         return 1
     metrics = {k: v for k, v in summary.items() if k not in ("params",)}
-    print(json.dumps(_jsonable(metrics), indent=2))
+    print(json.dumps(jsonable(metrics), indent=2))
     if "views_warning" in summary:
         print(f"warning: case {args.name!r}: {summary['views_warning']}", file=sys.stderr)
     return 0

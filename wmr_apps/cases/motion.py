@@ -15,6 +15,8 @@ from typing import Any
 import numpy as np
 
 from wmr_apps.animation import HeightFn, RobotMotion
+from wmr_models.stability import force_angle_measure_series
+from wmr_models.surfaces import GraphSurface
 
 MOTION_KEY = "_motion"
 HEIGHT_KEY = "_height"
@@ -22,8 +24,6 @@ HEIGHT_KEY = "_height"
 
 def omni_motion(res: Any, name: str) -> RobotMotion:
     """Motion of an :class:`wmr_models.omni_sim.OmniResult` (force-angle margin included)."""
-    from wmr_models.stability import force_angle_measure_series
-
     fa = force_angle_measure_series(res.contacts, res.com, res.f_r, res.n_r)
     return RobotMotion(
         t=res.t, contacts=res.contacts, com=res.com, xi=np.asarray(fa.xi),
@@ -55,8 +55,6 @@ def surface_height(ground: Any) -> HeightFn | None:
     Only graph surfaces (:class:`wmr_models.surfaces.GraphSurface`) have u, v =
     x, y; a general parametric surface (the level ``Plane``) gets no background.
     """
-    from wmr_models.surfaces import GraphSurface
-
     if not isinstance(ground, GraphSurface):
         return None
 

@@ -42,6 +42,11 @@ from typing import Any
 import numpy as np
 
 from wmr_apps.cases import register
+from wmr_apps.cases.sweep import run_case_sweep
+from wmr_models.terrain import BSplineTerrain, ElevationData, synthetic_elevation
+from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia, consistent_state, simulate_dynamics
+from wmr_sweep import grid, monte_carlo
+from wmr_sweep.cli import make_executor
 
 EXECUTOR_DEFAULTS: dict[str, Any] = {"executor": "process", "workers": 0, "scheduler": "",
                                      "dask_local": False, "retries": 2, "timeout_s": 0.0,
@@ -58,9 +63,6 @@ def _plt():
 
 
 def _sweep(case: str, runs: list, out: Path, p: Mapping[str, Any], base: Mapping[str, str]):
-    from wmr_apps.cases.sweep import run_case_sweep
-    from wmr_sweep.cli import make_executor
-
     kind = None if p["executor"] == "process" else p["executor"]  # a scheduler implies Dask
     ex = make_executor(kind, workers=p["workers"] or None,
                        scheduler=p["scheduler"] or None, dask_local=bool(p["dask_local"]),
@@ -73,8 +75,6 @@ def _sweep(case: str, runs: list, out: Path, p: Mapping[str, Any], base: Mapping
 
 
 def tipover_terrain(roughness: float, seed: int, wavelength_min: float):
-    from wmr_models.terrain import BSplineTerrain, ElevationData, synthetic_elevation
-
     d = synthetic_elevation(int(seed), extent=(0.0, 8.0, -1.0, 15.0), shape=(33, 65),
                             amplitude=float(roughness), wavelength_min=float(wavelength_min))
     return BSplineTerrain.fit(ElevationData(d.x, d.y, d.z + 1.0, gridded=True), degree=5)
@@ -88,8 +88,6 @@ POINT_DEFAULTS = {"roughness": 0.2, "torque": 3.0, "seed": 7, "wavelength_min": 
           "3-wheeled robot on a seeded random terrain: min force-angle margin, tip-over",
           POINT_DEFAULTS)
 def run_tipover_point(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
-    from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia, consistent_state, simulate_dynamics
-
     ter = tipover_terrain(p["roughness"], p["seed"], p["wavelength_min"])
     geom = WMR3Geometry()
     x0 = consistent_state(geom, ter, 4.0, 0.5, math.pi / 2)
@@ -144,8 +142,6 @@ def _tipover_plot(out: Path, rough: list[float], torques: list[float], rows: lis
           "tip-over risk map of the 3-wheeled robot: terrain roughness x drive torque (sweep)",
           MAP_DEFAULTS)
 def run_tipover_map(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
-    from wmr_sweep import grid
-
     rough = [float(v) for v in p["roughnesses"]]
     torques = [float(v) for v in p["torques"]]
     base = {k: str(p[k]) for k in ("seed", "wavelength_min", "t_end", "n_out", "mu")}
@@ -197,8 +193,6 @@ def _mc_plot(out: Path, rows: list[dict], pct: dict[str, float]) -> None:
           "omni circle under the model-based law: radial error over random mu_peak, slip_peak",
           MC_DEFAULTS)
 def run_mu_montecarlo(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
-    from wmr_sweep import monte_carlo
-
     runs = monte_carlo({"mu_peak": {"uniform": [p["mu_min"], p["mu_max"]]},
                         "slip_peak": {"uniform": [p["slip_min"], p["slip_max"]]}},
                        int(p["samples"]), int(p["seed"]))

@@ -19,6 +19,14 @@ from pathlib import Path
 from typing import Any
 
 from wmr_apps.cases import coerce_params, get_case
+from wmr_apps.cases.runner import run_case
+from wmr_sweep import DesignError, SweepError, run_sweep
+from wmr_sweep.cli import (
+    add_design_arguments,
+    add_executor_arguments,
+    design_from_args,
+    sweep_options,
+)
 
 _NOT_METRICS = ("case", "params", "status", "error", "wall_time_s", "plots", "partial")
 
@@ -50,8 +58,6 @@ class CaseModel:
         coerce_params(get_case(self.name), self.overrides(params))
 
     def __call__(self, params: dict[str, Any], run_dir: Path) -> dict[str, Any]:
-        from wmr_apps.cases.cli import run_case
-
         summary = run_case(self.name, run_dir, self.overrides(params))
         return {k: v for k, v in summary.items() if k not in _NOT_METRICS}
 
@@ -59,8 +65,6 @@ class CaseModel:
 def run_case_sweep(name: str, runs: list, out: Path, base: Mapping[str, str] | None = None,
                    **sweep_kw: Any):
     """Check every run's parameters, then run the sweep; returns the SweepResult."""
-    from wmr_sweep import run_sweep
-
     model = CaseModel(name, dict(base or {}))
     for run in runs:
         model.check(run.all_params)
@@ -69,8 +73,6 @@ def run_case_sweep(name: str, runs: list, out: Path, base: Mapping[str, str] | N
 
 
 def add_parser(sub: Any) -> None:
-    from wmr_sweep.cli import add_design_arguments, add_executor_arguments
-
     p = sub.add_parser("sweep", help="run one case over a grid / list / Monte Carlo design")
     p.add_argument("name")
     p.add_argument("--out", type=Path, required=True, help="sweep folder (table + runs/)")
@@ -83,9 +85,6 @@ def add_parser(sub: Any) -> None:
 
 def cmd_sweep(args: argparse.Namespace, base: Mapping[str, str]) -> int:
     """Exit 0 when every run is ok, 1 when some failed (rows say why), 2 on bad input."""
-    from wmr_sweep import DesignError, SweepError
-    from wmr_sweep.cli import design_from_args, sweep_options
-
     try:
         runs = design_from_args(args)
         opts = sweep_options(args)

@@ -75,6 +75,7 @@ from pathlib import Path
 from cosim import CosimWarning, System
 from cosim.ssp import write_ssp
 from wmr_apps.cases import omni_cases as oc
+from wmr_fmi_tools.container import build_container as build
 from wmr_fmi_tools.faces import MEASURED_SIGNALS, REFERENCE_SIGNALS
 from wmr_models.trajectory import Shape
 
@@ -184,8 +185,6 @@ def build_container(fmu_dir: Path, out_fmu: Path | None = None,
     :data:`CONTAINER_OUTPUTS` and :data:`CONTAINER_INPUTS`. ``controller``: an
     FMU name in ``fmu_dir`` or the path of any FMU with the controller face.
     """
-    from wmr_fmi_tools.container import build_container as build
-
     fmu_dir = Path(fmu_dir)
     s = omni3_flat_system(fmu_dir)
     ctl = Path(controller)

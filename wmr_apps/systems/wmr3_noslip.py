@@ -36,6 +36,7 @@ from wmr_apps.systems.wmr3_parts import (
     wmr3_system,
     write_validated,
 )
+from wmr_fmi_tools.container import build_container as build
 
 __all__ = ["DEFAULT_STEP", "ROBOT_MASS", "STOP_TIME", "TORQUES", "build_system",
            "wmr3_noslip_system"]
@@ -77,8 +78,6 @@ def build_container(fmu_dir: Path, out_fmu: Path | None = None) -> Path:
     """``out_fmu`` (default ``fmu_dir/WMR3NoSlipRobot.fmu``): the robot as one FMU
     (fmu-manipulation-toolbox's container, :mod:`wmr_fmi_tools.container`: Jacobi with
     the direct exchange at h = :data:`DEFAULT_STEP`)."""
-    from wmr_fmi_tools.container import build_container as build
-
     fmu_dir = Path(fmu_dir)
     out = Path(out_fmu) if out_fmu is not None else fmu_dir / f"{CONTAINER_NAME}.fmu"
     return build(wmr3_noslip_system(fmu_dir), out, CONTAINER_OUTPUTS, CONTAINER_INPUTS,
