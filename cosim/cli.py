@@ -208,7 +208,8 @@ def cmd_info(args: argparse.Namespace) -> int:
     info = {"system": system.name,
             "experiment": vars(exp),
             "instances": {n: {"fmu": str(i.fmu), "model": resolved.infos[n].model_name,
-                              "step_multiple": i.step_multiple, "parameters": i.parameters,
+                              "step_multiple": i.step_multiple,
+                              "parameters": system.instance_values(n),
                               "inputs": resolved.infos[n].inputs,
                               "outputs": resolved.infos[n].outputs,
                               "can_get_set_state": resolved.infos[n].can_get_set_state}
@@ -217,7 +218,9 @@ def cmd_info(args: argparse.Namespace) -> int:
                             for c in resolved.connections],
             "unconnected_inputs": dict(resolved.unconnected_inputs),
             "system_inputs": {k: dict(v) for k, v in resolved.system_inputs.items()},
-            "system_outputs": dict(resolved.system_outputs)}
+            "system_outputs": dict(resolved.system_outputs),
+            "system_parameters": {k: {"value": system.parameter_values.get(k), "binds": list(v)}
+                                  for k, v in resolved.system_parameters.items()}}
     plan = make_plan(resolved)  # reads model descriptions only: no FMU is instantiated
     info["algebraic_loops"] = plan.describe_loops()
     info["gauss_seidel_order"] = plan.gauss_seidel
@@ -232,7 +235,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     def common(sp: argparse.ArgumentParser) -> None:
         sp.add_argument("target", help="scenario .toml, .ssp archive, .ssd file or directory")
-        sp.add_argument("--set", action="append", metavar="INSTANCE.VAR=VALUE")
+        sp.add_argument("--set", action="append", metavar="NAME=VALUE",
+                        help="a system parameter (e.g. terrain=two-hills) or "
+                             "INSTANCE.VAR=VALUE; repeatable")
         sp.add_argument("--swap", action="append", metavar="INSTANCE=path/Other.fmu")
         sp.add_argument("--debug", action="store_true",
                         help="print the Python traceback of an error")

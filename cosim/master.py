@@ -173,7 +173,7 @@ class Coupling:
                 raise FMUError(inst.name, "fmi2Instantiate", str(e)) from e
             self.slaves[inst.name] = slave
             slave.setup_experiment(self.t0, stop_time)
-            for name, value in inst.parameters.items():
+            for name, value in self.system.instance_values(inst.name).items():
                 slave.set_value(info.variables[name], value)
         for slave in self.slaves.values():
             slave.enter_initialization(self.t0)

@@ -16,8 +16,9 @@ Format (every key except ``[scenario] ssp`` optional; unknown keys are errors)::
     loop = {rtol = 1e-9, atol = 1e-9, maxiter = 100, relaxation = 1.0}
     nonfinite = "stop"                         # or "flag" (cosim.run)
 
-    [parameters]                               # "instance.variable" = value
-    "Trajectory.shape" = 1
+    [parameters]                               # "instance.variable" = value, or
+    "Trajectory.shape" = 1                     # a system parameter's name = value
+    terrain = "two-hills"                      # (every variable it binds gets it)
 
     [swap]                                     # instance = FMU path (relative to file)
     Controller = "../build/fmus/PIDController.fmu"
@@ -31,7 +32,7 @@ Format (every key except ``[scenario] ssp`` optional; unknown keys are errors)::
     message = "wheel 1 lost contact"
 
     [sweep]       # optional: a design (cosim.sweep), runs into OUT/runs/<id>/, OUT/sweep.parquet
-    parameters = ["WheelTraction1.mu_peak", "WheelTraction2.mu_peak"]  # all set to the value
+    parameters = ["mu_peak"]      # system parameters or "instance.variable", all set to the value
     values = [0.8, 0.4, 0.08]     # or grid = {...} / list = [...] / random = {...}
 
 Command-line options (``--set``, ``--swap``, ``--algorithm``, ``--step``,
@@ -68,11 +69,15 @@ from .metrics import (
     make_plots,
     spec_names,
 )
+from .overrides import apply_overrides, parse_assignment
 from .recording import read_results, write_summary
 from .run import NONFINITE_MODES, RunResult, simulate
 from .safefiles import inside, safe_name, temp_scope
 from .ssp import read_ssp
-from .system import ResolvedSystem, System, Value
+from .system import ResolvedSystem, Value
+
+__all__ = ["Scenario", "apply_overrides", "load_scenario", "parse_assignment",
+           "run_scenario", "run_sweep"]
 
 _SCENARIO_KEYS = {"name", "description", "ssp", "start_time", "stop_time", "step_size",
                   "algorithm", "algorithm_options", "record_every", "record", "loop",
@@ -188,8 +193,9 @@ def _check_tables(p: Path, doc: dict[str, Any]) -> None:
         if key in doc:
             _typed(p, f"[{key}]", doc[key], dict, "a table")
     for k, v in doc.get("parameters", {}).items():
-        if "." not in k:
-            raise _fail(p, f"[parameters] {k!r} is not of the form \"INSTANCE.VARIABLE\"")
+        if not _parameter_key(k):
+            raise _fail(p, f"[parameters] {k!r} is neither a system parameter's NAME nor "
+                           "\"INSTANCE.VARIABLE\"")
         if not isinstance(v, bool | int | float | str):
             raise _fail(p, f"[parameters] {k} = {v!r} is not a number, Boolean or string")
         if isinstance(v, float) and not math.isfinite(v):
@@ -209,6 +215,14 @@ def _check_tables(p: Path, doc: dict[str, Any]) -> None:
             check_event_spec(ev)
     except ScenarioError as e:
         raise _fail(p, str(e)) from None
+
+
+def _parameter_key(key: Any) -> bool:
+    """``key`` names a system parameter (``NAME``) or ``INSTANCE.VARIABLE``."""
+    if not isinstance(key, str) or not key.strip() or key != key.strip():
+        return False
+    inst, dot, var = key.partition(".")
+    return bool(inst and var) if dot else all(c.isalnum() or c in "_[]" for c in key)
 
 
 def load_scenario(path: str | Path) -> Scenario:
@@ -259,8 +273,9 @@ def _check_sweep(p: Path, sw: dict[str, Any]) -> dict[str, Any]:
         return {}
     if "values" in sw:
         if not (isinstance(sw.get("parameters"), list) and
-                all(isinstance(n, str) and "." in n for n in sw["parameters"])):
-            raise _fail(p, "[sweep] parameters must be a list of \"INSTANCE.VARIABLE\" strings")
+                all(_parameter_key(n) for n in sw["parameters"])):
+            raise _fail(p, "[sweep] parameters must be a list of system parameter names or "
+                           "\"INSTANCE.VARIABLE\" strings")
         if not (isinstance(sw["values"], list) and
                 all(isinstance(v, bool | int | float | str) for v in sw["values"])):
             raise _fail(p, "[sweep] values must be a list of numbers, Booleans or strings")
@@ -270,9 +285,10 @@ def _check_sweep(p: Path, sw: dict[str, Any]) -> dict[str, Any]:
         runs = design_of(sw)
     except ScenarioError as e:
         raise _fail(p, str(e)) from e
-    bad = [n for n in runs[0].all_params if not (isinstance(n, str) and "." in n)]
+    bad = [n for n in runs[0].all_params if not _parameter_key(n)]
     if bad:
-        raise _fail(p, f"[sweep] parameter(s) {bad} are not of the form INSTANCE.VARIABLE")
+        raise _fail(p, f"[sweep] parameter(s) {bad} are neither system parameter names nor "
+                       "INSTANCE.VARIABLE")
     return dict(sw)
 
 
@@ -283,34 +299,6 @@ def run_sweep(sc: Scenario, out_dir: str | Path, **kw: Any) -> dict[str, Any]:
     from .sweep import run_scenario_sweep
 
     return run_scenario_sweep(sc, out_dir, **kw)
-
-
-def parse_assignment(text: str, what: str) -> tuple[str, str]:
-    key, sep, value = text.partition("=")
-    if not sep or not key.strip():
-        raise ScenarioError(f"{what} {text!r} is not of the form NAME=VALUE")
-    return key.strip(), value.strip()
-
-
-def apply_overrides(system: System, parameters: dict[str, Value], swap: dict[str, Path]) -> None:
-    """Swap FMUs and set ``instance.variable`` values on ``system``."""
-    for inst, fmu in swap.items():
-        if not Path(fmu).is_file():
-            raise ScenarioError(f"swap {inst}: FMU {fmu} does not exist or is not a file")
-        if inst not in system.instances:
-            raise ScenarioError(f"swap {inst}: no instance named {inst!r} in {system.name} "
-                                f"(have {', '.join(sorted(system.instances))})")
-        system.swap(inst, fmu)
-    for key, value in parameters.items():
-        inst, _, var = key.partition(".")
-        if not var:
-            raise ScenarioError(f"parameter {key!r} is not of the form INSTANCE.VARIABLE")
-        if isinstance(value, float) and math.isnan(value):
-            raise ScenarioError(f"parameter {key} = nan is not a value")
-        if inst not in system.instances:
-            raise ScenarioError(f"parameter {key}: no instance named {inst!r} in "
-                                f"{system.name} (have {', '.join(sorted(system.instances))})")
-        system.set_parameter(inst, var, value)
 
 
 def run_scenario(sc: Scenario, out_dir: str | Path, *, parameters: dict[str, Value] | None = None,

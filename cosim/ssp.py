@@ -44,30 +44,16 @@ import math
 import xml.etree.ElementTree as ET
 import zipfile
 from pathlib import Path
-from typing import Any
 
+from . import ssp_system
 from .errors import CosimError, SSPError
 from .safefiles import DEFAULT_LIMITS, ArchiveLimits, inside, make_temp_dir, safe_extract
+from .ssp_xml import NS, OSP_TYPE, OUR_TYPE, PARAMETER_SET, TYPE_EL, parameter_set
+from .ssp_xml import q as _q
 from .system import Experiment, System, Value, load_fmu_info
 
-NS = {
-    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
-    "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
-    "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
-    "osp": "http://opensimulationplatform.com/SSP/OSPAnnotations",
-    "cosim": "https://github.com/wmr-fmi/cosim",
-}
-OSP_TYPE = "com.opensimulationplatform"
-OUR_TYPE = "org.wmr-fmi.cosim"
-#: the name of every component's (one) inline parameter set: libcosim applies a
-#: component's first set by default; Ecos merges the sets of one name over all
-#: components and applies the one named by ``--parameterSet`` (so one name, one flag)
-PARAMETER_SET = "default"
-for _p, _u in NS.items():
-    ET.register_namespace(_p, _u)
-
-def _q(prefix: str, tag: str) -> str:
-    return f"{{{NS[prefix]}}}{tag}"
+__all__ = ["NS", "PARAMETER_SET", "fmpy_parameter_set", "read_ssp", "system_to_ssd",
+           "validate_ssd", "write_ssp"]
 
 
 def _number(raw: str | None, what: str, where: str, conv: type = float) -> float | int:
@@ -228,42 +214,12 @@ def read_ssp(path: str | Path, extract_dir: str | Path | None = None,
     system = System(sys_el.get("name", root.get("name", "system")), exp)
     system.annotations["source"] = str(p)
     _read_components(system, sys_el, base, str(p), where, base_step)
-    _read_system_connectors(system, sys_el, where)
+    ssp_system.read_connectors(system, sys_el, where)
     _read_connections(system, sys_el, where)
-    for prefix, values in _bindings(sys_el, base, str(p), f"{where}: system"):
-        for k, v in values.items():
-            if prefix and k.startswith(prefix):
-                k = k[len(prefix):]
-            conn = system.connectors.get(k)
-            if conn is not None and conn.kind == "input":
-                for name, endpoint in system.connector_links:
-                    if name == k:
-                        inst, _, var = endpoint.partition(".")
-                        system.instances[inst].parameters[var] = v
-                continue
-            inst, _, var = k.partition(".")
-            if inst not in system.instances or not var:
-                raise SSPError(f"{where}: system parameter {k!r} names neither a system "
-                               "input nor instance.variable")
-            system.instances[inst].parameters[var] = v
+    ssp_system.read_annotation_links(system, sys_el, where)
+    ssp_system.apply_bindings(system, _bindings(sys_el, base, str(p), f"{where}: system"),
+                              f"{where}: system")
     return system
-
-
-_KINDS = ("input", "output")
-
-
-def _read_system_connectors(system: System, sys_el: ET.Element, where: str) -> None:
-    for c in sys_el.findall("ssd:Connectors/ssd:Connector", NS):
-        name, kind = c.get("name"), c.get("kind")
-        w = f"{where}: system connector {name or '(no name)'}"
-        if not name:
-            raise SSPError(f"{w}: needs a name")
-        if kind not in _KINDS:
-            raise SSPError(f"{w}: kind {kind!r} is not supported (input or output)")
-        typ = next((t for t in _TYPE_EL if c.find(f"ssc:{t}", NS) is not None), "Real")
-        if name in system.connectors:
-            raise SSPError(f"{where}: two system connectors are named {name!r}")
-        system.add_connector(name, kind, "Integer" if typ == "Enumeration" else typ)
 
 
 def _read_components(system: System, sys_el: ET.Element, base: Path, label: str, where: str,
@@ -310,7 +266,7 @@ def _read_connections(system: System, sys_el: ET.Element, where: str) -> None:
         text = f"{shown['startElement']}.{shown['startConnector']} -> " \
                f"{shown['endElement']}.{shown['endConnector']}"
         if not ends["startElement"] or not ends["endElement"]:
-            _read_connector_link(system, ends, text, where)
+            ssp_system.read_connector_link(system, ends, text, where)
             continue
         missing = [k for k, v in ends.items() if not v]
         if missing:
@@ -328,48 +284,14 @@ def _read_connections(system: System, sys_el: ET.Element, where: str) -> None:
                        f"{ends['endElement']}.{ends['endConnector']}", factor, offset)
 
 
-def _read_connector_link(system: System, ends: dict[str, str | None], text: str,
-                         where: str) -> None:
-    """A connection with a system connector at one end (no ``start/endElement``)."""
-    if not ends["startElement"] and not ends["endElement"]:
-        raise SSPError(f"{where}: connection {text}: a connection between two system "
-                       "connectors is not supported")
-    side, comp = ("start", "end") if not ends["startElement"] else ("end", "start")
-    name, elem, var = ends[f"{side}Connector"], ends[f"{comp}Element"], \
-        ends[f"{comp}Connector"]
-    if not name or not var:
-        raise SSPError(f"{where}: connection {text} lacks a connector name")
-    conn = system.connectors.get(name)
-    want = "input" if side == "start" else "output"
-    if conn is None or conn.kind != want:
-        raise SSPError(f"{where}: connection {text}: the system has no {want} connector "
-                       f"{name!r} (ssd:System/ssd:Connectors)")
-    if elem not in system.instances:
-        raise SSPError(f"{where}: connection {text}: no component named {elem!r}")
-    system.link_connector(name, f"{elem}.{var}")
-
-
-_TYPE_EL = {"Real": "Real", "Integer": "Integer", "Enumeration": "Integer",
-            "Boolean": "Boolean", "String": "String"}
-
-
-def _fmt(value: Any, typ: str) -> str:
-    if typ == "Real":
-        return repr(float(value))
-    if typ in ("Integer", "Enumeration"):
-        return str(int(value))
-    if typ == "Boolean":
-        return "true" if (value in (True, 1, "true", "1")) else "false"
-    return str(value)
-
-
 def system_to_ssd(system: System, fmu_sources: dict[str, str], num_worker_threads: int | None
-                  = 0) -> ET.Element:
-    """The ``SystemStructureDescription`` element of ``system``."""
+                  = 0, links: str = "annotation") -> ET.Element:
+    """The ``SystemStructureDescription`` element of ``system`` (``links``: the form of
+    the system parameters' bindings, :data:`cosim.ssp_system.LINK_FORMS`)."""
     root = ET.Element(_q("ssd", "SystemStructureDescription"),
                       {"name": system.name, "version": "1.0"})
     sys_el = ET.SubElement(root, _q("ssd", "System"), {"name": system.name})
-    _write_system_connectors(system, sys_el)
+    ssp_system.write_connectors(system, sys_el, _input_starts(system))
     elements = ET.SubElement(sys_el, _q("ssd", "Elements"))
     used: dict[str, set[str]] = {n: set() for n in system.instances}
     for c in system.connections:
@@ -384,7 +306,8 @@ def system_to_ssd(system: System, fmu_sources: dict[str, str], num_worker_thread
         comp = ET.SubElement(elements, _q("ssd", "Component"), {
             "name": inst.name, "type": "application/x-fmu-sharedlibrary",
             "source": fmu_sources[inst.name]})
-        names = sorted(used[inst.name] | set(inst.parameters),
+        values = system.instance_values(inst.name)  # with the system parameters' (module doc)
+        names = sorted(used[inst.name] | set(values),
                        key=lambda n: info.variables[n].vr if n in info.variables else -1)
         if names:
             conns = ET.SubElement(comp, _q("ssd", "Connectors"))
@@ -395,25 +318,16 @@ def system_to_ssd(system: System, fmu_sources: dict[str, str], num_worker_thread
                 kind = v.causality if v.causality in ("input", "output", "parameter",
                                                        "calculatedParameter") else "parameter"
                 el = ET.SubElement(conns, _q("ssd", "Connector"), {"name": n, "kind": kind})
-                ET.SubElement(el, _q("ssc", _TYPE_EL[v.type]))
-        if inst.parameters:
-            pbs = ET.SubElement(comp, _q("ssd", "ParameterBindings"))
-            pb = ET.SubElement(pbs, _q("ssd", "ParameterBinding"))
-            pv = ET.SubElement(pb, _q("ssd", "ParameterValues"))
-            ps = ET.SubElement(pv, _q("ssv", "ParameterSet"),
-                               {"version": "1.0", "name": PARAMETER_SET})
-            params = ET.SubElement(ps, _q("ssv", "Parameters"))
-            for n, value in inst.parameters.items():
-                v = info.variables[n]
-                typ = _TYPE_EL[v.type]
-                p = ET.SubElement(params, _q("ssv", "Parameter"), {"name": n})
-                ET.SubElement(p, _q("ssv", typ), {"value": _fmt(value, v.type)})
+                ET.SubElement(el, _q("ssc", TYPE_EL[v.type]))
+        if values:
+            parameter_set(comp, {n: (value, info.variables[n].type)
+                                 for n, value in values.items()})
         if inst.step_multiple > 1 and exp.step_size:
             ann = ET.SubElement(comp, _q("ssd", "Annotations"))
             a = ET.SubElement(ann, _q("ssc", "Annotation"), {"type": OSP_TYPE})
             ET.SubElement(a, _q("osp", "StepSizeHint"),
                           {"value": repr(inst.step_multiple * exp.step_size)})
-    _write_connections(system, sys_el)
+    _write_connections(system, sys_el, links)
     de = ET.SubElement(root, _q("ssd", "DefaultExperiment"), {
         "startTime": repr(float(exp.start_time)), "stopTime": repr(float(exp.stop_time))})
     ann = ET.SubElement(de, _q("ssd", "Annotations"))
@@ -432,11 +346,13 @@ def system_to_ssd(system: System, fmu_sources: dict[str, str], num_worker_thread
     return root
 
 
-def _write_connections(system: System, sys_el: ET.Element) -> None:
-    """``ssd:Connections``: component to component, then those of the system connectors."""
-    if not (system.connections or system.connector_links):
-        return
-    cons = ET.SubElement(sys_el, _q("ssd", "Connections"))
+def _write_connections(system: System, sys_el: ET.Element, links: str) -> None:
+    """``ssd:Connections``: component to component, then those of the system connectors
+    (:func:`cosim.ssp_system.write_links`)."""
+    conn_links = [n for n, _ in system.connector_links if links == "connections" or
+                  system.connectors[n].kind != "parameter"]
+    cons = ET.SubElement(sys_el, _q("ssd", "Connections")) \
+        if system.connections or conn_links else None
     for c in system.connections:
         el = ET.SubElement(cons, _q("ssd", "Connection"), {
             "startElement": c.src_instance, "startConnector": c.src_variable,
@@ -445,24 +361,13 @@ def _write_connections(system: System, sys_el: ET.Element) -> None:
             ET.SubElement(el, _q("ssc", "LinearTransformation"), {
                 "factor": repr(1.0 if c.factor is None else float(c.factor)),
                 "offset": repr(0.0 if c.offset is None else float(c.offset))})
-    for name, endpoint in system.connector_links:
-        inst, _, var = endpoint.partition(".")
-        ends = {"startConnector": name, "endElement": inst, "endConnector": var} \
-            if system.connectors[name].kind == "input" else \
-            {"startElement": inst, "startConnector": var, "endConnector": name}
-        ET.SubElement(cons, _q("ssd", "Connection"), ends)
+    ssp_system.write_links(system, sys_el, cons, links)
 
 
-def _write_system_connectors(system: System, sys_el: ET.Element) -> None:
-    """``ssd:Connectors`` of the system and, for a system input whose inputs have an
-    instance parameter, its start value in a system-level parameter set."""
-    if not system.connectors:
-        return
-    conns = ET.SubElement(sys_el, _q("ssd", "Connectors"))
+def _input_starts(system: System) -> dict[str, Value]:
+    """The start value of each system input whose inputs have an instance value."""
     starts: dict[str, Value] = {}
     for c in system.connectors.values():
-        el = ET.SubElement(conns, _q("ssd", "Connector"), {"name": c.name, "kind": c.kind})
-        ET.SubElement(el, _q("ssc", _TYPE_EL[c.type]))
         ends = [e.partition(".") for n, e in system.connector_links if n == c.name]
         if c.kind == "input" and any(var in system.instances[inst].parameters
                                      for inst, _, var in ends if inst in system.instances):
@@ -472,23 +377,16 @@ def _write_system_connectors(system: System, sys_el: ET.Element) -> None:
                 raise SSPError(f"system input {c.name}: the inputs it feeds ({fed}) have "
                                "different values; give them one value")
             starts[c.name] = start
-    if starts:
-        pbs = ET.SubElement(sys_el, _q("ssd", "ParameterBindings"))
-        pv = ET.SubElement(ET.SubElement(pbs, _q("ssd", "ParameterBinding")),
-                           _q("ssd", "ParameterValues"))
-        ps = ET.SubElement(pv, _q("ssv", "ParameterSet"), {"version": "1.0",
-                                                            "name": PARAMETER_SET})
-        params = ET.SubElement(ps, _q("ssv", "Parameters"))
-        for name, value in starts.items():
-            typ = system.connectors[name].type
-            p = ET.SubElement(params, _q("ssv", "Parameter"), {"name": name})
-            ET.SubElement(p, _q("ssv", _TYPE_EL[typ]), {"value": _fmt(value, typ)})
+    return starts
 
 
-def write_ssp(system: System, out: str | Path, num_worker_threads: int | None = 0) -> Path:
+def write_ssp(system: System, out: str | Path, num_worker_threads: int | None = 0,
+              links: str = "annotation") -> Path:
     """Write ``system`` as an ``.ssp`` archive (FMUs copied into ``resources/``).
 
-    ``num_worker_threads``: written into the libcosim annotation (None: left out)."""
+    ``num_worker_threads``: written into the libcosim annotation (None: left out);
+    ``links``: the form of the system parameters' bindings (:mod:`cosim.ssp_system`:
+    ``"annotation"`` runs in libcosim and Ecos, ``"connections"`` is SSP 1.0's)."""
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     sources: dict[str, str] = {}
@@ -502,7 +400,7 @@ def write_ssp(system: System, out: str | Path, num_worker_threads: int | None = 
             k += 1
         files[name] = fmu
         sources[inst.name] = f"resources/{name}"
-    root = system_to_ssd(system, sources, num_worker_threads)
+    root = system_to_ssd(system, sources, num_worker_threads, links)
     ET.indent(root)
     xml = ET.tostring(root, encoding="utf-8", xml_declaration=True)
     tmp = out.with_suffix(out.suffix + ".tmp")

@@ -25,7 +25,10 @@ from pathlib import Path
 from typing import Any
 
 from .errors import CosimError, ScenarioError
+from .overrides import apply_overrides
 from .recording import write_summary
+from .safefiles import temp_scope
+from .ssp import read_ssp
 
 
 @dataclass(frozen=True)
@@ -63,6 +66,18 @@ def design_of(spec: dict[str, Any]):
         raise ScenarioError(f"[sweep]: {exc}") from exc
 
 
+def _check_names(sc: Any, params: dict[str, Any]) -> None:
+    """Every designed name is a system parameter or an instance's variable of the
+    scenario's system (checked once, before any run)."""
+    with temp_scope():
+        system = read_ssp(sc.ssp)
+        try:
+            apply_overrides(system, {**sc.parameters, **params}, {})
+        except ScenarioError as e:
+            raise ScenarioError(f"scenario {sc.source or sc.name}: [sweep] parameters: {e}") \
+                from None
+
+
 def run_scenario_sweep(sc: Any, out_dir: str | Path, *, workers: int | None = None,
                        executor: Any = None, timeout_s: float | None = None,
                        resume: bool = False, rerun_failed: bool = False,
@@ -76,6 +91,7 @@ def run_scenario_sweep(sc: Any, out_dir: str | Path, *, workers: int | None = No
     from wmr_sweep import ProcessExecutor, SerialExecutor, SweepError, run_sweep
 
     runs = design_of(sc.sweep)
+    _check_names(sc, runs[0].all_params)
     if executor is None:
         if workers is not None and int(workers) < 1:
             raise ScenarioError(f"sweep workers must be >= 1, got {workers}")

@@ -31,6 +31,12 @@ Choices made here (the task left them open):
   reported as unconnected. An input connector's start value is therefore
   stored on the inputs it feeds (:meth:`System.connector_start`), so it
   cannot disagree with them.
+- System parameters (SSP system connectors of kind ``parameter``): a value the
+  system holds once (:attr:`System.parameter_values`), bound to every instance
+  parameter that takes it (:meth:`System.add_parameter`, :meth:`System.expose`).
+  The master sets each bound variable to it (:meth:`System.instance_values`); a
+  bound variable cannot also have an instance value (:meth:`System.set_parameter`
+  refuses it, :meth:`System.validate` reports it), so the two cannot disagree.
 """
 
 from __future__ import annotations
@@ -38,179 +44,16 @@ from __future__ import annotations
 import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-from fmpy import read_model_description
-
 from .errors import CosimError, CosimWarning, Problem, SystemValidationError
-from .values import INT_TYPES, Value, parse_start, value_fits
+from .fmuinfo import FMUInfo, UnitInfo, VariableInfo, load_fmu_info
+from .values import INT_TYPES, Value, value_fits
 
-
-@dataclass(frozen=True)
-class VariableInfo:
-    """One FMI scalar variable as the master needs it."""
-
-    name: str
-    vr: int
-    type: str  #: Real, Integer, Enumeration, Boolean, String
-    causality: str
-    variability: str
-    unit: str | None
-    start: Value | None
-
-
-@dataclass(frozen=True)
-class UnitInfo:
-    """A unit of an FMU's ``UnitDefinitions``: SI value = factor * value + offset."""
-
-    name: str
-    exponents: tuple[int, ...]  #: kg, m, s, A, K, mol, cd, rad
-    factor: float
-    offset: float
-
-
-@dataclass(frozen=True)
-class FMUInfo:
-    """What the master reads from one FMU's modelDescription.xml."""
-
-    path: Path
-    model_name: str
-    model_identifier: str
-    guid: str
-    variables: Mapping[str, VariableInfo]
-    units: Mapping[str, UnitInfo]
-    #: output name -> names of the inputs it depends on (all inputs when undeclared)
-    dependencies: Mapping[str, tuple[str, ...]]
-    can_get_set_state: bool
-    can_handle_variable_step: bool
-    default_step: float | None
-    #: the log categories the FMU declares (``LogCategories``)
-    log_categories: tuple[str, ...] = ()
-    #: ``fmiVersion`` of the model description ("2.0" or "3.0"; cosim.host.make_slave)
-    fmi_version: str = "2.0"
-
-    @property
-    def inputs(self) -> list[str]:
-        return [n for n, v in self.variables.items() if v.causality == "input"]
-
-    @property
-    def outputs(self) -> list[str]:
-        return [n for n, v in self.variables.items() if v.causality == "output"]
-
-
-#: the largest modelDescription.xml read (bytes); a larger one is refused
-MAX_MODEL_DESCRIPTION = 64 * 1024**2
-
-
-#: FMI 3.0 type -> the FMI 2.0 type name the master uses for it (others are refused)
-FMI3_TYPES = {"Float64": "Real", "Int32": "Integer", "Boolean": "Boolean", "String": "String"}
-
-
-def _model_description(path: str):  # noqa: ANN202 - fmpy's ModelDescription
-    """fmpy's model description of the FMU ``path``, with errors that say what is wrong."""
-    import xml.etree.ElementTree as ET
-    import zipfile
-
-    from .safefiles import check_archive, open_archive
-
-    if Path(path).is_dir():
-        raise CosimError(f"FMU {path} is a folder; give the .fmu file")
-    with open_archive(path, f"FMU {path}", CosimError) as zf:
-        check_archive(zf, f"FMU {path}", CosimError)
-        try:
-            info = zf.getinfo("modelDescription.xml")
-        except KeyError:
-            raise CosimError(f"FMU {path}: no modelDescription.xml in the archive") from None
-        if info.file_size > MAX_MODEL_DESCRIPTION:
-            raise CosimError(f"FMU {path}: modelDescription.xml has {info.file_size} bytes, "
-                             f"more than the limit {MAX_MODEL_DESCRIPTION}")
-        try:
-            root = ET.fromstring(zf.read(info))
-        except (ET.ParseError, zipfile.BadZipFile) as e:
-            raise CosimError(f"FMU {path}: modelDescription.xml is not readable XML ({e})") \
-                from None
-    version = root.get("fmiVersion")
-    if version is None:
-        raise CosimError(f"FMU {path}: modelDescription.xml has no fmiVersion attribute "
-                         "(an FMI 2.0 FMU has fmiVersion=\"2.0\")")
-    if version not in ("2.0", "3.0"):
-        raise CosimError(f"FMU {path}: FMI version {version} is not supported (FMI 2.0 and "
-                         "3.0 co-simulation)")
-    try:
-        return read_model_description(path, validate=False)
-    except Exception as e:  # noqa: BLE001 - fmpy raises many types on malformed XML
-        raise CosimError(f"FMU {path}: modelDescription.xml is invalid "
-                         f"({type(e).__name__}: {e})") from None
-
-
-@lru_cache(maxsize=256)
-def _load_info(path: str, mtime: float) -> FMUInfo:
-    md = _model_description(path)
-    if md.coSimulation is None:
-        raise CosimError(f"FMU {path}: the FMU does not support co-simulation")
-    variables: dict[str, VariableInfo] = {}
-    fmi3 = md.fmiVersion.startswith("3")
-    for v in md.modelVariables:
-        if fmi3 and v.causality == "independent":
-            continue  # FMI 3.0's time variable: the master's clock
-        type_ = FMI3_TYPES.get(v.type) if fmi3 else v.type
-        if type_ is None:
-            raise CosimError(f"FMU {path}: variable {v.name} has the FMI 3.0 type {v.type}; "
-                             f"this master exchanges {', '.join(FMI3_TYPES)} only")
-        unit = v.unit
-        if unit is None and v.declaredType is not None:
-            unit = getattr(v.declaredType, "unit", None)
-        variables[v.name] = VariableInfo(
-            v.name, int(v.valueReference), type_, v.causality, v.variability, unit or None,
-            parse_start(type_, v.start),
-        )
-    units = {}
-    for u in md.unitDefinitions:
-        b = u.baseUnit
-        if b is None:
-            exps, factor, offset = (0,) * 8, 1.0, 0.0
-        else:
-            exps = tuple(int(getattr(b, k) or 0) for k in ("kg", "m", "s", "A", "K", "mol",
-                                                              "cd", "rad"))
-            factor, offset = float(b.factor), float(b.offset)
-        units[u.name] = UnitInfo(u.name, exps, factor, offset)
-    inputs = tuple(n for n, v in variables.items() if v.causality == "input")
-    deps: dict[str, tuple[str, ...]] = {}
-    declared = {o.variable.name: o for o in md.outputs}
-    for name, v in variables.items():
-        if v.causality != "output":
-            continue
-        o = declared.get(name)
-        if o is None or o.dependencies is None:
-            deps[name] = inputs
-        else:
-            deps[name] = tuple(d.name for d in o.dependencies if d.causality == "input")
-    cs = md.coSimulation
-    de = md.defaultExperiment
-    return FMUInfo(
-        path=Path(path),
-        model_name=md.modelName,
-        model_identifier=cs.modelIdentifier,
-        guid=md.guid,
-        variables=variables,
-        units=units,
-        dependencies=deps,
-        can_get_set_state=bool(cs.canGetAndSetFMUstate),
-        can_handle_variable_step=bool(cs.canHandleVariableCommunicationStepSize),
-        default_step=float(de.stepSize) if de is not None and de.stepSize else None,
-        log_categories=tuple(c.name for c in (md.logCategories or [])),
-        fmi_version=md.fmiVersion,
-    )
-
-
-def load_fmu_info(path: str | Path) -> FMUInfo:
-    """Read (and cache, keyed by path and mtime) an FMU's model description."""
-    p = Path(path).resolve()
-    if not p.exists():
-        raise CosimError(f"FMU file {p} does not exist")
-    return _load_info(str(p), p.stat().st_mtime)
+__all__ = ["Connection", "Experiment", "FMUInfo", "Instance", "ResolvedConnection",
+           "ResolvedSystem", "System", "SystemConnector", "UnitInfo", "Value", "VariableInfo",
+           "load_fmu_info", "split_endpoint", "unit_conversion"]
 
 
 @dataclass
@@ -251,9 +94,9 @@ class Connection:
 
 @dataclass(frozen=True)
 class SystemConnector:
-    """A connector of the system itself: ``kind`` ``input`` (feeds component inputs) or
-    ``output`` (shows one component output); ``type`` as in FMI (Real, Integer, Boolean,
-    String)."""
+    """A connector of the system itself: ``kind`` ``input`` (feeds component inputs),
+    ``output`` (shows one component output) or ``parameter`` (a system parameter, bound to
+    component parameters); ``type`` as in FMI (Real, Integer, Boolean, String)."""
 
     name: str
     kind: str
@@ -293,6 +136,8 @@ class ResolvedSystem:
     system_inputs: Mapping[str, Mapping[str, Value | None]] = field(default_factory=dict)
     #: system output connector -> the "inst.var" output it shows
     system_outputs: Mapping[str, str] = field(default_factory=dict)
+    #: system parameter -> the "inst.var" parameters it is bound to
+    system_parameters: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
 
 
 def split_endpoint(endpoint: str) -> tuple[str, str]:
@@ -334,6 +179,8 @@ class System:
         self.connector_links: list[tuple[str, str]] = []
         #: extra SSD annotations / metadata readers may want to keep
         self.annotations: dict[str, Any] = {}
+        #: system parameter name -> its value (None: the bound variables keep their starts)
+        self.parameter_values: dict[str, Value | None] = {}
 
     # ------------------------------------------------------------------ building
     def add_instance(
@@ -353,10 +200,70 @@ class System:
         return inst
 
     def set_parameter(self, instance: str, variable: str, value: Value) -> None:
-        """Set a parameter (or input start) value; checked by :meth:`validate`."""
+        """Set a parameter (or input start) value; checked by :meth:`validate`. A variable
+        bound to a system parameter is refused: set the system parameter."""
         if instance not in self.instances:
             raise CosimError(f"no instance named {instance!r} (have {sorted(self.instances)})")
+        bound = self.binding_of(f"{instance}.{variable}")
+        if bound is not None:
+            raise CosimError(f"{instance}.{variable} is bound to the system parameter {bound}: "
+                             f"set {bound} instead (one value for every variable it binds)")
         self.instances[instance].parameters[variable] = value
+
+    def add_parameter(self, name: str, value: Value | None, endpoints: tuple[str, ...] = (),
+                      type: str | None = None) -> SystemConnector:
+        """Declare the system parameter ``name`` = ``value`` bound to ``endpoints``
+        (``"inst.var"`` parameters); ``type`` defaults to that of the first endpoint."""
+        if type is None and endpoints:
+            inst, var = split_endpoint(endpoints[0])
+            if inst not in self.instances:
+                raise CosimError(f"no instance named {inst!r} (have {sorted(self.instances)})")
+            v = load_fmu_info(self.instances[inst].fmu).variables.get(var)
+            type = v.type if v is not None else None
+        if type is None:
+            type = {bool: "Boolean", int: "Integer", str: "String"}.get(value.__class__, "Real")
+        c = self.add_connector(name, "parameter", type)
+        self.parameter_values[name] = value
+        for e in endpoints:
+            self.link_connector(name, e)
+        return c
+
+    def set_system_parameter(self, name: str, value: Value) -> None:
+        """Set the value of the system parameter ``name`` (every variable it binds)."""
+        c = self.connectors.get(name)
+        if c is None or c.kind != "parameter":
+            have = ", ".join(self.parameter_names()) or "none"
+            raise CosimError(f"{self.name} has no system parameter {name!r} (have {have}); "
+                             "an instance's variable is INSTANCE.VARIABLE")
+        self.parameter_values[name] = value
+
+    def parameter_names(self) -> list[str]:
+        """The names of the system parameters, in declaration order."""
+        return [n for n, c in self.connectors.items() if c.kind == "parameter"]
+
+    def bound_to(self, name: str) -> list[str]:
+        """The ``"inst.var"`` variables the system parameter ``name`` binds."""
+        return [e for n, e in self.connector_links if n == name]
+
+    def binding_of(self, endpoint: str) -> str | None:
+        """The system parameter bound to ``endpoint`` (``"inst.var"``), or None."""
+        for n, e in self.connector_links:
+            c = self.connectors.get(n)
+            if e == endpoint and c is not None and c.kind == "parameter":
+                return n
+        return None
+
+    def instance_values(self, instance: str) -> dict[str, Value]:
+        """What the master sets on ``instance``: its own values and those of the system
+        parameters bound to its variables."""
+        out = dict(self.instances[instance].parameters)
+        for n, e in self.connector_links:
+            c = self.connectors.get(n)
+            inst, _, var = e.partition(".")
+            if inst == instance and c is not None and c.kind == "parameter" and \
+                    self.parameter_values.get(n) is not None:
+                out[var] = self.parameter_values[n]
+        return out
 
     def swap(self, instance: str, fmu: str | Path) -> None:
         """Replace the FMU of ``instance`` (same interface expected; validate checks)."""
@@ -380,9 +287,12 @@ class System:
             raise CosimError("a system connector needs a name")
         if name in self.connectors:
             raise CosimError(f"system connector {name!r} exists already")
-        if kind not in ("input", "output"):
+        if kind not in ("input", "output", "parameter"):
             raise CosimError(f"system connector {name!r}: kind {kind!r} is not supported "
-                             "(input or output)")
+                             "(input, output or parameter)")
+        if kind == "parameter" and "." in name:
+            raise CosimError(f"system connector {name!r}: a name without '.' (an instance's "
+                             "variable is INSTANCE.VARIABLE)")
         c = SystemConnector(name, kind, type)
         self.connectors[name] = c
         return c
@@ -396,16 +306,38 @@ class System:
     def expose(self, endpoint: str, name: str | None = None, kind: str | None = None) -> None:
         """Expose ``"inst.var"`` as system connector ``name`` (default: the variable's
         name); the kind and type are those of the variable. An existing input connector
-        of that name gets one more input to feed."""
+        of that name gets one more input to feed, an existing system parameter one more
+        variable to bind. A parameter's instance value moves to the system parameter
+        (the first one exposed gives its value, else the FMU's start)."""
         inst, var = split_endpoint(endpoint)
         if inst not in self.instances:
             raise CosimError(f"no instance named {inst!r} (have {sorted(self.instances)})")
         v = load_fmu_info(self.instances[inst].fmu).variables.get(var)
-        if v is None or v.causality not in ("input", "output"):
-            raise CosimError(f"{endpoint} is not an input or output, cannot be exposed")
+        if v is None or v.causality not in ("input", "output", "parameter") or \
+                v.variability == "constant":
+            raise CosimError(f"{endpoint} is not an input, output or parameter, cannot be "
+                             "exposed")
         name = name or var
+        if v.causality == "parameter":
+            self._bind(name, endpoint, v)
+            return
         if name not in self.connectors or v.causality == "output":
             self.add_connector(name, kind or v.causality, v.type)
+        self.link_connector(name, endpoint)
+
+    def _bind(self, name: str, endpoint: str, v: VariableInfo) -> None:
+        """Bind the parameter ``endpoint`` (``v``) to the system parameter ``name``."""
+        inst, var = split_endpoint(endpoint)
+        own = self.instances[inst].parameters.get(var)
+        if name not in self.connectors:
+            self.add_parameter(name, own if own is not None else v.start, (), v.type)
+        elif self.connectors[name].kind != "parameter":
+            raise CosimError(f"system connector {name!r} is an {self.connectors[name].kind}, "
+                             f"not a parameter: cannot bind {endpoint}")
+        elif own is not None and own != self.parameter_values.get(name):
+            raise CosimError(f"{endpoint} = {own!r} differs from the system parameter {name} "
+                             f"= {self.parameter_values.get(name)!r}: give them one value")
+        self.instances[inst].parameters.pop(var, None)
         self.link_connector(name, endpoint)
 
     def expose_unconnected_inputs(self) -> list[str]:
@@ -447,6 +379,7 @@ class System:
         new.connectors = dict(self.connectors)
         new.connector_links = list(self.connector_links)
         new.annotations = dict(self.annotations)
+        new.parameter_values = dict(self.parameter_values)
         return new
 
     # ---------------------------------------------------------------- validation
@@ -471,7 +404,7 @@ class System:
                 resolved.append(rc)
         from .connectors import check_connectors
 
-        sys_in, sys_out = check_connectors(self, infos, driven, problems)
+        sys_in, sys_out, sys_par = check_connectors(self, infos, driven, problems)
         if problems:
             raise SystemValidationError(problems)
         unconnected: dict[str, Value | None] = {}
@@ -487,7 +420,8 @@ class System:
                 warnings.warn(f"input {key} is not connected; it keeps the value {start!r}",
                               CosimWarning, stacklevel=2)
         held = {c: {e: self._held(e, infos) for e in ends} for c, ends in sys_in.items()}
-        return ResolvedSystem(self, infos, tuple(resolved), unconnected, held, sys_out)
+        return ResolvedSystem(self, infos, tuple(resolved), unconnected, held, sys_out,
+                              sys_par)
 
     def _held(self, endpoint: str, infos: Mapping[str, FMUInfo]) -> Value | None:
         inst, var = split_endpoint(endpoint)

@@ -110,12 +110,14 @@ def test_connector_problems_reported_at_once():
 
 def test_build_errors_name_the_fix():
     s = open_system()
-    with pytest.raises(Exception, match="kind 'parameter' is not supported"):
-        s.add_connector("p", "parameter")
+    with pytest.raises(Exception, match="kind 'state' is not supported"):
+        s.add_connector("p", "state")
     with pytest.raises(Exception, match="exists already"):
         s.add_connector("u_ext", "input")
-    with pytest.raises(Exception, match="not an input or output"):
-        s.expose("G.k")
+    with pytest.raises(Exception, match="a name without '.'"):
+        s.add_connector("G.k", "parameter")
+    with pytest.raises(Exception, match="is an input, not a parameter: cannot bind G.k"):
+        s.expose("G.k", "u_ext")
 
 
 def test_fan_out_with_different_values_is_refused_when_written(tmp_path):
@@ -145,12 +147,13 @@ def test_expose_unconnected_inputs():
 
 
 @pytest.mark.parametrize("edit, culprit", [
-    (('startConnector="u_ext"', 'startConnector="nothing"'), "no input connector 'nothing'"),
+    (('startConnector="u_ext"', 'startConnector="nothing"'),
+     "no input or parameter connector 'nothing'"),
     (('endElement="G" endConnector="u"', 'endElement="X" endConnector="u"'),
      "no component named 'X'"),
     (('startElement="I" startConnector="y" ', ""), "between two system connectors"),
-    (('name="u_ext" kind="input"', 'name="u_ext" kind="parameter"'),
-     "kind 'parameter' is not supported"),
+    (('name="u_ext" kind="input"', 'name="u_ext" kind="state"'),
+     "kind 'state' is not supported"),
 ])
 def test_bad_system_connectors_in_a_file(tmp_path, edit, culprit):
     p = write_ssp(open_system(), tmp_path / "open.ssp")

@@ -79,7 +79,7 @@ def _assembly(system: System, name: str, stage: Path, outputs: Mapping[str, str]
         if not copy.exists():
             shutil.copy2(inst.fmu, copy)
         node.add_fmu(inst.name, copy.name)
-        for var, value in inst.parameters.items():
+        for var, value in system.instance_values(inst.name).items():
             node.add_start_value(inst.name, var, start_value_text(value))
     for c in system.connections:
         if c.factor not in (None, 1.0) or c.offset not in (None, 0.0):
