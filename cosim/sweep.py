@@ -28,8 +28,11 @@ from typing import Any
 from wmr_sweep import ProcessExecutor, SerialExecutor, SweepError, run_sweep
 
 from .errors import CosimError, ScenarioError
+from .overrides import apply_overrides
 from .recording import write_summary
+from .safefiles import temp_scope
 from .scenario import Scenario, design_of, run_scenario
+from .ssp import read_ssp
 
 
 @dataclass(frozen=True)
@@ -55,6 +58,18 @@ class ScenarioModel:
         return out
 
 
+def _check_names(sc: Scenario, params: dict[str, Any]) -> None:
+    """Every designed name is a system parameter or an instance's variable of the
+    scenario's system (checked once, before any run)."""
+    with temp_scope():
+        system = read_ssp(sc.ssp)
+        try:
+            apply_overrides(system, {**sc.parameters, **params}, {})
+        except ScenarioError as e:
+            raise ScenarioError(f"scenario {sc.source or sc.name}: [sweep] parameters: {e}") \
+                from None
+
+
 def run_scenario_sweep(sc: Scenario, out_dir: str | Path, *, workers: int | None = None,
                        executor: Any = None, timeout_s: float | None = None,
                        resume: bool = False, rerun_failed: bool = False,
@@ -66,6 +81,7 @@ def run_scenario_sweep(sc: Scenario, out_dir: str | Path, *, workers: int | None
     (a local process pool of that many processes; 1 = serial in this process).
     """
     runs = design_of(sc.sweep)
+    _check_names(sc, runs[0].all_params)
     if executor is None:
         if workers is not None and int(workers) < 1:
             raise ScenarioError(f"sweep workers must be >= 1, got {workers}")
