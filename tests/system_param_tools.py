@@ -1,9 +1,11 @@
-"""Run an ``.ssp`` of :mod:`test_system_parameters` (outputs ``I1.y``, ``I2.y``) in
-libcosim (libcosimpy) or Ecos (ecospy), in the calling (fresh) process.
+"""Run an ``.ssp`` in libcosim (libcosimpy), Ecos (ecospy) or our master, in the calling
+(fresh) process: :mod:`test_system_parameters`, :mod:`test_scenario_values`.
 
-:func:`run` returns {"ok": bool, "error": text, "y1": [...], "y2": [...]}: the samples
-at 0, h, 2h, ... (libcosim: its time-series observer; Ecos: ``get_real`` before the
-first and after each step, with the file's parameter set ``default``).
+:func:`run` returns {"ok": bool, "error": text, signal: [...]} for the Real signals
+``"Inst.var"`` asked for: the samples at 0, h, 2h, ... (libcosim: its time-series
+observer; Ecos: ``get_real`` before the first and after each step, with the file's
+parameter set ``default``; ours: :func:`cosim.simulate` with libcosim's exchange,
+``exchange="direct"``, and ``init_passes``).
 """
 
 from __future__ import annotations
@@ -12,7 +14,7 @@ import tempfile
 import zipfile
 
 
-def _libcosim(ssp: str, stop: float, step: float) -> dict:
+def _libcosim(ssp: str, stop: float, step: float, signals: list[str], _: int) -> dict:
     from libcosimpy.CosimEnums import CosimVariableType
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
@@ -26,21 +28,22 @@ def _libcosim(ssp: str, stop: float, step: float) -> dict:
     obs = CosimObserver.create_time_series()
     ex.add_observer(obs)
     refs = {}
-    for inst in ("I1", "I2"):
+    for s in signals:
+        inst, var = s.split(".", 1)
         idx = ex.slave_index_from_instance_name(inst)
-        vr = next(v.reference for v in ex.slave_variables(idx) if v.name.decode() == "y")
+        vr = next(v.reference for v in ex.slave_variables(idx) if v.name.decode() == var)
         obs.start_time_series(idx, vr, CosimVariableType.REAL)
-        refs[inst] = (idx, vr)
+        refs[s] = (idx, vr)
     n = int(round(stop / step))
     ex.simulate_until(n * int(round(step * 1e9)))
     out = {}
-    for key, inst in (("y1", "I1"), ("y2", "I2")):
-        _, _, vals = obs.time_series_real_samples(*refs[inst], 0, n + 1)
-        out[key] = [float(v) for v in vals]
+    for s, ref in refs.items():
+        _, _, vals = obs.time_series_real_samples(*ref, 0, n + 1)
+        out[s] = [float(v) for v in vals]
     return out
 
 
-def _ecos(ssp: str, stop: float, step: float) -> dict:
+def _ecos(ssp: str, stop: float, step: float, signals: list[str], _: int) -> dict:
     from wmr_fmi_tools.env import preload_tbb
 
     preload_tbb()
@@ -48,19 +51,57 @@ def _ecos(ssp: str, stop: float, step: float) -> dict:
 
     sim = EcosSimulation(step_size=step, ssp_path=ssp)
     sim.init(parameter_set="default")
-    out: dict[str, list[float]] = {"y1": [], "y2": []}
+    out: dict[str, list[float]] = {s: [] for s in signals}
     for k in range(int(round(stop / step)) + 1):
         if k:
             sim.step()
-        out["y1"].append(sim.get_real("I1::y"))
-        out["y2"].append(sim.get_real("I2::y"))
+        for s in signals:
+            out[s].append(sim.get_real(s.replace(".", "::", 1)))
     sim.terminate()
     return out
 
 
-def run(tool: str, ssp: str, stop: float, step: float) -> dict:
+def _ours(ssp: str, stop: float, step: float, signals: list[str], init_passes: int) -> dict:
+    import warnings
+
+    from cosim import read_ssp, simulate
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        d = simulate(read_ssp(ssp), stop_time=stop, step_size=step, keep_in_memory=True,
+                     algorithm_options={"exchange": "direct", "init_passes": init_passes},
+                     record=signals).data
+    return {s: [float(v) for v in d[s]] for s in signals}
+
+
+def run(tool: str, ssp: str, stop: float, step: float, signals: list[str],
+        init_passes: int = 1) -> dict:
     try:
-        data = {"libcosim": _libcosim, "ecos": _ecos}[tool](ssp, stop, step)
+        data = {"libcosim": _libcosim, "ecos": _ecos, "ours": _ours}[tool](
+            ssp, stop, step, signals, init_passes)
     except Exception as e:  # noqa: BLE001 - the refusal is a result here
-        return {"ok": False, "error": f"{type(e).__name__}: {e}", "y1": [], "y2": []}
+        return {"ok": False, "error": f"{type(e).__name__}: {e}"}
     return {"ok": True, "error": "", **data}
+
+
+def run_tool(tool: str, ssp, stop: float, step: float, signals: list[str],
+             init_passes: int = 1) -> dict:
+    """:func:`run` in a fresh interpreter (an FMU host may not unload cleanly; PITFALLS)."""
+    import json
+    import os
+    import re
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    code = (f"import json, os, sys; sys.path.insert(0, {str(Path(__file__).parent)!r}); "
+            "from system_param_tools import run; "
+            f"print('RESULT ' + json.dumps(run({tool!r}, {str(ssp)!r}, {stop!r}, {step!r}, "
+            f"{signals!r}, {init_passes!r}))); sys.stdout.flush(); os._exit(0)")
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                       timeout=600, env={k: v for k, v in os.environ.items()
+                                         if k != "LD_PRELOAD"})
+    found = re.search(r"^RESULT (.*)$", p.stdout, re.M)
+    if not found:
+        raise AssertionError(f"{tool} gave no result:\n{p.stdout}\n{p.stderr[-3000:]}")
+    return json.loads(found.group(1))

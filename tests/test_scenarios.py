@@ -134,8 +134,7 @@ def test_scenarios_use_the_reference_parameters():
     assert load("omni3_mu_sweep")["sweep"]["values"] == oc.SWEEP_DEFAULTS["mu_peaks"]
     cur = load("omni3_curve_stability")
     assert cur["parameters"]["Trajectory.speed"] == oc.CURVE_DEFAULTS["speed"]
-    assert cur["parameters"]["OmniPlatform.h_com"] == oc.CURVE_DEFAULTS["h_com"]
-    assert cur["parameters"]["TerrainContact.h_com"] == oc.CURVE_DEFAULTS["h_com"]
+    assert cur["parameters"]["h_com"] == oc.CURVE_DEFAULTS["h_com"]  # the system parameter
     assert 0 <= 2 * math.pi * oc.CURVE_DEFAULTS["radius"] / oc.CURVE_DEFAULTS["speed"] \
         - cur["scenario"]["stop_time"] < 1e-3
     for name in ("omni3_pid_line", "omni3_ct_circle", "omni3_mu_sweep", "omni3_curve_stability"):
@@ -149,7 +148,7 @@ def test_ssp_carries_the_reference_parameters(ssp):
     s = read_ssp(ssp)
     for i in (1, 2, 3):
         for k, v in m.TRACTION.items():
-            assert s.instances[f"WheelTraction{i}"].parameters[k] == v
+            assert s.instance_values(f"WheelTraction{i}")[k] == v
     assert s.instances["Controller"].parameters == {"tau_max": m.TAU_MAX}
     assert s.experiment.step_size == m.DEFAULT_STEP
     assert s.experiment.algorithm == "jacobi"
@@ -189,7 +188,7 @@ def test_sweep_runs_in_a_process_pool(ssp, tmp_path):
     from wmr_sweep import read_table
 
     rows = read_table(tmp_path / sw["table"])  # the one table: same values as the summary
-    assert [r["WheelTraction1.mu_peak"] for r in rows] == [0.8, 0.1]
+    assert [r["mu_peak"] for r in rows] == [0.8, 0.1]  # the system parameter
     assert [r["max_abs_slip"] for r in rows] == slips
 
 

@@ -17,11 +17,6 @@ the last digit; the decay loops need no extra initialization pass).
 from __future__ import annotations
 
 import importlib.util
-import json
-import os
-import re
-import subprocess
-import sys
 import warnings
 import zipfile
 from pathlib import Path
@@ -29,6 +24,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from cosim_fixtures.helpers import fmus
+from system_param_tools import run_tool
 
 from cosim import CosimError, SSPError, System, SystemValidationError, read_ssp, simulate
 from cosim.scenario import apply_overrides
@@ -148,26 +144,14 @@ def test_a_component_copy_that_differs_is_refused(tmp_path):
 
 
 # ----------------------------------------------------------------- other tools
-_TOOLS = Path(__file__).with_name("other_tools.py")
 _LC = importlib.util.find_spec("libcosimpy") is not None
 _ECOS = importlib.util.find_spec("ecospy") is not None
 
 
 def _tool(tool: str, ssp: Path) -> dict:
     """``tool`` on ``ssp`` in a fresh process: {"ok", "error", "y1", "y2"} (I1.y, I2.y)."""
-    code = f"""
-import json, os, sys
-sys.path.insert(0, {str(_TOOLS.parent)!r})
-from system_param_tools import run
-print("RESULT " + json.dumps(run({tool!r}, {str(ssp)!r}, {T!r}, {H!r})))
-sys.stdout.flush(); os._exit(0)
-"""
-    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                       timeout=300, env={k: v for k, v in os.environ.items()
-                                         if k != "LD_PRELOAD"})
-    found = re.search(r"^RESULT (.*)$", p.stdout, re.M)
-    assert found, f"{tool} gave no result:\n{p.stdout}\n{p.stderr[-3000:]}"
-    return json.loads(found.group(1))
+    got = run_tool(tool, ssp, T, H, ["I1.y", "I2.y"])
+    return {**got, "y1": got.get("I1.y", []), "y2": got.get("I2.y", [])}
 
 
 def _ours(ssp: Path, n: int) -> dict:

@@ -30,7 +30,6 @@ pytestmark = [pytest.mark.fmu]
 
 ROOT = Path(__file__).resolve().parents[1]
 KEYS = ("plane", "incline", "obstacle", "uneven")
-TERRAIN_INSTANCES = ("WMR3Platform", "TorusContact1", "TorusContact2", "TorusContact3")
 WEIGHT = 13.0 * 9.81
 
 
@@ -46,15 +45,15 @@ NOSLIP_SOLVER_OPTIONS = ("rtol", "atol", "carry_solver")
 def test_compliant_scenario_has_the_noslip_scenarios_inputs(key):
     noslip, comp = _params(f"wmr3_{key}.toml"), _params(f"wmr3_compliant_{key}.toml")
     for name, value in noslip.items():
+        if "." not in name:  # a system parameter (terrain, terrain_*): the same name in both
+            assert comp[name] == value, name
+            continue
         inst, var = name.split(".", 1)
         if inst == "WMR3NoSlip" and var in NOSLIP_SOLVER_OPTIONS:
             continue  # how the no-slip FMU integrates, not an input of the robot
-        if inst == "WMR3NoSlip":
-            targets = TERRAIN_INSTANCES if var.startswith("terrain") else ("WMR3Platform",)
-        else:
-            targets = (inst,)
-        for t in targets:
-            assert comp[f"{t}.{var}"] == value, (t, var)
+        target = "WMR3Platform" if inst == "WMR3NoSlip" else inst
+        assert comp[f"{target}.{var}"] == value, (target, var)
+    assert set(comp) - set(noslip) <= {f"WMR3Platform.{v}" for v in ("x_c0", "y_c0", "gamma0")}
 
 
 @pytest.mark.slow

@@ -5,9 +5,14 @@ swap it with ``wmr-cosim run ... --swap Controller=path.fmu``), ``OmniPlatform``
 ``WheelTraction1..3``, ``TerrainContact``, ``StabilityMonitor``.
 
 Choices made here:
-- The geometry and mass are written once (:data:`GEOMETRY`) into every
-  instance that needs them (platform, terrain, wheels, stability monitor),
-  so the SSP is the single source of truth.
+- The geometry and mass (:data:`GEOMETRY`) and the adhesion (:data:`TRACTION`)
+  are system parameters, each one value bound to every instance variable that
+  takes it (:func:`robot_parameters`): ``M_p`` -> OmniPlatform.M_p,
+  TerrainContact.M_total, StabilityMonitor.mass; ``r`` -> OmniPlatform.r and
+  WheelTraction1..3.r; ``h_com``, ``L[i]``, ``a[i]`` -> OmniPlatform and
+  TerrainContact; ``I_p``, ``I_w`` -> OmniPlatform; ``mu_peak``, ``slip_peak``,
+  ``slide_ratio``, ``v_eps`` -> WheelTraction1..3. A scenario or ``--set`` sets
+  one by its name (``h_com = 0.5``).
 - The reference choices of the monolithic cases (``wmr_apps.cases.omni_cases``)
   are written too, so co-simulation and monolithic runs are comparable:
   adhesion (:data:`TRACTION`: peaked curve, mu_peak 0.8, slip_peak 0.1,
@@ -109,24 +114,18 @@ def omni3_flat_system(fmu_dir: Path, controller: str = "ComputedTorqueController
                       linearised: bool = False) -> System:
     """Assemble the system from ``fmu_dir/<Name>.fmu`` (see module docstring)."""
     fmu_dir = Path(fmu_dir)
-    g = GEOMETRY
     s = System("omni3_flat_linearised" if linearised else "omni3_flat")
     s.experiment.stop_time = CIRCLE_STOP_TIME
     s.experiment.step_size = FAST_STEP if linearised else DEFAULT_STEP
     s.experiment.algorithm = "jacobi"
-    geo = {f"L[{i + 1}]": g["L"][i] for i in range(3)} | \
-        {f"a[{i + 1}]": g["a"][i] for i in range(3)}
     s.add_instance("Trajectory", fmu_dir / "Trajectory.fmu", dict(CIRCLE))
     s.add_instance("Controller", fmu_dir / f"{controller}.fmu", {"tau_max": TAU_MAX})
-    s.add_instance("OmniPlatform", fmu_dir / "OmniPlatform.fmu",
-                   {"M_p": g["M_p"], "I_p": g["I_p"], "I_w": g["I_w"], "r": g["r"],
-                    "h_com": g["h_com"], **geo})
+    s.add_instance("OmniPlatform", fmu_dir / "OmniPlatform.fmu")
     for i in range(1, 4):
-        s.add_instance(f"WheelTraction{i}", fmu_dir / "WheelTraction.fmu",
-                       {"r": g["r"], **TRACTION})
-    s.add_instance("TerrainContact", fmu_dir / "TerrainContact.fmu",
-                   {"M_total": g["M_p"], "h_com": g["h_com"], **geo})
-    s.add_instance("StabilityMonitor", fmu_dir / "StabilityMonitor.fmu", {"mass": g["M_p"]})
+        s.add_instance(f"WheelTraction{i}", fmu_dir / "WheelTraction.fmu")
+    s.add_instance("TerrainContact", fmu_dir / "TerrainContact.fmu")
+    s.add_instance("StabilityMonitor", fmu_dir / "StabilityMonitor.fmu")
+    robot_parameters(s)
     for name in REF:
         s.connect(f"Trajectory.{name}", f"Controller.{name}")
     for name in POSE_VEL:
@@ -158,6 +157,28 @@ def omni3_flat_system(fmu_dir: Path, controller: str = "ComputedTorqueController
             for name in ("Trajectory", "Controller", "StabilityMonitor"):
                 s.instances[name].step_multiple = FAST_CONTROL_MULTIPLE
     return s
+
+
+WHEELS = tuple(f"WheelTraction{i}" for i in (1, 2, 3))
+
+
+def robot_parameters(s: System) -> None:
+    """The system parameters of the robot (module docstring): :data:`GEOMETRY` and
+    :data:`TRACTION`, each bound to every instance variable that takes it."""
+    g = GEOMETRY
+    s.add_parameter("M_p", g["M_p"], ("OmniPlatform.M_p", "TerrainContact.M_total",
+                                      "StabilityMonitor.mass"))
+    s.add_parameter("I_p", g["I_p"], ("OmniPlatform.I_p",))
+    s.add_parameter("I_w", g["I_w"], ("OmniPlatform.I_w",))
+    s.add_parameter("r", g["r"], ("OmniPlatform.r", *(f"{w}.r" for w in WHEELS)))
+    s.add_parameter("h_com", g["h_com"], ("OmniPlatform.h_com", "TerrainContact.h_com"))
+    for key in ("L", "a"):
+        for i in (1, 2, 3):
+            name = f"{key}[{i}]"
+            s.add_parameter(name, g[key][i - 1], (f"OmniPlatform.{name}",
+                                                  f"TerrainContact.{name}"))
+    for key, value in TRACTION.items():
+        s.add_parameter(key, value, tuple(f"{w}.{key}" for w in WHEELS))
 
 
 #: the robot as one FMU (:func:`build_container`): container output -> instance output

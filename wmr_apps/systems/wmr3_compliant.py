@@ -23,8 +23,16 @@ Choices made here:
   friction limit, tests/test_cosim_compliant.py), at 5e-5 s smooth. Default
   h = 5e-5 s, Jacobi, the plane inputs, 1 s (the monolithic reference,
   wmr_models.wmr3_compliant, integrates the same model implicitly).
-- Terrain: ``plane`` on WMR3Platform and the three TorusContacts; a scenario
-  sets ``terrain`` (and ``terrain_*``) on all four.
+- System parameters, each one value bound to every instance that takes it
+  (:func:`wmr_apps.systems.wmr3_parts.robot_parameters`, values from the library's
+  records, :data:`MODEL` = ``wmr_models.wmr3_compliant.CompliantModel()``):
+  ``terrain`` and its ``terrain_*`` shape on WMR3Platform and TorusContact1..3
+  (:data:`TERRAIN_INSTANCES`; ``--set terrain=two-hills`` sets all four), ``r1``,
+  ``r2`` on the same four, ``axle_length``, ``front_offset``, ``wheel_mass``,
+  ``platform_mass`` on WMR3Platform, ``k_n``, ``c_n`` on TorusContact1..3, and
+  ``mu_peak``, ``slip_peak``, ``slide_ratio``, ``v_eps`` (:data:`TRACTION`) on
+  WheelTraction1..3. ``WheelTraction.r`` is r1 + r2 (derived from the record when
+  the system is built; a changed ``r1``/``r2`` does not reach it).
 """
 
 from __future__ import annotations
@@ -37,15 +45,22 @@ from wmr_apps.systems.wmr3_parts import (
     TORQUES,
     connect_monitor,
     main,
+    robot_parameters,
     wmr3_system,
     write_validated,
 )
+from wmr_models.wmr3_compliant import CompliantModel
 
-__all__ = ["DEFAULT_STEP", "ROBOT_MASS", "STOP_TIME", "TERRAIN_INSTANCES", "TORQUES",
-           "TRACTION", "build_system", "wmr3_compliant_system"]
+__all__ = ["DEFAULT_STEP", "MODEL", "ROBOT_MASS", "STOP_TIME", "TERRAIN_INSTANCES", "TORQUES",
+           "TRACTION", "TREAD_RADIUS", "build_system", "wmr3_compliant_system"]
 
-TRACTION = {"model": 0, "mu_peak": 1.0, "slip_peak": 0.1, "slide_ratio": 0.7, "r": 0.3,
-            "v_eps": 0.1}  # fmt: skip
+#: the library's compliant robot: geometry, mass model, contact law, adhesion curve, v_eps
+MODEL = CompliantModel()
+#: the traction parameters of the three wheels (system parameters)
+TRACTION = {"mu_peak": MODEL.curve.mu_peak, "slip_peak": MODEL.curve.slip_peak,
+            "slide_ratio": MODEL.curve.slide_ratio, "v_eps": MODEL.v_eps}
+#: WheelTraction.r: the tread radius r1 + r2, so that ``r omega`` is the tread's speed
+TREAD_RADIUS = MODEL.geom.wheel.r1 + MODEL.geom.wheel.r2
 STOP_TIME = 1.0
 DEFAULT_STEP = 5e-5
 #: instances that carry the ``terrain`` parameter
@@ -59,8 +74,8 @@ def wmr3_compliant_system(fmu_dir: Path) -> System:
     s = wmr3_system("wmr3_compliant", fmu_dir, "WMR3Platform", STOP_TIME, DEFAULT_STEP)
     for i in (1, 2, 3):
         tc, wt = f"TorusContact{i}", f"WheelTraction{i}"
-        s.add_instance(tc, fmu_dir / "TorusContact.fmu", {"terrain": "plane"})
-        s.add_instance(wt, fmu_dir / "WheelTraction.fmu", dict(TRACTION))
+        s.add_instance(tc, fmu_dir / "TorusContact.fmu")
+        s.add_instance(wt, fmu_dir / "WheelTraction.fmu", {"r": TREAD_RADIUS})
         s.connect(f"TorqueProfile.tau[{i}]", f"WMR3Platform.tau[{i}]")
         for c in XYZ:
             for out, inp in (("c", "c"), ("axle", "axle"), ("v_c", "v_c"), ("w", "w")):
@@ -74,6 +89,12 @@ def wmr3_compliant_system(fmu_dir: Path) -> System:
         s.connect(f"{wt}.F_t", f"{tc}.F_t")
         s.connect(f"{wt}.F_lat", f"{tc}.F_lat")
     connect_monitor(s, "WMR3Platform")
+    contacts = TERRAIN_INSTANCES[1:]
+    robot_parameters(s, "WMR3Platform", TERRAIN_INSTANCES, contacts)
+    for key, value in (("k_n", MODEL.law.k_n), ("c_n", MODEL.law.c_n)):
+        s.add_parameter(key, value, tuple(f"{i}.{key}" for i in contacts))
+    for key, value in TRACTION.items():
+        s.add_parameter(key, value, tuple(f"WheelTraction{i}.{key}" for i in (1, 2, 3)))
     return s
 
 

@@ -19,8 +19,13 @@ Choices made here:
   (no algebraic loop: the monitor's inputs are WMR3NoSlip outputs, fed
   through from the torques set at the same communication point).
 - ``F_dist`` / ``M_dist`` stay unconnected (0 by default).
-- ``StabilityMonitor.mass`` = the robot's mass (10 kg platform + 3 x 1 kg
-  wheels; informational, f_r carries it).
+- ``StabilityMonitor.mass`` = the robot's mass (platform + 3 wheels, from the
+  library's records; informational, f_r carries it).
+- System parameters (:func:`wmr_apps.systems.wmr3_parts.robot_parameters`):
+  ``terrain`` and its ``terrain_*`` shape, ``r1``, ``r2``, ``axle_length``,
+  ``front_offset``, ``wheel_mass``, ``platform_mass``, each bound to
+  ``WMR3NoSlip``'s variable of that name (the same names as in ``wmr3_compliant``,
+  so ``--set terrain=FILE`` works on both).
 """
 
 from __future__ import annotations
@@ -33,6 +38,7 @@ from wmr_apps.systems.wmr3_parts import (
     TORQUES,
     connect_monitor,
     main,
+    robot_parameters,
     wmr3_system,
     write_validated,
 )
@@ -54,6 +60,7 @@ def wmr3_noslip_system(fmu_dir: Path) -> System:
         for c in "xyz":
             s.connect(f"WMR3NoSlip.contact[{i}].{c}", f"StabilityMonitor.contact[{i}].{c}")
     connect_monitor(s, "WMR3NoSlip")
+    robot_parameters(s, "WMR3NoSlip", ("WMR3NoSlip",), ())
     return s
 
 
