@@ -101,9 +101,10 @@ def test_container_validates_and_has_the_robot_face(container):
     with zipfile.ZipFile(container) as zf:
         starts = start_values(zf.read("resources/container.txt").decode())
     s = m.omni3_flat_system(ensure_built())
-    for inst in s.instances.values():
-        assert len(starts[inst.name]) == len(inst.parameters), inst.name
-        assert sorted(starts[inst.name]) == sorted(float(v) for v in inst.parameters.values())
+    for inst in s.instances.values():  # its own values and those of the system parameters
+        values = s.instance_values(inst.name)
+        assert len(starts[inst.name]) == len(values), inst.name
+        assert sorted(starts[inst.name]) == sorted(float(v) for v in values.values())
 
 
 def start_values(txt: str) -> dict[str, list[float]]:
