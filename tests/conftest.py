@@ -17,7 +17,9 @@ once before the first test: missing or stale FMUs (older than a source in
 under the build lock, or the session stops with a message saying what to run; a
 test never skips silently because FMUs are missing. The process then holds the
 build lock shared until it exits, so no other process rebuilds the FMUs while it
-may load them.
+may load them. Tests marked ``systems`` need ``build/systems/*.ssp`` as well:
+``tests/built_systems.py`` builds them the same way (or stops the session naming
+``make fmus``).
 
 Exit
 ----
@@ -66,6 +68,14 @@ def pytest_collection_finish(session: pytest.Session) -> None:
             ensure_built()
         except RuntimeError as exc:
             raise pytest.UsageError(f"FMUs needed by tests marked 'fmu': {exc}") from exc
+    if any(item.get_closest_marker("systems") for item in session.items):
+        from built_systems import ensure_systems
+
+        try:
+            ensure_systems()
+        except RuntimeError as exc:
+            raise pytest.UsageError(f"build/systems needed by tests marked 'systems': "
+                                    f"{exc}") from exc
 
 
 def pytest_sessionfinish(session: pytest.Session, exitstatus: int) -> None:

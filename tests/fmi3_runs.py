@@ -3,9 +3,8 @@
     python tests/fmi3_runs.py scenarios SPEC.json OUT.npz
     python tests/fmi3_runs.py system SYSTEM.ssp STOP STEP OUT.npz NAME[,NAME...] [OPTION=VALUE ...]
 
-A process that has imported the project's ``wmr_fmi_tools`` (FMI 2.0
-runtime) cannot load an FMI 3.0 build (``wmr_fmi_tools.fmi``), so this script
-imports only ``cosim`` and numpy. ``scenarios``: SPEC maps an FMU name to
+This script imports only ``cosim`` and numpy (an FMI 3.0 build carries its own
+runtime: ``wmr_fmi_tools.bundle``). ``scenarios``: SPEC maps an FMU name to
 ``{"fmu", "params", "inputs" (one {name: value} per communication point),
 "h", "outputs"}``; each FMU is driven as ``wmr_fmi_tools.host.run_scenario``
 does (inputs set at t_k, outputs read, one step of h) and ``OUT`` gets one

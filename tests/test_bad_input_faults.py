@@ -145,8 +145,7 @@ def test_console_script_leaves_no_temp(box: Box, args, rc):
 FMUS = ROOT / "build" / "fmus"
 
 
-@pytest.mark.skipif(not (ROOT / "build" / "systems" / "omni3_flat.ssp").exists(),
-                    reason="robot FMUs missing: run `python build_fmus.py` first")
+@pytest.mark.systems
 def test_robot_parameter_refused_with_the_fmu_reason(box: Box, capsys):
     """``M_p = 0``: the error quotes the OmniPlatform's own log message (the variable and
     its range), not only "fmi2ExitInitializationMode returned status 4"."""
@@ -166,8 +165,7 @@ def test_fmu_log_written_on_request(box: Box, capsys):
 
 
 @pytest.mark.slow
-@pytest.mark.skipif(not (ROOT / "build" / "systems" / "omni3_flat.ssp").exists(),
-                    reason="robot FMUs missing: run `python build_fmus.py` first")
+@pytest.mark.systems
 def test_robot_lift_off_is_a_warning(box: Box, capsys):
     """The omni robot with its CoM 5 m high lifts a wheel within 3 ms (monolithic
     ``omni-curve-stability --set h_com=5``: lift-off and tip-over at 2.7 ms). The

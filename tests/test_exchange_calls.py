@@ -30,8 +30,7 @@ NEEDED = ["Trajectory", "ComputedTorqueController", "OmniPlatform", "WheelTracti
           "TerrainContact", "StabilityMonitor"]
 pytestmark = [
     pytest.mark.fmu,
-    pytest.mark.skipif(not SSP.exists() or not all((FMUS / f"{n}.fmu").exists() for n in NEEDED),
-                       reason="robot FMUs / systems missing: run `make fmus` first"),
+    pytest.mark.systems,
 ]
 CIRCLE = {"Trajectory.shape": 2, "Trajectory.radius": 2.0, "Trajectory.speed": 0.75}
 

@@ -39,8 +39,6 @@ NEEDED = ["Trajectory", "ComputedTorqueController", "OmniPlatform", "WheelTracti
           "TerrainContact", "StabilityMonitor"]
 pytestmark = [
     pytest.mark.fmu,
-    pytest.mark.skipif(not all((FMUS / f"{n}.fmu").exists() for n in NEEDED),
-                       reason="robot FMUs missing: run `python build_fmus.py` first"),
 ]
 NAMES = ["OmniPlatform.x", "OmniPlatform.y"] + [f"WheelTraction{i}.F_t" for i in (1, 2, 3)]
 FAST = tomllib.loads((ROOT / "scenarios" / "omni3_ct_circle_fast.toml").read_text())

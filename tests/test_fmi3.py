@@ -33,6 +33,7 @@ from cosim import simulate
 from cosim.ssp import write_ssp
 from wmr_apps.systems import omni3_flat as m
 from wmr_fmi_tools.builder import build_fmu, discover
+from wmr_fmi_tools.bundle import bundled_packages
 from wmr_fmi_tools.host import ensure_built, read_csv, run_scenario
 from wmr_fmi_tools.references import SCENARIOS, reference_path
 
@@ -94,23 +95,36 @@ def test_fmi3_build_validates_and_has_the_fmi2_face(wheel3):
         assert fmi3 == fmi2, name
     assert got["deps"] == want["deps"] and got["experiment"] == want["experiment"]
     with zipfile.ZipFile(wheel3) as zf:
-        fmi_py = zf.read("resources/wmr_fmi_tools/fmi_version.py").decode()
+        (package,) = bundled_packages(zf.namelist())
+        fmi_py = zf.read(f"resources/{package}/wmr_fmi_tools/fmi_version.py").decode()
     assert "\nFMI_VERSION = 3\n" in fmi_py
 
 
-def test_fmi2_and_fmi3_builds_do_not_share_a_process(wheel3):
-    """A process that runs the FMI 2.0 runtime (it imported wmr_fmi_tools) and
-    instantiates the FMI 3.0 build: the FMU's import fails with our message, which
-    pythonfmu3 prints (PyErr_Print); pythonfmu3 0.3.4 then crashes the process
-    (SIGSEGV), so this runs in a child process."""
-    code = ("import sys, pathlib; import wmr_fmi_tools.slave; "
-            "from wmr_fmi_tools.host import Instance; "
-            "Instance(pathlib.Path(sys.argv[1]), 'mixed')")
-    proc = subprocess.run([sys.executable, "-c", code, str(wheel3)], capture_output=True,
+MIXED = """
+import json, sys, pathlib
+import wmr_fmi_tools.slave  # this process runs the FMI 2.0 runtime of the source tree
+from wmr_fmi_tools.host import Instance
+out = {}
+for label, path in (("fmi2", sys.argv[1]), ("fmi3", sys.argv[2])):
+    inst = Instance(pathlib.Path(path), label)
+    inst.set(omega=10.0, v_roll=0.9, N=100.0)
+    out[label] = [inst.step(0.01, 5), inst.get1("F_t")]
+print(json.dumps(out))
+"""
+
+
+def test_fmi2_and_fmi3_builds_share_a_process(wheel3):
+    """The FMI 2.0 and FMI 3.0 builds of WheelTraction in one process that has imported
+    the FMI 2.0 runtime: each FMU carries its runtime under a name of its own
+    (wmr_fmi_tools.bundle), so both run, and both give the library's F_t = mu_peak N
+    = 80 N at the peak slip (omega r = 1 m/s, v_roll = 0.9 m/s: slip 0.1)."""
+    proc = subprocess.run([sys.executable, "-c", MIXED, str(ensure_built() /
+                           "WheelTraction.fmu"), str(wheel3)], capture_output=True,
                           text=True, timeout=300)
-    assert proc.returncode != 0
-    assert "FMI 2.0 and FMI 3.0 builds of the WMR FMUs cannot be loaded into one process" \
-        in proc.stderr, proc.stderr[-2000:]
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    got = json.loads(proc.stdout.strip().splitlines()[-1])
+    assert got["fmi2"][0] == got["fmi3"][0] == 0
+    assert got["fmi2"][1] == got["fmi3"][1] == pytest.approx(0.8 * 100.0, rel=1e-12)
 
 
 def _scenario_spec(fmu_dir: Path) -> dict:

@@ -37,14 +37,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from interop_helpers import FORCES, POSE, ROOT, SSP, STEP, master_run, readme_block, run_block
+from interop_helpers import FORCES, POSE, ROOT, STEP, master_run, readme_block, run_block
 
 from wmr_fmi_tools.env import ecos_binary, tbb_library
 
 pytestmark = [
     pytest.mark.fmu,
-    pytest.mark.skipif(not SSP.exists(), reason="build/systems/omni3_flat.ssp missing: "
-                       "run `make fmus`"),
+    pytest.mark.systems,
     pytest.mark.skipif(importlib.util.find_spec("ecospy") is None or tbb_library() is None,
                        reason="ecospy/tbb not installed (pip install -e .[dev])"),
 ]

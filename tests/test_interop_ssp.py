@@ -39,8 +39,7 @@ SIGNALS = [("OmniPlatform", "x"), ("OmniPlatform", "y"), ("OmniPlatform", "psi")
 SCENARIO = [("Trajectory", "speed", 0.75), ("Trajectory", "radius", 2.0),
             ("Controller", "tau_max", 10.0), ("WheelTraction1", "mu_peak", 0.8)]
 
-needs_ssp = pytest.mark.skipif(not SSP.exists(),
-                               reason="build/systems/omni3_flat.ssp missing: run `make fmus`")
+needs_ssp = pytest.mark.systems  # built before the tests (tests/built_systems.py)
 
 
 def run_libcosim_file(ssp: Path, stop: float):

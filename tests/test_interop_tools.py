@@ -18,8 +18,7 @@ from interop_helpers import POSE, SSP, master_run, readme_block, run_block
 
 pytestmark = [
     pytest.mark.fmu,
-    pytest.mark.skipif(not SSP.exists(), reason="build/systems/omni3_flat.ssp missing: "
-                       "run `make fmus`"),
+    pytest.mark.systems,
 ]
 
 

@@ -22,8 +22,7 @@ TUTORIAL = ROOT / "docs" / "tutorial.md"
 pytestmark = [
     pytest.mark.slow,
     pytest.mark.fmu,
-    pytest.mark.skipif(not (ROOT / "build" / "systems" / "omni3_flat.ssp").exists(),
-                       reason="FMUs/systems missing: run `python build_fmus.py` first"),
+    pytest.mark.systems,
 ]
 
 

@@ -8,10 +8,11 @@ classes: FMI 3.0 Float64/Int32/Boolean/String), ``CAUSALITY``,
 
 :data:`FMI_VERSION` (:mod:`wmr_fmi_tools.fmi_version`) is 2 in the source
 tree; the builder writes 3 into the copy that it bundles into an FMI 3.0 FMU
-(``wmr_fmi_tools.builder``, ``fmi=3``). One Python process runs one copy of
-the runtime (all pythonfmu FMUs share one interpreter and the first imported
-``wmr_fmi_tools``), so FMI 2.0 and FMI 3.0 builds of the WMR FMUs cannot be
-loaded into one process: :func:`require` says so instead of failing later.
+(``wmr_fmi_tools.builder``, ``fmi=3``). Each FMU carries its copy under a
+package name of its build's own (``_wmr_<tag>``, :mod:`wmr_fmi_tools.bundle`;
+the FMI version is part of the tag), so FMI 2.0 and FMI 3.0 builds run side by
+side in one process; :func:`require` guards a copy imported under another
+version's name (a wrapper run from the source tree by an FMI 3.0 entry).
 The packages themselves coexist (``pythonfmu`` and ``pythonfmu3`` are
 separate top-level packages).
 
