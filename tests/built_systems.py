@@ -16,7 +16,8 @@ import subprocess
 import sys
 from pathlib import Path
 
-from wmr_fmi_tools.host import FMU_DIR, _built_names, ensure_built, exclusive_build_lock
+from wmr_fmi_tools.builder import discover
+from wmr_fmi_tools.host import FMU_DIR, LTI_EXAMPLE_NAME, ensure_built, exclusive_build_lock
 
 ROOT = Path(__file__).resolve().parents[1]
 SYSTEMS = ROOT / "build" / "systems"
@@ -32,7 +33,8 @@ def _fresh() -> bool:
     ssps = [SYSTEMS / f"{n}.ssp" for n in NAMES]
     if not all(p.exists() for p in ssps):
         return False
-    fmus = [FMU_DIR / f"{n}.fmu" for n in _built_names()]  # not the containers built after
+    names = [*discover(ROOT / "fmus"), LTI_EXAMPLE_NAME]  # not the containers built after
+    fmus = [FMU_DIR / f"{n}.fmu" for n in names]
     newest = max(p.stat().st_mtime for p in [*fmus, *SOURCES.glob("*.py")])
     return min(p.stat().st_mtime for p in ssps) >= newest
 

@@ -35,7 +35,12 @@ def test_env_names_libpython_and_the_package_path():
     numpy_home = str(Path(np.__file__).resolve().parents[1])
     assert numpy_home in [str(Path(p).resolve()) for p in lines["package path"].split(":")]
     shell = _run("--shell").stdout.splitlines()
-    assert shell[:2] == [f"export LD_PRELOAD={lib}", f"export PYTHONPATH={lines['package path']}"]
+    assert shell[:3] == [f"export LD_PRELOAD={lib}", f"export PYTHONHOME={sys.base_prefix}",
+                         f"export PYTHONPATH={lines['package path']}"]
+    assert lines["interpreter home (PYTHONHOME)"] == sys.base_prefix
+    # the home holds this interpreter's standard library (what the embedded one must load)
+    assert (Path(sys.base_prefix) / "lib" / f"python{sys.version_info[0]}."
+            f"{sys.version_info[1]}" / "os.py").is_file()
 
 
 def test_env_reports_what_ecos_needs():

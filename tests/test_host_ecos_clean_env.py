@@ -12,6 +12,9 @@ rows); and at the end of every run of TorusContact and WMR3Platform (and of
 some of LQRController) Ecos wrote its results and then died with SIGSEGV in
 ``Py_Finalize`` (status 139), which ``wmr_fmi_tools.hostexit`` fixes.
 
+``omni3_flat_io.ssp`` is an expected failure: Ecos 0.7.2 cannot read its
+system-level connectors (status 1, a message; no crash).
+
 The FMUs that crashed, and ``wmr3_compliant.ssp``, run in the fast tier; the
 others (and the other systems) in the slow tier. Each run is short: 10 steps
 of 1 ms for an FMU alone (its inputs at their start values), 20 steps of the
@@ -44,6 +47,9 @@ ALL_FMUS = ("ComputedTorqueController", "LQRController", "LtiPdController", "Omn
 #: system -> its communication step (the step it is built for)
 ALL_SYSTEMS = {"omni3_flat": 2.5e-4, "omni3_flat_io": 2.5e-4, "omni3_flat_linearised": 2.5e-4,
                "wmr3_noslip": 1e-3, "wmr3_compliant": 5e-5}
+#: systems Ecos 0.7.2 refuses to read (exit status 1, no crash): why
+ECOS_CANNOT_READ = {"omni3_flat_io": "its connections from system-level connectors (no "
+                    "startElement, valid SSP) stop Ecos 0.7.2 with \"No element named: \""}
 
 pytestmark = [pytest.mark.fmu, pytest.mark.systems]
 
@@ -53,8 +59,10 @@ def _cases():
         yield pytest.param(FMUS / f"{name}.fmu", 1e-3, 10, id=name,
                            marks=() if name in FAST else pytest.mark.slow)
     for name, h in ALL_SYSTEMS.items():
-        yield pytest.param(SYSTEMS / f"{name}.ssp", h, 20, id=f"{name}.ssp",
-                           marks=() if name in FAST else pytest.mark.slow)
+        marks = [] if name in FAST else [pytest.mark.slow]
+        if name in ECOS_CANNOT_READ:
+            marks.append(pytest.mark.xfail(reason=ECOS_CANNOT_READ[name], strict=True))
+        yield pytest.param(SYSTEMS / f"{name}.ssp", h, 20, id=f"{name}.ssp", marks=marks)
 
 
 @pytest.fixture(scope="module")
