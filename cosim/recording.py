@@ -1,10 +1,13 @@
 """Results on disk: ``results.csv`` streamed in chunks, ``summary.json``.
 
 The CSV has a ``time`` column (s) then one column per recorded
-``instance.variable``. Rows are buffered in a preallocated array of
-``chunk`` rows and appended to the file when it is full, so memory stays
-bounded whatever the run length; a failed run flushes what it has, so the
-results up to the failure stay on disk. Numbers are written with ``repr``
+``instance.variable``. The header is on disk as soon as the recorder is
+made. Rows are buffered in a preallocated array of ``chunk`` rows and
+appended to the file when it is full or when ``flush_s`` (1 s) has passed
+since the last write, so memory stays bounded whatever the run length and a
+run killed from outside (SIGKILL, out of memory) keeps its rows up to the
+last second; a failed run flushes what it has, so the results up to the
+failure stay on disk. Numbers are written with ``repr``
 (shortest round-trip form), so reading the CSV back gives the same doubles.
 """
 
@@ -12,6 +15,7 @@ from __future__ import annotations
 
 import json
 import math
+import time
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -22,7 +26,11 @@ import numpy as np
 class CsvRecorder:
     """Append rows ``(time, values...)`` to ``path`` with bounded memory."""
 
-    def __init__(self, path: Path, columns: Sequence[str], chunk: int = 2000) -> None:
+    #: the clock of the time-based flush (a test replaces it)
+    clock = staticmethod(time.monotonic)
+
+    def __init__(self, path: Path, columns: Sequence[str], chunk: int = 2000,
+                 flush_s: float = 1.0) -> None:
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self.columns = list(columns)
@@ -31,13 +39,16 @@ class CsvRecorder:
         self.rows = 0
         self._f = self.path.open("w", newline="")
         self._f.write(",".join(["time", *self.columns]) + "\n")
+        self._f.flush()
+        self.flush_s = float(flush_s)
+        self._last = self.clock()
 
     def append(self, t: float, values: np.ndarray) -> None:
         row = self.buf[self.n]
         row[0] = t
         row[1:] = values
         self.n += 1
-        if self.n == len(self.buf):
+        if self.n == len(self.buf) or self.clock() - self._last >= self.flush_s:
             self.flush()
 
     def flush(self) -> None:
@@ -47,6 +58,7 @@ class CsvRecorder:
             self.rows += self.n
             self.n = 0
         self._f.flush()
+        self._last = self.clock()
 
     def close(self) -> None:
         if not self._f.closed:

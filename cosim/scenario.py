@@ -409,7 +409,19 @@ def _view_paths(sc: Scenario, out: Path, animate: Path | None,
                                 "(see cosim.animation)")
         if Path(path).suffix.lower() not in suffixes:
             raise ScenarioError(f"--{key} {path}: the file must end in {' or '.join(suffixes)}")
-        views[key] = Path(path) if Path(path).is_absolute() else out / path
+        target = Path(path).resolve() if Path(path).is_absolute() else \
+            inside(out, path, f"--{key}")
+        if target == out.resolve() or out.resolve() not in target.parents:
+            raise ScenarioError(f"--{key} {path}: the file must be inside the output folder "
+                                f"{out} (give a name relative to --out, without '..')")
+        target.parent.mkdir(parents=True, exist_ok=True)  # found now, not after the run
+        views[key] = target
+    if "rerun" in views:
+        try:
+            import rerun  # noqa: F401
+        except ImportError:
+            raise ScenarioError("--rerun needs rerun-sdk: pip install 'wmr-fmi[viz]'") \
+                from None
     return views
 
 

@@ -67,11 +67,14 @@ def run_scenario_sweep(sc: Any, out_dir: str | Path, *, workers: int | None = No
                        executor: Any = None, timeout_s: float | None = None,
                        resume: bool = False, rerun_failed: bool = False,
                        table_format: str = "auto", progress: bool = True,
+                       overwrite: bool = False,
                        **kw: Any) -> dict[str, Any]:
     """Run the sweep of ``sc``; ``kw`` are :func:`run_scenario` options for every run.
 
     ``executor`` (a :mod:`wmr_sweep.executors` instance) wins over ``workers``
     (a local process pool of that many processes; 1 = serial in this process).
+    ``overwrite``: replace the table of an earlier sweep in ``out_dir`` (refused
+    without it or ``resume``).
     """
     from wmr_sweep import ProcessExecutor, SerialExecutor, SweepError, run_sweep
 
@@ -85,6 +88,7 @@ def run_scenario_sweep(sc: Any, out_dir: str | Path, *, workers: int | None = No
     try:
         res = run_sweep(ScenarioModel(sc, kw), runs, out_dir, executor=executor,
                         timeout_s=timeout_s, resume=resume, rerun_failed=rerun_failed,
+                        overwrite=overwrite,
                         progress=progress, table_format=table_format, description=sc.name,
                         context={"scenario": sc.name, "ssp": str(sc.ssp), "options": kw})
     except (SweepError, ValueError) as exc:

@@ -7,6 +7,7 @@ real-case tests are marked slow.
 
 from __future__ import annotations
 
+import json
 import os
 import subprocess
 import sys
@@ -114,7 +115,10 @@ def test_resume_after_an_interrupt_runs_only_the_missing_rows(tmp_path):
         run_sweep(toy_model, runs, tmp_path, executor=SerialExecutor(), progress=False,
                   context={"zeta": 0.1})
     first = read_table(tmp_path / "sweep.parquet")
-    assert [r["run_id"] for r in first] == ["0000", "0001", "0002"]  # kept on disk
+    assert [r["run_id"] for r in first] == ["0000", "0001", "0002", "0003", "0004"]
+    assert [r["status"] for r in first] == ["ok"] * 3 + ["interrupted"] * 2  # marked
+    meta = json.loads((tmp_path / "sweep.json").read_text())
+    assert meta["state"] == "interrupted" and meta["interrupted"] == 2
     runs[3].params["interrupt"] = False
     called = []
 
@@ -127,7 +131,7 @@ def test_resume_after_an_interrupt_runs_only_the_missing_rows(tmp_path):
     assert called == [4.0, 5.0] and res.n_skipped == 3 and res.n_run == 2
     final = read_table(res.table)
     assert len(final) == 5 and all(r["status"] == "ok" for r in final)
-    assert final[:3] == first  # the earlier rows untouched
+    assert final[:3] == first[:3]  # the earlier rows untouched
     with pytest.raises(SweepError, match="new folder"):  # other fixed settings: refused
         run_sweep(toy_model, runs, tmp_path, executor=SerialExecutor(), resume=True,
                   progress=False, context={"zeta": 0.3})

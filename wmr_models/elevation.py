@@ -123,85 +123,15 @@ class ElevationData:
 
 
 def load_elevation(path: str | Path) -> ElevationData:
-    """Read elevation samples from ``.csv``, ``.npy`` (N x 3 points) or ``.npz`` (grid)."""
-    p = Path(path)
-    suf = p.suffix.lower()
-    if suf == ".npz":
-        with np.load(p) as d:
-            missing = {"x", "y", "z"} - set(d.files)
-            if missing:
-                raise ParameterError(f"{p.name} arrays", sorted(d.files), "to contain x, y, z")
-            return ElevationData(d["x"], d["y"], d["z"], gridded=True)
-    if suf == ".npy":
-        return ElevationData.from_points(np.load(p))
-    if suf in (".csv", ".txt"):
-        with open(p, encoding="utf-8") as fh:
-            lines = [
-                (k + 1, [t.strip() for t in ln.split(",")])
-                for k, ln in enumerate(fh)
-                if ln.strip() and not ln.lstrip().startswith("#")
-            ]
-        if not lines:
-            raise ParameterError(f"{p.name} contents", "no data lines", "a grid or point CSV")
-        head = lines[0][1]
-        if [t.lower() for t in head] == ["x", "y", "z"]:
-            return _points_csv(p, lines[1:])
-        if len(head) == 3 and _is_number(head[0]):
-            return _points_csv(p, lines)
-        return _grid_csv(p, lines)
-    raise ParameterError("elevation file suffix", suf, "one of .csv, .txt, .npy, .npz")
+    """Read elevation samples from ``.csv``, ``.npy`` (N x 3 points) or ``.npz`` (grid).
 
+    Bounded and checked by :func:`wmr_models.elevation_files.read_elevation`: a bad
+    file raises :class:`~wmr_models.elevation_files.ElevationFileError` naming the
+    file and the problem (sizes above ``WMR_MAX_TERRAIN_BYTES`` /
+    ``WMR_MAX_TERRAIN_SAMPLES`` are refused before reading)."""
+    from wmr_models.elevation_files import read_elevation
 
-def _is_number(text: str) -> bool:
-    try:
-        float(text)
-    except ValueError:
-        return False
-    return True
-
-
-def _numbers(p: Path, lineno: int, cells: list[str]) -> list[float]:
-    try:
-        return [float(t) if t else math.nan for t in cells]
-    except ValueError as exc:
-        raise ParameterError(
-            f"{p.name} line {lineno}", ",".join(cells), "comma-separated numbers"
-        ) from exc
-
-
-def _points_csv(p: Path, lines: list[tuple[int, list[str]]]) -> ElevationData:
-    rows = []
-    for k, cells in lines:
-        if len(cells) != 3:
-            raise ParameterError(
-                f"{p.name} line {k}", ",".join(cells), "three comma-separated x, y, z"
-            )
-        rows.append(_numbers(p, k, cells))
-    return ElevationData.from_points(np.array(rows, dtype=float).reshape(-1, 3))
-
-
-def _grid_csv(p: Path, lines: list[tuple[int, list[str]]]) -> ElevationData:
-    """Grid CSV: label + x coordinates on the first line, then y + heights per line."""
-    k0, head = lines[0]
-    x = _numbers(p, k0, head[1:])
-    if len(x) < 2:
-        raise ParameterError(
-            f"{p.name} line {k0} (grid header)", ",".join(head), "a label and >= 2 x coordinates"
-        )
-    ys, Z = [], []
-    for k, cells in lines[1:]:
-        if len(cells) != len(x) + 1:
-            raise ParameterError(
-                f"{p.name} line {k}",
-                f"{len(cells)} columns",
-                f"{len(x) + 1} columns (a y coordinate and one height per x of the header)",
-            )
-        vals = _numbers(p, k, cells)
-        ys.append(vals[0])
-        Z.append(vals[1:])
-    if len(ys) < 2:
-        raise ParameterError(f"{p.name} grid rows", len(ys), ">= 2 lines of y and heights")
-    return ElevationData(np.array(x), np.array(ys), np.array(Z).T, gridded=True)
+    return read_elevation(path)
 
 
 def save_elevation(data: ElevationData, path: str | Path) -> None:

@@ -55,6 +55,7 @@ Modelling choices
 from __future__ import annotations
 
 import math
+import os
 import warnings
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -103,7 +104,9 @@ class TerrainFileError(WMRError, ValueError):
     def __init__(self, path: str | Path, problem: str) -> None:
         self.path = str(path)
         self.problem = problem
-        super().__init__(f"terrain file {str(path)!r}: {problem}")
+        text = str(path)
+        shown = text if len(text) <= 200 else f"{text[:200]}... ({len(text)} characters)"
+        super().__init__(f"terrain file {shown!r}: {problem}")
 
 
 @dataclass(frozen=True)
@@ -361,17 +364,40 @@ def builtin_terrain(name: str, params: Mapping[str, float] | None = None) -> Sur
     return lecture_like_terrain(int(seed))
 
 
+def _within(base: Path, rel: Path) -> Path | None:
+    """``base / rel`` if it exists as a file and does not leave ``base`` (links resolved)."""
+    root = base.resolve()
+    target = (root / rel).resolve()
+    if (target == root or root in target.parents) and target.is_file():
+        return target
+    return None
+
+
 def _find_file(spec: str, search: Sequence[str | Path]) -> Path:
+    """The file ``spec``: absolute as given; relative inside a ``search`` folder (an FMU's
+    ``resources/``, links and ``..`` may not lead out of it), then in the working folder
+    (with ``search``, i.e. from an FMU, ``..`` may not climb out of it). Messages show
+    ``spec`` as given, never the search folders (an FMU's temporary extraction folder)."""
     p = Path(spec).expanduser()
-    tried = [p] if p.is_absolute() else [Path(d) / p for d in search] + [p]
-    for c in tried:
-        if c.is_file():
-            return c
-    raise TerrainFileError(
-        spec,
-        f"no such file (looked for {', '.join(repr(str(c)) for c in tried)}); give an existing "
-        f"elevation file or a built-in terrain name ({', '.join(BUILTIN_TERRAINS)})",
-    )
+    if p.is_absolute():
+        if p.is_file():
+            return p
+        raise TerrainFileError(spec, "no such file; give an existing elevation file or a "
+                                     f"built-in terrain name ({', '.join(BUILTIN_TERRAINS)})")
+    if search and ".." in Path(os.path.normpath(p)).parts:
+        raise TerrainFileError(spec, "a relative terrain path may not climb out of the FMU's "
+                                     "resources or the working folder with '..'; give a path "
+                                     "inside them or an absolute path")
+    for d in search:
+        found = _within(Path(d), p)
+        if found is not None:
+            return found
+    if p.is_file():
+        return p
+    where = "the FMU's resources/ nor " if search else ""
+    raise TerrainFileError(spec, f"no such file in {where}the working folder {Path.cwd()}; "
+                                 "give an existing elevation file or a built-in terrain name "
+                                 f"({', '.join(BUILTIN_TERRAINS)})")
 
 
 def load_terrain(
@@ -403,4 +429,4 @@ def load_terrain(
         data = load_elevation(path)
         return BSplineTerrain.fit(data, degree=degree)
     except (ParameterError, OSError, UnicodeDecodeError, ValueError) as exc:
-        raise TerrainFileError(path, str(exc)) from exc
+        raise TerrainFileError(spec, getattr(exc, "problem", None) or str(exc)) from None

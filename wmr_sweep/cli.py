@@ -10,6 +10,8 @@ Executor options (:func:`add_executor_arguments`, :func:`executor_from_args`)::
     --timeout SECONDS                  per-run timeout (default none)
     --resume                           skip the runs already in the sweep table
     --rerun-failed                     with --resume: run the failed rows again
+    --overwrite                        replace the table of an earlier sweep in --out
+                                       (without --resume or --overwrite it is refused)
     --table {auto,parquet,csv}         table format (auto: Parquet when pyarrow is there)
 
 Design options (:func:`add_design_arguments`, :func:`design_from_args`)::
@@ -25,6 +27,7 @@ Design options (:func:`add_design_arguments`, :func:`design_from_args`)::
 from __future__ import annotations
 
 import argparse
+import math
 import tomllib
 from pathlib import Path
 from typing import Any
@@ -50,6 +53,8 @@ def add_executor_arguments(p: argparse.ArgumentParser, *, workers: bool = True) 
                    help="skip the runs already in the sweep table of --out")
     g.add_argument("--rerun-failed", action="store_true",
                    help="with --resume, run the failed rows again")
+    g.add_argument("--overwrite", action="store_true",
+                   help="replace the table of an earlier sweep in --out (refused otherwise)")
     g.add_argument("--table", choices=("auto", "parquet", "csv"),
                    help="sweep table format (default auto: Parquet when pyarrow is installed)")
 
@@ -59,6 +64,8 @@ def make_executor(kind: str | None = None, *, workers: int | None = None,
                   retries: int | None = None) -> Any:
     """An executor from option values (see module docstring); raises ValueError on a clash."""
     retries = 2 if retries is None else int(retries)
+    if workers is not None and int(workers) < 1:
+        raise ValueError(f"--workers {workers}: give a number of processes >= 1")
     workers = int(workers) if workers else None
     if scheduler and dask_local:
         raise ValueError("give either --scheduler ADDRESS or --dask local, not both")
@@ -67,6 +74,10 @@ def make_executor(kind: str | None = None, *, workers: int | None = None,
             raise ValueError(f"--executor {kind} clashes with --scheduler/--dask (Dask)")
         if not (scheduler or dask_local):
             raise ValueError("--executor dask needs --scheduler ADDRESS or --dask local")
+        if scheduler:
+            from .probe import probe_scheduler
+
+            probe_scheduler(scheduler)  # nothing listening, not Dask: refused at once
         return DaskExecutor(scheduler or None, local=dask_local, workers=workers,
                             retries=retries)
     if kind == "serial":
@@ -81,10 +92,20 @@ def executor_from_args(args: argparse.Namespace) -> Any:
 
 
 def sweep_options(args: argparse.Namespace) -> dict[str, Any]:
-    """Keyword arguments of :func:`wmr_sweep.run_sweep` from the parsed options."""
-    return {"executor": executor_from_args(args), "timeout_s": args.timeout,
+    """Keyword arguments of :func:`wmr_sweep.run_sweep` from the parsed options.
+
+    Raises ValueError naming the option (``--timeout`` not a number > 0,
+    ``--rerun-failed`` without ``--resume``, a bad executor option)."""
+    t = args.timeout
+    if t is not None and not (math.isfinite(t) and t > 0):
+        raise ValueError(f"--timeout {t}: give the per-run timeout in seconds, a number > 0 "
+                         "(leave it out for none)")
+    if args.rerun_failed and not args.resume:
+        raise ValueError("--rerun-failed needs --resume (it reruns the failed rows of the "
+                         "table in --out)")
+    return {"executor": executor_from_args(args), "timeout_s": t,
             "resume": args.resume, "rerun_failed": args.rerun_failed,
-            "table_format": args.table or "auto"}
+            "table_format": args.table or "auto", "overwrite": args.overwrite}
 
 
 def add_design_arguments(p: argparse.ArgumentParser) -> None:

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -34,6 +35,44 @@ Scalar = bool | int | float | str
 
 class DesignError(ValueError):
     """A sweep design that cannot be built; the message names the key and the fix."""
+
+
+#: the most runs a design may have (``WMR_MAX_RUNS`` raises it): the design is built in
+#: memory before anything runs, and 10**9 rows would take gigabytes
+DEFAULT_MAX_RUNS = 100_000
+#: names the table uses for its own columns (a parameter may not take one)
+RESERVED = ("run_id", "status", "error", "attempts", "wall_time_s", "cpu_time_s",
+            "results_path")
+
+
+def max_runs() -> int:
+    """The largest design allowed: ``WMR_MAX_RUNS`` when set, else :data:`DEFAULT_MAX_RUNS`."""
+    text = os.environ.get("WMR_MAX_RUNS", "").strip()
+    if not text:
+        return DEFAULT_MAX_RUNS
+    try:
+        value = int(float(text))
+    except ValueError:
+        raise DesignError(f"WMR_MAX_RUNS={text[:50]!r} is not a whole number") from None
+    if value < 1:
+        raise DesignError(f"WMR_MAX_RUNS={text[:50]!r} must be >= 1")
+    return value
+
+
+def _check_size(what: str, n: int) -> None:
+    cap = max_runs()
+    if n > cap:
+        raise DesignError(f"{what}: {n} runs, more than the limit {cap} (set the environment "
+                          "variable WMR_MAX_RUNS to raise it)")
+
+
+def _check_names(names: Sequence[Any]) -> None:
+    for n in names:
+        if not isinstance(n, str) or not n.strip():
+            raise DesignError(f"parameter name {n!r} must be a non-empty string")
+        if n in RESERVED:
+            raise DesignError(f"parameter {n!r} has the name of a table column; rename it "
+                              f"(reserved: {', '.join(RESERVED)})")
 
 
 def parse_value(text: str, exact: bool = False) -> bool | int | float | str:
@@ -112,6 +151,9 @@ def grid(axes: Mapping[str, Sequence[Any]], *, tie: Mapping[str, Sequence[str]] 
         if isinstance(vals, str | bytes) or not isinstance(vals, Sequence) or not vals:
             raise DesignError(f"grid: {name!r} needs a non-empty list of values, got {vals!r}")
     names = list(axes)
+    _check_names(names)
+    _check_size("grid " + " x ".join(f"{n} ({len(axes[n])})" for n in names),
+                math.prod(len(axes[n]) for n in names))
     rows = [{n: _scalar(n, v) for n, v in zip(names, combo, strict=True)}
             for combo in itertools.product(*(axes[n] for n in names))]
     return _finish(rows, tie, seed_parameter, seed)
@@ -120,7 +162,12 @@ def grid(axes: Mapping[str, Sequence[Any]], *, tie: Mapping[str, Sequence[str]] 
 def listed(rows: Sequence[Mapping[str, Any]], *, tie: Mapping[str, Sequence[str]] | None = None,
            seed_parameter: str | None = None, seed: int | None = None) -> list[Run]:
     """Explicit rows (each a name -> value mapping, all with the same names)."""
+    _check_size("list", len(rows))
+    if any(not isinstance(r, Mapping) for r in rows):
+        raise DesignError("list: every row must be a table of name = value")
     rows = [dict(r) for r in rows]
+    if rows:
+        _check_names(list(rows[0]))
     if rows and any(set(r) != set(rows[0]) for r in rows):
         raise DesignError("list: every row needs the same parameter names")
     return _finish([{n: _scalar(n, v) for n, v in r.items()} for r in rows], tie,
@@ -130,12 +177,39 @@ def listed(rows: Sequence[Mapping[str, Any]], *, tie: Mapping[str, Sequence[str]
 _DISTRIBUTIONS = ("uniform", "loguniform", "normal", "choice", "integers")
 
 
-def _draw(rng: np.random.Generator, name: str, dist: Mapping[str, Any]) -> Scalar:
+def _check_distribution(name: str, dist: Any) -> None:
+    """Refuse a distribution numpy would choke on, naming the parameter (before drawing)."""
     if not isinstance(dist, Mapping) or len(dist) != 1 or next(iter(dist)) not in _DISTRIBUTIONS:
         raise DesignError(f"random: {name!r} needs one of {{uniform = [lo, hi]}}, "
                           f"{{loguniform = [lo, hi]}}, {{normal = [mean, sd]}}, "
                           f"{{integers = [lo, hi]}} (hi excluded) or {{choice = [...]}}; "
-                          f"got {dist!r}")
+                          f"got {str(dist)[:200]}")
+    kind, arg = next(iter(dist.items()))
+    if kind == "choice":
+        if isinstance(arg, str | bytes) or not isinstance(arg, Sequence) or not arg:
+            raise DesignError(f"random: {name!r} choice needs a non-empty list of values")
+        for v in arg:
+            _scalar(name, v)
+        return
+    if isinstance(arg, str | bytes) or not isinstance(arg, Sequence) or len(arg) != 2 or \
+            not all(isinstance(x, int | float) and not isinstance(x, bool) for x in arg):
+        raise DesignError(f"random: {name!r} {kind} needs two numbers [A, B], got "
+                          f"{str(arg)[:200]}")
+    a, b = (float(x) for x in arg)
+    if not (math.isfinite(a) and math.isfinite(b)):
+        raise DesignError(f"random: {name!r} {kind} bounds must be finite, got [{a}, {b}]")
+    if kind == "normal" and b < 0:
+        raise DesignError(f"random: {name!r} normal = [mean, sd] needs sd >= 0, got sd = {b}")
+    if kind in ("uniform", "loguniform") and not a <= b:
+        raise DesignError(f"random: {name!r} {kind} = [lo, hi] needs lo <= hi, got [{a}, {b}]")
+    if kind == "loguniform" and a <= 0:
+        raise DesignError(f"random: {name!r} loguniform bounds must be > 0, got [{a}, {b}]")
+    if kind == "integers" and not (a == int(a) and b == int(b) and a < b):
+        raise DesignError(f"random: {name!r} integers = [lo, hi] needs whole numbers with "
+                          f"lo < hi (hi excluded), got [{a}, {b}]")
+
+
+def _draw(rng: np.random.Generator, name: str, dist: Mapping[str, Any]) -> Scalar:
     kind, arg = next(iter(dist.items()))
     if kind == "choice":
         return _scalar(name, arg[int(rng.integers(len(arg)))])
@@ -143,8 +217,6 @@ def _draw(rng: np.random.Generator, name: str, dist: Mapping[str, Any]) -> Scala
     if kind == "uniform":
         return float(rng.uniform(a, b))
     if kind == "loguniform":
-        if a <= 0 or b <= 0:
-            raise DesignError(f"random: {name!r} loguniform bounds must be > 0, got {arg!r}")
         return float(math.exp(rng.uniform(math.log(a), math.log(b))))
     if kind == "integers":
         return int(rng.integers(int(a), int(b)))
@@ -156,10 +228,18 @@ def monte_carlo(distributions: Mapping[str, Mapping[str, Any]], samples: int, se
                 tie: Mapping[str, Sequence[str]] | None = None,
                 seed_parameter: str | None = None) -> list[Run]:
     """``samples`` seeded draws; ``fixed`` values are added to every row."""
+    if isinstance(samples, bool) or not isinstance(samples, int | np.integer):
+        raise DesignError(f"random: samples = {str(samples)[:50]} must be a whole number >= 1")
     if int(samples) < 1:
         raise DesignError(f"random: samples must be >= 1, got {samples!r}")
-    if not distributions:
+    _check_size(f"random: samples = {int(samples)}", int(samples))
+    if not isinstance(distributions, Mapping) or not distributions:
         raise DesignError("random: give at least one parameter with a distribution")
+    _check_names([*distributions, *(fixed or {})])
+    for n, d in distributions.items():
+        _check_distribution(n, d)
+    if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
+        raise DesignError(f"random: seed = {str(seed)[:50]} must be a whole number >= 0")
     rng = np.random.default_rng(int(seed))
     rows = []
     for _ in range(int(samples)):

@@ -8,9 +8,17 @@ after every finished run. Each run writes its own files into
 ``out_dir/runs/<run_id>/``.
 
 ``resume=True`` reads the existing table and runs only the runs missing from
-it (a failed row counts as done: rerun those with ``rerun_failed=True``). The
-existing rows must have the same parameters as the design's runs of the same
-``run_id``, else :class:`SweepError` (the design changed: use a new folder).
+it or marked ``interrupted`` (a failed row counts as done: rerun those with
+``rerun_failed=True``). The existing rows must have the same parameters as
+the design's runs of the same ``run_id``, else :class:`SweepError` (the
+design changed: use a new folder). A folder that already holds a table is
+refused without ``resume`` (it would replace a finished table) unless
+``overwrite=True``.
+
+An interrupt (Ctrl-C, ``KeyboardInterrupt``) stops the sweep: the rows
+finished so far stay, every run not finished gets a row with status
+``interrupted``, ``sweep.json`` says ``"state": "interrupted"``, and the
+``KeyboardInterrupt`` goes on to the caller (the CLIs exit with 130).
 """
 
 from __future__ import annotations
@@ -66,7 +74,8 @@ def _resume_rows(path: Path | None, runs: Sequence[Run], rerun_failed: bool) -> 
     if path is None:
         return {}
     by_id = {r.run_id: r for r in runs}
-    done = index_rows(read_table(path))
+    done = {k: v for k, v in index_rows(read_table(path)).items()
+            if v.get("status") in ("ok", "failed")}  # interrupted rows are run again
     for rid, row in done.items():
         run = by_id.get(rid)
         bad = run is None or any(not _same(row.get(k), v) for k, v in run.params.items())
@@ -94,10 +103,41 @@ def _check_context(out: Path, context: Any) -> None:
                          f"{new}; run it into a new folder")
 
 
+def _interrupted_row(run: Run) -> dict[str, Any]:
+    return {"run_id": run.run_id, **run.params, "status": "interrupted",
+            "error": "interrupted (Ctrl-C) before it finished; --resume runs it",
+            "attempts": None, "wall_time_s": None, "cpu_time_s": None,
+            "results_path": str(Path("runs") / run.run_id)}
+
+
+def _check_start(out: Path, runs: Sequence[Run], timeout_s: float | None, resume: bool,
+                 overwrite: bool) -> Path | None:
+    """The existing table (or None) after the checks that refuse a sweep before it starts."""
+    if out.exists() and not out.is_dir():
+        raise SweepError(f"sweep folder {out} exists and is not a folder; name a folder "
+                         "(it is created if missing)")
+    if len({r.run_id for r in runs}) != len(runs):
+        raise SweepError("the design has duplicate run ids")
+    if timeout_s is not None and not (isinstance(timeout_s, int | float) and
+                                      math.isfinite(timeout_s) and timeout_s > 0):
+        raise SweepError(f"timeout {timeout_s!r}: the per-run timeout must be a number of "
+                         "seconds > 0 (leave it out for none)")
+    if resume and overwrite:
+        raise SweepError("give either --resume (continue the sweep in the folder) or "
+                         "--overwrite (replace it), not both")
+    existing = find_table(out) if out.is_dir() else None
+    if existing is not None and not resume and not overwrite:
+        raise SweepError(f"{out} already holds the table {existing.name} of a sweep; give "
+                         "--resume to continue it, --overwrite to replace it, or another "
+                         "folder")
+    return existing
+
+
 def run_sweep(fn: RunFn, runs: Sequence[Run], out_dir: str | Path, *, executor: Any = None,
               timeout_s: float | None = None, resume: bool = False, rerun_failed: bool = False,
               progress: bool = True, table_format: str = "auto",
-              description: str = "sweep", context: Any = None) -> SweepResult:
+              description: str = "sweep", context: Any = None,
+              overwrite: bool = False) -> SweepResult:
     """Run ``fn`` over ``runs`` into ``out_dir`` (see the module docstring).
 
     ``executor``: a :mod:`wmr_sweep.executors` instance (default: a process pool
@@ -106,13 +146,11 @@ def run_sweep(fn: RunFn, runs: Sequence[Run], out_dir: str | Path, *, executor: 
     process pool and Dask. ``progress``: a tqdm bar on stderr (off when stderr
     is not a terminal). ``context``: JSON-able settings common to all runs (the
     case and its fixed values), kept in ``sweep.json``; ``resume`` refuses a
-    different one.
+    different one. ``overwrite``: replace the table of an earlier sweep.
     """
     out = Path(out_dir)
+    existing = _check_start(out, runs, timeout_s, resume, overwrite)
     out.mkdir(parents=True, exist_ok=True)
-    if len({r.run_id for r in runs}) != len(runs):
-        raise SweepError("the design has duplicate run ids")
-    existing = find_table(out)
     if resume:
         _check_context(out, context)
     done = _resume_rows(existing, runs, rerun_failed) if resume else {}
@@ -134,6 +172,7 @@ def run_sweep(fn: RunFn, runs: Sequence[Run], out_dir: str | Path, *, executor: 
     t0 = time.perf_counter()
     bar = tqdm(total=len(todo), desc=description, unit="run", disable=None if progress else True,
                mininterval=0.5)
+    state = "stopped"  # by an error of the executor (a lost Dask scheduler)
     try:
         for row in executor.imap(call, todo):
             rows[row["run_id"]] = row
@@ -141,18 +180,34 @@ def run_sweep(fn: RunFn, runs: Sequence[Run], out_dir: str | Path, *, executor: 
             bar.update(1)
             if row["status"] != "ok":
                 bar.write(f"run {row['run_id']} failed: {row['error']}")
+        state = "finished"
+    except KeyboardInterrupt:
+        state = "interrupted"
+        raise
     finally:
         bar.close()
-        if rows:
-            write_table(path, list(rows.values()), param_names)
+        if state != "finished":
+            rows.update({r.run_id: _interrupted_row(r) for r in todo if r.run_id not in rows})
+        _write_meta(out, path, runs, rows, todo, done, executor, param_names, ctx,
+                    time.perf_counter() - t0, state)
     wall = time.perf_counter() - t0
-    ordered = [rows[r.run_id] for r in runs]
-    meta = {"runs": len(runs), "state": "finished", "run_now": len(todo), "skipped": len(done),
+    return SweepResult([rows[r.run_id] for r in runs], path, len(todo), len(done), wall)
+
+
+def _write_meta(out: Path, path: Path, runs: Sequence[Run], rows: dict[str, dict],
+                todo: list[Run], done: dict, executor: Any, param_names: list[str], ctx: Any,
+                wall: float, state: str) -> None:
+    """The table (every row so far) and ``sweep.json`` (``state``: finished / interrupted)."""
+    if rows:
+        write_table(path, list(rows.values()), param_names)
+    ordered = [rows[r.run_id] for r in runs if r.run_id in rows]
+    meta = {"runs": len(runs), "state": state, "run_now": len(todo), "skipped": len(done),
             "ok": sum(r["status"] == "ok" for r in ordered),
-            "failed": sum(r["status"] != "ok" for r in ordered),
+            "failed": sum(r["status"] == "failed" for r in ordered),
             "executor": getattr(executor, "name", type(executor).__name__),
             "workers": getattr(executor, "workers", None), "wall_time_s": wall,
             "table": path.name, "parameters": param_names,
             "context": ctx}
+    if state != "finished":
+        meta["interrupted"] = sum(r["status"] == "interrupted" for r in ordered)
     (out / "sweep.json").write_text(json.dumps(meta, indent=2) + "\n")
-    return SweepResult(ordered, path, len(todo), len(done), wall)

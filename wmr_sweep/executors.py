@@ -39,6 +39,10 @@ from __future__ import annotations
 
 import multiprocessing as mp
 import os
+import shutil
+import signal
+import tempfile
+import time
 from collections import deque
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
@@ -69,6 +73,26 @@ def _cpu_count() -> int:
         return os.cpu_count() or 1
 
 
+def ignore_sigint() -> None:
+    """Pool workers ignore Ctrl-C (the terminal sends it to the whole process group): the
+    sweep's own process handles it and ends the workers, so none prints a traceback."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _terminate(pool: ProcessPoolExecutor, grace_s: float = 5.0) -> None:
+    """Cancel the queued runs; workers whose run stops within ``grace_s`` (a run that saw
+    the same Ctrl-C and cleans up) exit on their own, the others are terminated."""
+    procs = list((getattr(pool, "_processes", None) or {}).values())
+    pool.shutdown(wait=False, cancel_futures=True)
+    deadline = time.monotonic() + grace_s
+    for p in procs:
+        p.join(max(0.0, deadline - time.monotonic()))
+    for p in procs:
+        if p.is_alive():
+            p.terminate()
+            p.join(5)
+
+
 class ProcessExecutor:
     """Local process pool (see module docstring); ``workers`` default: the usable CPUs."""
 
@@ -91,7 +115,8 @@ class ProcessExecutor:
         n = max(1, min(self.workers, len(pending)))
         while pending or suspects:
             lost: list[Run] = []
-            pool = ProcessPoolExecutor(max_workers=n, mp_context=mp.get_context("spawn"))
+            pool = ProcessPoolExecutor(max_workers=n, mp_context=mp.get_context("spawn"),
+                                       initializer=ignore_sigint)
             try:
                 inflight: dict[Any, Run] = {}
                 while (pending or suspects or inflight) and not lost:
@@ -109,6 +134,10 @@ class ProcessExecutor:
                         sus.discard(run.run_id)
                         yield row
                 lost.extend(inflight.values())  # the pool is broken: all in flight are lost
+            except BaseException:  # Ctrl-C, or the consumer stopped: no worker outlives it
+                _terminate(pool)
+                lost.append(None)  # type: ignore[arg-type] - the finally must not wait
+                raise
             finally:
                 pool.shutdown(wait=not lost, cancel_futures=True)
             if len(lost) == 1:  # it ran alone: it is the one whose worker died
@@ -147,6 +176,8 @@ class DaskExecutor:
             raise ValueError("Dask needs either a scheduler address or local=True (not both)")
         if int(retries) < 0:
             raise ValueError(f"retries must be >= 0, got {retries}")
+        if workers is not None and int(workers) < 1:
+            raise ValueError(f"workers must be >= 1, got {workers}")
         self.scheduler = scheduler
         self.local = local
         self.workers = int(workers) if workers else _cpu_count()
@@ -160,12 +191,22 @@ class DaskExecutor:
             raise RuntimeError("the Dask executor needs dask[distributed]: "
                                "pip install 'dask[distributed]'") from exc
         if not self.local:
-            return Client(self.scheduler), None
+            from .probe import probe_scheduler
+
+            probe_scheduler(self.scheduler)
+            try:
+                return Client(self.scheduler, timeout=30), None
+            except (OSError, TimeoutError) as exc:
+                raise RuntimeError(f"Dask scheduler {self.scheduler}: cannot connect "
+                                   f"({type(exc).__name__}: {exc})") from None
+        scratch = self._scratch = tempfile.mkdtemp(prefix="wmr-dask-")
         with dask.config.set({"distributed.scheduler.allowed-failures": 0,
                               "distributed.scheduler.worker-saturation": 1.0,
-                              "distributed.worker.profile.enabled": False}):
+                              "distributed.worker.profile.enabled": False,
+                              "temporary-directory": scratch}):
             cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
-                                   dashboard_address=":0", silence_logs=40)
+                                   dashboard_address=":0", silence_logs=40,
+                                   local_directory=scratch)
         return Client(cluster), cluster
 
     def imap(self, call: Call, runs: Iterable[Run]) -> Iterator[dict[str, Any]]:
@@ -200,3 +241,4 @@ class DaskExecutor:
             client.close()
             if cluster is not None:
                 cluster.close()
+                shutil.rmtree(self._scratch, ignore_errors=True)  # dask-scratch-space

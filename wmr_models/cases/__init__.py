@@ -69,6 +69,11 @@ def get_case(name: str) -> Case:
     return cases[name]
 
 
+def _cut(text: str, n: int = 200) -> str:
+    """``text``, cut to ``n`` characters (a value echoed in an error message)."""
+    return text if len(text) <= n else f"{text[:n]}... ({len(text)} characters)"
+
+
 def coerce_params(case: Case, overrides: Mapping[str, str]) -> dict[str, Any]:
     """Merge string ``overrides`` into ``case.defaults``, converting to each default's type.
 
@@ -101,7 +106,8 @@ def coerce_params(case: Case, overrides: Mapping[str, str]) -> dict[str, Any]:
                 params[key] = text
         except ValueError as exc:
             raise ValueError(
-                f"--set {key}={text!r}: expected {type(default).__name__} like {default!r}"
+                f"--set {key}={_cut(text)!r}: expected {type(default).__name__} like "
+                f"{default!r}"
             ) from exc
     check_params(case.name, params)
     return params

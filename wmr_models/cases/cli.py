@@ -52,7 +52,7 @@ def _parse_sets(items: list[str]) -> dict[str, str]:
     out: dict[str, str] = {}
     for item in items:
         if "=" not in item or not item.split("=", 1)[0].strip():
-            raise ValueError(f"--set expects key=value, got {item!r}")
+            raise ValueError(f"--set expects key=value, got {item[:200]!r}")
         k, v = item.split("=", 1)
         out[k.strip()] = v.strip()
     return out
@@ -78,6 +78,16 @@ def _views(summary: dict[str, Any], motion: Any, height: Any, animate: Path | No
 
         rerun.parent.mkdir(parents=True, exist_ok=True)
         summary["recording"] = str(write_recording(motion, rerun, height=height))
+
+
+def check_terrain(params: dict[str, Any]) -> None:
+    """Read and fit a ``terrain`` file named in ``params`` before the run: a bad file is
+    invalid input (exit 2), a :class:`~wmr_models.terrain.TerrainFileError` naming it."""
+    from wmr_models.terrain import TERRAIN_PARAMETERS, load_terrain
+
+    spec = params.get("terrain")
+    if isinstance(spec, str) and spec.strip() and spec.strip() not in TERRAIN_PARAMETERS:
+        load_terrain(spec)
 
 
 def run_case(name: str, out: Path, overrides: dict[str, str] | None = None, *,
@@ -168,7 +178,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         case = get_case(args.name)
         sets = _parse_sets(args.set)
-        coerce_params(case, sets)
+        check_terrain(coerce_params(case, sets))
         if args.out.exists() and not args.out.is_dir():
             raise ValueError(f"--out {args.out} exists and is not a folder")
         views = _view_paths(args)
@@ -194,6 +204,18 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
+def view_file(out: Path, path: Path, what: str) -> Path:
+    """``path`` (relative: to ``out``) if it lies inside ``out`` (``..`` and links resolved);
+    its folder is created. Else ValueError: the views are written inside the output folder."""
+    root = out.resolve()
+    target = (root / path).resolve()
+    if root not in target.parents:
+        raise ValueError(f"{what} {path}: the file must be inside the output folder {out} "
+                         "(give a name relative to --out, without '..')")
+    target.parent.mkdir(parents=True, exist_ok=True)
+    return target
+
+
 def _view_paths(args: argparse.Namespace) -> dict[str, Path | None]:
     """``--animate`` / ``--rerun`` files (relative ones inside ``--out``), checked up front."""
     views: dict[str, Path | None] = {"animate": None, "rerun": None}
@@ -203,7 +225,7 @@ def _view_paths(args: argparse.Namespace) -> dict[str, Path | None]:
             continue
         if path.suffix.lower() not in suffixes:
             raise ValueError(f"--{key} {path}: the file must end in {' or '.join(suffixes)}")
-        views[key] = path if path.is_absolute() else args.out / path
+        views[key] = view_file(args.out, path, f"--{key}")
     if views["rerun"] is not None:
         try:
             import rerun  # noqa: F401

@@ -85,6 +85,49 @@ _STUDY = {"workers": Range(ge=0, integer=True), "retries": Range(ge=0, integer=T
 CASE_RANGES.update({"wmr3-tipover-map": _STUDY, "omni-mu-montecarlo": _STUDY,
                     "wmr3-tipover-point": {"roughness": NONNEGATIVE,
                                            "wavelength_min": POSITIVE}})
+#: parameter name -> (environment variable, default cap, what grows with it): sizes refused
+#: before the run, because memory or time grow with them (n_out = 1e9 or t_end = 1e9 grew
+#: to gigabytes in seconds); the environment variable raises the cap
+CAPS: dict[str, tuple[str, float, str]] = {
+    "n_out": ("WMR_MAX_N_OUT", 1_000_000, "output samples kept in memory"),
+    "t_end": ("WMR_MAX_T_END", 3600.0, "simulated seconds (solver steps kept in memory)"),
+    "revolutions": ("WMR_MAX_REVOLUTIONS", 1000.0, "laps simulated"),
+    "samples": ("WMR_MAX_RUNS", 100_000, "runs of the sweep design"),
+    "mu_peaks": ("WMR_MAX_RUNS", 100_000, "runs of the sweep"),
+}
+
+
+def cap(key: str) -> float:
+    """The cap of :data:`CAPS` ``key``, from its environment variable when set."""
+    import os
+
+    env, default, _ = CAPS[key]
+    text = os.environ.get(env, "").strip()
+    if not text:
+        return float(default)
+    try:
+        value = float(text)
+    except ValueError:
+        raise ValueError(f"environment variable {env}={text[:50]!r} is not a number") from None
+    if not (math.isfinite(value) and value > 0):
+        raise ValueError(f"environment variable {env}={text[:50]!r} must be a number > 0")
+    return value
+
+
+def _check_cap(case: str, key: str, value: Any) -> None:
+    if key not in CAPS:
+        return
+    env, _, what = CAPS[key]
+    size = len(value) if isinstance(value, list | tuple) else value
+    if isinstance(size, bool) or not isinstance(size, int | float) or not math.isfinite(size):
+        return
+    limit = cap(key)
+    if size > limit:
+        shown = f"{len(value)} values" if isinstance(value, list | tuple) else f"{value!r}"
+        raise ValueError(f"case {case!r}: {key} = {shown} is more than the limit {limit:g} "
+                         f"({what}); set the environment variable {env} to raise it")
+
+
 #: parameter name -> allowed values (strings)
 CHOICES: dict[str, tuple[str, ...]] = {
     "controller": ("pid", "computed_torque", "lqr"),
@@ -113,6 +156,7 @@ def check_params(case: str, params: Mapping[str, Any]) -> None:
         if key in CHOICES and isinstance(value, str) and value not in CHOICES[key]:
             raise ValueError(f"case {case!r}: {key} = {value!r}; use one of "
                              f"{', '.join(CHOICES[key])}")
+        _check_cap(case, key, value)
         values = value if isinstance(value, list | tuple) else [value]
         if isinstance(value, list | tuple) and not value and key in RANGES:
             raise ValueError(f"case {case!r}: {key} is empty")

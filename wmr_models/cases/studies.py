@@ -27,9 +27,9 @@
 Both studies write ``OUT/sweep.parquet`` (or ``.csv``) and ``OUT/runs/<id>/``
 and take the executor as parameters (``executor`` serial / process / dask,
 ``workers`` (0 = CPUs), ``scheduler`` (Dask address), ``dask_local``,
-``retries``, ``timeout_s`` (0 = none), ``resume``), also settable with the
-``wmr-cases run`` options ``--executor``, ``--workers``, ``--scheduler``,
-``--dask local``, ``--retries``, ``--timeout``, ``--resume``.
+``retries``, ``timeout_s`` (0 = none), ``resume``, ``overwrite``), also settable
+with the ``wmr-cases run`` options ``--executor``, ``--workers``, ``--scheduler``,
+``--dask local``, ``--retries``, ``--timeout``, ``--resume``, ``--overwrite``.
 """
 
 from __future__ import annotations
@@ -45,7 +45,7 @@ from wmr_models.cases import register
 
 EXECUTOR_DEFAULTS: dict[str, Any] = {"executor": "process", "workers": 0, "scheduler": "",
                                      "dask_local": False, "retries": 2, "timeout_s": 0.0,
-                                     "resume": False}
+                                     "resume": False, "overwrite": False}
 
 
 def _plt():
@@ -66,7 +66,8 @@ def _sweep(case: str, runs: list, out: Path, p: Mapping[str, Any], base: Mapping
                        scheduler=p["scheduler"] or None, dask_local=bool(p["dask_local"]),
                        retries=p["retries"])
     return run_case_sweep(case, runs, out, base, executor=ex,
-                          timeout_s=p["timeout_s"] or None, resume=bool(p["resume"]))
+                          timeout_s=p["timeout_s"] or None, resume=bool(p["resume"]),
+                          overwrite=bool(p["overwrite"]))
 
 
 # ----------------------------------------------------------------------------- tip-over
@@ -227,11 +228,14 @@ def add_run_arguments(p: Any) -> None:
     g.add_argument("--retries", type=int, metavar="N")
     g.add_argument("--timeout", type=float, metavar="SECONDS", help="per-run timeout")
     g.add_argument("--resume", action="store_true", help="skip runs already in the table")
+    g.add_argument("--overwrite", action="store_true",
+                   help="replace the table of an earlier run of the study in --out")
 
 
 def run_argument_sets(args: Any) -> list[str]:
     """The given study options as ``KEY=VALUE`` strings (a case without them rejects them)."""
     vals = {"executor": args.executor, "workers": args.workers, "scheduler": args.scheduler,
             "dask_local": True if args.dask == "local" else None, "retries": args.retries,
-            "timeout_s": args.timeout, "resume": True if args.resume else None}
+            "timeout_s": args.timeout, "resume": True if args.resume else None,
+            "overwrite": True if args.overwrite else None}
     return [f"{k}={v}" for k, v in vals.items() if v is not None]

@@ -45,9 +45,9 @@ class CaseModel:
     def overrides(self, params: Mapping[str, Any]) -> dict[str, str]:
         return {**self.base, **{k: _text(v) for k, v in params.items()}}
 
-    def check(self, params: Mapping[str, Any]) -> None:
-        """Raise KeyError/ValueError (naming the key) before anything runs."""
-        coerce_params(get_case(self.name), self.overrides(params))
+    def check(self, params: Mapping[str, Any]) -> dict[str, Any]:
+        """The run's parameters; KeyError/ValueError (naming the key) before anything runs."""
+        return coerce_params(get_case(self.name), self.overrides(params))
 
     def __call__(self, params: dict[str, Any], run_dir: Path) -> dict[str, Any]:
         from wmr_models.cases.cli import run_case
@@ -59,11 +59,16 @@ class CaseModel:
 def run_case_sweep(name: str, runs: list, out: Path, base: Mapping[str, str] | None = None,
                    **sweep_kw: Any):
     """Check every run's parameters, then run the sweep; returns the SweepResult."""
+    from wmr_models.cases.cli import check_terrain
     from wmr_sweep import run_sweep
 
     model = CaseModel(name, dict(base or {}))
+    terrains = set()
     for run in runs:
-        model.check(run.all_params)
+        params = model.check(run.all_params)
+        terrains.add(params.get("terrain"))
+    for spec in terrains:  # a bad terrain file is invalid input, before anything runs
+        check_terrain({"terrain": spec})
     return run_sweep(model, runs, out, description=name,
                      context={"case": name, "set": dict(model.base)}, **sweep_kw)
 
@@ -94,6 +99,13 @@ def cmd_sweep(args: argparse.Namespace, base: Mapping[str, str]) -> int:
     except (KeyError, ValueError, DesignError, SweepError) as exc:
         print(f"error: {exc.args[0] if exc.args else exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print(f"error: sweep interrupted (Ctrl-C); the unfinished runs are marked "
+              f"'interrupted' in {args.out}; --resume runs them", file=sys.stderr)
+        return 130
+    except RuntimeError as exc:  # the executor failed (a lost Dask scheduler)
+        print(f"error: sweep stopped: {exc}", file=sys.stderr)
+        return 1
     print(f"{res.n_ok} ok, {res.n_failed} failed, {res.n_skipped} already done -> {res.table}")
     for r in res.rows:
         if r["status"] != "ok":
