@@ -23,8 +23,14 @@ import time
 from pathlib import Path
 
 import pytest
-from badinput_fixtures.harness import Box, box_env, check_cli, make_box, scenario_text, \
-    write_fault_ssp
+from badinput_fixtures.harness import (
+    Box,
+    box_env,
+    check_cli,
+    make_box,
+    scenario_text,
+    write_fault_ssp,
+)
 
 from cosim.cli import main as cosim_main
 from wmr_sweep import DesignError, SerialExecutor, SweepError, from_spec, read_table, run_sweep
