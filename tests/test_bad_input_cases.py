@@ -78,13 +78,16 @@ def test_ranges_name_real_parameters():
 
 
 def test_failed_case_is_one_line_with_partial_summary(box: Box, capsys):
-    """A case that fails while running (a missing terrain file): exit 1, one error line
-    naming the file, the summary on disk with status "failed"."""
-    res = check_cli(box, capsys, main, ["run", "wmr3-stability-plane", "--out", box.out,
-                                        "--set", "terrain=missing-terrain.csv",
-                                        "--set", "t_end=0.1"], 1,
-                    "wmr3-stability-plane", "missing-terrain.csv")
-    assert res.summary["status"] == "failed" and "missing-terrain.csv" in res.summary["error"]
+    """A case that fails while running (300 N m drive the robot off its terrain within
+    2 s): exit 1, one error line naming the case and the error, the summary on disk with
+    status "failed". (A missing terrain file is invalid input, refused before the run:
+    tests/test_bad_input_terrain.py.)"""
+    res = check_cli(box, capsys, main, ["run", "wmr3-tipover-point", "--out", box.out,
+                                        "--set", "torque=300", "--set", "roughness=0.0",
+                                        "--set", "t_end=2.0",
+                                        "--set", "n_out=5"], 1,
+                    "wmr3-tipover-point", "OutOfTerrainError")
+    assert res.summary["status"] == "failed" and "OutOfTerrainError" in res.summary["error"]
 
 
 def test_interrupted_case_says_so(box: Box):

@@ -178,7 +178,7 @@ def test_bad_sweep_option(box: Box, capsys, sweep_toml, opts, culprits):
 
 
 def test_cases_sweep_out_names_a_file(box: Box, capsys):
-    from wmr_models.cases.cli import main
+    from wmr_apps.cases.cli import main
 
     box.out.write_text("keep me\n")
     res = check_cli(box, capsys, main, ["sweep", "wmr3-tipover-point", "--out", box.out,

@@ -144,6 +144,6 @@ def test_wmr_cases_reports_a_bad_terrain_file(tmp_path: Path) -> None:
     cmd = [sys.executable, "-m", "wmr_apps.cases.cli", "run", "wmr3-stability-plane",
            "--out", str(tmp_path / "o"), "--set", f"terrain={bad}"]
     proc = subprocess.run(cmd, capture_output=True, text=True)
-    assert proc.returncode != 0
-    s = json.loads((tmp_path / "o" / "summary.json").read_text())
-    assert s["status"] == "failed" and str(bad) in s["error"] and "columns" in s["error"]
+    assert proc.returncode == 2  # invalid input, found before the run
+    assert str(bad) in proc.stderr and "columns" in proc.stderr
+    assert not (tmp_path / "o" / "summary.json").exists()

@@ -228,6 +228,7 @@ def _row(p: Path, line: tuple[int, list[float] | None, list[str]], n: int, what:
 def _points(p: Path, lines: list) -> object:
     from wmr_models.elevation import ElevationData
 
+    _check_samples(p, len(lines))
     rows = [_row(p, ln, 3, "a point CSV has three comma-separated x, y, z") for ln in lines]
     if not rows:
         raise ElevationFileError(p, "no points after the header x, y, z")
@@ -243,6 +244,7 @@ def _grid(p: Path, lines: list) -> object:
     if len(x) < 2:
         raise ElevationFileError(p, f"line {k0} (grid header): {len(x) + 1} columns; a grid "
                                     "CSV starts with a label and >= 2 x coordinates")
+    _check_samples(p, len(x) * (len(lines) - 1))
     want = f"{len(x) + 1} columns expected (a y coordinate and one height per x of the header)"
     rows = [_row(p, ln, len(x) + 1, want) for ln in lines[1:]]
     if len(rows) < 2:

@@ -59,7 +59,7 @@ class CaseModel:
 def run_case_sweep(name: str, runs: list, out: Path, base: Mapping[str, str] | None = None,
                    **sweep_kw: Any):
     """Check every run's parameters, then run the sweep; returns the SweepResult."""
-    from wmr_models.cases.cli import check_terrain
+    from wmr_apps.cases.cli import check_terrain
     from wmr_sweep import run_sweep
 
     model = CaseModel(name, dict(base or {}))
