@@ -37,7 +37,7 @@ from wmr_sweep.cli import add_executor_arguments, sweep_options
 from wmr_sweep.design import parse_value
 
 from .algorithms import METHODS
-from .errors import CosimError, CosimWarning, ScenarioError
+from .errors import CosimError, CosimWarning, ScenarioError, shorten
 from .plan import make_plan
 from .run import NONFINITE_MODES
 from .safefiles import temp_scope
@@ -68,7 +68,8 @@ def _float_arg(positive: bool):  # noqa: ANN202 - an argparse type
         try:
             value = float(text)
         except ValueError:
-            raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+            raise argparse.ArgumentTypeError(f"{shorten(repr(text))} is not a number") \
+                from None
         if not math.isfinite(value):
             raise argparse.ArgumentTypeError(f"{text!r} is not finite")
         if positive and value <= 0:
@@ -180,7 +181,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         print(f"warning: {nf['variable']} is not finite from t = {nf['first_time']:.9g} s "
               "(flagged, not stopped)", file=sys.stderr)
     if res.status != "ok":
-        print(f"error: {res.error}", file=sys.stderr)
+        print(f"error: {shorten(res.error or '')}", file=sys.stderr)
         return _exit_code(res.status, s.get("error_kind"))
     if "metrics_error" in s:
         print(f"error: {s['metrics_error']}", file=sys.stderr)
@@ -307,13 +308,13 @@ def main(argv: list[str] | None = None) -> int:
     except CosimError as e:
         if debug:
             traceback.print_exc()
-        print(f"error: {e}", file=sys.stderr)
+        print(f"error: {shorten(str(e))}", file=sys.stderr)
         return EXIT_INVALID
     except Exception as e:  # noqa: BLE001 - a bug or an unforeseen input: one line
         if debug:
             traceback.print_exc()
-        print(f"error: internal error {type(e).__name__}: {e} (run with --debug for the "
-              "traceback)", file=sys.stderr)
+        print(f"error: internal error {type(e).__name__}: {shorten(str(e))} (run with "
+              "--debug for the traceback)", file=sys.stderr)
         return EXIT_FAILED
     finally:
         warnings.formatwarning = old_format

@@ -11,6 +11,16 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 
+def shorten(text: str, word: int = 200, total: int = 2000) -> str:
+    """``text`` with every run of more than ``word`` non-blank characters cut (a value
+    echoed back from a file: a 2 MB string) and the whole cut to ``total`` characters."""
+    parts = []
+    for tok in str(text).split(" "):
+        parts.append(tok if len(tok) <= word else f"{tok[:word]}...({len(tok)} characters)")
+    out = " ".join(parts)
+    return out if len(out) <= total else f"{out[:total]}...(cut at {total} characters)"
+
+
 class CosimError(Exception):
     """Base class of all errors raised by :mod:`cosim`."""
 

@@ -26,6 +26,7 @@ timing, algorithm statistics).
 from __future__ import annotations
 
 import math
+import os
 import signal
 import threading
 import time as _time
@@ -126,7 +127,31 @@ def _times(resolved: ResolvedSystem, start_time: float | None, stop_time: float 
         raise ScenarioError(f"step size {h!r} must be > 0")
     if float(t_stop) <= float(t0):
         raise ScenarioError(f"stop time {t_stop!r} is not after the start time {t0!r}")
+    steps, cap = (float(t_stop) - float(t0)) / float(h), max_steps()
+    if steps > cap:
+        raise ScenarioError(f"stop time {t_stop:g} s from {t0:g} s at step size {h:g} s is "
+                            f"{steps:.3g} macro steps, more than the limit {cap:.3g} (set the "
+                            "environment variable WMR_MAX_STEPS to raise it)")
     return float(t0), float(t_stop), float(h)
+
+
+#: the most macro steps of one run (``WMR_MAX_STEPS`` raises it): t_end = 1e9 s at 1 ms
+#: would run for years and write terabytes of rows
+DEFAULT_MAX_STEPS = 1e8
+
+
+def max_steps() -> float:
+    """The step limit: ``WMR_MAX_STEPS`` when set, else :data:`DEFAULT_MAX_STEPS`."""
+    text = os.environ.get("WMR_MAX_STEPS", "").strip()
+    if not text:
+        return DEFAULT_MAX_STEPS
+    try:
+        value = float(text)
+    except ValueError:
+        raise ScenarioError(f"WMR_MAX_STEPS={text[:50]!r} is not a number") from None
+    if not (math.isfinite(value) and value >= 1):
+        raise ScenarioError(f"WMR_MAX_STEPS={text[:50]!r} must be a number >= 1")
+    return value
 
 
 class _Recorder:

@@ -56,7 +56,7 @@ from pathlib import Path
 from typing import Any
 
 from .algorithms import METHODS
-from .errors import CosimError, ScenarioError
+from .errors import CosimError, ScenarioError, shorten
 from .master import LoopOptions
 from .metrics import (
     check_event_spec,
@@ -110,8 +110,24 @@ class Scenario:
     views: dict[str, ScenarioView] = field(default_factory=dict)
 
 
+#: the largest scenario file read (bytes); ``WMR_MAX_INPUT_BYTES`` raises it
+DEFAULT_MAX_INPUT_BYTES = 16 * 1024**2
+
+
+def max_input_bytes() -> int:
+    """The size limit of a scenario file: ``WMR_MAX_INPUT_BYTES`` when set, else 16 MiB."""
+    import os
+
+    text = os.environ.get("WMR_MAX_INPUT_BYTES", "").strip()
+    try:
+        value = int(float(text)) if text else DEFAULT_MAX_INPUT_BYTES
+    except ValueError:
+        raise ScenarioError(f"WMR_MAX_INPUT_BYTES={text[:50]!r} is not a number") from None
+    return max(value, 1)
+
+
 def _fail(p: Path, msg: str) -> ScenarioError:
-    return ScenarioError(f"scenario {p}: {msg}")
+    return ScenarioError(shorten(f"scenario {p}: {msg}"))  # values echoed are cut
 
 
 def _number(p: Path, key: str, value: Any, *, positive: bool = False) -> float:
@@ -217,6 +233,10 @@ def load_scenario(path: str | Path) -> Scenario:
     refused (:class:`ScenarioError`, naming the file and the key) before a run."""
     p = Path(path)
     try:
+        size, cap = p.stat().st_size, max_input_bytes()
+        if size > cap:
+            raise _fail(p, f"{size} bytes, more than the limit {cap} for a scenario file (set "
+                           "the environment variable WMR_MAX_INPUT_BYTES to raise it)")
         doc = tomllib.loads(p.read_text())
     except OSError as e:
         raise ScenarioError(f"scenario {p}: cannot be read ({e.strerror or e})") from e

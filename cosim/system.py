@@ -138,6 +138,10 @@ def _model_description(path: str):  # noqa: ANN202 - fmpy's ModelDescription
     if version not in ("2.0", "3.0"):
         raise CosimError(f"FMU {path}: FMI version {version} is not supported (FMI 2.0 and "
                          "3.0 co-simulation)")
+    if version == "3.0" and not root.get("instantiationToken"):
+        raise CosimError(f"FMU {path}: modelDescription.xml (FMI 3.0) has no "
+                         "instantiationToken attribute; an FMI 3.0 FMU must declare the token "
+                         "its fmi3Instantiate* checks (rebuild or fix the FMU)")
     try:
         return read_model_description(path, validate=False)
     except Exception as e:  # noqa: BLE001 - fmpy raises many types on malformed XML

@@ -215,7 +215,8 @@ CASES = [
      ["bad.ssp", "component 'A'", "fmiVersion"]),
     ("fmu-fmi1", _inner_fmu(_md(b'fmiVersion="2.0"', b'fmiVersion="1.0"')),
      ["bad.ssp", "component 'A'", "FMI version 1.0"]),
-    ("fmu-fmi3-with-fmi2-variables", _inner_fmu(_md(b'fmiVersion="2.0"', b'fmiVersion="3.0"')),
+    ("fmu-fmi3-with-fmi2-variables", _inner_fmu(_md(
+        b'fmiVersion="2.0"', b'fmiVersion="3.0" instantiationToken="{0-1}"')),
      ["bad.ssp", "component 'A'", "modelDescription.xml is invalid"]),
     ("fmu-no-model-description", _inner_fmu(
         lambda e: zip_bytes({n: d for n, d in e.items() if n != "modelDescription.xml"})),

@@ -146,9 +146,13 @@ def design_from_args(args: argparse.Namespace) -> list[Run]:
         if args.grid or args.random:
             raise DesignError("give either --design FILE or --grid/--random options, not both")
         try:
-            doc = tomllib.loads(args.design.read_text())
-        except (OSError, tomllib.TOMLDecodeError) as exc:
-            raise DesignError(f"--design {args.design}: {exc}") from exc
+            size = args.design.stat().st_size
+            if size > 16 * 1024**2:
+                raise DesignError(f"--design {args.design}: {size} bytes, more than the limit "
+                                  "of 16 MiB for a design file")
+            doc = tomllib.loads(args.design.read_text(encoding="utf-8-sig"))
+        except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError) as exc:
+            raise DesignError(f"--design {args.design}: {str(exc)[:300]}") from exc
         return from_spec(doc.get("sweep", doc))
     spec: dict[str, Any] = {}
     if args.grid:

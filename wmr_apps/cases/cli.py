@@ -156,7 +156,10 @@ def _list() -> int:
 
 
 def _error(text: str) -> None:
-    print(f"error: {' '.join(str(text).split())}", file=sys.stderr)
+    line = " ".join(str(text).split())
+    if len(line) > 2000:  # a value echoed back (a 2 MB --set string)
+        line = f"{line[:2000]}...(cut at 2000 characters)"
+    print(f"error: {line}", file=sys.stderr)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -90,7 +90,7 @@ CASE_RANGES.update({"wmr3-tipover-map": _STUDY, "omni-mu-montecarlo": _STUDY,
 #: to gigabytes in seconds); the environment variable raises the cap
 CAPS: dict[str, tuple[str, float, str]] = {
     "n_out": ("WMR_MAX_N_OUT", 1_000_000, "output samples kept in memory"),
-    "t_end": ("WMR_MAX_T_END", 3600.0, "simulated seconds (solver steps kept in memory)"),
+    "t_end": ("WMR_MAX_T_END", 3600.0, "simulated seconds (the solver keeps its steps)"),
     "revolutions": ("WMR_MAX_REVOLUTIONS", 1000.0, "laps simulated"),
     "samples": ("WMR_MAX_RUNS", 100_000, "runs of the sweep design"),
     "mu_peaks": ("WMR_MAX_RUNS", 100_000, "runs of the sweep"),
@@ -125,7 +125,7 @@ def _check_cap(case: str, key: str, value: Any) -> None:
     if size > limit:
         shown = f"{len(value)} values" if isinstance(value, list | tuple) else f"{value!r}"
         raise ValueError(f"case {case!r}: {key} = {shown} is more than the limit {limit:g} "
-                         f"({what}); set the environment variable {env} to raise it")
+                         f"of {what}; set the environment variable {env} to raise it")
 
 
 #: parameter name -> allowed values (strings)
