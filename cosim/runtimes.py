@@ -19,7 +19,7 @@ from collections.abc import Mapping
 from pathlib import Path
 
 from .errors import Problem, SystemValidationError
-from .system import FMUInfo
+from .fmuinfo import FMUInfo
 
 #: runtime -> an FMU of that runtime loaded in this process
 _LOADED: dict[str, str] = {}
