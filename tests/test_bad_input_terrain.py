@@ -23,6 +23,7 @@ import numpy as np
 import pytest
 from badinput_fixtures.harness import Box, check_cli, make_box
 
+from cosim.cli import main as main_cosim
 from wmr_apps.cases.cli import main
 from wmr_models.terrain import TerrainFileError, load_elevation, load_terrain
 
@@ -208,3 +209,23 @@ def test_npz_members_are_checked_before_loading(tmp_path, monkeypatch):
     monkeypatch.setenv("WMR_MAX_TERRAIN_SAMPLES", "35")
     with pytest.raises(TerrainFileError, match="36 samples"):
         load_terrain(str(p))
+
+
+@pytest.mark.fmu
+def test_fmu_terrain_binding_may_not_read_a_host_file(box: Box, capsys):
+    """The real WMR3NoSlip FMU with ``terrain = ../../..../host.csv`` (a system parameter
+    here, an archive's binding in general): refused by the FMU at initialization, the
+    message names the path as given and neither the FMU's extraction folder nor the
+    host file's contents; the run fails (exit 1: the FMU refused its parameters)."""
+    from wmr_apps.systems.wmr3_noslip import build_system
+
+    root = Path(__file__).resolve().parents[1]
+    ssp = build_system(root / "build" / "fmus", box.inp / "wmr3_noslip.ssp")
+    host = box.root / "host.csv"
+    host.write_text(SECRET + "\n")
+    spec = "../" * 12 + str(host).lstrip("/")
+    res = check_cli(box, capsys, main_cosim, ["run", ssp, "--out", box.out, "--no-progress",
+                                              "--stop-time", "0.01", "--set",
+                                              f"terrain={spec}"], 1,
+                    "WMR3NoSlip", f"terrain file '{spec}'", "may not climb out")
+    assert "SECRET" not in res.err and "cosim-" not in res.err and str(box.tmp) not in res.err
