@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from wmr_models.elevation_files import ElevationFileError, read_elevation
 from wmr_models.errors import ParameterError, require_positive
 
 __all__ = ["ElevationData", "load_elevation", "save_elevation", "synthetic_elevation"]
@@ -129,9 +130,13 @@ def load_elevation(path: str | Path) -> ElevationData:
     file raises :class:`~wmr_models.elevation_files.ElevationFileError` naming the
     file and the problem (sizes above ``WMR_MAX_TERRAIN_BYTES`` /
     ``WMR_MAX_TERRAIN_SAMPLES`` are refused before reading)."""
-    from wmr_models.elevation_files import read_elevation
-
-    return read_elevation(path)
+    kind, *arrays = read_elevation(path)
+    try:
+        if kind == "points":
+            return ElevationData.from_points(arrays[0])
+        return ElevationData(*arrays, gridded=True)
+    except ParameterError as e:
+        raise ElevationFileError(path, str(e)) from None
 
 
 def save_elevation(data: ElevationData, path: str | Path) -> None:

@@ -70,8 +70,14 @@ def _check_samples(p: Path, n: int) -> None:
         raise _too_many(p, n)
 
 
-def read_elevation(path: str | Path):  # noqa: ANN201 - ElevationData
-    """Read elevation samples from ``.csv`` / ``.txt``, ``.npy`` (N x 3) or ``.npz`` (grid)."""
+#: what a file holds: ("points", (N, 3) array) or ("grid", x, y, z)
+Samples = tuple
+
+
+def read_elevation(path: str | Path) -> Samples:
+    """Read elevation samples from ``.csv`` / ``.txt``, ``.npy`` (N x 3) or ``.npz`` (grid):
+    ``("points", P)`` or ``("grid", x, y, z)`` (checked into ElevationData by
+    :func:`wmr_models.elevation.load_elevation`)."""
     p = Path(path)
     suf = p.suffix.lower()
     if suf not in SUFFIXES:
@@ -119,9 +125,7 @@ def _npy_header(p: Path, f: IO[bytes], what: str) -> tuple[tuple[int, ...], np.d
     return shape, dtype
 
 
-def _npy(p: Path):  # noqa: ANN202
-    from wmr_models.elevation import ElevationData
-
+def _npy(p: Path) -> Samples:
     with p.open("rb") as f:
         shape, _ = _npy_header(p, f, "the array")
     if len(shape) != 2 or shape[1] != 3:
@@ -133,12 +137,10 @@ def _npy(p: Path):  # noqa: ANN202
     except Exception as e:  # noqa: BLE001 - truncated data
         raise ElevationFileError(p, f"the array cannot be read ({type(e).__name__}); is the "
                                     "file truncated?") from None
-    return ElevationData.from_points(arr)
+    return ("points", arr)
 
 
-def _npz(p: Path):  # noqa: ANN202
-    from wmr_models.elevation import ElevationData
-
+def _npz(p: Path) -> Samples:
     try:
         zf = zipfile.ZipFile(p)
     except zipfile.BadZipFile:
@@ -161,7 +163,7 @@ def _npz(p: Path):  # noqa: ANN202
             x, y, z = d["x"], d["y"], d["z"]
     except Exception as e:  # noqa: BLE001 - corrupt members
         raise ElevationFileError(p, f"an array cannot be read ({type(e).__name__})") from None
-    return ElevationData(x, y, z, gridded=True)
+    return ("grid", x, y, z)
 
 
 # ------------------------------------------------------------------ CSV
@@ -199,7 +201,7 @@ def _csv_lines(p: Path) -> list[tuple[int, list[float] | None, list[str]]]:
     return lines
 
 
-def _csv(p: Path):  # noqa: ANN202
+def _csv(p: Path) -> Samples:
     lines = _csv_lines(p)
     if not lines:
         raise ElevationFileError(p, "no data lines (a grid or point CSV)")
@@ -225,20 +227,16 @@ def _row(p: Path, line: tuple[int, list[float] | None, list[str]], n: int, what:
     return nums
 
 
-def _points(p: Path, lines: list) -> object:
-    from wmr_models.elevation import ElevationData
-
+def _points(p: Path, lines: list) -> Samples:
     _check_samples(p, len(lines))
     rows = [_row(p, ln, 3, "a point CSV has three comma-separated x, y, z") for ln in lines]
     if not rows:
         raise ElevationFileError(p, "no points after the header x, y, z")
-    return ElevationData.from_points(np.array(rows, dtype=float).reshape(-1, 3))
+    return ("points", np.array(rows, dtype=float).reshape(-1, 3))
 
 
-def _grid(p: Path, lines: list) -> object:
+def _grid(p: Path, lines: list) -> Samples:
     """Grid CSV: label + x coordinates on the first line, then y + heights per line."""
-    from wmr_models.elevation import ElevationData
-
     k0, nums0, head = lines[0]
     x = nums0[1:] if nums0 is not None else _numbers(p, k0, head[1:])
     if len(x) < 2:
@@ -251,4 +249,4 @@ def _grid(p: Path, lines: list) -> object:
         raise ElevationFileError(p, f"{len(rows)} grid row(s); a grid CSV needs >= 2 lines "
                                     "of y and heights")
     a = np.array(rows, dtype=float)
-    return ElevationData(np.array(x), a[:, 0], a[:, 1:].T, gridded=True)
+    return ("grid", np.array(x), a[:, 0], a[:, 1:].T)

@@ -34,6 +34,7 @@ from typing import Any
 
 from .design import DesignError, Run, from_spec, parse_value
 from .executors import DaskExecutor, ProcessExecutor, SerialExecutor
+from .probe import probe_scheduler
 
 
 def add_executor_arguments(p: argparse.ArgumentParser, *, workers: bool = True) -> None:
@@ -75,8 +76,6 @@ def make_executor(kind: str | None = None, *, workers: int | None = None,
         if not (scheduler or dask_local):
             raise ValueError("--executor dask needs --scheduler ADDRESS or --dask local")
         if scheduler:
-            from .probe import probe_scheduler
-
             probe_scheduler(scheduler)  # nothing listening, not Dask: refused at once
         return DaskExecutor(scheduler or None, local=dask_local, workers=workers,
                             retries=retries)

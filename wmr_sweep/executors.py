@@ -50,6 +50,7 @@ from concurrent.futures.process import BrokenProcessPool
 from typing import Any
 
 from .design import Run
+from .probe import probe_scheduler
 from .task import lost_row
 
 Call = Callable[[Run, int], dict[str, Any]]
@@ -191,8 +192,6 @@ class DaskExecutor:
             raise RuntimeError("the Dask executor needs dask[distributed]: "
                                "pip install 'dask[distributed]'") from exc
         if not self.local:
-            from .probe import probe_scheduler
-
             probe_scheduler(self.scheduler)
             try:
                 return Client(self.scheduler, timeout=30), None

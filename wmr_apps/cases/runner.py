@@ -35,6 +35,7 @@ def jsonable(obj: Any) -> Any:
 def check_terrain(params: dict[str, Any]) -> None:
     """Read and fit a ``terrain`` file named in ``params`` before the run: a bad file is
     invalid input (exit 2), a :class:`~wmr_models.terrain.TerrainFileError` naming it."""
+    # lazy: scipy's spline fitting is needed only when a case names a terrain
     from wmr_models.terrain import TERRAIN_PARAMETERS, load_terrain
 
     spec = params.get("terrain")
