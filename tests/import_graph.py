@@ -6,7 +6,8 @@ function (a function-level import runs later but is an arrow all the same: a
 cycle held apart by one is still a cycle). ``from pkg import name`` points at
 ``pkg.name`` when that is a module, else at ``pkg`` (its ``__init__``).
 Imports of other libraries are kept by their top-level name (``matplotlib``).
-Imports under ``if TYPE_CHECKING:`` are not arrows: they never run.
+Imports under ``if TYPE_CHECKING:`` are not arrows: they never run;
+``importlib.import_module("a.b")`` with a literal name is one.
 
 ``python tests/import_graph.py`` prints the package picture of
 ``docs/architecture.md``; ``--write`` puts it between the marked lines there
@@ -91,7 +92,7 @@ class _Imports(ast.NodeVisitor):
                 return text.split("#", 1)[1].strip()
         return ""
 
-    def _add(self, dst: str, node: ast.stmt) -> None:
+    def _add(self, dst: str, node: ast.stmt | ast.expr) -> None:
         project = dst in self.modules
         top = dst if project else dst.split(".")[0]
         self.found.append(Arrow(self.module, top, node.lineno, self.depth > 0, project,
@@ -108,6 +109,15 @@ class _Imports(ast.NodeVisitor):
     def visit_Import(self, node: ast.Import) -> None:
         for a in node.names:
             self._add(self._project(a.name), node)
+
+    def visit_Call(self, node: ast.Call) -> None:
+        """``importlib.import_module("a.b")`` with a literal name is an import too."""
+        f = node.func
+        name = f.attr if isinstance(f, ast.Attribute) else f.id if isinstance(f, ast.Name) else ""
+        if (name == "import_module" and node.args and isinstance(node.args[0], ast.Constant)
+                and isinstance(node.args[0].value, str)):
+            self._add(self._project(node.args[0].value), node)
+        self.generic_visit(node)
 
     def visit_ImportFrom(self, node: ast.ImportFrom) -> None:
         base = node.module or ""

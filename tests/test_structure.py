@@ -254,7 +254,7 @@ PLANTED_LAYERS = {
     "wmr_models.planted_up": "def f():\n    from cosim.system import System\n    return System\n",
     "cosim.planted_robot": "from wmr_models.omni import OmniRobot\n",
     "cosim.planted_a": "from cosim import planted_b\n",
-    "cosim.planted_b": "import cosim.planted_a\n",
+    "cosim.planted_b": "import importlib\nimportlib.import_module('cosim.planted_a')\n",
     "wmr_apps.planted_lazy": ("def f():\n    import wmr_models.omni\n\n\ndef g():\n"
                               "    # optional heavy dependency: the reason\n"
                               "    import wmr_models.terrain\n"),

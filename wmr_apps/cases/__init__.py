@@ -1,107 +1,16 @@
-"""Registry of the monolithic reference cases run by ``wmr-cases``.
+"""The monolithic reference cases run by ``wmr-cases`` (:mod:`wmr_apps.cases.cli`).
 
-A case is a function ``run(out_dir, params) -> summary`` that writes its plots
-into ``out_dir`` and returns a JSON-serialisable dict of metrics. Cases are
-registered with :func:`register` in topic modules listed in ``_CASE_MODULES``;
-``params`` always holds every key of the case's ``defaults`` (overridden by
-``--set key=value``), converted to the type of the default.
+Importing the package imports every topic module, each of which registers its
+cases in :mod:`wmr_apps.cases.registry` (:func:`register`); a new topic module
+imports ``register`` from the registry (not from this package: that would be an
+import cycle) and is added to the import below. The registry's API is
+re-exported here: :func:`all_cases`, :func:`get_case`, :func:`coerce_params`.
 """
 
-from __future__ import annotations
+from wmr_apps.cases import omni_cases, studies, torus_cases, wmr3_cases
+from wmr_apps.cases.registry import Case, CaseFn, all_cases, coerce_params, get_case, register
 
-import importlib
-from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
-from pathlib import Path
-from typing import Any
+#: the topic modules whose cases are registered (imported above)
+TOPICS = (omni_cases, torus_cases, wmr3_cases, studies)
 
-from wmr_apps.cases.limits import check_params
-
-CaseFn = Callable[[Path, Mapping[str, Any]], dict[str, Any]]
-
-#: Topic modules that register cases when imported (add yours here).
-_CASE_MODULES: tuple[str, ...] = (
-    "wmr_apps.cases.omni_cases",
-    "wmr_apps.cases.torus_cases",
-    "wmr_apps.cases.wmr3_cases",
-    "wmr_apps.cases.studies",
-)
-
-_REGISTRY: dict[str, Case] = {}
-
-
-@dataclass(frozen=True)
-class Case:
-    """One runnable reference case."""
-
-    name: str
-    description: str
-    run: CaseFn
-    defaults: Mapping[str, Any] = field(default_factory=dict)
-
-
-def register(name: str, description: str, defaults: Mapping[str, Any] | None = None):
-    """Decorator: register ``fn`` as case ``name`` with settable ``defaults``."""
-
-    def deco(fn: CaseFn) -> CaseFn:
-        if name in _REGISTRY:
-            raise ValueError(f"case {name!r} registered twice")
-        _REGISTRY[name] = Case(name, description, fn, dict(defaults or {}))
-        return fn
-
-    return deco
-
-
-def all_cases() -> dict[str, Case]:
-    """Import every topic module (missing ones are skipped) and return the registry."""
-    for mod in _CASE_MODULES:
-        try:
-            importlib.import_module(mod)
-        except ModuleNotFoundError as exc:
-            if exc.name != mod:  # a real missing dependency inside the module
-                raise
-    return dict(sorted(_REGISTRY.items()))
-
-
-def get_case(name: str) -> Case:
-    """Return the case called ``name`` or raise ``KeyError`` listing the known names."""
-    cases = all_cases()
-    if name not in cases:
-        raise KeyError(f"unknown case {name!r}; known cases: {', '.join(cases)}")
-    return cases[name]
-
-
-def coerce_params(case: Case, overrides: Mapping[str, str]) -> dict[str, Any]:
-    """Merge string ``overrides`` into ``case.defaults``, converting to each default's type.
-
-    Unknown keys raise ``KeyError`` naming the allowed keys; values that do not
-    parse, and values outside their physical range
-    (:func:`wmr_apps.cases.limits.check_params`), raise ``ValueError`` naming
-    the key and what is expected.
-    """
-    params: dict[str, Any] = dict(case.defaults)
-    for key, text in overrides.items():
-        if key not in case.defaults:
-            allowed = ", ".join(case.defaults) or "(none)"
-            raise KeyError(f"case {case.name!r} has no parameter {key!r}; allowed: {allowed}")
-        default = case.defaults[key]
-        try:
-            if isinstance(default, bool):
-                low = text.strip().lower()
-                if low not in ("true", "false", "1", "0"):
-                    raise ValueError(text)
-                params[key] = low in ("true", "1")
-            elif isinstance(default, int):
-                params[key] = int(text)
-            elif isinstance(default, float):
-                params[key] = float(text)
-            elif isinstance(default, list | tuple):
-                params[key] = [float(p) for p in text.split(",") if p.strip()]
-            else:
-                params[key] = text
-        except ValueError as exc:
-            raise ValueError(
-                f"--set {key}={text!r}: expected {type(default).__name__} like {default!r}"
-            ) from exc
-    check_params(case.name, params)
-    return params
+__all__ = ["TOPICS", "Case", "CaseFn", "all_cases", "coerce_params", "get_case", "register"]

@@ -40,8 +40,8 @@ from typing import Any
 
 import numpy as np
 
-from wmr_apps.cases import register
 from wmr_apps.cases.motion import MOTION_KEY, omni_motion
+from wmr_apps.cases.registry import register
 from wmr_models import controllers as ctl
 from wmr_models.errors import ParameterError, SimulationError
 from wmr_models.omni import OmniRobot, PlatformInertia, world_to_body_velocity

@@ -14,8 +14,8 @@ from pathlib import Path
 from typing import Any
 
 from wmr_apps.animation import animate as draw
-from wmr_apps.cases import coerce_params, get_case
 from wmr_apps.cases.motion import HEIGHT_KEY, MOTION_KEY
+from wmr_apps.cases.registry import coerce_params, get_case
 from wmr_apps.rerun_log import write_recording
 
 

@@ -41,7 +41,7 @@ from typing import Any
 
 import numpy as np
 
-from wmr_apps.cases import register
+from wmr_apps.cases.registry import register
 from wmr_apps.cases.sweep import run_case_sweep
 from wmr_models.terrain import BSplineTerrain, ElevationData, synthetic_elevation
 from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia, consistent_state, simulate_dynamics

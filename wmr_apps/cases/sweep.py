@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from wmr_apps.cases import coerce_params, get_case
+from wmr_apps.cases.registry import coerce_params, get_case
 from wmr_apps.cases.runner import run_case
 from wmr_sweep import DesignError, SweepError, run_sweep
 from wmr_sweep.cli import (

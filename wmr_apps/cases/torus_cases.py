@@ -30,7 +30,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from wmr_apps.cases import register  # noqa: E402
+from wmr_apps.cases.registry import register  # noqa: E402
 from wmr_models.surfaces import BicubicPatch, Surface  # noqa: E402
 from wmr_models.terrain import BSplineTerrain, synthetic_elevation  # noqa: E402
 from wmr_models.torus_wheel import (  # noqa: E402

@@ -63,7 +63,6 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from wmr_apps.cases import register  # noqa: E402
 from wmr_apps.cases.motion import (  # noqa: E402
     HEIGHT_KEY,
     MOTION_KEY,
@@ -71,6 +70,7 @@ from wmr_apps.cases.motion import (  # noqa: E402
     wmr3_kinematics_motion,
     wmr3_motion,
 )
+from wmr_apps.cases.registry import register  # noqa: E402
 from wmr_models.stability import force_angle_measure_series  # noqa: E402
 from wmr_models.surfaces import GraphSurface, Surface  # noqa: E402
 from wmr_models.terrain import (  # noqa: E402, F401  (hills_terrain: re-exported, moved there)
