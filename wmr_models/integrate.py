@@ -214,6 +214,9 @@ class CarriedDOP853:
     def reset(self) -> None:
         self._solver: DOP853 | None = None
         self._end: tuple[float, np.ndarray, tuple[float, float]] | None = None
+        # the dense output of the solver's last step, built once per internal step (DOP853
+        # spends 3 right-hand sides on it) however many communication points it spans
+        self._dense: tuple[float, Callable[[float], np.ndarray]] | None = None
 
     def _continues(self, t0: float, X0: np.ndarray, rtol: float, atol: float) -> bool:
         if self._solver is None or self._end is None:
@@ -231,12 +234,13 @@ class CarriedDOP853:
                 first = None if self._h is None else min(self._h, h)
                 self._solver = DOP853(make_rhs(), t0, np.array(X0, dtype=float), math.inf,
                                       rtol=rtol, atol=atol, first_step=first)
+                self._dense = None
             s = self._solver
             while s.t < t1:
                 msg = s.step()
                 if s.status == "failed":
                     raise SimulationError(f"{what} at t = {t0!r} failed: {msg}")
-            X = s.y.copy() if s.t == t1 else s.dense_output()(t1)
+            X = s.y.copy() if s.t == t1 else self._dense_at(s, t1)
         except SimulationError:
             self.reset()
             raise
@@ -247,3 +251,8 @@ class CarriedDOP853:
         self._h = float(s.h_abs)
         self._end = (t1, X, (rtol, atol))
         return X
+
+    def _dense_at(self, s: DOP853, t: float) -> np.ndarray:
+        if self._dense is None or self._dense[0] != s.t:
+            self._dense = (s.t, s.dense_output())
+        return self._dense[1](t)

@@ -19,9 +19,9 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy.optimize import least_squares
 
-from wmr_models.contact import pose_rate, rolling_rates, twist_from_pose_rate
+from wmr_models.contact import SINGULAR_TOL, pose_rate, rolling_rates, twist_from_pose_rate
 from wmr_models.errors import ParameterError, SimulationError, SingularGeometryError
-from wmr_models.surfaces import GraphSurface, Surface
+from wmr_models.surfaces import Forms, GraphSurface, Surface
 from wmr_models.wmr3.geometry import (
     ACTUATED,
     IX,
@@ -64,10 +64,15 @@ def holonomic_residuals(geom: WMR3Geometry, ground: Surface, x: ArrayLike) -> Ve
     skew part of R(q)^T R(chain) (rad, small-angle), in that order.
     """
     x = check_state(x)
-    ch = chain_wheel_pose(geom, x)
+    cgs = [wheel_contact_geometry(geom, ground, x[IX.q(i)]) for i in range(3)]
+    return holonomic_from(chain_wheel_pose(geom, x), cgs)
+
+
+def holonomic_from(ch: Sequence[WheelGeometry], cgs: Sequence[ContactGeometry]) -> Vec:
+    """:func:`holonomic_residuals` from the chain poses and contact geometries of a state."""
     r = np.empty(18)
     for i in range(3):
-        cg = wheel_contact_geometry(geom, ground, x[IX.q(i)])
+        cg = cgs[i]
         r[6 * i : 6 * i + 3] = cg.C - ch[i].C_chain
         r[6 * i + 3 : 6 * i + 6] = vee_skew(cg.R.T @ ch[i].R_chain)
     return r
@@ -76,7 +81,12 @@ def holonomic_residuals(geom: WMR3Geometry, ground: Surface, x: ArrayLike) -> Ve
 def distance_residuals(geom: WMR3Geometry, ground: Surface, x: ArrayLike) -> Vec:
     """The lecture's constraints |C_i - C_j| - l_ij (m), C_i from contact coordinates only."""
     x = check_state(x)
-    C = [wheel_contact_geometry(geom, ground, x[IX.q(i)]).C for i in range(3)]
+    return distance_from(geom, [wheel_contact_geometry(geom, ground, x[IX.q(i)]) for i in range(3)])
+
+
+def distance_from(geom: WMR3Geometry, cgs: Sequence[ContactGeometry]) -> Vec:
+    """:func:`distance_residuals` from the contact geometries of a state."""
+    C = [cg.C for cg in cgs]
     d = np.array(
         [np.linalg.norm(C[0] - C[1]), np.linalg.norm(C[1] - C[2]), np.linalg.norm(C[2] - C[0])]
     )
@@ -180,18 +190,51 @@ def wheel_omegas(x: Vec, s: Vec, ch: list[WheelGeometry]) -> list[Vec]:
     return out
 
 
+def _solve2(a00: float, a01: float, a10: float, a11: float, b0: float, b1: float
+            ) -> tuple[float, float] | None:
+    """The 2x2 solve of :func:`wmr_models.contact.contact_rates` in floats (None where
+    that function's singularity test fails: the caller then lets it raise)."""
+    det = a00 * a11 - a01 * a10
+    if abs(det) <= SINGULAR_TOL * max(a00 * a00 + a01 * a01 + a10 * a10 + a11 * a11, 1e-300):
+        return None
+    return (a11 * b0 - a01 * b1) / det, (a00 * b1 - a10 * b0) / det
+
+
+def rolling_rates_scalar(forms_w: Forms, forms_g: Forms, psi: float, omega: Vec) -> list[float]:
+    """:func:`wmr_models.contact.rolling_rates` (pure rolling, wheel = surface 1) in floats:
+    (u_w', v_w', u_g', v_g', psi'), equal to it to rounding (tested); a singular contact
+    raises its error."""
+    m1, k1, t1 = (np.asarray(f).ravel().tolist() for f in forms_w)
+    m2, k2, t2 = (np.asarray(f).ravel().tolist() for f in forms_g)
+    c, sn = math.cos(psi), math.sin(psi)
+    # K* = R K2 R^T with R = [[c, -s], [-s, -c]]
+    q00, q01, q10, q11 = c * k2[0] - sn * k2[2], c * k2[1] - sn * k2[3], \
+        -sn * k2[0] - c * k2[2], -sn * k2[1] - c * k2[3]
+    s00, s01 = q00 * c - q01 * sn, -q00 * sn - q01 * c
+    s10, s11 = q10 * c - q11 * sn, -q10 * sn - q11 * c
+    w0, w1, w2 = (float(v) for v in omega)
+    a = _solve2(k1[0] + s00, k1[1] + s01, k1[2] + s10, k1[3] + s11, -w1, w0)
+    if a is not None:
+        b = (c * a[0] - sn * a[1], -sn * a[0] - c * a[1])
+        d1 = _solve2(m1[0], m1[1], m1[2], m1[3], a[0], a[1])
+        d2 = _solve2(m2[0], m2[1], m2[2], m2[3], b[0], b[1])
+        if d1 is not None and d2 is not None:
+            dpsi = w2 + (t1[0] * a[0] + t1[1] * a[1]) + (t2[0] * b[0] + t2[1] * b[1])
+            return [d1[0], d1[1], d2[0], d2[1], dpsi]
+    return rolling_rates(forms_w, forms_g, psi, omega).as_array().tolist()  # raises
+
+
 def contact_rates(
     geom: WMR3Geometry, ground: Surface, x: Vec, s: Vec, ch: list[WheelGeometry],
     cgs: Sequence[ContactGeometry],
 ) -> Vec:
     """The 15 contact-coordinate rates (Montana's pure rolling) for body rates s."""
     om = wheel_omegas(x, s, ch)
-    qd = np.empty(15)
+    qd = []
     for i in range(3):
         cg = cgs[i]
-        rates = rolling_rates(cg.forms_w, cg.forms_g, x[IX.psi(i)], cg.R02.T @ om[i])
-        qd[5 * i : 5 * i + 5] = rates.as_array()
-    return qd
+        qd += rolling_rates_scalar(cg.forms_w, cg.forms_g, float(x[IX.psi(i)]), cg.R02.T @ om[i])
+    return np.array(qd)
 
 
 def state_rate(
@@ -205,6 +248,13 @@ def state_rate(
     x = check_state(x)
     ch = chain_wheel_pose(geom, x)
     cgs = [wheel_contact_geometry(geom, ground, x[IX.q(i)]) for i in range(3)]
+    return state_rate_from(geom, ground, x, values, ch, cgs, known)
+
+
+def state_rate_from(geom: WMR3Geometry, ground: Surface, x: Vec, values: ArrayLike,
+                    ch: list[WheelGeometry], cgs: Sequence[ContactGeometry],
+                    known: Sequence[int] = ACTUATED) -> Vec:
+    """:func:`state_rate` from the chain poses and contact geometries of x."""
     s = _solve_rates(constraint_matrix(x, ch, [c.P for c in cgs]), known, values)
     return np.concatenate((s, contact_rates(geom, ground, x, s, ch, cgs)))
 
@@ -217,21 +267,23 @@ def slip_velocities(geom: WMR3Geometry, ground: Surface, x: ArrayLike, xdot: Arr
     """
     x = check_state(x)
     xd = np.asarray(xdot, dtype=float)
+
+    def poses(z: Vec) -> Vec:
+        T = np.zeros((3, 4, 4))
+        T[:, 3, 3] = 1.0
+        for i, g in enumerate(chain_wheel_pose(geom, z)):
+            T[i, :3, :3] = g.R_chain
+            T[i, :3, 3] = g.C_chain
+        return T
+
+    # Only the body coordinates enter the chain; differentiate along them (all three
+    # wheels' poses in one difference: the same steps as one wheel at a time).
+    T = poses(x)
+    Td = pose_rate(poses, x, xd)
     out = np.empty((3, 3))
     for i in range(3):
-
-        def pose(z: Vec, i: int = i) -> Vec:
-            g = chain_wheel_pose(geom, z)[i]
-            T = np.eye(4)
-            T[:3, :3] = g.R_chain
-            T[:3, 3] = g.C_chain
-            return T
-
-        # Only the body coordinates enter the chain; differentiate along them.
-        T = pose(x)
-        Td = pose_rate(pose, x, xd)
         P = ground.point(*x[IX.ground(i)])
-        out[i], _ = twist_from_pose_rate(T, Td, P)
+        out[i], _ = twist_from_pose_rate(T[i], Td[i], P)
     return out
 
 

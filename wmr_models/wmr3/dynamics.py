@@ -65,7 +65,12 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
-from wmr_models.errors import ParameterError, require_nonnegative, require_positive
+from wmr_models.errors import (
+    ParameterError,
+    SingularGeometryError,
+    require_nonnegative,
+    require_positive,
+)
 from wmr_models.surfaces import Surface
 from wmr_models.wmr3.constraints import constraint_matrix, contact_rates, null_space_rates
 from wmr_models.wmr3.geometry import (
@@ -200,24 +205,72 @@ class _Kin:
         return self.J @ s, self.W @ s
 
 
+_UNACTUATED = [j for j in range(12) if j not in ACTUATED]
+
+
+def _cross(a: Vec, b: Vec) -> Vec:
+    """a x b along the last axis (what np.cross gives, without its axis handling)."""
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack((a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0), axis=-1)
+
+
+def _body_velocities(geom: WMR3Geometry, ground: Surface, x: Vec, u: Vec) -> tuple[Vec, Vec]:
+    """(v, omega) (5, 3) of the bodies at x for actuated rates u: what
+    ``_Kin(geom, ground, x).velocities(u)`` gives, without the velocity maps (one
+    right-hand side of the no-slip system instead of the null space)."""
+    ch = chain_wheel_pose(geom, x)
+    A = constraint_matrix(x, ch, ground_points(ground, x))
+    s = np.zeros(12)
+    s[list(ACTUATED)] = u
+    try:
+        s[_UNACTUATED] = np.linalg.solve(A[:, _UNACTUATED], -(A[:, list(ACTUATED)] @ u))
+    except np.linalg.LinAlgError as exc:
+        raise SingularGeometryError(
+            "no-slip rate system is singular (e.g. the front wheel steered by 90 degrees)"
+        ) from exc
+    wp = euler_rate_matrix(x[3], x[4]) @ s[3:6]
+    v, w = np.empty((N_BODIES, 3)), np.empty((N_BODIES, 3))
+    v[0], w[0] = s[0:3], wp
+    d = np.array([g.C_chain for g in ch]) - x[0:3]
+    v[1:4] = s[0:3] + _cross(wp, d)
+    for i in range(3):
+        c0, c1 = IX.joints(i)
+        w[1 + i] = wp + ch[i].axes[0] * s[c0] + ch[i].axes[1] * s[c1]
+    v[4] = v[3]
+    w[4] = wp + ch[2].axes[0] * s[11]
+    return v, w
+
+
 def body_masses(geom: WMR3Geometry, inertia: WMR3Inertia) -> Vec:
     """Masses (kg) of the five bodies: platform, wheels 1-3, steering link (massless)."""
     m = geom.wheel.mass
     return np.array([inertia.platform_mass, m, m, m, 0.0])
 
 
-def _body_inertias(geom: WMR3Geometry, inertia: WMR3Inertia, k: _Kin) -> Vec:
-    Ip = inertia.plate_inertia(geom)
-    Iw = geom.wheel.inertia
-    out = np.empty((N_BODIES, 3, 3))
-    out[0] = k.Rp @ Ip @ k.Rp.T
-    for i in range(3):
-        R = k.ch[i].R_chain
-        out[1 + i] = R @ Iw @ R.T
-    # steering link: thin disc about the steering axis z_p (axisymmetric, so R_p suffices)
+_FRAME_INERTIAS: dict[tuple[int, int], tuple[WMR3Geometry, WMR3Inertia, Vec]] = {}
+
+
+def _body_frame_inertias(geom: WMR3Geometry, inertia: WMR3Inertia) -> Vec:
+    """(5, 3, 3) inertias of the bodies in their own frames (kg m^2), kept per
+    (geometry, inertia) pair (both frozen)."""
+    hit = _FRAME_INERTIAS.get((id(geom), id(inertia)))
+    if hit is not None and hit[0] is geom and hit[1] is inertia:
+        return hit[2]
     Js = inertia.steering_inertia
-    out[4] = k.Rp @ np.diag([Js / 2, Js / 2, Js]) @ k.Rp.T
+    # steering link: thin disc about the steering axis z_p (axisymmetric, so R_p suffices)
+    out = np.array([inertia.plate_inertia(geom), *([geom.wheel.inertia] * 3),
+                    np.diag([Js / 2, Js / 2, Js])])
+    out.setflags(write=False)
+    if len(_FRAME_INERTIAS) > 64:
+        _FRAME_INERTIAS.clear()
+    _FRAME_INERTIAS[(id(geom), id(inertia))] = (geom, inertia, out)
     return out
+
+
+def _body_inertias(geom: WMR3Geometry, inertia: WMR3Inertia, k: _Kin) -> Vec:
+    R = np.array([k.Rp, k.ch[0].R_chain, k.ch[1].R_chain, k.ch[2].R_chain, k.Rp])
+    return R @ _body_frame_inertias(geom, inertia) @ R.transpose(0, 2, 1)
 
 
 class Evaluation:
@@ -238,6 +291,8 @@ class Evaluation:
         "Md",
         "Qs",
         "s",
+        "x",
+        "contacts",
     )
 
 
@@ -261,15 +316,13 @@ def evaluate(
     v, w = kin.J @ s, kin.W @ s
     # Bias accelerations: d/dt of (v_b, omega_b) at fixed u, central differences.
     h = fd_step
-    kp = _Kin(geom, ground, x + h * xdot)
-    km = _Kin(geom, ground, x - h * xdot)
-    vp, wp = kp.velocities(u)
-    vm, wm = km.velocities(u)
+    vp, wp = _body_velocities(geom, ground, x + h * xdot, u)
+    vm, wm = _body_velocities(geom, ground, x - h * xdot, u)
     a0 = (vp - vm) / (2 * h)
     al0 = (wp - wm) / (2 * h)
     m = body_masses(geom, inertia)
     I0 = _body_inertias(geom, inertia, kin)
-    V = kin.J @ kin.N  # (4, 3, 3)
+    V = kin.J @ kin.N  # (5, 3, 3)
     Om = kin.W @ kin.N
     tau = np.asarray(torques(t, X), dtype=float).reshape(3)
     Qs = np.zeros(12)
@@ -281,19 +334,24 @@ def evaluate(
         Fd, Md = (np.asarray(a, dtype=float).reshape(3) for a in disturbance(t, X))
     else:
         Fd, Md = np.zeros(3), np.zeros(3)
-    Mu = np.diag(inertia.rotor_inertias)
-    f = kin.N.T @ Qs
-    for b in range(N_BODIES):
-        Mu += m[b] * V[b].T @ V[b] + Om[b].T @ I0[b] @ Om[b]
-        f += V[b].T @ (m[b] * g - m[b] * a0[b])
-        f -= Om[b].T @ (I0[b] @ al0[b] + np.cross(w[b], I0[b] @ w[b]))
-    f += V[0].T @ Fd + Om[0].T @ Md
+    # M_u = sum_b m_b V_b^T V_b + Om_b^T I_b Om_b (+ rotors); f as in the module docstring
+    Vt, Omt = V.transpose(0, 2, 1), Om.transpose(0, 2, 1)
+    Mu = np.diag(inertia.rotor_inertias) + np.tensordot(m, Vt @ V, axes=1) + (
+        Omt @ I0 @ Om).sum(axis=0)
+    Iw = (I0 @ w[:, :, None])[:, :, 0]
+    Ia = (I0 @ al0[:, :, None])[:, :, 0]
+    lin = m[:, None] * (g - a0)
+    lin[0] += Fd
+    rot = -(Ia + _cross(w, Iw))
+    rot[0] += Md
+    f = kin.N.T @ Qs + np.einsum("bji,bj->i", V, lin) + np.einsum("bji,bj->i", Om, rot)
     udot = np.linalg.solve(Mu, f)
     ev = Evaluation()
     ev.xdot, ev.udot, ev.v, ev.w = xdot, udot, v, w
     ev.a = np.einsum("bij,j->bi", V, udot) + a0
     ev.alpha = np.einsum("bij,j->bi", Om, udot) + al0
     ev.I0, ev.masses, ev.pos, ev.kin, ev.Fd, ev.Md, ev.Qs, ev.s = I0, m, kin.pos, kin, Fd, Md, Qs, s
+    ev.x, ev.contacts = x, cgs  # the coordinates and each wheel's ContactGeometry
     return ev
 
 
@@ -339,20 +397,25 @@ def contact_loads(geom, ground, inertia, ev: Evaluation, x: Vec) -> tuple[Vec, V
     g = np.array([0.0, 0.0, -inertia.gravity])
     com = (m @ pos) / m.sum()
     f_r = m.sum() * g + ev.Fd - (m[:, None] * a).sum(axis=0)
-    n_r = ev.Md + np.cross(pos[0] - com, ev.Fd)
-    for b in range(N_BODIES):
-        n_r -= I0[b] @ al[b] + np.cross(w[b], I0[b] @ w[b]) + np.cross(pos[b] - com, m[b] * a[b])
+    n_r = ev.Md + _cross(pos[0] - com, ev.Fd)
+    Ia = (I0 @ al[:, :, None])[:, :, 0]
+    gyro = _cross(w, (I0 @ w[:, :, None])[:, :, 0])
+    ma = m[:, None] * a
+    n_r = n_r - (Ia + gyro + _cross(pos - com, ma)).sum(axis=0)
     # Contact forces: A^T F = sum_b J^T (m a - m g - F) + W^T (I al + w x I w - M) - Q_s.
     kin = ev.kin
     r = -ev.Qs.copy()
     r[list(ACTUATED)] += np.asarray(inertia.rotor_inertias) * ev.udot
-    for b in range(N_BODIES):
-        Fb = m[b] * g + (ev.Fd if b == 0 else 0.0)
-        Mb = ev.Md if b == 0 else np.zeros(3)
-        r += kin.J[b].T @ (m[b] * a[b] - Fb)
-        r += kin.W[b].T @ (I0[b] @ al[b] + np.cross(w[b], I0[b] @ w[b]) - Mb)
+    lin = ma - m[:, None] * g
+    lin[0] -= ev.Fd
+    rot = Ia + gyro
+    rot[0] -= ev.Md
+    r += np.einsum("bji,bj->i", kin.J, lin) + np.einsum("bji,bj->i", kin.W, rot)
     F, *_ = np.linalg.lstsq(kin.A.T, r, rcond=None)
-    normals = np.array(
-        [wheel_contact_geometry(geom, ground, x[IX.q(i)]).n_g for i in range(3)]
-    )
+    if ev.contacts is not None and np.array_equal(ev.x, x):
+        normals = np.array([c.n_g for c in ev.contacts])
+    else:
+        normals = np.array(
+            [wheel_contact_geometry(geom, ground, x[IX.q(i)]).n_g for i in range(3)]
+        )
     return f_r, n_r, com, F.reshape(3, 3), normals

@@ -160,8 +160,17 @@ def _rz(a: float) -> Vec:
 
 
 def platform_rotation(gamma: float, beta: float, alpha: float) -> Vec:
-    """R_p = Rz(gamma) Ry(beta) Rx(alpha) (ZYX Euler angles, rad)."""
-    return _rz(gamma) @ _ry(beta) @ _rx(alpha)
+    """R_p = Rz(gamma) Ry(beta) Rx(alpha) (ZYX Euler angles, rad), multiplied out."""
+    cg, sg = math.cos(gamma), math.sin(gamma)
+    cb, sb = math.cos(beta), math.sin(beta)
+    ca, sa = math.cos(alpha), math.sin(alpha)
+    return np.array(
+        [
+            [cg * cb, cg * sb * sa - sg * ca, cg * sb * ca + sg * sa],
+            [sg * cb, sg * sb * sa + cg * ca, sg * sb * ca - cg * sa],
+            [-sb, cb * sa, cb * ca],
+        ]
+    )
 
 
 def euler_rate_matrix(gamma: float, beta: float) -> Vec:
@@ -202,20 +211,14 @@ def chain_wheel_pose(geom: WMR3Geometry, x: ArrayLike) -> list[WheelGeometry]:
     """Wheel poses from the platform pose and joint angles (the serial chains)."""
     x = np.asarray(x, dtype=float)
     Rp = platform_rotation(x[3], x[4], x[5])
-    p = x[0:3]
-    B = geom.attachments
+    Cs = x[0:3] + geom.attachments @ Rp.T
     out = []
     for i in range(3):
-        C = p + Rp @ B[i]
-        if i < 2:
-            Rt = Rp @ _rx(x[9 + i])
-            Rw = Rt @ _R0 @ _rx(x[6 + i])
-            axes = np.array([Rp[:, 0], Rw[:, 0]])
-        else:
-            Rs = Rp @ _rz(x[11])
-            Rw = Rs @ _R0 @ _rx(x[8])
-            axes = np.array([Rp[:, 2], Rw[:, 0]])
-        out.append(WheelGeometry(Rw, C, axes))
+        # wheel: platform, then tilt (rear) or steering (front), Rz(-pi/2), then spin
+        Rj = _rx(x[9 + i]) if i < 2 else _rz(x[11])
+        Rw = Rp @ (Rj @ _R0 @ _rx(x[6 + i]))
+        axes = np.array([Rp[:, 0] if i < 2 else Rp[:, 2], Rw[:, 0]])
+        out.append(WheelGeometry(Rw, Cs[i], axes))
     return out
 
 

@@ -17,11 +17,14 @@ from numpy.typing import ArrayLike
 
 from wmr_models.surfaces import Surface
 from wmr_models.wmr3.constraints import (
+    distance_from,
     distance_residuals,
+    holonomic_from,
     holonomic_residuals,
     max_position_residual,
     slip_velocities,
     state_rate,
+    state_rate_from,
 )
 from wmr_models.wmr3.dynamics import (
     DisturbanceFn,
@@ -32,7 +35,16 @@ from wmr_models.wmr3.dynamics import (
     contact_loads,
     evaluate,
 )
-from wmr_models.wmr3.geometry import N_STATE, Vec, WMR3Geometry, chain_wheel_pose, contact_points
+from wmr_models.wmr3.geometry import (
+    IX,
+    N_STATE,
+    Vec,
+    WMR3Geometry,
+    chain_wheel_pose,
+    check_state,
+    contact_points,
+    wheel_contact_geometry,
+)
 
 __all__ = [
     "KinematicSample",
@@ -115,15 +127,16 @@ def state_outputs(geom: WMR3Geometry, ground: Surface, inertia: WMR3Inertia,
                   X: ArrayLike) -> StateSample:
     """Contacts, centres, CoM, residuals, slip and x' at X (no torques needed)."""
     X = np.asarray(X, dtype=float)
-    x, u = X[:N_STATE], X[N_STATE:]
-    P, C = contact_points(geom, ground, x)
+    x, u = check_state(X[:N_STATE]), X[N_STATE:]
+    cgs = [wheel_contact_geometry(geom, ground, x[IX.q(i)]) for i in range(3)]
+    P, C = np.array([c.P for c in cgs]), np.array([c.C for c in cgs])
     ch = chain_wheel_pose(geom, x)
     masses = body_masses(geom, inertia)
     pos = np.array([x[0:3]] + [g.C_chain for g in ch] + [ch[2].C_chain])
     com = (masses @ pos) / masses.sum()
-    xdot = state_rate(geom, ground, x, u)
-    H = holonomic_residuals(geom, ground, x)
-    D = distance_residuals(geom, ground, x)
+    xdot = state_rate_from(geom, ground, x, u, ch, cgs)
+    H = holonomic_from(ch, cgs)
+    D = distance_from(geom, cgs)
     S = slip_velocities(geom, ground, x, xdot)
     return StateSample(P, C, com, H, D, S, xdot)
 
