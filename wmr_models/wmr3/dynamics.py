@@ -20,8 +20,9 @@ with V_b, W_b the 3 x 3 velocity maps of body b (v_b = V_b u, omega_b = W_b u),
 M_u = sum_b m_b V_b^T V_b + W_b^T I_b W_b, Q_s the joint forces on the body
 rates (actuator torques tau_1, tau_2 on theta_1, theta_2 and tau_3 on phi_3;
 -k delta_i - c delta_i' on each tilt), and a_b^0, alpha_b^0 the velocity-product
-("bias") accelerations d/dt(V_b) u, d/dt(W_b) u, evaluated by central
-differences along the motion at fixed u (step ``fd_step``; error O(h^2)).
+("bias") accelerations d/dt(V_b) u, d/dt(W_b) u along the motion at fixed u, in
+closed form (:mod:`wmr_models.wmr3.bias`; ``evaluate(..., fd_step=h)`` gives the
+central differences that check them, error O(h^2)).
 The state is X = (x (27 coordinates), u (3)): 30 first-order ODEs instead
 of the lecture's 27 second-order ones, because the no-slip constraints are
 built into the coordinates; the holonomic constraints are integrated in
@@ -72,6 +73,7 @@ from wmr_models.errors import (
     require_positive,
 )
 from wmr_models.surfaces import Surface
+from wmr_models.wmr3.bias import bias_accelerations
 from wmr_models.wmr3.constraints import constraint_matrix, contact_rates, null_space_rates
 from wmr_models.wmr3.geometry import (
     ACTUATED,
@@ -84,6 +86,7 @@ from wmr_models.wmr3.geometry import (
     ground_points,
     platform_rotation,
     skew,
+    wheel_contact_and_partials,
     wheel_contact_geometry,
 )
 
@@ -304,22 +307,29 @@ def evaluate(
     X: ArrayLike,
     torques: TorqueFn,
     disturbance: DisturbanceFn | None = None,
-    fd_step: float = 1e-5,
+    fd_step: float | None = None,
 ) -> Evaluation:
-    """Rates and body accelerations at (t, X) (see module docstring)."""
+    """Rates and body accelerations at (t, X) (see module docstring). ``fd_step``:
+    None for the closed-form bias accelerations, or the step (s) of the central
+    differences that check them."""
     X = np.asarray(X, dtype=float)
     x, u = X[:N_STATE], X[N_STATE:]
-    cgs = [wheel_contact_geometry(geom, ground, x[IX.q(i)]) for i in range(3)]
+    cps = [wheel_contact_and_partials(geom, ground, x[IX.q(i)]) for i in range(3)]
+    cgs = [c for c, _ in cps]
     kin = _Kin(geom, ground, x, [c.P for c in cgs])
     s = kin.N @ u
     xdot = np.concatenate((s, contact_rates(geom, ground, x, s, kin.ch, cgs)))
     v, w = kin.J @ s, kin.W @ s
-    # Bias accelerations: d/dt of (v_b, omega_b) at fixed u, central differences.
-    h = fd_step
-    vp, wp = _body_velocities(geom, ground, x + h * xdot, u)
-    vm, wm = _body_velocities(geom, ground, x - h * xdot, u)
-    a0 = (vp - vm) / (2 * h)
-    al0 = (wp - wm) / (2 * h)
+    # Bias accelerations: d/dt of (v_b, omega_b) at fixed u
+    if fd_step is None:
+        a0, al0 = bias_accelerations(x, s, xdot, kin.ch, [c.P for c in cgs],
+                                     [(pg.f_u, pg.f_v) for _, pg in cps], kin.A)
+    else:
+        h = fd_step
+        vp, wp = _body_velocities(geom, ground, x + h * xdot, u)
+        vm, wm = _body_velocities(geom, ground, x - h * xdot, u)
+        a0 = (vp - vm) / (2 * h)
+        al0 = (wp - wm) / (2 * h)
     m = body_masses(geom, inertia)
     I0 = _body_inertias(geom, inertia, kin)
     V = kin.J @ kin.N  # (5, 3, 3)

@@ -17,7 +17,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from wmr_models.contact import contact_frame_rotation
 from wmr_models.errors import ParameterError, require_positive
-from wmr_models.surfaces import Surface
+from wmr_models.surfaces import Partials, Surface
 from wmr_models.torus_wheel import TorusWheel
 
 __all__ = [
@@ -39,6 +39,7 @@ __all__ = [
     "skew",
     "torus_frame_forms",
     "vee_skew",
+    "wheel_contact_and_partials",
     "wheel_contact_geometry",
 ]
 
@@ -256,12 +257,19 @@ def torus_frame_forms(geom: WMR3Geometry, u: float, v: float) -> tuple[Vec, Vec,
 
 def wheel_contact_geometry(geom: WMR3Geometry, ground: Surface, q: ArrayLike) -> ContactGeometry:
     """Wheel pose from contact coordinates q = (u_w, v_w, u_g, v_g, psi)."""
+    return wheel_contact_and_partials(geom, ground, q)[0]
+
+
+def wheel_contact_and_partials(
+    geom: WMR3Geometry, ground: Surface, q: ArrayLike
+) -> tuple[ContactGeometry, Partials]:
+    """:func:`wheel_contact_geometry` and the ground's partials at the contact."""
     fw_pt, Ew, fw = torus_frame_forms(geom, q[0], q[1])
     pg, Eg, fg = ground.frame_and_forms(q[2], q[3])
     R02 = Eg @ contact_frame_rotation(q[4])
     R = R02 @ Ew.T
     C = pg.f - R @ fw_pt
-    return ContactGeometry(R, C, pg.f, R02, Eg[:, 2], fw, fg)
+    return ContactGeometry(R, C, pg.f, R02, Eg[:, 2], fw, fg), pg
 
 
 def contact_points(geom: WMR3Geometry, ground: Surface, x: ArrayLike) -> tuple[Vec, Vec]:
