@@ -16,8 +16,9 @@ Format (every key except ``[scenario] ssp`` optional; unknown keys are errors)::
     loop = {rtol = 1e-9, atol = 1e-9, maxiter = 100, relaxation = 1.0}
     nonfinite = "stop"                         # or "flag" (cosim.run)
 
-    [parameters]                               # "instance.variable" = value
-    "Trajectory.shape" = 1
+    [parameters]                               # "instance.variable" = value, or
+    "Trajectory.shape" = 1                     # a system parameter's name = value
+    terrain = "two-hills"                      # (every variable it binds gets it)
 
     [swap]                                     # instance = FMU path (relative to file)
     Controller = "../build/fmus/PIDController.fmu"
@@ -31,7 +32,7 @@ Format (every key except ``[scenario] ssp`` optional; unknown keys are errors)::
     message = "wheel 1 lost contact"
 
     [sweep]       # optional: a design (cosim.sweep), runs into OUT/runs/<id>/, OUT/sweep.parquet
-    parameters = ["WheelTraction1.mu_peak", "WheelTraction2.mu_peak"]  # all set to the value
+    parameters = ["mu_peak"]      # system parameters or "instance.variable", all set to the value
     values = [0.8, 0.4, 0.08]     # or grid = {...} / list = [...] / random = {...}
 
 Command-line options (``--set``, ``--swap``, ``--algorithm``, ``--step``,
@@ -56,7 +57,6 @@ from pathlib import Path
 from typing import Any
 
 from .algorithms import METHODS
-from .animation import animation_columns, check_spec, motion_from_results
 from .errors import CosimError, ScenarioError
 from .master import LoopOptions
 from .metrics import (
@@ -68,17 +68,21 @@ from .metrics import (
     make_plots,
     spec_names,
 )
+from .overrides import apply_overrides, parse_assignment
 from .recording import read_results, write_summary
 from .run import NONFINITE_MODES, RunResult, simulate
 from .safefiles import inside, safe_name, temp_scope
 from .ssp import read_ssp
-from .system import ResolvedSystem, System, Value
+from .system import ResolvedSystem, Value
+from .views import ScenarioView, registered, view_files
+
+__all__ = ["Scenario", "apply_overrides", "load_scenario", "parse_assignment",
+           "run_scenario", "run_sweep"]
 
 _SCENARIO_KEYS = {"name", "description", "ssp", "start_time", "stop_time", "step_size",
                   "algorithm", "algorithm_options", "record_every", "record", "loop",
                   "nonfinite"}
-_TOP_KEYS = {"scenario", "parameters", "swap", "metrics", "plots", "sweep", "events",
-             "animation"}
+_TOP_KEYS = {"scenario", "parameters", "swap", "metrics", "plots", "sweep", "events"}
 
 
 @dataclass
@@ -106,9 +110,9 @@ class Scenario:
     nonfinite: str = "stop"
     #: [[events]]: conditions reported as warnings when they hold (e.g. lift-off)
     events: list[dict[str, Any]] = field(default_factory=list)
-    #: [animation]: which recorded columns are the robot's contacts, CoM, xi
-    #: (cosim.animation), for ``--animate`` / ``--rerun``
-    animation: dict[str, Any] = field(default_factory=dict)
+    #: the view tables (e.g. [animation]) by name, each checked by its registered
+    #: cosim.views.ViewTable: what ``--animate`` / ``--rerun`` ... draw
+    views: dict[str, ScenarioView] = field(default_factory=dict)
 
 
 def _fail(p: Path, msg: str) -> ScenarioError:
@@ -188,8 +192,9 @@ def _check_tables(p: Path, doc: dict[str, Any]) -> None:
         if key in doc:
             _typed(p, f"[{key}]", doc[key], dict, "a table")
     for k, v in doc.get("parameters", {}).items():
-        if "." not in k:
-            raise _fail(p, f"[parameters] {k!r} is not of the form \"INSTANCE.VARIABLE\"")
+        if not _parameter_key(k):
+            raise _fail(p, f"[parameters] {k!r} is neither a system parameter's NAME nor "
+                           "\"INSTANCE.VARIABLE\"")
         if not isinstance(v, bool | int | float | str):
             raise _fail(p, f"[parameters] {k} = {v!r} is not a number, Boolean or string")
         if isinstance(v, float) and not math.isfinite(v):
@@ -211,6 +216,14 @@ def _check_tables(p: Path, doc: dict[str, Any]) -> None:
         raise _fail(p, str(e)) from None
 
 
+def _parameter_key(key: Any) -> bool:
+    """``key`` names a system parameter (``NAME``) or ``INSTANCE.VARIABLE``."""
+    if not isinstance(key, str) or not key.strip() or key != key.strip():
+        return False
+    inst, dot, var = key.partition(".")
+    return bool(inst and var) if dot else all(c.isalnum() or c in "_[]" for c in key)
+
+
 def load_scenario(path: str | Path) -> Scenario:
     """Parse and check a scenario TOML file (see module docstring).
 
@@ -225,9 +238,12 @@ def load_scenario(path: str | Path) -> Scenario:
         raise ScenarioError(f"scenario {p}: not a UTF-8 text file ({e.reason})") from e
     except tomllib.TOMLDecodeError as e:
         raise ScenarioError(f"scenario {p}: not valid TOML ({e})") from e
-    unknown = set(doc) - _TOP_KEYS
+    known = _TOP_KEYS | set(registered())
+    unknown = set(doc) - known
     if unknown:
-        raise _fail(p, f"unknown table(s) {sorted(unknown)}; known {sorted(_TOP_KEYS)}")
+        raise _fail(p, f"unknown table(s) {sorted(unknown)}; known {sorted(known)} (a view "
+                       "table such as [animation] is known once the application registers "
+                       "its views: run the scenario with wmr-cosim)")
     sc = _typed(p, "[scenario]", doc.get("scenario", {}), dict, "a table")
     unknown = set(sc) - _SCENARIO_KEYS
     if unknown:
@@ -249,8 +265,8 @@ def load_scenario(path: str | Path) -> Scenario:
         metrics=list(doc.get("metrics", [])), plots=list(doc.get("plots", [])),
         sweep=_check_sweep(p, doc.get("sweep", {})), source=p,
         nonfinite=sc.get("nonfinite", "stop"), events=list(doc.get("events", [])),
-        animation=check_spec(doc["animation"], f"scenario {p}: [animation]")
-        if "animation" in doc else {},
+        views={name: ScenarioView(t, t.check(doc[name], f"scenario {p}: [{name}]"))
+               for name, t in registered().items() if name in doc},
     )
 
 
@@ -259,8 +275,9 @@ def _check_sweep(p: Path, sw: dict[str, Any]) -> dict[str, Any]:
         return {}
     if "values" in sw:
         if not (isinstance(sw.get("parameters"), list) and
-                all(isinstance(n, str) and "." in n for n in sw["parameters"])):
-            raise _fail(p, "[sweep] parameters must be a list of \"INSTANCE.VARIABLE\" strings")
+                all(_parameter_key(n) for n in sw["parameters"])):
+            raise _fail(p, "[sweep] parameters must be a list of system parameter names or "
+                           "\"INSTANCE.VARIABLE\" strings")
         if not (isinstance(sw["values"], list) and
                 all(isinstance(v, bool | int | float | str) for v in sw["values"])):
             raise _fail(p, "[sweep] values must be a list of numbers, Booleans or strings")
@@ -270,9 +287,10 @@ def _check_sweep(p: Path, sw: dict[str, Any]) -> dict[str, Any]:
         runs = design_of(sw)
     except ScenarioError as e:
         raise _fail(p, str(e)) from e
-    bad = [n for n in runs[0].all_params if not (isinstance(n, str) and "." in n)]
+    bad = [n for n in runs[0].all_params if not _parameter_key(n)]
     if bad:
-        raise _fail(p, f"[sweep] parameter(s) {bad} are not of the form INSTANCE.VARIABLE")
+        raise _fail(p, f"[sweep] parameter(s) {bad} are neither system parameter names nor "
+                       "INSTANCE.VARIABLE")
     return dict(sw)
 
 
@@ -285,46 +303,17 @@ def run_sweep(sc: Scenario, out_dir: str | Path, **kw: Any) -> dict[str, Any]:
     return run_scenario_sweep(sc, out_dir, **kw)
 
 
-def parse_assignment(text: str, what: str) -> tuple[str, str]:
-    key, sep, value = text.partition("=")
-    if not sep or not key.strip():
-        raise ScenarioError(f"{what} {text!r} is not of the form NAME=VALUE")
-    return key.strip(), value.strip()
-
-
-def apply_overrides(system: System, parameters: dict[str, Value], swap: dict[str, Path]) -> None:
-    """Swap FMUs and set ``instance.variable`` values on ``system``."""
-    for inst, fmu in swap.items():
-        if not Path(fmu).is_file():
-            raise ScenarioError(f"swap {inst}: FMU {fmu} does not exist or is not a file")
-        if inst not in system.instances:
-            raise ScenarioError(f"swap {inst}: no instance named {inst!r} in {system.name} "
-                                f"(have {', '.join(sorted(system.instances))})")
-        system.swap(inst, fmu)
-    for key, value in parameters.items():
-        inst, _, var = key.partition(".")
-        if not var:
-            raise ScenarioError(f"parameter {key!r} is not of the form INSTANCE.VARIABLE")
-        if isinstance(value, float) and math.isnan(value):
-            raise ScenarioError(f"parameter {key} = nan is not a value")
-        if inst not in system.instances:
-            raise ScenarioError(f"parameter {key}: no instance named {inst!r} in "
-                                f"{system.name} (have {', '.join(sorted(system.instances))})")
-        system.set_parameter(inst, var, value)
-
-
 def run_scenario(sc: Scenario, out_dir: str | Path, *, parameters: dict[str, Value] | None = None,
                  swap: dict[str, Path] | None = None, algorithm: str | None = None,
                  step_size: float | None = None, stop_time: float | None = None,
                  algorithm_options: dict[str, Any] | None = None, progress: bool = False,
                  raise_on_error: bool = False, profile: bool = False,
                  nonfinite: str | None = None, fmu_log: bool = False,
-                 animate: Path | None = None, rerun: Path | None = None,
-                 real_time: float | None = None) -> RunResult:
+                 views: dict[str, Path] | None = None, real_time: float | None = None) -> RunResult:
     """Run a scenario, then compute its metrics and plots into ``summary.json`` / PNGs.
 
-    ``animate`` (``.gif``/``.mp4``) and ``rerun`` (``.rrd``): an animation and a
-    Rerun recording of the robot named by the scenario's ``[animation]`` table
+    ``views``: {file option: path} of the registered view files (:mod:`cosim.views`,
+    e.g. ``{"animate": "robot.gif"}``), drawn from the scenario's view table
     (relative paths inside ``out_dir``); ``real_time``: pacing factor (cosim.run).
 
     The SSP's extraction folder is removed when this returns (whatever the exit).
@@ -336,7 +325,7 @@ def run_scenario(sc: Scenario, out_dir: str | Path, *, parameters: dict[str, Val
                              algorithm_options=algorithm_options, progress=progress,
                              raise_on_error=raise_on_error, profile=profile,
                              nonfinite=nonfinite, fmu_log=fmu_log,
-                             views=_view_paths(sc, Path(out_dir), animate, rerun),
+                             views=_view_paths(sc, Path(out_dir), views or {}),
                              real_time=real_time)
 
 
@@ -345,10 +334,10 @@ def _check_columns(sc: Scenario, resolved: ResolvedSystem) -> None:
     infos = resolved.infos
     cols = set(sc.record) if sc.record is not None else \
         {f"{i}.{o}" for i in resolved.system.instances for o in infos[i].outputs}
-    if sc.animation:
-        missing = sorted(set(animation_columns(sc.animation)) - cols)
+    for name, view in sc.views.items():
+        missing = sorted(set(view.table.columns(view.spec)) - cols)
         if missing:
-            raise ScenarioError(f"scenario {sc.source or sc.name}: [animation] uses "
+            raise ScenarioError(f"scenario {sc.source or sc.name}: [{name}] uses "
                                 f"{', '.join(missing)}, which is not recorded")
     for what, specs in (("metric", sc.metrics), ("plot", sc.plots), ("event", sc.events)):
         for spec in specs:
@@ -395,44 +384,39 @@ def _run_scenario(sc: Scenario, out: Path, *, parameters: dict[str, Value] | Non
     return res
 
 
-def _view_paths(sc: Scenario, out: Path, animate: Path | None,
-                rerun: Path | None) -> dict[str, Path]:
-    """The animation / recording files, checked before the run (inside ``out``)."""
-    views: dict[str, Path] = {}
-    for key, path, suffixes in (("animate", animate, (".gif", ".mp4")),
-                                ("rerun", rerun, (".rrd",))):
+def _view_paths(sc: Scenario, out: Path, asked: dict[str, Path | None]) -> dict[str, Path]:
+    """The view files asked for (option -> path), checked before the run (inside ``out``)."""
+    files = view_files()
+    paths: dict[str, Path] = {}
+    for option, path in asked.items():
         if path is None:
             continue
-        if not sc.animation:
-            raise ScenarioError(f"--{key}: scenario {sc.source or sc.name} has no [animation] "
-                                "table naming the robot's recorded contacts and CoM "
-                                "(see cosim.animation)")
-        if Path(path).suffix.lower() not in suffixes:
-            raise ScenarioError(f"--{key} {path}: the file must end in {' or '.join(suffixes)}")
-        views[key] = Path(path) if Path(path).is_absolute() else out / path
-    return views
+        if option not in files:
+            raise ScenarioError(f"--{option}: no view of that name is registered "
+                                f"(registered: {sorted(files) or 'none'})")
+        table, vf = files[option]
+        if table.name not in sc.views:
+            raise ScenarioError(f"--{option}: scenario {sc.source or sc.name} has no "
+                                f"[{table.name}] table {table.about}".rstrip())
+        if Path(path).suffix.lower() not in vf.suffixes:
+            raise ScenarioError(f"--{option} {path}: the file must end in "
+                                f"{' or '.join(vf.suffixes)}")
+        paths[option] = Path(path) if Path(path).is_absolute() else out / path
+    return paths
 
 
 def _write_views(sc: Scenario, res: RunResult, out: Path, views: dict[str, Path]) -> None:
-    """Draw the run's animation / Rerun recording (also of a failed run's partial rows)."""
+    """Draw the run's view files (also from a failed run's partial rows)."""
     if not views:
         return
-    from wmr_models.animation import AnimationError
-
-    summary = res.summary
-    try:
-        motion = motion_from_results(read_results(out / "results.csv"), sc.animation)
-        if "animate" in views:
-            from wmr_models.animation import animate
-
-            summary["animation_frames"] = animate(motion, views["animate"])
-            summary["animation"] = str(views["animate"])
-        if "rerun" in views:
-            from wmr_models.rerun_log import write_recording
-
-            summary["recording"] = str(write_recording(motion, views["rerun"]))
-    except (AnimationError, ScenarioError) as e:
-        summary.setdefault("warnings", []).append(f"no animation/recording: {e}")
+    data = read_results(out / "results.csv")
+    for option, path in views.items():
+        view, vf = next((v, f) for v in sc.views.values() for f in v.table.files
+                        if f.option == option)  # there: checked by _view_paths
+        try:
+            res.summary.update(vf.write(data, view.spec, path))
+        except (*view.table.errors, ScenarioError) as e:
+            res.summary.setdefault("warnings", []).append(f"no {option} view: {e}")
 
 
 def _judge(sc: Scenario, res: RunResult, out: Path) -> None:

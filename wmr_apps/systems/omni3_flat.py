@@ -5,10 +5,15 @@ swap it with ``wmr-cosim run ... --swap Controller=path.fmu``), ``OmniPlatform``
 ``WheelTraction1..3``, ``TerrainContact``, ``StabilityMonitor``.
 
 Choices made here:
-- The geometry and mass are written once (:data:`GEOMETRY`) into every
-  instance that needs them (platform, terrain, wheels, stability monitor),
-  so the SSP is the single source of truth.
-- The reference choices of the monolithic cases (``wmr_models.cases.omni_cases``)
+- The geometry and mass (:data:`GEOMETRY`) and the adhesion (:data:`TRACTION`)
+  are system parameters, each one value bound to every instance variable that
+  takes it (:func:`robot_parameters`): ``M_p`` -> OmniPlatform.M_p,
+  TerrainContact.M_total, StabilityMonitor.mass; ``r`` -> OmniPlatform.r and
+  WheelTraction1..3.r; ``h_com``, ``L[i]``, ``a[i]`` -> OmniPlatform and
+  TerrainContact; ``I_p``, ``I_w`` -> OmniPlatform; ``mu_peak``, ``slip_peak``,
+  ``slide_ratio``, ``v_eps`` -> WheelTraction1..3. A scenario or ``--set`` sets
+  one by its name (``h_com = 0.5``).
+- The reference choices of the monolithic cases (``wmr_apps.cases.omni_cases``)
   are written too, so co-simulation and monolithic runs are comparable:
   adhesion (:data:`TRACTION`: peaked curve, mu_peak 0.8, slip_peak 0.1,
   slide_ratio 0.7, v_eps 0.1 m/s) on every wheel, and the actuator limit
@@ -74,8 +79,8 @@ from pathlib import Path
 
 from cosim import CosimWarning, System
 from cosim.ssp import write_ssp
+from wmr_apps.cases import omni_cases as oc
 from wmr_fmi_tools.faces import MEASURED_SIGNALS, REFERENCE_SIGNALS
-from wmr_models.cases import omni_cases as oc
 from wmr_models.trajectory import Shape
 
 #: the lecture's robot (the library's record, wmr_models.omni.OmniRobot())
@@ -85,7 +90,7 @@ GEOMETRY = {
     "h_com": oc.LECTURE_ROBOT.h_com, "L": oc.LECTURE_ROBOT.geometry.L,
     "a": oc.LECTURE_ROBOT.geometry.a,
 }
-#: adhesion and regularisation of the reference cases (wmr_models.cases.omni_cases)
+#: adhesion and regularisation of the reference cases (wmr_apps.cases.omni_cases)
 TRACTION = {k: oc.ROBOT_DEFAULTS[k] for k in ("mu_peak", "slip_peak", "slide_ratio", "v_eps")}
 #: motor torque limit of the reference cases [N m]
 TAU_MAX = oc.ROBOT_DEFAULTS["tau_max"]
@@ -109,24 +114,18 @@ def omni3_flat_system(fmu_dir: Path, controller: str = "ComputedTorqueController
                       linearised: bool = False) -> System:
     """Assemble the system from ``fmu_dir/<Name>.fmu`` (see module docstring)."""
     fmu_dir = Path(fmu_dir)
-    g = GEOMETRY
     s = System("omni3_flat_linearised" if linearised else "omni3_flat")
     s.experiment.stop_time = CIRCLE_STOP_TIME
     s.experiment.step_size = FAST_STEP if linearised else DEFAULT_STEP
     s.experiment.algorithm = "jacobi"
-    geo = {f"L[{i + 1}]": g["L"][i] for i in range(3)} | \
-        {f"a[{i + 1}]": g["a"][i] for i in range(3)}
     s.add_instance("Trajectory", fmu_dir / "Trajectory.fmu", dict(CIRCLE))
     s.add_instance("Controller", fmu_dir / f"{controller}.fmu", {"tau_max": TAU_MAX})
-    s.add_instance("OmniPlatform", fmu_dir / "OmniPlatform.fmu",
-                   {"M_p": g["M_p"], "I_p": g["I_p"], "I_w": g["I_w"], "r": g["r"],
-                    "h_com": g["h_com"], **geo})
+    s.add_instance("OmniPlatform", fmu_dir / "OmniPlatform.fmu")
     for i in range(1, 4):
-        s.add_instance(f"WheelTraction{i}", fmu_dir / "WheelTraction.fmu",
-                       {"r": g["r"], **TRACTION})
-    s.add_instance("TerrainContact", fmu_dir / "TerrainContact.fmu",
-                   {"M_total": g["M_p"], "h_com": g["h_com"], **geo})
-    s.add_instance("StabilityMonitor", fmu_dir / "StabilityMonitor.fmu", {"mass": g["M_p"]})
+        s.add_instance(f"WheelTraction{i}", fmu_dir / "WheelTraction.fmu")
+    s.add_instance("TerrainContact", fmu_dir / "TerrainContact.fmu")
+    s.add_instance("StabilityMonitor", fmu_dir / "StabilityMonitor.fmu")
+    robot_parameters(s)
     for name in REF:
         s.connect(f"Trajectory.{name}", f"Controller.{name}")
     for name in POSE_VEL:
@@ -158,6 +157,28 @@ def omni3_flat_system(fmu_dir: Path, controller: str = "ComputedTorqueController
             for name in ("Trajectory", "Controller", "StabilityMonitor"):
                 s.instances[name].step_multiple = FAST_CONTROL_MULTIPLE
     return s
+
+
+WHEELS = tuple(f"WheelTraction{i}" for i in (1, 2, 3))
+
+
+def robot_parameters(s: System) -> None:
+    """The system parameters of the robot (module docstring): :data:`GEOMETRY` and
+    :data:`TRACTION`, each bound to every instance variable that takes it."""
+    g = GEOMETRY
+    s.add_parameter("M_p", g["M_p"], ("OmniPlatform.M_p", "TerrainContact.M_total",
+                                      "StabilityMonitor.mass"))
+    s.add_parameter("I_p", g["I_p"], ("OmniPlatform.I_p",))
+    s.add_parameter("I_w", g["I_w"], ("OmniPlatform.I_w",))
+    s.add_parameter("r", g["r"], ("OmniPlatform.r", *(f"{w}.r" for w in WHEELS)))
+    s.add_parameter("h_com", g["h_com"], ("OmniPlatform.h_com", "TerrainContact.h_com"))
+    for key in ("L", "a"):
+        for i in (1, 2, 3):
+            name = f"{key}[{i}]"
+            s.add_parameter(name, g[key][i - 1], (f"OmniPlatform.{name}",
+                                                  f"TerrainContact.{name}"))
+    for key, value in TRACTION.items():
+        s.add_parameter(key, value, tuple(f"{w}.{key}" for w in WHEELS))
 
 
 #: the robot as one FMU (:func:`build_container`): container output -> instance output
@@ -228,6 +249,6 @@ def build_system(fmu_dir: Path, out_ssp: Path, controller: str = "ComputedTorque
 if __name__ == "__main__":
     import sys
 
-    root = Path(__file__).resolve().parents[1]
+    root = Path(__file__).resolve().parents[2]
     print(build_system(root / "build" / "fmus", Path(sys.argv[1]) if len(sys.argv) > 1 else
                        root / "build" / "systems" / "omni3_flat.ssp"))
