@@ -14,6 +14,7 @@ from pathlib import Path
 from fmpy import read_model_description
 
 from .errors import CosimError
+from .safefiles import check_archive, open_archive
 from .values import Value, parse_start
 
 
@@ -81,8 +82,6 @@ def _model_description(path: str):  # noqa: ANN202 - fmpy's ModelDescription
     """fmpy's model description of the FMU ``path``, with errors that say what is wrong."""
     import xml.etree.ElementTree as ET
     import zipfile
-
-    from .safefiles import check_archive, open_archive
 
     if Path(path).is_dir():
         raise CosimError(f"FMU {path} is a folder; give the .fmu file")

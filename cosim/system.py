@@ -47,6 +47,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from .connectors import check_connectors, split_endpoint
 from .errors import CosimError, CosimWarning, Problem, SystemValidationError
 from .fmuinfo import FMUInfo, UnitInfo, VariableInfo, load_fmu_info
 from .values import INT_TYPES, Value, value_fits
@@ -138,14 +139,6 @@ class ResolvedSystem:
     system_outputs: Mapping[str, str] = field(default_factory=dict)
     #: system parameter -> the "inst.var" parameters it is bound to
     system_parameters: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
-
-
-def split_endpoint(endpoint: str) -> tuple[str, str]:
-    """``"inst.var.x"`` -> ``("inst", "var.x")``."""
-    inst, sep, var = endpoint.partition(".")
-    if not sep or not inst or not var:
-        raise CosimError(f"endpoint {endpoint!r} is not of the form INSTANCE.VARIABLE")
-    return inst, var
 
 
 def unit_conversion(
@@ -402,8 +395,6 @@ class System:
             rc = self._resolve(c, infos, problems)
             if rc is not None:
                 resolved.append(rc)
-        from .connectors import check_connectors
-
         sys_in, sys_out, sys_par = check_connectors(self, infos, driven, problems)
         if problems:
             raise SystemValidationError(problems)
