@@ -38,9 +38,7 @@ from wmr_fmi_tools.host import ensure_built
 # wmr_models modules in this process (other tests) would fail.
 from wmr_models.surfaces import Plane
 from wmr_models.traction import PeakedCurve
-from wmr_models.wmr3 import WMR3Geometry
-from wmr_models.wmr3_compliant import CompliantModel, simulate_compliant
-from wmr_models.wmr3_platform import initial_platform_state
+from wmr_models.wmr3_compliant import CompliantModel, compliant_equilibrium, simulate_compliant
 
 pytestmark = pytest.mark.fmu
 
@@ -84,7 +82,7 @@ def _reference(T: float, dt: float = 1e-3):
     def tq(t, X):
         return [a[i] + b[i] * t for i in range(3)]
 
-    X0 = initial_platform_state(WMR3Geometry(), Plane(), 0.0, 0.0, math.pi / 2)
+    X0 = compliant_equilibrium(model, Plane(), 0.0, 0.0, math.pi / 2)  # WMR3Platform's start
     return simulate_compliant(model, Plane(), X0, tq, T, n_out=int(round(T / dt)) + 1,
                               rtol=1e-9, atol=1e-11)  # fmt: skip
 

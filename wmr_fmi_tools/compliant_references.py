@@ -62,7 +62,8 @@ PLATFORM_OUT = ("x_c", "y_c", "z_c", "gamma", "beta", "alpha", "theta[1]", "thet
 SCENARIOS = {
     "TorusContact": Scenario({"terrain": "bump"}, contact_inputs, H, N, CONTACT_OUT),
     "WMR3Platform": Scenario({"terrain": "plane", "x_c0": 0.0, "y_c0": 0.0,
-                              "gamma0": math.pi / 2}, platform_inputs, 0.005, 40,
+                              "gamma0": math.pi / 2, "start_on_springs": 0}, platform_inputs,
+                             0.005, 40,
                              PLATFORM_OUT),  # fmt: skip
 }
 

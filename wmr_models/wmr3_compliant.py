@@ -36,7 +36,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.integrate import solve_ivp
+from scipy.integrate import BDF, DOP853, LSODA, RK45, Radau
+from scipy.optimize import brentq
 
 from wmr_models.compliant_contact import ContactLaw, contact_velocities, torus_contact_point
 from wmr_models.errors import ParameterError, require_positive
@@ -44,13 +45,17 @@ from wmr_models.stability import force_angle_measure_series
 from wmr_models.surfaces import Surface
 from wmr_models.traction import V_EPS_DEFAULT, AdhesionCurve, PeakedCurve, combined_slip_traction
 from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia
+from wmr_models.wmr3_compliant_rhs import CompliantRHS
 from wmr_models.wmr3_platform import energy, evaluate_platform, platform_kinematics
 
-__all__ = ["CompliantModel", "CompliantRun", "WheelLoads", "simulate_compliant", "wheel_loads"]
+__all__ = ["CompliantModel", "CompliantRun", "WheelLoads", "compliant_equilibrium",
+           "simulate_compliant", "wheel_loads"]
 
 Vec = NDArray[np.float64]
 N_X = 24
 N_AUG = N_X + 4  # + actuator work, joint, contact and friction dissipation
+#: the integrators :func:`simulate_compliant` takes
+METHODS = {"BDF": BDF, "LSODA": LSODA, "Radau": Radau, "RK45": RK45, "DOP853": DOP853}
 
 
 @dataclass(frozen=True)
@@ -220,11 +225,16 @@ def simulate_compliant(
 ) -> CompliantRun:
     """Integrate from the platform state X0 (24,) = (q, s) (see :mod:`wmr_models.wmr3_platform`).
 
-    ``torques``: 3 constants (N m) or a callable (t, X) -> 3. Stops early
-    (status says so) when |beta| or |alpha| (platform pitch, roll) exceeds
-    ``max_tilt`` (rad): the robot has fallen over; a failure of the contact
-    geometry or of the solver also stops the run, keeping the samples so far
-    (``status`` names the error). Integrated one output interval at a time.
+    ``X0``: for a start on the springs use :func:`compliant_equilibrium`.
+    ``torques``: 3 constants (N m) or a callable (t, X) -> 3. ``method``: a
+    :func:`scipy.integrate.solve_ivp` method (``BDF`` is the fastest on this
+    stiff model, LSODA next; the right-hand side is
+    :class:`~wmr_models.wmr3_compliant_rhs.CompliantRHS`, equal to
+    :func:`wheel_loads` + :func:`~wmr_models.wmr3_platform.evaluate_platform`).
+    Stops early (status says so) when |beta| or |alpha| (platform pitch, roll)
+    exceeds ``max_tilt`` (rad): the robot has fallen over; a failure of the
+    contact geometry or of the solver also stops the run, keeping the samples
+    so far (``status`` names the error).
     """
     X0 = np.asarray(X0, dtype=float).reshape(-1)
     if X0.shape != (N_X,):
@@ -239,12 +249,11 @@ def simulate_compliant(
 
     t_end = require_positive("t_end [s]", t_end)
     t_eval = t_end * np.arange(int(n_out)) / (int(n_out) - 1)
-    rhs = _rhs(model, ground, tq)
+    rhs = CompliantRHS(model, ground, tq, newton_tol=1e-13)
 
     def fallen(t: float, Y: Vec) -> float:
         return max_tilt - float(max(abs(Y[4]), abs(Y[5])))
 
-    fallen.terminal = True  # type: ignore[attr-defined]
     t0 = time.perf_counter()
     T, Y, status = _integrate(rhs, np.concatenate((X0, np.zeros(4))), t_eval, fallen,
                               method, rtol, atol)  # fmt: skip
@@ -253,26 +262,107 @@ def simulate_compliant(
 
 
 def _integrate(rhs, Y0: Vec, t_eval: Vec, fallen, method: str, rtol: float, atol: float):
-    """solve_ivp output interval by output interval, so that a failure (a contact the
-    geometry cannot resolve, a solver breakdown) keeps the samples already computed:
-    (times, states, status)."""
+    """One solver (scipy's OdeSolver ``method``) stepped to t_eval[-1], sampled at t_eval
+    with its dense output, so that a failure (a contact the geometry cannot resolve, a
+    solver breakdown) keeps the samples already computed: (times, states, status)."""
+    if method not in METHODS:
+        raise ParameterError("method", method, f"one of {', '.join(METHODS)}")
     T, Y = [float(t_eval[0])], [Y0]
     status = "The solver successfully reached the end of the integration interval."
-    for k in range(1, len(t_eval)):
-        try:
-            sol = solve_ivp(rhs, (t_eval[k - 1], t_eval[k]), Y[-1], method=method, rtol=rtol,
-                            atol=atol, events=[fallen])  # fmt: skip
-        except Exception as exc:
-            return np.array(T), np.array(Y), (
-                f"stopped after t = {T[-1]:.4g} s: {type(exc).__name__}: {exc}")
-        if sol.status < 0:
-            return np.array(T), np.array(Y), f"stopped after t = {T[-1]:.4g} s: {sol.message}"
-        T.append(float(sol.t[-1]))
-        Y.append(sol.y[:, -1])
-        if sol.status == 1:
-            status = f"stopped at t = {sol.t[-1]:.4g} s: the platform tilted past max_tilt (fallen)"
-            break
+    try:
+        solver = METHODS[method](rhs, float(t_eval[0]), Y0, float(t_eval[-1]), rtol=rtol,
+                                 atol=atol)  # fmt: skip
+        k = 1
+        while k < len(t_eval):
+            msg = solver.step()
+            if solver.status == "failed":
+                return np.array(T), np.array(Y), f"stopped after t = {T[-1]:.4g} s: {msg}"
+            sol = solver.dense_output()
+            if fallen(solver.t, solver.y) < 0:
+                te = brentq(lambda t, f=sol: fallen(t, f(t)), solver.t_old, solver.t)
+                while k < len(t_eval) and t_eval[k] < te:
+                    T.append(float(t_eval[k]))
+                    Y.append(sol(t_eval[k]))
+                    k += 1
+                T.append(te)
+                Y.append(sol(te))
+                return np.array(T), np.array(Y), (
+                    f"stopped at t = {te:.4g} s: the platform tilted past max_tilt (fallen)")
+            while k < len(t_eval) and t_eval[k] <= solver.t:
+                T.append(float(t_eval[k]))
+                Y.append(solver.y.copy() if t_eval[k] == solver.t else sol(t_eval[k]))
+                k += 1
+    except Exception as exc:
+        return np.array(T), np.array(Y), (
+            f"stopped after t = {T[-1]:.4g} s: {type(exc).__name__}: {exc}")
     return np.array(T), np.array(Y), status
+
+
+def compliant_equilibrium(
+    model: CompliantModel,
+    ground: Surface,
+    x_c: float,
+    y_c: float,
+    gamma: float,
+    joints: ArrayLike = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+    tol: float = 1e-10,
+) -> Vec:
+    """Platform state X (24,) at rest on the contact springs ("start on the springs").
+
+    x_c, y_c (m), heading gamma (rad) and the joint angles ``joints`` (theta_1..3,
+    delta_1, delta_2, phi_3; the tilts are the first guess) are kept; solved
+    (:func:`scipy.optimize.least_squares`, from the no-slip model's consistent
+    pose lowered by the static deflection): the platform height z_c, pitch beta,
+    roll alpha and the rear tilts delta_1, delta_2 at which, with zero velocities
+    and zero torques, the three gap accelerations and the two tilt accelerations
+    vanish: the springs carry the weight and nothing starts to fall or ring.
+    At rest the traction is zero (no slip velocity), so on a slope the contact
+    forces are normal only and the robot starts to slide along the ground until
+    the slip builds the traction (within milliseconds); the normal loads are then
+    those of the weight's normal component (frictionless split), which differs
+    from the no-slip model's split with friction held by the moment of the
+    tangential weight about the contacts (m g sin(slope) h / l, 0.75 N per rear
+    wheel on the 0.1 rad incline case). On a plane both are the same static split.
+    Raises :class:`~wmr_models.errors.SimulationError` when no equilibrium with
+    all three wheels loaded is found (residual above ``tol``, m/s^2).
+    """
+    from scipy.optimize import least_squares
+
+    from wmr_models.errors import SimulationError
+    from wmr_models.wmr3 import consistent_state
+
+    geom, ine = model.geom, model.inertia
+    q0 = consistent_state(geom, ground, x_c, y_c, gamma, joints)[:12].copy()
+    mass = ine.platform_mass + 3 * geom.wheel.mass
+    q0[2] -= mass * ine.gravity / (3 * model.law.k_n)
+    rhs = CompliantRHS(model, ground, lambda t, X: (0.0, 0.0, 0.0), newton_tol=1e-13)
+    free = [2, 4, 5, 9, 10]
+    s0 = np.zeros(12)
+
+    def residual(u: Vec) -> Vec:
+        q = q0.copy()
+        q[free] = u
+        kin = rhs.kinematics(q, s0)
+        F, P, _, _ = rhs.contacts(kin[5], kin[6], kin[7], kin[8])
+        sd = rhs.accelerations(q, s0, np.zeros(3), F, P, kin)
+        J2, W2, pos, n = kin[0], kin[1], kin[5], rhs.normals
+        a = (J2 @ sd).reshape(5, 3)[1:4]
+        al = (W2 @ sd).reshape(5, 3)[1:4]
+        acc = a + np.cross(al, P - pos[1:4])
+        return np.concatenate((np.einsum("ij,ij->i", n, acc), sd[9:11]))
+
+    sol = least_squares(residual, q0[free], x_scale=np.array([1e-4, 1e-3, 1e-3, 1e-3, 1e-3]),
+                        xtol=1e-15, ftol=1e-15, gtol=1e-15, method="lm")  # fmt: skip
+    q = q0.copy()
+    q[free] = sol.x
+    X = np.concatenate((q, s0))
+    loads = wheel_loads(model, ground, X)
+    if float(np.max(np.abs(sol.fun))) > tol or np.any(loads.N <= 0.0):
+        raise SimulationError(
+            f"compliant_equilibrium at x_c = {x_c:g}, y_c = {y_c:g}, gamma = {gamma:g}: "
+            f"no rest state on the springs (residual {float(np.max(np.abs(sol.fun))):.3g} "
+            f"m/s^2, loads {loads.N.round(2).tolist()} N); start elsewhere")
+    return X
 
 
 def _post(model, ground, tq, T, Y, wall, status) -> CompliantRun:

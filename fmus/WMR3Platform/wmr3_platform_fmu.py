@@ -18,6 +18,8 @@ from wmr_fmu_base import (
 )
 
 from wmr_fmi_tools.experiments import WMR3_COMPLIANT
+from wmr_models.compliant_contact import ContactLaw
+from wmr_models.wmr3_compliant import CompliantModel, compliant_equilibrium
 from wmr_models.wmr3_platform import evaluate_platform, initial_platform_state, step
 
 XYZ = "xyz"
@@ -52,13 +54,22 @@ class WMR3Platform(WmrSlave):
                 for c in XYZ:
                     out(f"{name}[{i}].{c}", unit, (), f"wheel {i} {what}, {c} in {{0}} (state)")
         declare_wmr3_net_load(self, LOADS)
+        par("start_on_springs", 1, None, 0, 1, "1: start at rest in static equilibrium on the "
+            "contact springs (wmr3_compliant.compliant_equilibrium with k_n); 0: wheels touching "
+            "(gap 0)", kind="Integer")
+        par("k_n", 1.0e5, "N/m", 1e-6, 1e12, "contact stiffness of the start on the springs "
+            "(set it to TorusContact's k_n)")
 
     def _build(self):
         self._geom, self._ground, self._inertia = wmr3_robot_from_parameters(self)
 
     def _initial_state(self):
-        self._X = initial_platform_state(self._geom, self._ground, self.p("x_c0"),
-                                         self.p("y_c0"), self.p("gamma0"))
+        pose = (self.p("x_c0"), self.p("y_c0"), self.p("gamma0"))
+        if self.p("start_on_springs"):
+            model = CompliantModel(self._geom, self._inertia, ContactLaw(k_n=self.p("k_n")))
+            self._X = compliant_equilibrium(model, self._ground, *pose)
+        else:
+            self._X = initial_platform_state(self._geom, self._ground, *pose)
 
     def _loads(self):
         F = np.array([[self.p(f"F_c[{i}].{c}") for c in XYZ] for i in (1, 2, 3)])
