@@ -15,6 +15,11 @@ check; summary.json says why, results.csv keeps the rows up to the failure);
 rows and writes ``status: "interrupted"``). Every error is one line on stderr
 (``error: ...``) naming the file, instance, variable, FMI call and time where
 they apply; ``--debug`` adds the Python traceback.
+
+The ``run`` options of the registered views (:mod:`cosim.views`, e.g.
+``--animate``, ``--rerun``) are added by the application that registers them:
+``wmr-cosim`` is :mod:`wmr_apps.cosim_cli`, which registers the robot views and
+runs :func:`main`.
 """
 
 from __future__ import annotations
@@ -35,7 +40,7 @@ from .algorithms import METHODS
 from .errors import CosimError, CosimWarning, ScenarioError
 from .plan import make_plan
 from .run import NONFINITE_MODES
-from .safefiles import temp_scope
+from .safefiles import cleanup_temp, temp_scope
 from .scenario import (
     Scenario,
     apply_overrides,
@@ -43,6 +48,9 @@ from .scenario import (
     parse_assignment,
     run_scenario,
 )
+from .ssp import read_ssp
+from .sweep import run_scenario_sweep
+from .views import view_files
 
 EXIT_OK, EXIT_FAILED, EXIT_INVALID, EXIT_INTERRUPTED = 0, 1, 2, 130
 
@@ -93,7 +101,6 @@ def _overrides(args: argparse.Namespace) -> tuple[dict, dict]:
 
 
 def _system(args: argparse.Namespace):  # noqa: ANN202
-    from .ssp import read_ssp
 
     sc = _target(args.target)
     system = read_ssp(sc.ssp)
@@ -136,13 +143,11 @@ def cmd_run(args: argparse.Namespace) -> int:
             opts[k] = parse_value(v)
     out = _out_dir(args, sc)
     if sc.sweep:
-        from .scenario import run_sweep
-
         try:
             ex = sweep_options(args)
         except ValueError as e:
             raise ScenarioError(str(e)) from e
-        sw = run_sweep(sc, out, parameters=params, swap=swap, algorithm=args.algorithm,
+        sw = run_scenario_sweep(sc, out, parameters=params, swap=swap, algorithm=args.algorithm,
                        step_size=args.step, stop_time=args.stop_time, algorithm_options=opts,
                        progress=not args.no_progress, nonfinite=args.nonfinite,
                        fmu_log=args.fmu_log, **ex)
@@ -154,7 +159,8 @@ def cmd_run(args: argparse.Namespace) -> int:
                        step_size=args.step, stop_time=args.stop_time, algorithm_options=opts,
                        progress=not args.no_progress, profile=args.profile,
                        nonfinite=args.nonfinite, fmu_log=args.fmu_log,
-                       animate=args.animate, rerun=args.rerun, real_time=args.real_time)
+                       views={o: getattr(args, o) for o in view_files()},
+                       real_time=args.real_time)
     s = res.summary
     print(f"{s['status']}: {sc.name} -> {out}  ({s.get('rows', 0)} rows, "
           f"{s.get('wall_time_s', 0):.2f} s wall)")
@@ -164,7 +170,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     if "real_time" in s:
         print(f"  real time x{s['real_time']['factor']:g}: largest lag "
               f"{s['real_time']['max_lag_s'] * 1e3:.1f} ms")
-    for key in ("animation", "recording"):
+    for key in [f.summary_key for _, f in view_files().values()]:
         if key in s:
             print(f"  {key}: {s[key]}")
     for w in [] if args.quiet else s.get("warnings", []):
@@ -208,7 +214,8 @@ def cmd_info(args: argparse.Namespace) -> int:
     info = {"system": system.name,
             "experiment": vars(exp),
             "instances": {n: {"fmu": str(i.fmu), "model": resolved.infos[n].model_name,
-                              "step_multiple": i.step_multiple, "parameters": i.parameters,
+                              "step_multiple": i.step_multiple,
+                              "parameters": system.instance_values(n),
                               "inputs": resolved.infos[n].inputs,
                               "outputs": resolved.infos[n].outputs,
                               "can_get_set_state": resolved.infos[n].can_get_set_state}
@@ -217,7 +224,9 @@ def cmd_info(args: argparse.Namespace) -> int:
                             for c in resolved.connections],
             "unconnected_inputs": dict(resolved.unconnected_inputs),
             "system_inputs": {k: dict(v) for k, v in resolved.system_inputs.items()},
-            "system_outputs": dict(resolved.system_outputs)}
+            "system_outputs": dict(resolved.system_outputs),
+            "system_parameters": {k: {"value": system.parameter_values.get(k), "binds": list(v)}
+                                  for k, v in resolved.system_parameters.items()}}
     plan = make_plan(resolved)  # reads model descriptions only: no FMU is instantiated
     info["algebraic_loops"] = plan.describe_loops()
     info["gauss_seidel_order"] = plan.gauss_seidel
@@ -232,7 +241,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     def common(sp: argparse.ArgumentParser) -> None:
         sp.add_argument("target", help="scenario .toml, .ssp archive, .ssd file or directory")
-        sp.add_argument("--set", action="append", metavar="INSTANCE.VAR=VALUE")
+        sp.add_argument("--set", action="append", metavar="NAME=VALUE",
+                        help="a system parameter (e.g. terrain=two-hills) or "
+                             "INSTANCE.VAR=VALUE; repeatable")
         sp.add_argument("--swap", action="append", metavar="INSTANCE=path/Other.fmu")
         sp.add_argument("--debug", action="store_true",
                         help="print the Python traceback of an error")
@@ -252,11 +263,12 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--nonfinite", choices=NONFINITE_MODES,
                    help="a NaN/inf recorded output stops the run (default) or is flagged")
     r.add_argument("--no-progress", action="store_true", help="no progress bar")
-    r.add_argument("--animate", type=Path, nargs="?", const=Path("animation.gif"),
-                   metavar="FILE", help="write an animation of the robot named by the "
-                   "scenario's [animation] table (.gif or .mp4; default OUT/animation.gif)")
-    r.add_argument("--rerun", type=Path, metavar="FILE.rrd",
-                   help="write a 3-D recording for the Rerun viewer (relative: inside OUT)")
+    for _, vf in view_files().values():  # registered by the application (cosim.views)
+        if vf.default is None:
+            r.add_argument(f"--{vf.option}", type=Path, metavar="FILE", help=vf.help)
+        else:
+            r.add_argument(f"--{vf.option}", type=Path, nargs="?", const=Path(vf.default),
+                           metavar="FILE", help=vf.help)
     r.add_argument("--real-time", type=_float_arg(True), nargs="?", const=1.0,
                    metavar="FACTOR", help="pace the run at FACTOR x real time (default 1)")
     r.add_argument("--profile", action="store_true", help="time the FMU calls")
@@ -322,8 +334,6 @@ def console_main() -> None:
     turning its exit status into a crash. ``os._exit`` skips ``atexit``, so the
     temporary folders are removed here first.
     """
-    from .safefiles import cleanup_temp
-
     try:
         rc = main()
     except SystemExit as e:  # argparse errors and --help

@@ -45,7 +45,8 @@ from pathlib import Path
 import numpy as np
 
 from .errors import AlgebraicLoopError, FMUError
-from .host import Slave, make_slave
+from .host import Slave
+from .host3 import make_slave
 from .loops import LoopOptions, LoopStats
 from .loops import solve as solve_loop
 from .plan import Batch, LoopPlan, Op, Plan, make_plan
@@ -173,7 +174,7 @@ class Coupling:
                 raise FMUError(inst.name, "fmi2Instantiate", str(e)) from e
             self.slaves[inst.name] = slave
             slave.setup_experiment(self.t0, stop_time)
-            for name, value in inst.parameters.items():
+            for name, value in self.system.instance_values(inst.name).items():
                 slave.set_value(info.variables[name], value)
         for slave in self.slaves.values():
             slave.enter_initialization(self.t0)

@@ -122,7 +122,7 @@ def test_cosimulation_starts_on_the_springs(fmu_dir, stop):
     torques): loads at t = 0 within 1 N of m g / 3, z_c within 1e-6 m over 20 ms
     (fast, 8 s) and 0.1 s (slow)."""
     from cosim import simulate
-    from systems.wmr3_compliant import wmr3_compliant_system
+    from wmr_apps.systems.wmr3_compliant import wmr3_compliant_system
 
     s = wmr3_compliant_system(fmu_dir)
     s.experiment.stop_time, s.experiment.step_size = stop, 5e-5

@@ -1,7 +1,7 @@
 """The scenarios/*.toml co-simulations vs the monolithic reference (wmr_models.omni_sim).
 
 Needs build/fmus (``python build_fmus.py``); the SSP is rebuilt here from
-systems/omni3_flat.py so the tests never run a stale build/systems copy.
+wmr_apps/systems/omni3_flat.py so the tests never run a stale build/systems copy.
 
 Tolerances (default coupling: Jacobi, consistent exchange, h = 0.25 ms):
 
@@ -41,7 +41,7 @@ pytestmark = NEEDS_ROBOT_FMUS
 
 
 def _omni3_module():
-    from systems import omni3_flat as m
+    from wmr_apps.systems import omni3_flat as m
 
     return m
 
@@ -75,7 +75,7 @@ def _cosim(sc, names, *, stop_time=None, step_size=None, parameters=None, record
 
 def _mono(case: str, t_end: float, **over):
     """The monolithic reference with the parameters of the lecture case ``case``."""
-    from wmr_models.cases import omni_cases as oc
+    from wmr_apps.cases import omni_cases as oc
     from wmr_models.omni_sim import simulate
 
     p = {"line": oc.LINE_DEFAULTS, "circle": oc.CIRCLE_DEFAULTS, "curve": oc.CURVE_DEFAULTS}[case]
@@ -101,8 +101,8 @@ POS_F = ["OmniPlatform.x", "OmniPlatform.y"] + [f"WheelTraction{i}.F_t" for i in
 
 # ----------------------------------------------------------------- parameters
 def test_scenarios_use_the_reference_parameters():
-    """Every scenario and the SSP defaults match wmr_models.cases.omni_cases."""
-    from wmr_models.cases import omni_cases as oc
+    """Every scenario and the SSP defaults match wmr_apps.cases.omni_cases."""
+    from wmr_apps.cases import omni_cases as oc
 
     m = _omni3_module()
     rd = oc.ROBOT_DEFAULTS
@@ -134,8 +134,7 @@ def test_scenarios_use_the_reference_parameters():
     assert load("omni3_mu_sweep")["sweep"]["values"] == oc.SWEEP_DEFAULTS["mu_peaks"]
     cur = load("omni3_curve_stability")
     assert cur["parameters"]["Trajectory.speed"] == oc.CURVE_DEFAULTS["speed"]
-    assert cur["parameters"]["OmniPlatform.h_com"] == oc.CURVE_DEFAULTS["h_com"]
-    assert cur["parameters"]["TerrainContact.h_com"] == oc.CURVE_DEFAULTS["h_com"]
+    assert cur["parameters"]["h_com"] == oc.CURVE_DEFAULTS["h_com"]  # the system parameter
     assert 0 <= 2 * math.pi * oc.CURVE_DEFAULTS["radius"] / oc.CURVE_DEFAULTS["speed"] \
         - cur["scenario"]["stop_time"] < 1e-3
     for name in ("omni3_pid_line", "omni3_ct_circle", "omni3_mu_sweep", "omni3_curve_stability"):
@@ -149,7 +148,7 @@ def test_ssp_carries_the_reference_parameters(ssp):
     s = read_ssp(ssp)
     for i in (1, 2, 3):
         for k, v in m.TRACTION.items():
-            assert s.instances[f"WheelTraction{i}"].parameters[k] == v
+            assert s.instance_values(f"WheelTraction{i}")[k] == v
     assert s.instances["Controller"].parameters == {"tau_max": m.TAU_MAX}
     assert s.experiment.step_size == m.DEFAULT_STEP
     assert s.experiment.algorithm == "jacobi"
@@ -175,7 +174,7 @@ def test_default_coupling_does_not_chatter(ssp):
 
 
 def test_sweep_runs_in_a_process_pool(ssp, tmp_path):
-    from cosim.scenario import run_sweep
+    from cosim.sweep import run_scenario_sweep as run_sweep
 
     sc = _scenario("omni3_mu_sweep", ssp)
     sc.sweep = {**sc.sweep, "values": [0.8, 0.1]}
@@ -189,14 +188,14 @@ def test_sweep_runs_in_a_process_pool(ssp, tmp_path):
     from wmr_sweep import read_table
 
     rows = read_table(tmp_path / sw["table"])  # the one table: same values as the summary
-    assert [r["WheelTraction1.mu_peak"] for r in rows] == [0.8, 0.1]
+    assert [r["mu_peak"] for r in rows] == [0.8, 0.1]  # the system parameter
     assert [r["max_abs_slip"] for r in rows] == slips
 
 
 def test_sweep_failed_cosim_run_is_a_row(ssp, tmp_path):
     """A run whose FMU refuses a parameter (mu_peak < 0) is a failed row with the master's
     message; the other run completes (serial executor: in this process)."""
-    from cosim.scenario import run_sweep
+    from cosim.sweep import run_scenario_sweep as run_sweep
 
     sc = _scenario("omni3_mu_sweep", ssp)
     sc.sweep = {**sc.sweep, "values": [-1.0, 0.8]}
@@ -209,7 +208,7 @@ def test_sweep_failed_cosim_run_is_a_row(ssp, tmp_path):
 # ----------------------------------------------------------------- vs monolithic
 @pytest.mark.slow
 def test_pid_line_matches_monolithic(ssp):
-    from wmr_models.cases import omni_cases as oc
+    from wmr_apps.cases import omni_cases as oc
 
     sc = _scenario("omni3_pid_line", ssp)
     names = POS_F + ["Trajectory.x_ref", "Trajectory.y_ref"]
