@@ -62,14 +62,26 @@ def test_every_project_fmu_and_fixture_has_a_stored_face(built):
     assert not missing, f"no stored model description for {missing}: store them (see above)"
 
 
-# ---------------------------------------------------------------------- INTERFACES.md
-def _interfaces_md() -> Path | None:
-    """``shared/design/INTERFACES.md`` next to the checkout (the contract; not in the repo)."""
+# ---------------------------------------------------------------------- the contract
+ROOT = Path(__file__).resolve().parents[1]
+#: the contract in the repository: the hand-written part of docs/interfaces.md
+INTERFACES_MD = ROOT / "docs" / "interfaces.md"
+CONTRACT_START, CONTRACT_END = "<!-- contract -->", "<!-- /contract -->"
+
+
+def _shared_interfaces_md() -> Path | None:
+    """``shared/design/INTERFACES.md`` next to the checkout (where the promise was first
+    written; CI lays a copy of shared/ beside the clone)."""
     for parent in Path(__file__).resolve().parents:
         cand = parent / "shared" / "design" / "INTERFACES.md"
         if cand.exists():
             return cand
     return None
+
+
+def _contract_text() -> str:
+    text = INTERFACES_MD.read_text(encoding="utf-8")
+    return text.split(CONTRACT_START, 1)[1].split(CONTRACT_END, 1)[0]
 
 
 def _expand(token: str) -> list[str]:
@@ -91,8 +103,8 @@ def _expand(token: str) -> list[str]:
 
 
 def contract(text: str) -> dict[str, dict[str, tuple[str, str, str | None]]]:
-    """FMU -> {variable: (causality, FMI type, unit or None)} from the flat-system tables."""
-    text = text.split("## Uneven-terrain")[0]
+    """FMU -> {variable: (causality, FMI type, unit or None)} from the tables of ``text``
+    (one ``### Name ...`` heading per table; two tables of one FMU are merged)."""
     out: dict[str, dict[str, tuple[str, str, str | None]]] = {}
     refs: dict[str, str | None] = {}
     for section in re.split(r"^### ", text, flags=re.M)[1:]:
@@ -120,20 +132,18 @@ def contract(text: str) -> dict[str, dict[str, tuple[str, str, str | None]]]:
         names = re.findall(r"`(\w+Controller)`", "\n".join(lines)) if \
             title.startswith("Controllers") else [title.split()[0]]
         for n in names:
-            out[n] = rows
+            out.setdefault(n, {}).update(rows)
     return out
 
 
-def test_declared_faces_keep_the_interfaces_md_contract():
-    """Every name INTERFACES.md lists for a flat-system FMU is declared by its wrapper with
-    the listed causality, type and (where the table gives one) unit."""
+def test_declared_faces_keep_the_contract():
+    """Every name the contract (docs/interfaces.md) lists is declared by its FMU's wrapper
+    with the listed causality, type and (where the table gives one) unit."""
     from wmr_fmi_tools.docs import declared
 
-    path = _interfaces_md()
-    if path is None:
-        pytest.skip("shared/design/INTERFACES.md is not next to this checkout")
-    table = contract(path.read_text(encoding="utf-8"))
-    assert {"Trajectory", "PIDController", "OmniPlatform", "StabilityMonitor"} <= set(table)
+    table = contract(_contract_text())
+    assert {"Trajectory", "PIDController", "OmniPlatform", "StabilityMonitor", "WMR3NoSlip",
+            "TorusContact", "WMR3Platform", "TorqueProfile"} <= set(table)
     problems = []
     for fmu, rows in table.items():
         specs = declared(fmu)
@@ -143,8 +153,43 @@ def test_declared_faces_keep_the_interfaces_md_contract():
                 problems.append(f"{fmu}.{name}: not declared")
             elif s.causality != caus or s.kind != kind or (unit and s.unit != unit):
                 problems.append(f"{fmu}.{name}: declared {s.causality} {s.kind} [{s.unit}], "
-                                f"INTERFACES.md says {caus} {kind} [{unit}]")
+                                f"docs/interfaces.md says {caus} {kind} [{unit}]")
     assert not problems, "\n".join(problems)
+
+
+def test_the_contract_keeps_every_name_first_promised():
+    """The repository's contract holds every name of shared/design/INTERFACES.md's
+    flat-system tables with the same causality, type and unit (and the uneven-terrain
+    tables' names), so moving the contract into the repository dropped nothing."""
+    path = _shared_interfaces_md()
+    if path is None:
+        pytest.skip("shared/design/INTERFACES.md is not next to this checkout")
+    ours = contract(_contract_text())
+    flat, uneven = path.read_text(encoding="utf-8").split("## Uneven-terrain")
+    problems = [f"{fmu}.{n}" for fmu, rows in contract(flat).items() for n, row in rows.items()
+                if ours.get(fmu, {}).get(n) != row]
+    for fmu, rows in contract(uneven).items():
+        if fmu in ours:  # the prose rows ("terrain, geometry and inertia") are not names
+            names = [n for n in rows if re.fullmatch(r"[A-Za-z_]\w*(\[\d\])?(\.\w+)?", n)]
+            problems += [f"{fmu}.{n}" for n in names if n not in ours[fmu]]
+    assert not problems, f"missing from docs/interfaces.md's contract: {problems}"
+
+
+def test_interfaces_md_is_current():
+    """docs/interfaces.md's tables are what the wrappers declare (regenerated, compared)."""
+    from wmr_fmi_tools import docs
+
+    assert docs.update_interfaces(check=True), "run python -m wmr_fmi_tools.docs"
+
+
+def test_a_dropped_name_breaks_the_contract():
+    """The check can fail: a contract row naming a variable no wrapper declares is found."""
+    from wmr_fmi_tools.docs import declared
+
+    planted = contract("### StabilityMonitor\n| name | causality | unit | meaning |\n"
+                       "|---|---|---|---|\n| xi, xi_dropped | output | N | |\n")
+    specs = declared("StabilityMonitor")
+    assert [n for n in planted["StabilityMonitor"] if n not in specs] == ["xi_dropped"]
 
 
 def test_the_contract_parser_reads_the_table_notation():
