@@ -1,6 +1,6 @@
 # Two entry points on a fresh machine with only Python 3.11+:
 #   make demo   -> flagship scenario with plots and summary under results/demo
-#   make test   -> lint + test suite
+#   make test   -> lint + API reference (make docs) + test suite
 SHELL := /bin/bash
 .SHELLFLAGS := -o pipefail -c
 PYTHON ?= python3
@@ -10,7 +10,7 @@ STAMP  := $(VENV)/.installed-stamp
 FMU_STAMP := build/fmus/.built-stamp
 PYTEST_ARGS ?=
 
-.PHONY: all venv fmus fmus3 demo test test-fast test-claims lint bench clean
+.PHONY: all venv fmus fmus3 demo test test-fast test-claims lint docs bench clean
 
 all: test
 
@@ -44,7 +44,12 @@ demo: $(FMU_STAMP)
 	$(BIN)/python -m cosim.report results/demo | tee results/demo/summary.txt
 	@echo "plots, animation and summaries in results/demo/ (the table above: summary.txt)"
 
-test: lint $(FMU_STAMP)
+# the API reference from the docstrings (Sphinx: autodoc, napoleon, MathJax), warnings are errors
+docs: $(STAMP)
+	$(BIN)/sphinx-build -W --keep-going -q -b html docs/api build/docs
+	@echo "API reference: build/docs/index.html"
+
+test: lint docs $(FMU_STAMP)
 	$(BIN)/python -m pytest -n 2 $(PYTEST_ARGS)
 
 test-fast: lint $(FMU_STAMP)

@@ -1,7 +1,7 @@
 """Master algorithms: a registry of co-simulation schemes with one call-order contract.
 
 Contract (every scheme; compare libcosim ``algorithm.hpp``, scipy ``OdeSolver``)
-------------------------------------------------------------------------------
+--------------------------------------------------------------------------------
 Time is integer ticks: ``t = t0 + n * tick`` (never ``t += h``). The driver
 (:func:`cosim.run.simulate`) does::
 

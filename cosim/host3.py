@@ -18,6 +18,7 @@ picks the host from the model description's ``fmiVersion``. What differs:
   (FMI 3.0 has no setupExperiment).
 * Log messages come through the instance's own callback (FMI 3.0 passes no
   instance name) with the same problem-level filter as FMI 2.0.
+
 Only the types our master exchanges are supported: Float64, Int32, Boolean,
 String (:func:`cosim.system` refuses an FMU with others).
 """

@@ -12,6 +12,7 @@ Names: an endpoint is ``"instance.variable"``; the instance name ends at the
 first dot, so variable names may contain dots (``"contact[1].x"``).
 
 Choices made here (the task left them open):
+
 - Units are checked through each FMU's own ``UnitDefinitions``: two units are
   compatible when their ``BaseUnit`` exponents agree; the connection then
   converts with ``factor = f_src / f_dst`` and ``offset = (o_src - o_dst) / f_dst``

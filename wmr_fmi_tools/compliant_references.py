@@ -8,6 +8,7 @@
   F from N n + F_t t + F_lat l.
 * ``WMR3Platform``: each step integrated with ``solve_ivp`` (DOP853, rtol
   1e-12) with the inputs held (zero-order hold), independently of the FMU's RK4.
+
 Tests: ``tests/test_fmu_compliant.py``.
 """
 

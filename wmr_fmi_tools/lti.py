@@ -75,8 +75,17 @@ def build_lti_controller(
     tau_max:
         Default of the FMU's ``tau_max`` saturation parameter [N.m].
 
-    Returns the path of the FMU. Raises :class:`wmr_models.errors.ParameterError`
-    if the system does not fit the face, ``ValueError`` for a bad name.
+    Returns
+    -------
+    Path
+        The path of the FMU.
+
+    Raises
+    ------
+    wmr_models.errors.ParameterError
+        If the system does not fit the face.
+    ValueError
+        For a bad name.
     """
     from wmr_models.lti import LtiModel, from_control, on_face
 

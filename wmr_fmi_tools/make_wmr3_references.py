@@ -9,6 +9,7 @@
   the FMU integrates step by step, so the two agree to the solvers' tolerance.
 * ``WMR3Kinematics``: :func:`wmr_models.wmr3.simulate_direct_kinematics` with
   constant rates.
+
 Tests: ``tests/test_fmu_wmr3.py``.
 """
 

@@ -6,7 +6,7 @@ a free rigid body (centre C, axle direction a, both in {0}) and the contact is
 *computed* from its pose, so that it can open (lift-off) and slip.
 
 Contact geometry (Montana's contact condition, solved for the pose)
-------------------------------------------------------------------
+-------------------------------------------------------------------
 The torus (tube radius r1, tube-centre circle of radius r2 about the axle) is
 the set of points within r1 of its tube-centre circle. Its point with outward
 normal -n is Q(n) - r1 n, where Q(n) = C - r2 e(n) is the point of the
@@ -48,7 +48,7 @@ v_slip_long = v_m . t, v_slip_lat = v_m . l, and the tread's surface speed
 v_surf = v_long - v_slip_long = -(w x (p - C)) . t (the traction's r omega).
 
 Normal force (modelling choice: linear spring-damper, unilateral)
-----------------------------------------------------------------
+-----------------------------------------------------------------
 With penetration d = max(0, -g) and its rate d' = -dg/dt (for d > 0):
 
     N = max(0, k_n d + c_n d')   (N),   N = 0 when g >= 0 (lift-off).

@@ -12,13 +12,14 @@ C_l1 on surface 1, C_l2 on surface 2, related by the slide's rotation
 
 Conventions (derived, and checked in tests/test_contact.py against contact
 points computed directly from a rigid-body motion):
+
 * ``omega`` = (w_x, w_y, w_z): angular velocity of body 1 relative to body 2,
   ``v`` = (v_x, v_y, v_z): velocity, relative to body 2, of the material point
   of body 1 at the contact; both in components of C_l1.
 * Forms (M, K, T) are the generalised ones of :mod:`wmr_models.surfaces`
   (equal to the slide's for orthogonal parametrizations).
 
-Equations (slide "KINEMATICS OF CONTACT"), with K* = R_psi K2 R_psi^T:
+Equations (slide "KINEMATICS OF CONTACT"), with K* = R_psi K2 R_psi^T::
 
     (u1', v1') = M1^-1 (K1 + K*)^-1 [(-w_y, w_x) - K* (v_x, v_y)]
     (u2', v2') = M2^-1 R_psi (K1 + K*)^-1 [(-w_y, w_x) + K1 (v_x, v_y)]

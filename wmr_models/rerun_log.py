@@ -4,19 +4,19 @@
 ``.rrd`` file that ``rerun FILE.rrd`` opens. Entities (all in {0}, z up,
 timeline ``time`` in seconds of simulated time):
 
-=============================  ==============================================
-``world/terrain``              static mesh of z = f(x, y) (when a height is given)
-``world/robot``                transform: translation = CoM (+ platform rotation
-                               when sampled)
-``world/robot/wheel_i``        wheel-centre transforms (when sampled)
-``world/contacts``             the contact points
-``world/support_polygon``      the closed polygon through the contacts
-``world/critical_axis``        the critical tip-over axis, coloured by xi
-``world/forces``               contact forces as arrows (scaled, when sampled)
-``series/xi``                  the force-angle margin [N]
-``series/normal_load/wheel_i`` normal loads [N]
-``series/slip/wheel_i``        slip of wheel i
-=============================  ==============================================
+===============================  ==============================================
+``world/terrain``                static mesh of z = f(x, y) (when a height is given)
+``world/robot``                  transform: translation = CoM (+ platform rotation
+                                 when sampled)
+``world/robot/wheel_i``          wheel-centre transforms (when sampled)
+``world/contacts``               the contact points
+``world/support_polygon``        the closed polygon through the contacts
+``world/critical_axis``          the critical tip-over axis, coloured by xi
+``world/forces``                 contact forces as arrows (scaled, when sampled)
+``series/xi``                    the force-angle margin [N]
+``series/normal_load/wheel_i``   normal loads [N]
+``series/slip/wheel_i``          slip of wheel i
+===============================  ==============================================
 
 Force arrows are drawn at ``force_scale`` metres per newton (default: the
 largest force drawn 0.5 m long). ``rerun-sdk`` is imported only here, so the

@@ -15,7 +15,7 @@ parameter unit); the base class :class:`ParametricSurface` derives from that:
 Modelling choices (the slides leave them open)
 ----------------------------------------------
 * Forms for a non-orthogonal parametrization. The slide's formulas
-  (M = diag(|f_u|, |f_v|), K_ij = f_i . n_j / (|f_i||f_j|),
+  (M = diag(|f_u|, |f_v|), K_ij = f_i . n_j / (|f_i| |f_j|),
   T = [f_v . f_uu / (|f_u|^2 |f_v|), f_v . f_uv / (|f_v|^2 |f_u|)]) hold for an
   orthogonal parametrization (f_u . f_v = 0), which Montana's equations assume.
   For a general one (a terrain graph (u, v, h(u, v)) is not orthogonal where

@@ -20,7 +20,7 @@ the Gauss frame of the slide's torus at (u_w, v_w) (tested). With that, the
 chain equals :func:`wmr_models.contact.relative_pose` (tested).
 
 Dynamics formulation (the slides name a Lagrangian with multipliers)
--------------------------------------------------------------------
+--------------------------------------------------------------------
 Newton-Euler of the rigid torus with the no-slip constraint eliminated, which
 is the same motion as the Lagrangian one with the constraint forces as
 multipliers:

@@ -9,6 +9,7 @@ moves or appears needs no edit here.
 from __future__ import annotations
 
 import pkgutil
+import re
 import sys
 from pathlib import Path
 
@@ -26,14 +27,47 @@ extensions = ["sphinx.ext.autodoc", "sphinx.ext.napoleon", "sphinx.ext.mathjax"]
 exclude_patterns = ["_build"]
 html_theme = "alabaster"
 html_static_path: list[str] = []
-autodoc_default_options = {"members": True, "undoc-members": False, "show-inheritance": True}
+# each object documented where it is defined (a package's re-exports are not repeated)
+autodoc_default_options = {"members": True, "undoc-members": False, "show-inheritance": True,
+                           "ignore-module-all": True}
 autodoc_member_order = "bysource"
 autodoc_typehints = "description"
 # the project's own cross-references are resolved; those to numpy, scipy, ... are not
 # (no network for intersphinx), so missing-reference warnings stay off (nitpicky = False)
 nitpicky = False
+# an unqualified name in a docstring or type hint (``type``, ``name``, ``unit``, ``r``) that
+# several classes define as an attribute is linked to the first; not worth a warning
+suppress_warnings = ["ref.python"]
 napoleon_google_docstring = True
 napoleon_numpy_docstring = True
+# "Attributes" sections as fields of their class (autodoc documents the attributes too)
+napoleon_use_ivar = True
+
+#: ``|x|`` in the docstrings is a norm or an absolute value, not a substitution
+_NORM = re.compile(r"(?<![\\|])\|(?=[^\s|])([^|\n]*?[^\s\\|])\|(?!\|)")
+
+
+def _indent(line: str) -> int:
+    return len(line) - len(line.lstrip())
+
+
+def escape_norms(app, what, name, obj, options, lines):
+    """Escape ``|x|`` in docstring lines outside literal blocks and inline literals."""
+    block = None  # indentation of the line that opened a literal block (``::``)
+    for k, line in enumerate(lines):
+        if block is not None:
+            if not line.strip() or _indent(line) > block:
+                continue
+            block = None
+        if line.rstrip().endswith("::"):
+            block = _indent(line)
+        parts = line.split("``")
+        parts[::2] = [_NORM.sub(lambda m: "\\|" + m.group(1) + "\\|", p) for p in parts[::2]]
+        lines[k] = "``".join(parts)
+
+
+def setup(app):
+    app.connect("autodoc-process-docstring", escape_norms)
 
 
 def modules(package: str) -> list[str]:

@@ -18,7 +18,7 @@ R_p = Rz(gamma) Ry(beta) Rx(alpha). The first 12 are the "body" coordinates;
 their rates s = x'[0:12] are the body rates.
 
 Frame chain of each wheel (modelling choices the notes leave open)
------------------------------------------------------------------
+------------------------------------------------------------------
 * Platform frame {p}: origin at the centroid, x_p forward (towards the front
   wheel), y_p left, z_p up. Wheel centres in {p}: C1 = (-1/3, -1/2, 0),
   C2 = (-1/3, +1/2, 0), C3 = (2/3, 0, 0) m (wheel 1 on the right, as the
