@@ -1,4 +1,4 @@
-"""Shared by the tests that run README blocks in other tools (libcosim, Ecos, FMPy).
+"""Shared by the tests that run the docs/fmus.md blocks in other tools (libcosim, Ecos, FMPy).
 
 - :func:`readme_block` finds the one ``console`` block of the README section
   "The systems in other tools" that contains a given text;
@@ -22,7 +22,8 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-README = ROOT / "README.md"
+#: the page whose section SECTION holds the blocks (the systems in other tools)
+README = ROOT / "docs" / "fmus.md"
 SSP = ROOT / "build" / "systems" / "omni3_flat.ssp"
 SECTION = "## The systems in other tools"
 #: the compared signals: the pose (states) and the three traction forces (feedthrough)
