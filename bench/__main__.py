@@ -212,7 +212,7 @@ def main(argv: list[str] | None = None) -> int:
                     help="only the sweep engine speed-up (bench/sweeps.py)")
     args = ap.parse_args(argv)
     OUT.mkdir(parents=True, exist_ok=True)
-    from bench import fast, sweeps
+    from bench import fast, report, sweeps
 
     if args.sweeps_only:
         return sweeps.main([])
@@ -228,6 +228,7 @@ def main(argv: list[str] | None = None) -> int:
         _parts_1_2(res, T_acc, T_speed, h, names)
     _part_3(res, T_speed, h, names)
     res["sweeps"] = sweeps.run()  # also bench/out/sweeps.json via python -m bench.sweeps
+    report.write("sweeps", res["sweeps"])
     (OUT / "results.json").write_text(json.dumps(res, indent=2) + "\n")
     print(f"written {OUT / 'results.json'}")
     return 0

@@ -31,6 +31,7 @@ from types import SimpleNamespace
 
 import numpy as np
 
+from bench import report
 from bench.compliant_wmr3 import plot
 from cosim import load_scenario, run_scenario
 
@@ -166,6 +167,7 @@ def main() -> None:
         res["plane"] = plane(Path(tmp), 0.2 if a.quick else 0.5)
         res["uneven"] = uneven(Path(tmp), 2.7 if a.quick else 2.8)
     (OUT / "compliant_cosim.json").write_text(json.dumps(res, indent=2))
+    report.write("compliant_cosim", res)
     print(json.dumps(res, indent=2))
 
 

@@ -36,6 +36,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from bench import report  # noqa: E402
 from wmr_models.compliant_contact import ContactLaw  # noqa: E402
 from wmr_models.surfaces import Plane  # noqa: E402
 from wmr_models.terrain import builtin_terrain  # noqa: E402
@@ -182,6 +183,7 @@ def main() -> None:
          [])  # fmt: skip
     (OUT / "compliant_wmr3.json").write_text(json.dumps(res, indent=2))
     print(json.dumps(res, indent=2))
+    report.write("compliant_wmr3", res)
 
 
 def _uneven_part(res: dict, quick: bool) -> None:

@@ -25,6 +25,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from bench import report
+
 ROOT = Path(__file__).resolve().parents[1]
 
 _CONTAINER = """
@@ -80,6 +82,8 @@ def main(argv: list[str] | None = None) -> int:
     base = min(times["master_direct"])
     out = {k: {"s": v, "ratio_to_master_direct": min(v) / base} for k, v in times.items()}
     print(json.dumps(out, indent=2))
+    (report.OUT / "container.json").write_text(json.dumps(out, indent=2) + "\n")
+    report.write("container", out)
     return 0
 
 

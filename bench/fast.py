@@ -37,6 +37,8 @@ from unittest import mock
 
 import numpy as np
 
+from bench import report
+
 ROOT = Path(__file__).resolve().parents[1]
 SSP_FAST = ROOT / "build" / "systems" / "omni3_flat_linearised.ssp"
 SSP_PLAIN = ROOT / "build" / "systems" / "omni3_flat.ssp"
@@ -193,6 +195,7 @@ def run(out_dir: Path) -> dict:
         "speedup_fast_over_plain_cpu": (cpu_plain / T_plain) / (res["loop_cpu_s"] / T)}
     (out_dir / "fast.json").write_text(json.dumps(res, indent=2) + "\n")
     _print(res)
+    report.write("fast", res)
     return res
 
 

@@ -24,6 +24,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from bench import report
+
 OUT = Path(__file__).resolve().parent / "out"
 MUS = [0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1]
 
@@ -80,6 +82,7 @@ def main(argv: list[str] | None = None) -> int:
     OUT.mkdir(parents=True, exist_ok=True)
     (OUT / "sweeps.json").write_text(json.dumps(res, indent=2) + "\n")
     print(json.dumps(res, indent=2))
+    report.write("sweeps", res)
     return 0
 
 

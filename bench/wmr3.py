@@ -25,6 +25,8 @@ import time
 import warnings
 from pathlib import Path
 
+from bench import report
+
 ROOT = Path(__file__).resolve().parents[1]
 OUT = Path(__file__).resolve().parent / "out"
 #: scenario key -> (terrain, shape, start pose, torque a, torque b)
@@ -125,6 +127,7 @@ def main() -> int:
               f"({r['ratio_total']:.2f})  RTF mono {r['rtf_monolithic']:.2f} co-sim "
               f"{r['rtf_cosim']:.2f}\n    {json.dumps(compare(data, run))}", flush=True)
     (OUT / "wmr3_results.json").write_text(json.dumps(res, indent=2))
+    report.write("wmr3", res)
     return 0
 
 

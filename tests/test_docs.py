@@ -190,3 +190,34 @@ def test_a_broken_link_is_found(tmp_path):
     assert anchors(page) == {"head"}
     assert slug("The systems in other tools (libcosim, Ecos)") == \
         "the-systems-in-other-tools-libcosim-ecos"
+
+
+# ---------------------------------------------------------------------- the bench page
+def test_a_bench_rewrites_only_its_own_table(tmp_path, monkeypatch):
+    """bench/report.py replaces its section of the page in place and keeps the rest:
+    one current table per benchmark, with date, machine and load in its heading."""
+    from bench import report
+
+    page = tmp_path / "performance.md"
+    page.write_text("# Performance\n\nintro\n", encoding="utf-8")
+    monkeypatch.setattr(report, "OUT", tmp_path / "out")
+    run = {"r1": {"ratio_to_master_direct": 1.25, "s": [2.5, 2.0]}}
+    report.write("container", run, page)
+    report.write("container", {"r1": {"ratio_to_master_direct": 1.5, "s": [3.0]}}, page)
+    text = page.read_text(encoding="utf-8")
+    assert text.startswith("# Performance\n\nintro\n")
+    assert text.count("<!-- bench:container -->") == 1 and "1.25" not in text
+    assert "| r1: wall time / our master's (direct exchange) | 1.50 (runs: 3.00 s) |" in text
+    assert "load average" in text and "cores" in text
+    assert (tmp_path / "out" / "container.meta.json").exists()
+
+
+def test_the_performance_page_holds_only_bench_tables():
+    """Every table on docs/performance.md sits inside a bench's section (no hand-made
+    figures), and every section names a known bench."""
+    from bench import report
+
+    text = (ROOT / "docs" / "performance.md").read_text(encoding="utf-8")
+    outside = re.sub(r"<!-- bench:(\w+) -->.*?<!-- /bench:\1 -->", "", text, flags=re.S)
+    assert "| quantity |" not in outside
+    assert set(re.findall(r"<!-- bench:(\w+) -->", text)) <= set(report.BENCHES)

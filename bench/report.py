@@ -1,0 +1,226 @@
+"""The benchmarks' page: each bench writes its current table into ``docs/performance.md``.
+
+Every bench calls :func:`write` with its name and result dict at the end of its run (after
+its JSON in ``bench/out/``); the section of the page between ``<!-- bench:NAME -->`` and
+``<!-- /bench:NAME -->`` is replaced by one table (ratios first, then the absolute times
+beside them), headed by the date, the command, the machine and its load average at the
+end of the run. Nothing else on the page changes, so the page holds one current table per
+benchmark and no history. ``WMR_BENCH_MACHINE`` (environment) adds a description of the
+machine (e.g. "2 cores shared with other users").
+
+    python -m bench.report [DIR]
+
+rewrites every section from the JSON files in ``DIR`` (default ``bench/out``) and the
+date, machine and load that :func:`write` kept beside each.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import json
+import os
+import platform
+import sys
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+ROOT = Path(__file__).resolve().parents[1]
+PAGE = ROOT / "docs" / "performance.md"
+OUT = ROOT / "bench" / "out"
+
+Rows = list[tuple[str, str]]
+
+
+def machine() -> str:
+    """CPU model, core count and the optional description of the machine."""
+    model = platform.processor() or platform.machine()
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    note = os.environ.get("WMR_BENCH_MACHINE", "").strip()
+    return f"{cores} cores ({model}, Python {platform.python_version()})" + \
+        (f", {note}" if note else "")
+
+
+def _f(v: Any, fmt: str = ".3g", unit: str = "") -> str:
+    if isinstance(v, (int, float)) and not isinstance(v, bool):
+        return f"{v:{fmt}}{(' ' + unit) if unit else ''}"
+    return "n/a" if v is None else str(v)
+
+
+def _g(d: dict, *keys: str) -> Any:
+    for k in keys:
+        if not isinstance(d, dict) or k not in d:
+            return None
+        d = d[k]
+    return d
+
+
+# ---------------------------------------------------------------------- one formatter each
+def fast_rows(r: dict) -> Rows:
+    """``python -m bench --fast`` (bench/fast.py)."""
+    lc = r.get("libcosim_numWorkerThreads_0", {})
+    s, c = r.get("vs_monolithic_sampled", {}), r.get("vs_monolithic_continuous_controller", {})
+    z = r.get("plain_coupling_h_0.25ms", {})
+    rows = [
+        ("real-time factor (simulated s per wall s of the loop)",
+         f"{_f(r.get('real_time_factor'))}x wall, {_f(r.get('real_time_factor_cpu'))}x CPU"),
+        ("libcosim on the same .ssp / ours (wall)", _f(lc.get("over_ours"))),
+        ("fast coupling over the plain coupling at 0.25 ms",
+         f"{_f(z.get('speedup_fast_over_plain'))}x wall, "
+         f"{_f(z.get('speedup_fast_over_plain_cpu'))}x CPU"),
+        ("master overhead (time outside the FMU calls)",
+         _f(100 * r["master_overhead_share"], ".1f", "%") if "master_overhead_share" in r
+         else "n/a"),
+        ("FMU calls per macro step", _f(r.get("fmu_calls_per_step"), ".1f")),
+        ("vs its reference (100 Hz sampled controller)",
+         f"{_f(1e3 * s['max_position_m'], '.4f', 'mm') if 'max_position_m' in s else 'n/a'}, "
+         f"{_f(s.get('max_F_t_N'), '.2f', 'N')}"),
+        ("vs the continuous-controller reference",
+         f"{_f(1e3 * c['max_position_m'], '.1f', 'mm') if 'max_position_m' in c else 'n/a'}, "
+         f"{_f(c.get('max_F_t_N'), '.1f', 'N')}"),
+        ("loop time (wall / CPU)",
+         f"{_f(r.get('loop_wall_s'), '.3f', 's')} / {_f(r.get('loop_cpu_s'), '.3f', 's')} for "
+         f"{_f(r.get('T_s'))} s, {_f(r.get('steps'))} steps of {_f(r.get('h_s'))} s"),
+        ("libcosim loop (wall)", _f(lc.get("wall_s"), ".3f", "s")),
+        ("monolithic references (wall: sampled / continuous)",
+         f"{_f(r.get('monolithic_sampled_wall_s'), '.2f', 's')} / "
+         f"{_f(r.get('monolithic_continuous_wall_s'), '.2f', 's')}"),
+    ]
+    for name, v in (_g(r, "per_fmu", "table") or {}).items():
+        rows.append((f"per-FMU cost: {name}", f"{_f(v.get('us_per_step'), '.0f')} us CPU per step"))
+    return rows
+
+
+def sweeps_rows(r: dict) -> Rows:
+    """``python -m bench.sweeps``: the same sweep on 1 and 2 processes and a Dask cluster."""
+    m = r.get("speedup_vs_pool_1_mean", {})
+    rounds = r.get("rounds", [])
+    per = lambda n: ", ".join(_f(_g(x, "speedup_vs_pool_1", n), ".2f") for x in rounds)  # noqa: E731
+    wall = lambda n: ", ".join(_f(_g(x, n, "wall_s"), ".1f", "s") for x in rounds)  # noqa: E731
+    return [
+        ("2 processes vs 1 (speed-up; mean, per round)",
+         f"{_f(m.get('pool_2'), '.2f')}x ({per('pool_2')})"),
+        ("2-worker Dask LocalCluster vs 1 process, cluster start included",
+         f"{_f(m.get('dask_local_2'), '.2f')}x ({per('dask_local_2')})"),
+        ("same metrics on every executor", str(r.get("same_metrics_on_every_executor"))),
+        ("wall time, 1 process", wall("pool_1")),
+        ("wall time, 2 processes", wall("pool_2")),
+        ("wall time, Dask", wall("dask_local_2")),
+        ("the sweep",
+         f"{r.get('runs')} runs of {r.get('case')}, {r.get('revolutions')} revolution each"),
+    ]
+
+
+def wmr3_rows(r: dict) -> Rows:
+    """``python -m bench.wmr3``: the no-slip system against the monolithic case."""
+    rows = []
+    for key, v in r.items():
+        if isinstance(v, dict):
+            rows.append((f"{key}: co-simulation / monolithic (loop wall time)",
+                         f"{_f(v.get('ratio_loop'), '.2f')}; real-time factor co-sim "
+                         f"{_f(v.get('rtf_cosim'), '.2f')}x, monolithic "
+                         f"{_f(v.get('rtf_monolithic'), '.2f')}x ({_f(v.get('stop_time_s'))} s "
+                         f"at h = {_f(v.get('step_s'))} s)"))
+    return rows
+
+
+def container_rows(r: dict) -> Rows:
+    """``python -m bench.container``: the container FMU in FMPy against our master."""
+    return [(f"{k}: wall time / our master's (direct exchange)",
+             f"{_f(v.get('ratio_to_master_direct'), '.2f')} (runs: "
+             f"{', '.join(_f(s, '.2f', 's') for s in v.get('s', []))})")
+            for k, v in r.items() if isinstance(v, dict)]
+
+
+def generic_rows(r: dict, prefix: str = "") -> Rows:
+    """Any result dict: its numbers, ratios first (keys naming a ratio, factor or speed-up)."""
+    rows: Rows = []
+    for k, v in r.items():
+        name = f"{prefix}{k}"
+        if isinstance(v, dict):
+            rows += generic_rows(v, name + ": ")
+        elif isinstance(v, (int, float)) and not isinstance(v, bool):
+            rows.append((name, _f(v, ".4g")))
+    ratio = ("ratio", "over", "speedup", "factor", "rtf", "share")
+    return sorted(rows, key=lambda kv: not any(w in kv[0] for w in ratio))
+
+
+#: bench name -> (title, command, formatter)
+BENCHES: dict[str, tuple[str, str, Callable[[dict], Rows]]] = {
+    "fast": ("The fast co-simulation of the circle", "python -m bench --fast", fast_rows),
+    "sweeps": ("Sweeps: process pool and Dask", "python -m bench.sweeps", sweeps_rows),
+    "wmr3": ("The no-slip three-wheeled robot as FMUs", "python -m bench.wmr3", wmr3_rows),
+    "container": ("The container FMU", "python -m bench.container", container_rows),
+    "compliant_wmr3": ("The monolithic compliant model", "python -m bench.compliant_wmr3",
+                       generic_rows),
+    "compliant_cosim": ("The compliant robot as FMUs", "python -m bench.compliant_cosim",
+                        generic_rows),
+}
+#: bench name -> its JSON in bench/out/
+FILES = {"fast": "fast.json", "sweeps": "sweeps.json", "wmr3": "wmr3_results.json",
+         "container": "container.json", "compliant_wmr3": "compliant_wmr3.json",
+         "compliant_cosim": "compliant_cosim.json"}
+
+
+def _meta() -> dict:
+    """When, where and under which load a bench ends (stored beside its JSON)."""
+    return {"date": f"{_dt.datetime.now(_dt.UTC):%Y-%m-%d}", "machine": machine(),
+            "loadavg": list(os.getloadavg())}
+
+
+def section(name: str, result: dict, meta: dict) -> str:
+    """The page's section for bench ``name`` (markers included)."""
+    title, command, rows_of = BENCHES[name]
+    load = meta.get("loadavg")
+    load_text = (f"load average {load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f} (1 / 5 / 15 min) "
+                 "at the end of the run") if load else "load average not recorded"
+    lines = [f"<!-- bench:{name} -->", f"## {title}", "",
+             f"`{command}`, {meta.get('date', 'date not recorded')}, on "
+             f"{meta.get('machine', 'a machine not recorded')}; {load_text}. One run; ratios "
+             "are measured within it.", "",
+             "| quantity | value |", "|---|---|"]
+    lines += [f"| {k} | {v} |" for k, v in rows_of(result)]
+    return "\n".join([*lines, f"<!-- /bench:{name} -->"])
+
+
+def write(name: str, result: dict, page: Path = PAGE, meta: dict | None = None) -> None:
+    """Replace (or append) bench ``name``'s section of ``page`` with ``result``'s table.
+
+    Called at the end of a bench run (``meta`` then describes now and this machine, and is
+    kept in ``bench/out/<name>.meta.json`` for :func:`main`)."""
+    if meta is None:
+        meta = _meta()
+        OUT.mkdir(parents=True, exist_ok=True)
+        (OUT / f"{name}.meta.json").write_text(json.dumps(meta) + "\n")
+    text = page.read_text(encoding="utf-8") if page.exists() else "# Performance\n"
+    new = section(name, result, meta)
+    start, end = f"<!-- bench:{name} -->", f"<!-- /bench:{name} -->"
+    if start in text and end in text:
+        head, rest = text.split(start, 1)
+        text = head + new + rest.split(end, 1)[1]
+    else:
+        text = text.rstrip("\n") + "\n\n" + new + "\n"
+    page.write_text(text, encoding="utf-8")
+    print(f"bench {name}: table written to {page.relative_to(ROOT)}")
+
+
+def main(argv: list[str] | None = None) -> int:
+    out = Path((argv or sys.argv[1:] or [str(OUT)])[0])
+    for name, file in FILES.items():
+        path, meta = out / file, out / f"{name}.meta.json"
+        if path.exists():
+            m = json.loads(meta.read_text()) if meta.exists() else {
+                "date": f"{_dt.datetime.fromtimestamp(path.stat().st_mtime, _dt.UTC):%Y-%m-%d}"}
+            write(name, json.loads(path.read_text()), meta=m)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
