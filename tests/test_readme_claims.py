@@ -1,4 +1,8 @@
-"""The figures README.md quotes, each reproduced here within a stated band.
+"""The figures the documentation quotes, each reproduced here within a stated band.
+
+The figures live in ``docs/results.md`` (the lecture's results beside ours), the README's
+results table and ``docs/cosim.md``; each test first checks that the page still quotes
+the figure it reproduces (:func:`quoted`), so a page and its test cannot drift apart.
 
 Two tiers:
 
@@ -9,12 +13,12 @@ Two tiers:
   short run's bound is the README's bound); each test says which.
 * slow (``@pytest.mark.slow``): the whole case, for figures only a full run gives.
 
-A band is the README's rounding plus what the solver tolerances move (stated per
-test); a change in the physics moves the figure out of it. Figures the README marks
-as benchmarks (co-simulation speeds, observed orders) are measured by ``make bench``
-and not asserted. The mu-sweep rows (both sweeps' errors and slips) are asserted in
-``tests/test_omni_cases.py`` next to the sweeps' shape (one run of each sweep);
-the figures of "Why the two sweeps differ" are here.
+A band is the page's rounding plus what the solver tolerances move (stated per
+test); a change in the physics moves the figure out of it. Speeds are measured by
+``make bench`` (docs/performance.md) and not asserted. The mu-sweep rows (both
+sweeps' errors and slips) are asserted in ``tests/test_omni_cases.py`` next to the
+sweeps' shape (one run of each sweep); the figures of "Why the two sweeps differ" are
+here.
 """
 
 from __future__ import annotations
@@ -34,6 +38,15 @@ from wmr_models.trajectory import Shape, Trajectory
 G = 9.81
 M = 50.0
 L = 0.5
+ROOT = Path(__file__).resolve().parents[1]
+RESULTS = ROOT / "docs" / "results.md"
+
+
+def quoted(*texts: str, page: Path = RESULTS) -> None:
+    """``page`` still quotes each of ``texts`` (whitespace-insensitive)."""
+    have = " ".join(page.read_text(encoding="utf-8").split())
+    missing = [t for t in texts if " ".join(t.split()) not in have]
+    assert not missing, f"{page.relative_to(ROOT)} no longer quotes {missing}"
 
 
 def _line(controller: str, t_end: float):
@@ -54,32 +67,36 @@ def _figure_eight(h_com: float, t_end: float):
 
 
 def test_line_pid_errors_0_49_and_0_20_m() -> None:
-    """README: PID max x / y error 0.49 m / 0.20 m. Short run: 8 s of 20 s, the error
+    """PID max x / y error 0.49 m / 0.20 m. Short run: 8 s of 20 s, the error
     peaks at 7.27 s (the robot then catches up). Band +-0.01 m: the figure is rounded
     to 0.01 m; the solver (rtol 1e-8) moves it by < 1e-6 m."""
+    quoted("0.49 m / 0.20 m")
+    quoted("0.49 m / 0.20 m", page=ROOT / "README.md")
     e = np.abs(_line("pid", 8.0).error)
     assert e[:, 0].max() == pytest.approx(0.49, abs=0.01)
     assert e[:, 1].max() == pytest.approx(0.20, abs=0.01)
 
 
 def test_line_computed_torque_below_a_tenth_of_pid() -> None:
-    """README: computed torque max x error < 0.1 of the PID's (0.49 m). Short run: 2 s;
+    """Computed torque max x error < 0.1 of the PID's (0.49 m). Short run: 2 s;
     the computed-torque error peaks at 0.28 s and then decays."""
+    quoted("< 0.1 of the PID error")
     e = np.abs(_line("computed_torque", 2.0).error)
     assert e[:, 0].max() < 0.1 * 0.49
 
 
 def test_figure_eight_static_margin_227_N() -> None:
-    """README: xi = 227 N at rest with the CoM at 0.5 m. Closed form: the smallest angle
+    """xi = 227 N at rest with the CoM at 0.5 m. Closed form: the smallest angle
     between the weight and a tip-over axis normal is atan(d/h), d = L/2 = 0.25 m (the
     in-radius of the wheel triangle), so xi = atan(0.25/0.5) M g = 227.4 N."""
+    quoted("227 N at rest")
     res, xi = _figure_eight(0.5, 0.02)
     assert xi[0] == pytest.approx(math.atan(0.25 / 0.5) * M * G, rel=1e-9)
     assert round(xi[0]) == 227
 
 
 def test_tall_figure_eight_ends_in_traction_load_instability() -> None:
-    """README: with the CoM at 3 m the figure eight ends at 4.46 s because the
+    """With the CoM at 3 m the figure eight ends at 4.46 s because the
     traction/load-transfer loop loses stability; the force-angle margin stays > 0
     (min 8 N: the acceleration alone would not tip the robot), no wheel's load reaches 0.
 
@@ -91,6 +108,7 @@ def test_tall_figure_eight_ends_in_traction_load_instability() -> None:
     inertial load at every sample. Band on the time:
     +-0.01 s (LSODA at rtol 1e-8 moves it by < 1e-4 s; the README rounds to 0.01 s).
     """
+    quoted("loses stability at 4.46 s", "min 8 N of 41 N at rest")
     h = 3.0
     res, xi = _figure_eight(h, 5.0)
     assert res.event == "traction_load_instability"
@@ -125,16 +143,18 @@ def test_tall_figure_eight_ends_in_traction_load_instability() -> None:
 
 
 def test_torus_kinematics_slip_below_1e_11(tmp_path: Path) -> None:
-    """README: max slip speed 2.7e-12 m/s (full 3 s run). Short run 0.5 s: the slip is a
+    """Max slip speed 2.7e-12 m/s (full 3 s run). Short run 0.5 s: the slip is a
     rounding residual of the rolling constraint, bounded by 1e-11 over any interval."""
+    quoted("max slip speed 2.7e-12 m/s")
     s = run_case("torus-single-kinematics", tmp_path, {"t_end": "0.5", "n_out": "51"})
     assert s["max_slip_speed_mps"] < 1e-11
 
 
 def test_wmr3_direct_kinematics_residual_and_slip(tmp_path: Path) -> None:
-    """README: holonomic residual 6.7e-10 m, slip 1.3e-12 m/s (12 s). Short run 3 s:
+    """Holonomic residual 6.7e-10 m, slip 1.3e-12 m/s (12 s). Short run 3 s:
     the residual drifts with time, so the short run is below the full figure's band
     (1e-9 m); slip is a rounding residual (< 1e-11 m/s)."""
+    quoted("holonomic residual 6.7e-10 m (lecture: 1e-7), slip 1.3e-12 m/s")
     s = run_case("wmr3-direct-kinematics", tmp_path, {"t_end": "3.0", "n_out": "61"})
     assert s["max_holonomic_residual_m"] < 1e-9
     assert s["max_slip_speed_mps"] < 1e-11
@@ -145,8 +165,9 @@ def test_wmr3_direct_kinematics_residual_and_slip(tmp_path: Path) -> None:
 
 @pytest.mark.slow
 def test_figure_eight_min_margin_158_N() -> None:
-    """README: min xi 158 N, no tip-over (CoM 0.5 m, whole figure eight). Band +-1 N:
+    """Min xi 158 N, no tip-over (CoM 0.5 m, whole figure eight). Band +-1 N:
     rounding to 1 N; the solver moves it by < 1e-3 N."""
+    quoted("min 158 N")
     res, xi = _figure_eight(0.5, 4 * math.pi)
     assert res.event is None
     assert xi.min() == pytest.approx(158.0, abs=1.0)
@@ -156,7 +177,7 @@ def test_figure_eight_min_margin_158_N() -> None:
 @pytest.mark.parametrize(
     "case, key, lo, hi",
     [
-        # README lectures 2-3 table; bands are the quoted digit's rounding, or a factor
+        # docs/results.md lectures 2-3 table; bands are the quoted digit's rounding, or a factor
         # 3 for rounding residuals (1e-12..1e-9) that the solver tolerance sets
         ("torus-single-dynamics", "max_slip_speed_mps", 0.0, 4e-11),
         ("torus-single-dynamics", "energy_drift_rel", 0.0, 5e-10),
@@ -178,8 +199,9 @@ def test_figure_eight_min_margin_158_N() -> None:
     ],
 )
 def test_lectures_2_3_figures(tmp_path: Path, case: str, key: str, lo: float, hi: float) -> None:
+    quoted(f"`{case}`")
     s = _case_summary(case, tmp_path)
-    assert lo <= s[key] <= hi, f"{case} {key} = {s[key]!r}, README band [{lo}, {hi}]"
+    assert lo <= s[key] <= hi, f"{case} {key} = {s[key]!r}, docs band [{lo}, {hi}]"
 
 
 _SUMMARIES: dict[str, dict] = {}
@@ -194,7 +216,7 @@ def _case_summary(case: str, tmp_path: Path) -> dict:
 
 @pytest.mark.slow
 def test_why_the_sweeps_differ_at_high_adhesion() -> None:
-    """README "Why the two sweeps differ" (mu_peak 0.8, 0.75 m/s): from rest the torques
+    """docs/results.md "Why the two sweeps differ" (mu_peak 0.8, 0.75 m/s): from rest the torques
     sit at the 10 N m limit for the first 7.8 s and the radial error peaks at 0.46 m at
     5.1 s; unlimited torque from rest 9.3 mm; a start on the reference with 10 N m
     8.4e-5 m. Bands: the quoted rounding (0.1 s, 0.01 m, 0.1 mm, 0.1e-5 m); the solver
@@ -213,6 +235,7 @@ def test_why_the_sweeps_differ_at_high_adhesion() -> None:
         res = simulate(sc, start_state(sc, start))
         return res, np.abs(radial_error(res, traj))
 
+    quoted("first 7.8 s", "peaks at 0.46 m at 5.1 s", "gives 9.3 mm", "limit 8.4e-5 m")
     res, e = run(10.0, "rest")
     saturated = np.any(np.abs(res.tau) >= 10.0 - 1e-9, axis=1)
     assert res.t[saturated].max() == pytest.approx(7.8, abs=0.05)
@@ -223,3 +246,64 @@ def test_why_the_sweeps_differ_at_high_adhesion() -> None:
     res, e = run(10.0, "on_reference")
     assert e.max() == pytest.approx(8.4e-5, abs=0.05e-5)
     assert not np.any(np.abs(res.tau) >= 10.0 - 1e-9)
+
+
+@pytest.mark.slow
+def test_two_hills_no_slip_validity_is_lost_by_traction_not_load(tmp_path: Path) -> None:
+    """docs/results.md: on the two hills the no-slip model is invalid from 2.12 s because
+    wheel 1's traction ratio |F_t|/N reaches 1.034 > mu = 1 while its load is still
+    +16.6 N; load 1 first turns negative at 2.30 s. Read from the case's own time series
+    (20 ms samples, so the instants are exact to the sampling); bands: the quoted rounding
+    (0.001, 0.1 N)."""
+    import csv
+
+    quoted("traction ratio 1.034", "+16.6 N", "2.30 s")
+    s = run_case("wmr3-stability-uneven", tmp_path)
+    rows = list(csv.DictReader(open(tmp_path / "timeseries.csv", encoding="utf-8")))
+    at = next(r for r in rows if abs(float(r["t"]) - 2.12) < 1e-9)
+    assert s["no_slip_invalid_from_s"] == pytest.approx(2.12, abs=1e-9)
+    assert float(at["traction_ratio1"]) == pytest.approx(1.034, abs=0.0005) > 1.0
+    assert float(at["N1"]) == pytest.approx(16.6, abs=0.05)
+    before = [r for r in rows if float(r["t"]) < 2.12 - 1e-9]
+    assert all(float(r["traction_ratio1"]) <= 1.0 and float(r["N1"]) > 0 for r in before)
+    first_negative = next(float(r["t"]) for r in rows if float(r["N1"]) < 0)
+    assert first_negative == pytest.approx(2.30, abs=1e-9)
+
+
+@pytest.mark.slow
+@pytest.mark.fmu
+def test_fast_circle_differs_from_the_continuous_controller_scenario(tmp_path: Path) -> None:
+    """docs/cosim.md: the fast circle (100 Hz sampled controller, h = 10 ms) is 14.4 mm
+    and 8.6 N from the continuous-controller scenario (omni3_ct_circle.toml, h = 0.25 ms),
+    the effect of the sampling. Both differences peak at 7.8-7.9 s of the revolution
+    (measured on whole runs), so runs to 8.2 s give the whole run's maxima. Compared at
+    their common recorded times (every 10 ms); bands: the quoted rounding (0.1 mm,
+    0.1 N)."""
+    import csv
+    import subprocess
+    import sys
+
+    from wmr_fmi_tools.host import ensure_built
+
+    quoted("14.4 mm and 8.6 N from that one", page=ROOT / "docs" / "cosim.md")
+    ensure_built()
+    data = {}
+    for name in ("omni3_ct_circle_fast", "omni3_ct_circle"):
+        out = tmp_path / name
+        subprocess.run([str(Path(sys.executable).parent / "wmr-cosim"), "run",
+                        str(ROOT / "scenarios" / f"{name}.toml"), "--stop-time", "8.2",
+                        "--out", str(out), "-q", "--no-progress"], check=True, cwd=ROOT)
+        rows = list(csv.reader(open(out / "results.csv", encoding="utf-8")))
+        a = np.array(rows[1:], float)
+        data[name] = {k: a[:, i] for i, k in enumerate(rows[0])}
+    f, c = data["omni3_ct_circle_fast"], data["omni3_ct_circle"]
+    tf, tc = np.round(f["time"], 6), np.round(c["time"], 6)
+    common = np.intersect1d(tf, tc)
+    fi, ci = np.isin(tf, common), np.isin(tc, common)
+    assert len(common) > 800
+    d = np.hypot(f["OmniPlatform.x"][fi] - c["OmniPlatform.x"][ci],
+                 f["OmniPlatform.y"][fi] - c["OmniPlatform.y"][ci])
+    ft = max(np.abs(f[f"WheelTraction{i}.F_t"][fi] - c[f"WheelTraction{i}.F_t"][ci]).max()
+             for i in (1, 2, 3))
+    assert d.max() * 1e3 == pytest.approx(14.4, abs=0.05)
+    assert ft == pytest.approx(8.6, abs=0.05)
