@@ -54,6 +54,10 @@ def _f(v: Any, fmt: str = ".3g", unit: str = "") -> str:
     return "n/a" if v is None else str(v)
 
 
+def _mm(metres: Any, fmt: str) -> str:
+    return _f(1e3 * metres, fmt, "mm") if isinstance(metres, (int, float)) else "n/a"
+
+
 def _g(d: dict, *keys: str) -> Any:
     for k in keys:
         if not isinstance(d, dict) or k not in d:
@@ -80,15 +84,18 @@ def fast_rows(r: dict) -> Rows:
          else "n/a"),
         ("FMU calls per macro step", _f(r.get("fmu_calls_per_step"), ".1f")),
         ("vs its reference (100 Hz sampled controller)",
-         f"{_f(1e3 * s['max_position_m'], '.4f', 'mm') if 'max_position_m' in s else 'n/a'}, "
+         f"{_mm(s.get('max_position_m'), '.4f')}, "
          f"{_f(s.get('max_F_t_N'), '.2f', 'N')}"),
-        ("vs the continuous-controller reference",
-         f"{_f(1e3 * c['max_position_m'], '.1f', 'mm') if 'max_position_m' in c else 'n/a'}, "
+        ("vs the monolithic run with the continuous controller",
+         f"{_mm(c.get('max_position_m'), '.1f')}, "
          f"{_f(c.get('max_F_t_N'), '.1f', 'N')}"),
         ("loop time (wall / CPU)",
          f"{_f(r.get('loop_wall_s'), '.3f', 's')} / {_f(r.get('loop_cpu_s'), '.3f', 's')} for "
-         f"{_f(r.get('T_s'))} s, {_f(r.get('steps'))} steps of {_f(r.get('h_s'))} s"),
-        ("libcosim loop (wall)", _f(lc.get("wall_s"), ".3f", "s")),
+         f"{_f(r.get('T_s'))} s, {_f(r.get('steps'), 'd')} steps of {_f(r.get('h_s'))} s"),
+        ("libcosim loop (wall); its direct exchange vs the reference",
+         f"{_f(lc.get('wall_s'), '.3f', 's')}; "
+         f"{_mm(_g(lc, 'vs_monolithic_sampled', 'max_position_m'), '.1f')}, "
+         f"{_f(_g(lc, 'vs_monolithic_sampled', 'max_F_t_N'), '.1f', 'N')}"),
         ("monolithic references (wall: sampled / continuous)",
          f"{_f(r.get('monolithic_sampled_wall_s'), '.2f', 's')} / "
          f"{_f(r.get('monolithic_continuous_wall_s'), '.2f', 's')}"),
@@ -208,7 +215,7 @@ def write(name: str, result: dict, page: Path = PAGE, meta: dict | None = None) 
     else:
         text = text.rstrip("\n") + "\n\n" + new + "\n"
     page.write_text(text, encoding="utf-8")
-    print(f"bench {name}: table written to {page.relative_to(ROOT)}")
+    print(f"bench {name}: table written to {page}")
 
 
 def main(argv: list[str] | None = None) -> int:
