@@ -5,6 +5,7 @@ swap it with ``wmr-cosim run ... --swap Controller=path.fmu``), ``OmniPlatform``
 ``WheelTraction1..3``, ``TerrainContact``, ``StabilityMonitor``.
 
 Choices made here:
+
 - The geometry and mass are written once (:data:`GEOMETRY`) into every
   instance that needs them (platform, terrain, wheels, stability monitor),
   so the SSP is the single source of truth.
@@ -46,7 +47,8 @@ Choices made here:
 
 The fast variant ``omni3_flat_linearised.ssp`` (written next to the plain one
 by :func:`build_system`; ``linearised=True``) is the same model with three
-changes, measured in ``bench/`` and stated in the README:
+changes, measured in ``bench/`` (docs/performance.md, docs/cosim.md):
+
 - **Linearised traction coupling** (interface Jacobian): each
   ``WheelTraction{i}.dF_t_domega`` / ``dF_t_dv_roll`` is connected to
   ``OmniPlatform.dF_t_domega[i]`` / ``dF_t_dv_roll[i]``; the platform then

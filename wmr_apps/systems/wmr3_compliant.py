@@ -8,6 +8,7 @@ slip on the peaked adhesion curve, mu_peak = 1) -> back to ``WMR3Platform``
 points, the CoM and the net load.
 
 Choices made here:
+
 - Per wheel: TorusContact.omega_roll/v_long/N/v_slip_lat -> WheelTraction
   omega/v_roll/N/v_lat (WheelTraction ``r`` = r1 + r2 = 0.3 m, so ``r omega`` is
   the tread's surface speed); WheelTraction F_t/F_lat -> TorusContact F_t/F_lat;

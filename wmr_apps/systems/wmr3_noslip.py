@@ -6,6 +6,7 @@ measure on the three 3-D ground contact points, the robot's CoM and the net
 load f_r, n_r at it).
 
 Choices made here:
+
 - ``TorqueProfile.tau_rate[i]`` feeds ``WMR3NoSlip.tau_rate[i]``: the platform
   FMU integrates each step with the torque ``tau + tau_rate (t - t_k)`` (a
   first-order hold; pythonfmu FMUs cannot receive FMI input derivatives,
