@@ -20,8 +20,13 @@ Choices made here:
   (no algebraic loop: the monitor's inputs are WMR3NoSlip outputs, fed
   through from the torques set at the same communication point).
 - ``F_dist`` / ``M_dist`` stay unconnected (0 by default).
-- ``StabilityMonitor.mass`` = the robot's mass (10 kg platform + 3 x 1 kg
-  wheels; informational, f_r carries it).
+- ``StabilityMonitor.mass`` = the robot's mass (platform + 3 wheels, from the
+  library's records; informational, f_r carries it).
+- System parameters (:func:`wmr_apps.systems.wmr3_parts.robot_parameters`):
+  ``terrain`` and its ``terrain_*`` shape, ``r1``, ``r2``, ``axle_length``,
+  ``front_offset``, ``wheel_mass``, ``platform_mass``, each bound to
+  ``WMR3NoSlip``'s variable of that name (the same names as in ``wmr3_compliant``,
+  so ``--set terrain=FILE`` works on both).
 """
 
 from __future__ import annotations
@@ -34,9 +39,11 @@ from wmr_apps.systems.wmr3_parts import (
     TORQUES,
     connect_monitor,
     main,
+    robot_parameters,
     wmr3_system,
     write_validated,
 )
+from wmr_fmi_tools.container import build_container as build
 
 __all__ = ["DEFAULT_STEP", "ROBOT_MASS", "STOP_TIME", "TORQUES", "build_system",
            "wmr3_noslip_system"]
@@ -55,6 +62,7 @@ def wmr3_noslip_system(fmu_dir: Path) -> System:
         for c in "xyz":
             s.connect(f"WMR3NoSlip.contact[{i}].{c}", f"StabilityMonitor.contact[{i}].{c}")
     connect_monitor(s, "WMR3NoSlip")
+    robot_parameters(s, "WMR3NoSlip", ("WMR3NoSlip",), ())
     return s
 
 
@@ -78,8 +86,6 @@ def build_container(fmu_dir: Path, out_fmu: Path | None = None) -> Path:
     """``out_fmu`` (default ``fmu_dir/WMR3NoSlipRobot.fmu``): the robot as one FMU
     (fmu-manipulation-toolbox's container, :mod:`wmr_fmi_tools.container`: Jacobi with
     the direct exchange at h = :data:`DEFAULT_STEP`)."""
-    from wmr_fmi_tools.container import build_container as build
-
     fmu_dir = Path(fmu_dir)
     out = Path(out_fmu) if out_fmu is not None else fmu_dir / f"{CONTAINER_NAME}.fmu"
     return build(wmr3_noslip_system(fmu_dir), out, CONTAINER_OUTPUTS, CONTAINER_INPUTS,
