@@ -56,7 +56,7 @@ from pathlib import Path
 
 import numpy as np
 
-from bench import fast, sweeps
+from bench import fast, report, sweeps
 from bench.libcosim import libcosim_on
 from cosim import read_ssp, simulate
 from cosim.scenario import apply_overrides
@@ -196,6 +196,7 @@ def main(argv: list[str] | None = None) -> int:
         _parts_1_2(res, T_acc, T_speed, h, names)
     _part_3(res, T_speed, h, names)
     res["sweeps"] = sweeps.run()  # also bench/out/sweeps.json via python -m bench.sweeps
+    report.write("sweeps", res["sweeps"])
     (OUT / "results.json").write_text(json.dumps(res, indent=2) + "\n")
     print(f"written {OUT / 'results.json'}")
     return 0

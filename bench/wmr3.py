@@ -33,6 +33,7 @@ import time
 import warnings
 from pathlib import Path
 
+from bench import report
 from cosim import simulate
 from cosim.recording import read_results
 from cosim.scenario import apply_overrides, load_scenario
@@ -160,6 +161,7 @@ def main() -> int:
               f"load {r['loadavg_before'][0]:.2f} -> {r['loadavg_after'][0]:.2f}"
               f"\n    {json.dumps(compare(data, run))}", flush=True)
     (OUT / "wmr3_results.json").write_text(json.dumps(res, indent=2))
+    report.write("wmr3", res)
     return 0
 
 
