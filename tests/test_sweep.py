@@ -232,8 +232,10 @@ def test_cases_sweep_cli_interrupted_then_resumed(tmp_path):
         time.sleep(0.2)
     p.send_signal(2)
     p.communicate(timeout=120)
-    done = {r["run_id"] for r in read_table(out / "sweep.parquet")}
-    assert p.returncode != 0 and 0 < len(done) < 8  # interrupted part-way, rows kept
+    rows = read_table(out / "sweep.parquet")
+    done = {r["run_id"] for r in rows if r["status"] != "interrupted"}
+    assert p.returncode == 130 and 0 < len(done) < 8  # interrupted part-way, rows kept
+    assert len(rows) == 8  # the unfinished runs are marked, not absent
     r = subprocess.run([*cmd, "--resume"], capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr
     assert f"8 ok, 0 failed, {len(done)} already done" in r.stdout
