@@ -266,7 +266,7 @@ def test_hand_written_csv_runs_through_the_fmu_system(fmu_dir, tmp_path):
     res = {}
     for tag, ter in (("builtin", "incline"), ("file", str(ramp))):
         s = wmr3_noslip_system(fmu_dir)
-        s.set_parameter("WMR3NoSlip", "terrain", ter)
+        s.set_system_parameter("terrain", ter)  # the system parameter (WMR3NoSlip.terrain)
         for k, v in {"a[1]": -2.4, "a[2]": -4.0, "b[3]": -0.08}.items():
             s.set_parameter("TorqueProfile", k, v)
         s.experiment.stop_time, s.experiment.step_size = 0.4, 0.05
@@ -319,7 +319,7 @@ def test_ssp_in_libcosim_equals_our_jacobi(fmu_dir, tmp_path):
     from wmr_apps.systems.wmr3_noslip import wmr3_noslip_system
 
     s = wmr3_noslip_system(fmu_dir)
-    s.set_parameter("WMR3NoSlip", "terrain", "bump")
+    s.set_system_parameter("terrain", "bump")  # the system parameter (WMR3NoSlip.terrain)
     s.set_parameter("WMR3NoSlip", "x_c0", 1.0 / 3.0)
     for k, v in {"a[1]": -4.0, "a[2]": -4.0, "b[3]": 0.0}.items():
         s.set_parameter("TorqueProfile", k, v)

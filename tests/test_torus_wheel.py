@@ -13,7 +13,7 @@ from wmr_models.gruebler import gruebler_dof, three_wheeled_robot
 from wmr_models.surfaces import Plane
 from wmr_models.terrain import BSplineTerrain, synthetic_elevation
 from wmr_models.torus_wheel import (
-    GRAVITY,
+    G_EARTH,
     TorusWheel,
     initial_rolling_state,
     simulate_dynamics,
@@ -147,7 +147,7 @@ def test_upright_wheel_rolls_down_an_incline_with_the_closed_form_acceleration()
     x0 = initial_rolling_state(WHEEL, plane, 0.0, 0.0, 0.0, 0.0)
     tr = simulate_dynamics(WHEEL, plane, x0, 1.0, n_out=11)
     Rr = R1 + R2
-    a = GRAVITY * math.sin(alpha) / (1 + WHEEL.inertia[0, 0] / (WHEEL.mass * Rr * Rr))
+    a = G_EARTH * math.sin(alpha) / (1 + WHEEL.inertia[0, 0] / (WHEEL.mass * Rr * Rr))
     e1 = plane.e1
     s = (tr.centre - tr.centre[0]) @ e1
     np.testing.assert_allclose(s, 0.5 * a * tr.t**2, rtol=0, atol=1e-9)

@@ -24,18 +24,16 @@ Bundled into every FMU (imports numpy and ``wmr_models``).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
 from wmr_models import controllers as ctl
-from wmr_models.omni import OmniRobot
+from wmr_models.omni import LECTURE_ROBOT
 
 from .slave import WmrSlave
-
-#: the lecture's robot, the one record of its numbers (wmr_models.omni)
-LECTURE_ROBOT = OmniRobot()
 
 
 @dataclass(frozen=True)
@@ -145,7 +143,8 @@ def gains_face() -> tuple[Var, ...]:
             "derivative gain (N.s/m on x, y; N.m.s/rad on psi)"),
         Var("Ki", "parameter", "N/(m.s)", ctl.KI_LECTURE, 0.0, 1.0e9,
             "integral gain (N/(m.s) on x, y; N.m/(rad.s) on psi)"),
-        Var("tau_max", "parameter", "N.m", 1.0e6, 0.0, 1.0e12, "torque saturation (> 0)"),
+        Var("tau_max", "parameter", "N.m", ctl.TAU_MAX_NONE, 0.0, 1.0e12,
+            "torque saturation (> 0)"),
     )
 
 
@@ -277,16 +276,22 @@ def terrain_from_parameters(slave: WmrSlave):
 
 
 def declare_wmr3_geometry(slave: WmrSlave) -> None:
-    """Register the three-wheeled robot's geometry and initial pose (lecture defaults)."""
+    """Register the three-wheeled robot's geometry and initial pose (defaults: the
+    library's record, :class:`wmr_models.wmr3.WMR3Geometry`; heading along +y)."""
+    from wmr_models.wmr3 import WMR3Geometry
+
+    geo = WMR3Geometry()
     par = slave.parameter
-    par("axle_length", 1.0, "m", 0.0, 100.0, "rear axle length |C1 C2| (> 2 (r1 + r2))")
-    par("front_offset", 1.0, "m", 0.0, 100.0, "front wheel centre ahead of the rear axle")
-    par("r1", 0.05, "m", 0.0, 10.0, "torus tube radius (< r2)")
-    par("r2", 0.25, "m", 0.0, 10.0, "torus centre-circle radius")
-    par("wheel_mass", 1.0, "kg", 0.0, 1.0e6, "mass of each wheel (> 0)")
+    par("axle_length", geo.axle_length, "m", 0.0, 100.0,
+        "rear axle length |C1 C2| (> 2 (r1 + r2))")
+    par("front_offset", geo.front_offset, "m", 0.0, 100.0,
+        "front wheel centre ahead of the rear axle")
+    par("r1", geo.wheel.r1, "m", 0.0, 10.0, "torus tube radius (< r2)")
+    par("r2", geo.wheel.r2, "m", 0.0, 10.0, "torus centre-circle radius")
+    par("wheel_mass", geo.wheel.mass, "kg", 0.0, 1.0e6, "mass of each wheel (> 0)")
     par("x_c0", 0.0, "m", -1.0e6, 1.0e6, "initial platform centroid x in {0}")
     par("y_c0", 0.0, "m", -1.0e6, 1.0e6, "initial platform centroid y in {0}")
-    par("gamma0", 1.5707963267948966, "rad", -10.0, 10.0, "initial heading (yaw)")
+    par("gamma0", math.pi / 2, "rad", -10.0, 10.0, "initial heading (yaw)")
 
 
 def wmr3_geometry_from_parameters(slave: WmrSlave):
@@ -300,17 +305,23 @@ def wmr3_geometry_from_parameters(slave: WmrSlave):
 
 def declare_wmr3_inertia(slave: WmrSlave) -> None:
     """Register the three-wheeled robot's mass, joint and actuator parameters (lecture
-    defaults; the steering link, damper and rotor inertias are ours, wmr_models.wmr3.dynamics)."""
+    defaults: the library's record, :class:`wmr_models.wmr3.WMR3Inertia`; the steering
+    link, damper and rotor inertias are ours, wmr_models.wmr3.dynamics)."""
+    from wmr_models.wmr3 import WMR3Inertia
+
+    ine = WMR3Inertia()
     par = slave.parameter
-    par("platform_mass", 10.0, "kg", 0.0, 1.0e6, "platform mass (> 0)")
-    par("k_s", 16.24, "N.m/rad", 0.0, 1.0e9, "tilt spring stiffness")
-    par("c_s", 0.57, "N.m.s/rad", 0.0, 1.0e9, "tilt damper")
-    par("steering_inertia", 0.02, "kg.m2", 0.0, 1.0e6, "steering link about its axis")
-    par("steering_damping", 1.0, "N.m.s/rad", 0.0, 1.0e9, "steering joint viscous friction")
-    for i, j in enumerate((0.018, 0.018, 0.05), start=1):
+    par("platform_mass", ine.platform_mass, "kg", 0.0, 1.0e6, "platform mass (> 0)")
+    par("k_s", ine.tilt_stiffness, "N.m/rad", 0.0, 1.0e9, "tilt spring stiffness")
+    par("c_s", ine.tilt_damping, "N.m.s/rad", 0.0, 1.0e9, "tilt damper")
+    par("steering_inertia", ine.steering_inertia, "kg.m2", 0.0, 1.0e6,
+        "steering link about its axis")
+    par("steering_damping", ine.steering_damping, "N.m.s/rad", 0.0, 1.0e9,
+        "steering joint viscous friction")
+    for i, j in enumerate(ine.rotor_inertias, start=1):
         par(f"rotor_inertia[{i}]", j, "kg.m2", 0.0, 1.0e6,
             f"reflected rotor inertia of actuator {i} (theta_1, theta_2, phi_3)")
-    par("g", 9.81, "m/s2", 0.0, 1000.0, "gravity along -z of {0}")
+    par("g", ine.gravity, "m/s2", 0.0, 1000.0, "gravity along -z of {0}")
 
 
 def declare_wmr3_torques(slave: WmrSlave) -> None:

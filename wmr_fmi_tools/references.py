@@ -122,7 +122,7 @@ def ref_omni_platform(sc: Scenario):
     from scipy.integrate import solve_ivp
 
     p = sc.params
-    robot = omni.OmniRobot()
+    robot = omni.LECTURE_ROBOT
     nu0 = omni.world_to_body_velocity(p["psi0"], (p["vx0"], p["vy0"], p["psi_dot0"]))
     X = np.array([p["x0"], p["y0"], p["psi0"], *nu0, p["omega0[1]"], p["omega0[2]"],
                   p["omega0[3]"]])
@@ -187,20 +187,20 @@ def _with_integral(sc: Scenario, law):
 
 
 def ref_pid(sc: Scenario):
-    robot = omni.OmniRobot()
+    robot = omni.LECTURE_ROBOT
     gains = ctl.Gains(Ki=sc.params.get("Ki", ctl.KI_LECTURE))
     return _with_integral(sc, lambda rp, rv, _ra, pose, vel, z:
                           ctl.pid_torques(robot, gains, rp, rv, pose, vel, z))
 
 
 def ref_computed_torque(sc: Scenario):
-    robot = omni.OmniRobot()
+    robot = omni.LECTURE_ROBOT
     rows = [ctl.computed_torque(robot, ctl.Gains(), *_face(sc, t)) for t in _grid()]
     return _tau_names(), np.array(rows)
 
 
 def ref_lqr(sc: Scenario):
-    design = ctl.LQRDesign(omni.OmniRobot())
+    design = ctl.LQRDesign(omni.LECTURE_ROBOT)
     return _with_integral(sc, lambda rp, rv, ra, pose, vel, z:
                           ctl.lqr_torques(design, rp, rv, ra, pose, vel, z))
 

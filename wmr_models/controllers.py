@@ -39,6 +39,8 @@ from wmr_models.omni import OmniRobot, rot2, world_to_body_acceleration, world_t
 KP_LECTURE = 15.0
 KV_LECTURE = 2.0 * math.sqrt(15.0)
 KI_LECTURE = 0.1
+#: the default torque limit [N m]: high enough to be no limit
+TAU_MAX_NONE = 1.0e6
 
 
 def wrap_angle(a: float) -> float:
@@ -53,7 +55,7 @@ class Gains:
     Kp: float = KP_LECTURE
     Kv: float = KV_LECTURE
     Ki: float = KI_LECTURE
-    tau_max: float = 1.0e6
+    tau_max: float = TAU_MAX_NONE
 
     def __post_init__(self) -> None:
         require_nonnegative("Kp", self.Kp)
@@ -124,7 +126,7 @@ class LQRDesign:
     q_pos: float = 1.0e4
     q_vel: float = 1.0e3
     r_tau: float = 1.0e-2
-    tau_max: float = 1.0e6
+    tau_max: float = TAU_MAX_NONE
     K: np.ndarray = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:

@@ -70,6 +70,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import ArrayLike
 
+from wmr_models.constants import G_EARTH
 from wmr_models.errors import (
     ParameterError,
     SingularGeometryError,
@@ -77,8 +78,6 @@ from wmr_models.errors import (
     require_nonnegative,
     require_positive,
 )
-
-G_EARTH = 9.81  #: standard gravity used by the cases [m/s2]
 
 
 def rot2(psi: float) -> np.ndarray:
@@ -205,6 +204,11 @@ class OmniRobot:
         """Ideal-rolling mass matrix ``[M*] = [M] + [R]^T [I] [R]``."""
         R = self.geometry.R
         return self.inertia.M + R.T @ np.diag(self.inertia.I_w) @ R
+
+
+#: the lecture's robot: the library's one record of its geometry, inertia and CoM height
+#: (what the FMUs' defaults, the systems and the cases start from)
+LECTURE_ROBOT = OmniRobot()
 
 
 # --------------------------------------------------------------------------- frames

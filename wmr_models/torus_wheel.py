@@ -58,6 +58,7 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from wmr_models.constants import G_EARTH
 from wmr_models.contact import (
     contact_frame_rotation,
     pose_rate,
@@ -69,7 +70,6 @@ from wmr_models.integrate import Solution, TimeResponse, integrate, sample_times
 from wmr_models.surfaces import GraphSurface, Surface, Torus
 
 __all__ = [
-    "GRAVITY",
     "TorusWheel",
     "WheelState",
     "WheelTrajectory",
@@ -88,8 +88,6 @@ __all__ = [
 
 Vec = NDArray[np.float64]
 
-#: Gravitational acceleration (m/s^2), along -z of {0}.
-GRAVITY = 9.81
 
 
 @dataclass(frozen=True)
@@ -215,7 +213,7 @@ def _dyn_terms(
     r = st.contact - st.centre
     I0 = st.R @ wheel.inertia @ st.R.T
     A = I0 + m * (float(r @ r) * np.eye(3) - np.outer(r, r))
-    grav = np.array([0.0, 0.0, -m * GRAVITY])
+    grav = np.array([0.0, 0.0, -m * G_EARTH])
     if F_ext is not None:
         grav = grav + F_ext
     b = (
@@ -261,7 +259,7 @@ def contact_force(wheel: TorusWheel, ground: Surface, x: ArrayLike) -> Vec:
     w = x[5:8]
     r = st.contact - st.centre
     a_c = -np.cross(wdot, r) - np.cross(w, np.cross(w, r)) - np.cross(w, pdot)
-    return wheel.mass * (a_c - np.array([0.0, 0.0, -GRAVITY]))
+    return wheel.mass * (a_c - np.array([0.0, 0.0, -G_EARTH]))
 
 
 def energy(wheel: TorusWheel, ground: Surface, x: ArrayLike) -> tuple[float, float]:
@@ -272,7 +270,7 @@ def energy(wheel: TorusWheel, ground: Surface, x: ArrayLike) -> tuple[float, flo
     I0 = st.R @ wheel.inertia @ st.R.T
     vc = np.cross(w, st.centre - st.contact)
     ke = 0.5 * float(w @ I0 @ w) + 0.5 * wheel.mass * float(vc @ vc)
-    return ke, wheel.mass * GRAVITY * float(st.centre[2])
+    return ke, wheel.mass * G_EARTH * float(st.centre[2])
 
 
 def slip_velocity(

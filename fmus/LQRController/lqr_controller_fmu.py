@@ -3,10 +3,15 @@
 Thin wrapper of :func:`wmr_models.controllers.lqr_torques` (see README.md).
 """
 
+from dataclasses import fields
+
 from wmr_fmu_base import IntegralErrorController, robot_from_parameters
 
 from wmr_fmi_tools.experiments import OMNI3_FLAT
 from wmr_models import controllers as ctl
+
+#: the LQR weights' defaults: the library's record (ctl.LQRDesign)
+_WEIGHTS = {f.name: f.default for f in fields(ctl.LQRDesign) if f.name.startswith(("q_", "r_"))}
 
 
 class LQRController(IntegralErrorController):
@@ -17,10 +22,10 @@ class LQRController(IntegralErrorController):
 
     def _declare_parameters(self):
         par = self.parameter
-        par("q_int", 100.0, "1", 0.0, 1.0e12, "LQR weight on the integral of the error")
-        par("q_pos", 1.0e4, "1", 0.0, 1.0e12, "LQR weight on the pose error")
-        par("q_vel", 1.0e3, "1", 0.0, 1.0e12, "LQR weight on the velocity error")
-        par("r_tau", 1.0e-2, "1", 0.0, 1.0e12, "LQR weight on the torques (> 0)")
+        par("q_int", _WEIGHTS["q_int"], "1", 0.0, 1.0e12, "LQR weight on the integral of the error")
+        par("q_pos", _WEIGHTS["q_pos"], "1", 0.0, 1.0e12, "LQR weight on the pose error")
+        par("q_vel", _WEIGHTS["q_vel"], "1", 0.0, 1.0e12, "LQR weight on the velocity error")
+        par("r_tau", _WEIGHTS["r_tau"], "1", 0.0, 1.0e12, "LQR weight on the torques (> 0)")
 
     def _build(self):
         self._design = ctl.LQRDesign(robot_from_parameters(self), q_int=self.p("q_int"),

@@ -9,7 +9,8 @@ constant: zero-order hold). See README.md.
 from wmr_fmu_base import WmrSlave, declare_robot_parameters, robot_from_parameters
 
 from wmr_fmi_tools.experiments import OMNI3_FLAT
-from wmr_models.omni import world_to_body_velocity
+from wmr_models.constants import G_EARTH
+from wmr_models.omni import LECTURE_ROBOT, world_to_body_velocity
 from wmr_models.omni_scalar import ScalarSlipDynamics, rk4_scalar
 
 FT = tuple(f"F_t[{i}]" for i in range(1, 4))
@@ -30,7 +31,7 @@ class OmniPlatform(WmrSlave):
     def _declare(self):
         declare_robot_parameters(self, inertia=True)
         par = self.parameter
-        par("h_com", 0.2, "m", 0.0, 100.0,
+        par("h_com", LECTURE_ROBOT.h_com, "m", 0.0, 100.0,
             "CoM height (informational here: the planar platform does not use it; "
             "TerrainContact's h_com sets the load transfer)")
         for name, unit in (("x0", "m"), ("y0", "m"), ("psi0", "rad"), ("vx0", "m/s"),
@@ -54,7 +55,7 @@ class OmniPlatform(WmrSlave):
                        "start")
         self.input("g_plane.x", 0.0, "m/s2", "in-plane gravity x in {0}")
         self.input("g_plane.y", 0.0, "m/s2", "in-plane gravity y in {0}")
-        self.input("g_normal", 9.81, "m/s2", "gravity into the plane (only enters f_r.z)")
+        self.input("g_normal", G_EARTH, "m/s2", "gravity into the plane (only enters f_r.z)")
         self.input("F_dist.x", 0.0, "N", "disturbance force x in {0} at the CoM")
         self.input("F_dist.y", 0.0, "N", "disturbance force y in {0} at the CoM")
         self.input("M_dist.z", 0.0, "N.m", "disturbance moment about z")

@@ -7,6 +7,7 @@ three-contact scalar form :func:`wmr_models.stability.force_angle_3`; see README
 from wmr_fmu_base import LECTURE_ROBOT, WmrSlave
 
 from wmr_fmi_tools.experiments import OMNI3_FLAT
+from wmr_models.constants import G_EARTH
 from wmr_models.stability import force_angle_3
 
 XYZ = "xyz"
@@ -27,7 +28,8 @@ class StabilityMonitor(WmrSlave):
                        "1: CoM-height weighted measure min(theta_i |d_i|) |f_r| [N.m]",
                        kind="Integer")
         ins = []
-        # start values: the lecture's robot at rest on level ground
+        # start values: the lecture's robot at rest on level ground (its wheel positions,
+        # LECTURE_ROBOT.geometry.wheel_positions, written to 16 digits: the stored face)
         for i, (px, py) in enumerate(((0.5, 0.0), (-0.25, 0.4330127018922193),
                                       (-0.25, -0.4330127018922193)), start=1):
             for c, v in zip(XYZ, (px, py, 0.0), strict=True):
@@ -36,7 +38,7 @@ class StabilityMonitor(WmrSlave):
         for c, v in zip(XYZ, (0.0, 0.0, LECTURE_ROBOT.h_com), strict=True):
             self.input(f"com.{c}", v, "m", f"centre of mass, {c} in {{0}}")
             ins.append(f"com.{c}")
-        for c, v in zip(XYZ, (0.0, 0.0, -LECTURE_ROBOT.inertia.M_p * 9.81), strict=True):
+        for c, v in zip(XYZ, (0.0, 0.0, -LECTURE_ROBOT.inertia.M_p * G_EARTH), strict=True):
             self.input(f"f_r.{c}", v, "N", f"net force at the CoM, {c}")
             ins.append(f"f_r.{c}")
         for c in XYZ:

@@ -13,6 +13,8 @@ from wmr_fmi_tools.experiments import OMNI3_FLAT
 from wmr_models.omni import OmniGeometry, PlaneGravity
 from wmr_models.omni_scalar import ScalarLoadTransfer
 
+#: the plane's defaults: level, standard gravity (the library's record)
+_PLANE = PlaneGravity()
 #: wheel radius used only to build the contact geometry (contact points do not depend on it)
 _R_GEOMETRY = LECTURE_ROBOT.geometry.r
 N_NAMES = tuple(f"N[{i}]" for i in range(1, 4))
@@ -28,14 +30,14 @@ class TerrainContact(WmrSlave):
 
     def _declare(self):
         par = self.parameter
-        par("slope", 0.0, "rad", 0.0, math.pi / 2, "plane inclination (in [0, pi/2))")
-        par("slope_dir", 0.0, "rad", -10.0, 10.0,
+        par("slope", _PLANE.slope, "rad", 0.0, math.pi / 2, "plane inclination (in [0, pi/2))")
+        par("slope_dir", _PLANE.slope_dir, "rad", -10.0, 10.0,
             "direction in {0} of steepest descent of the plane")
         par("M_total", LECTURE_ROBOT.inertia.M_p, "kg", 0.0, 1.0e6,
             "total mass carried by the wheels (> 0)")
         par("h_com", LECTURE_ROBOT.h_com, "m", 0.0, 100.0, "CoM height above the plane")
         declare_face(self, wheel_layout_face())
-        par("g", 9.81, "m/s2", 0.0, 1000.0, "gravitational acceleration (> 0)")
+        par("g", _PLANE.g, "m/s2", 0.0, 1000.0, "gravitational acceleration (> 0)")
         self.input("x", 0.0, "m", "platform centre (CoM) x in {0}")
         self.input("y", 0.0, "m", "platform centre (CoM) y in {0}")
         self.input("psi", 0.0, "rad", "platform heading")

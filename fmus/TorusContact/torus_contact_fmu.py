@@ -9,6 +9,10 @@ from wmr_fmu_base import WmrSlave, declare_terrain, terrain_from_parameters
 
 from wmr_fmi_tools.experiments import WMR3_COMPLIANT
 from wmr_models.compliant_contact import ContactLaw, evaluate_contact
+from wmr_models.torus_wheel import TorusWheel
+
+#: the defaults: the library's records (the lecture's wheel, the contact law)
+_WHEEL, _LAW = TorusWheel(), ContactLaw()
 
 XYZ = "xyz"
 POSE = tuple(f"c.{c}" for c in XYZ) + tuple(f"axle.{c}" for c in XYZ)
@@ -25,10 +29,10 @@ class TorusContact(WmrSlave):
     def _declare(self):
         declare_terrain(self)
         par = self.parameter
-        par("r1", 0.05, "m", 0.0, 10.0, "torus tube radius (> 0, < r2)")
-        par("r2", 0.25, "m", 0.0, 10.0, "torus centre-circle radius (> r1)")
-        par("k_n", 1.0e5, "N/m", 0.0, 1.0e12, "contact stiffness (> 0)")
-        par("c_n", 300.0, "N.s/m", 0.0, 1.0e12, "contact damping (>= 0)")
+        par("r1", _WHEEL.r1, "m", 0.0, 10.0, "torus tube radius (> 0, < r2)")
+        par("r2", _WHEEL.r2, "m", 0.0, 10.0, "torus centre-circle radius (> r1)")
+        par("k_n", _LAW.k_n, "N/m", 0.0, 1.0e12, "contact stiffness (> 0)")
+        par("c_n", _LAW.c_n, "N.s/m", 0.0, 1.0e12, "contact damping (>= 0)")
         for c in XYZ:
             self.input(f"c.{c}", 0.0, "m", f"wheel centre, {c} in {{0}}")
         for c, a in zip(XYZ, (1.0, 0.0, 0.0), strict=True):

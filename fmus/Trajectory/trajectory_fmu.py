@@ -8,6 +8,9 @@ from wmr_fmu_base import CONTROLLER_REFS, WmrSlave, declare_face, reference_outp
 from wmr_fmi_tools.experiments import OMNI3_FLAT
 from wmr_models.trajectory import Trajectory as TrajectoryModel
 
+#: the defaults: the library's record
+_D = TrajectoryModel()
+
 
 class Trajectory(WmrSlave):
     author = "wmr-fmi"
@@ -16,15 +19,15 @@ class Trajectory(WmrSlave):
 
     def _declare(self):
         par = self.parameter
-        par("shape", 1, None, 0, 3, "0 hold, 1 straight line, 2 circle, 3 figure eight",
+        par("shape", int(_D.shape), None, 0, 3, "0 hold, 1 straight line, 2 circle, 3 figure eight",
             kind="Integer")
-        par("speed", 0.5, "m/s", 0.0, 1.0e3, "path speed (figure eight: parameter rate)")
-        par("radius", 2.0, "m", 0.0, 1.0e6, "circle radius / figure-eight half-width (> 0)")
-        par("x0", 0.0, "m", -1.0e6, 1.0e6, "start point x in {0}")
-        par("y0", 0.0, "m", -1.0e6, 1.0e6, "start point y in {0}")
-        par("psi0", 0.0, "rad", -100.0, 100.0, "heading reference (constant)")
-        par("heading", 0.0, "rad", -100.0, 100.0, "direction of the path at the start")
-        par("ramp_time", 0.0, "s", 0.0, 1.0e6, "smooth speed ramp duration (0: step)")
+        par("speed", _D.speed, "m/s", 0.0, 1.0e3, "path speed (figure eight: parameter rate)")
+        par("radius", _D.radius, "m", 0.0, 1.0e6, "circle radius / figure-eight half-width (> 0)")
+        par("x0", _D.x0, "m", -1.0e6, 1.0e6, "start point x in {0}")
+        par("y0", _D.y0, "m", -1.0e6, 1.0e6, "start point y in {0}")
+        par("psi0", _D.psi0, "rad", -100.0, 100.0, "heading reference (constant)")
+        par("heading", _D.heading, "rad", -100.0, 100.0, "direction of the path at the start")
+        par("ramp_time", _D.ramp_time, "s", 0.0, 1.0e6, "smooth speed ramp duration (0: step)")
         declare_face(self, reference_outputs())
 
     def _build(self):

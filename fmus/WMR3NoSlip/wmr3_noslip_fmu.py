@@ -20,7 +20,7 @@ from wmr_fmu_base import (
 
 from wmr_fmi_tools.experiments import WMR3_NOSLIP
 from wmr_models.wmr3 import IX
-from wmr_models.wmr3.outputs import combine, load_outputs, state_outputs
+from wmr_models.wmr3.outputs import SLIP_LIMIT, VALID_MU, combine, load_outputs, state_outputs
 from wmr_models.wmr3.stepping import CarriedAdvance, advance, check_on_terrain, initial_state
 
 XYZ = "xyz"
@@ -37,8 +37,8 @@ class WMR3NoSlip(WmrSlave):
     def _declare(self):
         declare_wmr3_robot(self)
         par = self.parameter
-        par("mu", 1.0, "1", 0.0, 100.0, "friction coefficient for the validity test")
-        par("slip_limit", 1.0e-3, "m/s", 0.0, 1.0e3, "largest contact slip speed deemed valid")
+        par("mu", VALID_MU, "1", 0.0, 100.0, "friction coefficient for the validity test")
+        par("slip_limit", SLIP_LIMIT, "m/s", 0.0, 1.0e3, "largest contact slip speed deemed valid")
         par("edge_margin", 0.05, "m", 0.0, 100.0, "fail a step this close to a terrain edge")
         par("rtol", 1.0e-9, "1", 1.0e-14, 1.0e-2, "relative tolerance of the step solver")
         par("atol", 1.0e-11, "1", 1.0e-16, 1.0, "absolute tolerance of the step solver")

@@ -13,6 +13,10 @@ from wmr_fmu_base import LECTURE_ROBOT, WmrSlave
 from wmr_fmi_tools.experiments import OMNI3_FLAT
 from wmr_models.traction import (
     V_EPS_DEFAULT,
+    Burckhardt,
+    Dugoff,
+    Pacejka,
+    PeakedCurve,
     TractionModel,
     TransientTraction,
     combined_slip_traction,
@@ -21,6 +25,8 @@ from wmr_models.traction import (
     traction_partials,
 )
 
+#: the defaults of the adhesion curves: the library's records
+_PEAKED, _BURCKHARDT, _PACEJKA, _DUGOFF = PeakedCurve(), Burckhardt(), Pacejka(), Dugoff()
 #: model code -> the FMU parameters passed to its adhesion curve
 CURVE_PARAMETERS = {
     0: ("mu_peak", "slip_peak", "slide_ratio"),
@@ -42,17 +48,19 @@ class WheelTraction(WmrSlave):
         par("r", LECTURE_ROBOT.geometry.r, "m", 0.0, 10.0, "wheel radius (> 0)")
         par("model", 0, None, 0, 3, "adhesion model: 0 peaked (lecture), 1 Burckhardt, "
             "2 Pacejka, 3 Dugoff", kind="Integer")
-        par("mu_peak", 0.8, "1", 0.0, 2.0, "peak adhesion (models 0, 2, 3; > 0)")
-        par("slip_peak", 0.1, "1", 0.0, 1.0, "slip at the peak (model 0; in (0, 1))")
-        par("slide_ratio", 0.7, "1", 0.0, 1.0, "mu(1)/mu_peak (model 0; in (0, 1])")
-        par("c1", 1.2801, "1", 0.0, 10.0, "Burckhardt c1 (model 1; > 0)")
-        par("c2", 23.99, "1", 0.0, 1000.0, "Burckhardt c2 (model 1; > 0)")
-        par("c3", 0.52, "1", 0.0, 10.0, "Burckhardt c3 (model 1)")
-        par("B", 10.0, "1", 0.0, 1000.0, "Pacejka stiffness factor (model 2; > 0)")
-        par("C", 1.9, "1", 0.0, 2.0, "Pacejka shape factor (model 2; in (0, 2])")
-        par("E", 0.97, "1", -100.0, 1.0, "Pacejka curvature factor (model 2; <= 1)")
-        par("c_stiff", 10.0, "1", 0.0, 1000.0, "Dugoff stiffness per unit load (model 3; > 0)")
-        par("decay", 0.0, "1", 0.0, 1.0, "Dugoff friction decay with slip (model 3; in [0, 1))")
+        par("mu_peak", _PEAKED.mu_peak, "1", 0.0, 2.0, "peak adhesion (models 0, 2, 3; > 0)")
+        par("slip_peak", _PEAKED.slip_peak, "1", 0.0, 1.0, "slip at the peak (model 0; in (0, 1))")
+        par("slide_ratio", _PEAKED.slide_ratio, "1", 0.0, 1.0, "mu(1)/mu_peak (model 0; in (0, 1])")
+        par("c1", _BURCKHARDT.c1, "1", 0.0, 10.0, "Burckhardt c1 (model 1; > 0)")
+        par("c2", _BURCKHARDT.c2, "1", 0.0, 1000.0, "Burckhardt c2 (model 1; > 0)")
+        par("c3", _BURCKHARDT.c3, "1", 0.0, 10.0, "Burckhardt c3 (model 1)")
+        par("B", _PACEJKA.B, "1", 0.0, 1000.0, "Pacejka stiffness factor (model 2; > 0)")
+        par("C", _PACEJKA.C, "1", 0.0, 2.0, "Pacejka shape factor (model 2; in (0, 2])")
+        par("E", _PACEJKA.E, "1", -100.0, 1.0, "Pacejka curvature factor (model 2; <= 1)")
+        par("c_stiff", _DUGOFF.c_stiff, "1", 0.0, 1000.0,
+            "Dugoff stiffness per unit load (model 3; > 0)")
+        par("decay", _DUGOFF.decay, "1", 0.0, 1.0,
+            "Dugoff friction decay with slip (model 3; in [0, 1))")
         par("v_eps", V_EPS_DEFAULT, "m/s", 0.0, 100.0,
             "slip regularisation speed (> 0): denominator max(|r omega|, |v|, v_eps)")
         par("sigma", 0.0, "m", 0.0, 100.0,

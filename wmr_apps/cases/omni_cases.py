@@ -44,14 +44,12 @@ from wmr_apps.cases import register
 from wmr_apps.cases.motion import MOTION_KEY, omni_motion
 from wmr_models import controllers as ctl
 from wmr_models.errors import ParameterError, SimulationError
-from wmr_models.omni import OmniRobot, PlatformInertia, world_to_body_velocity
+from wmr_models.omni import LECTURE_ROBOT, OmniRobot, PlatformInertia, world_to_body_velocity
 from wmr_models.omni_sim import OmniResult, OmniScenario, initial_state, simulate
 from wmr_models.stability import force_angle_measure_series
 from wmr_models.traction import PeakedCurve, TractionModel
 from wmr_models.trajectory import Shape, Trajectory
 
-#: the lecture's robot: its numbers live in the library's records (wmr_models.omni)
-LECTURE_ROBOT = OmniRobot()
 ROBOT_DEFAULTS: dict[str, Any] = {
     "M_p": LECTURE_ROBOT.inertia.M_p,
     "I_p": LECTURE_ROBOT.inertia.I_p,

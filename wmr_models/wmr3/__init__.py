@@ -100,6 +100,7 @@ Modules (each imports only from those above it)
 The names most callers need are re-exported here.
 """
 
+from wmr_models.constants import G_EARTH
 from wmr_models.wmr3.constraints import (
     body_rates,
     consistent_state,
@@ -109,7 +110,7 @@ from wmr_models.wmr3.constraints import (
     slip_velocities,
     state_rate,
 )
-from wmr_models.wmr3.dynamics import GRAVITY, WMR3Inertia, dynamics_rhs
+from wmr_models.wmr3.dynamics import WMR3Inertia, dynamics_rhs
 from wmr_models.wmr3.dynamics_run import MEASURED_RTF, DynamicsRun, simulate_dynamics
 from wmr_models.wmr3.geometry import (
     ACTUATED,
@@ -134,7 +135,7 @@ from wmr_models.wmr3.kinematics import KinematicsRun, simulate_direct_kinematics
 
 __all__ = [
     "ACTUATED",
-    "GRAVITY",
+    "G_EARTH",
     "IX",
     "MEASURED_RTF",
     "N_STATE",

@@ -65,6 +65,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
+from wmr_models.constants import G_EARTH
 from wmr_models.errors import ParameterError, require_nonnegative, require_positive
 from wmr_models.surfaces import Surface
 from wmr_models.wmr3.constraints import constraint_matrix, contact_rates, null_space_rates
@@ -83,7 +84,6 @@ from wmr_models.wmr3.geometry import (
 )
 
 __all__ = [
-    "GRAVITY",
     "N_BODIES",
     "DisturbanceFn",
     "Evaluation",
@@ -96,7 +96,6 @@ __all__ = [
     "evaluate",
 ]
 
-GRAVITY = 9.81
 #: Bodies: platform, wheels 1-3, steering link.
 N_BODIES = 5
 
@@ -127,7 +126,7 @@ class WMR3Inertia:
     tilt_stiffness: float = 16.24
     tilt_damping: float = 0.57
     platform_inertia: Vec | None = None
-    gravity: float = GRAVITY
+    gravity: float = G_EARTH
     steering_inertia: float = 0.02
     steering_damping: float = 1.0
     rotor_inertias: tuple[float, float, float] = (0.018, 0.018, 0.05)

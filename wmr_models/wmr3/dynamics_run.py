@@ -45,7 +45,7 @@ from wmr_models.wmr3.dynamics import (
 )
 from wmr_models.wmr3.geometry import N_STATE, Vec, WMR3Geometry, check_state
 from wmr_models.wmr3.kinematics import edge_event
-from wmr_models.wmr3.outputs import no_slip_valid, sample_outputs
+from wmr_models.wmr3.outputs import SLIP_LIMIT, VALID_MU, no_slip_valid, sample_outputs
 
 __all__ = ["MEASURED_RTF", "DynamicsRun", "simulate_dynamics"]
 
@@ -110,7 +110,7 @@ class DynamicsRun(TimeResponse):
         k = np.flatnonzero(self.xi <= 0)
         return float(self.t[k[0]]) if k.size else None
 
-    def invalid_from(self, mu: float = 1.0, slip_limit: float = 1e-3) -> float | None:
+    def invalid_from(self, mu: float = VALID_MU, slip_limit: float = SLIP_LIMIT) -> float | None:
         """First time (s) where the no-slip model is not valid: a normal load <= 0, a
         traction ratio > mu or a slip speed > slip_limit (m/s); None when none."""
         ok = no_slip_valid(self.normal_load, self.traction_ratio, self.slip, mu, slip_limit)

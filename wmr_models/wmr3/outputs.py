@@ -42,14 +42,21 @@ __all__ = [
     "combine",
     "kinematic_outputs",
     "load_outputs",
+    "SLIP_LIMIT",
+    "VALID_MU",
     "no_slip_valid",
     "sample_outputs",
     "state_outputs",
 ]
 
 
+#: the no-slip model's validity test: friction coefficient [1] and largest slip speed [m/s]
+VALID_MU = 1.0
+SLIP_LIMIT = 1e-3
+
+
 def no_slip_valid(normal_load: ArrayLike, traction_ratio: ArrayLike, slip: ArrayLike,
-                  mu: float = 1.0, slip_limit: float = 1e-3) -> np.ndarray:
+                  mu: float = VALID_MU, slip_limit: float = SLIP_LIMIT) -> np.ndarray:
     """Per sample: is the no-slip model valid (every normal load > 0, traction ratios
     <= mu, slip speeds <= slip_limit (m/s))? Loads and ratios (N, 3) or (3,), slip
     (N, 3, 3) or (3, 3); returns (N,) booleans."""
@@ -87,7 +94,7 @@ class Sample(NamedTuple):
         """Largest position residual (m): centre positions and wheel-centre distances."""
         return max_position_residual(self.holonomic, self.distance)
 
-    def valid(self, mu: float = 1.0, slip_limit: float = 1e-3) -> bool:
+    def valid(self, mu: float = VALID_MU, slip_limit: float = SLIP_LIMIT) -> bool:
         """No-slip model valid here: every normal load > 0, traction ratios <= mu and
         slip speeds <= slip_limit (m/s) (the test of :meth:`DynamicsRun.invalid_from`)."""
         return bool(no_slip_valid(self.normal_load, self.traction_ratio, self.slip, mu,
