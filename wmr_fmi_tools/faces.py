@@ -15,7 +15,7 @@ Shared faces (``INTERFACES.md``, "Controllers"):
 * :func:`controller_inputs_face`: the fifteen controller inputs;
 * :func:`robot_face`, :func:`wheel_layout_face`: the omni robot's parameters,
   defaults from the library's record of the lecture's robot
-  (``wmr_models.omni.OmniRobot()``), never written here;
+  (``wmr_models.omni.LECTURE_ROBOT``), never written here;
 * :func:`gains_face`: Kp, Kv, Ki (the lecture's, ``wmr_models.controllers``)
   and tau_max.
 
@@ -31,7 +31,10 @@ from typing import Any
 import numpy as np
 
 from wmr_models import controllers as ctl
-from wmr_models.omni import LECTURE_ROBOT
+from wmr_models.omni import LECTURE_ROBOT, OmniGeometry, OmniRobot, PlatformInertia
+from wmr_models.terrain import BUILTIN_TERRAINS, TERRAIN_PARAMETERS, load_terrain
+from wmr_models.torus_wheel import TorusWheel
+from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia
 
 from .slave import WmrSlave
 
@@ -176,8 +179,6 @@ def robot_from_parameters(slave: WmrSlave, h_com: float = 0.0):
     Without inertia parameters the lecture's mass properties are used (they do
     not enter the kinematic maps).
     """
-    from wmr_models.omni import OmniGeometry, OmniRobot, PlatformInertia
-
     geo = OmniGeometry(r=slave.p("r"), L=tuple(slave.vec("L[{}]")), a=tuple(slave.vec("a[{}]")))
     if "M_p" in slave.specs:
         inertia = PlatformInertia(M_p=slave.p("M_p"), I_p=slave.p("I_p"),
@@ -250,8 +251,6 @@ class IntegralErrorController(ControllerSlave):
 def declare_terrain(slave: WmrSlave, default: str = "plane") -> None:
     """Register the ``terrain`` String parameter and every built-in's ``terrain_*`` shape
     parameter (INTERFACES.md, "Terrain"; :func:`wmr_models.terrain.load_terrain`)."""
-    from wmr_models.terrain import BUILTIN_TERRAINS, TERRAIN_PARAMETERS
-
     slave.parameter("terrain", default, None, description=(
         f"built-in terrain ({', '.join(BUILTIN_TERRAINS)}) or an elevation file (grid or "
         "point CSV, .npy, .npz; relative paths: resources/ first)"), kind="String")
@@ -268,8 +267,6 @@ def declare_terrain(slave: WmrSlave, default: str = "plane") -> None:
 
 def terrain_from_parameters(slave: WmrSlave):
     """The terrain surface named by the parameters of :func:`declare_terrain`."""
-    from wmr_models.terrain import load_terrain
-
     shape = {k: slave.p(k) for k in slave.specs if k.startswith("terrain_")}
     search = [slave.resources] if slave.resources else []
     return load_terrain(slave.p("terrain"), shape, search=search)
@@ -278,8 +275,6 @@ def terrain_from_parameters(slave: WmrSlave):
 def declare_wmr3_geometry(slave: WmrSlave) -> None:
     """Register the three-wheeled robot's geometry and initial pose (defaults: the
     library's record, :class:`wmr_models.wmr3.WMR3Geometry`; heading along +y)."""
-    from wmr_models.wmr3 import WMR3Geometry
-
     geo = WMR3Geometry()
     par = slave.parameter
     par("axle_length", geo.axle_length, "m", 0.0, 100.0,
@@ -296,9 +291,6 @@ def declare_wmr3_geometry(slave: WmrSlave) -> None:
 
 def wmr3_geometry_from_parameters(slave: WmrSlave):
     """:class:`wmr_models.wmr3.WMR3Geometry` from :func:`declare_wmr3_geometry`'s parameters."""
-    from wmr_models.torus_wheel import TorusWheel
-    from wmr_models.wmr3 import WMR3Geometry
-
     wheel = TorusWheel(r1=slave.p("r1"), r2=slave.p("r2"), mass=slave.p("wheel_mass"))
     return WMR3Geometry(slave.p("axle_length"), slave.p("front_offset"), wheel)
 
@@ -307,8 +299,6 @@ def declare_wmr3_inertia(slave: WmrSlave) -> None:
     """Register the three-wheeled robot's mass, joint and actuator parameters (lecture
     defaults: the library's record, :class:`wmr_models.wmr3.WMR3Inertia`; the steering
     link, damper and rotor inertias are ours, wmr_models.wmr3.dynamics)."""
-    from wmr_models.wmr3 import WMR3Inertia
-
     ine = WMR3Inertia()
     par = slave.parameter
     par("platform_mass", ine.platform_mass, "kg", 0.0, 1.0e6, "platform mass (> 0)")
@@ -333,8 +323,6 @@ def declare_wmr3_torques(slave: WmrSlave) -> None:
 def wmr3_inertia_from_parameters(slave: WmrSlave):
     """:class:`wmr_models.wmr3.WMR3Inertia` from :func:`declare_wmr3_inertia`'s
     parameters."""
-    from wmr_models.wmr3 import WMR3Inertia
-
     return WMR3Inertia(
         platform_mass=slave.p("platform_mass"), tilt_stiffness=slave.p("k_s"),
         tilt_damping=slave.p("c_s"), gravity=slave.p("g"),
