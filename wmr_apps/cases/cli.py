@@ -28,7 +28,7 @@ import traceback
 from pathlib import Path
 
 from wmr_apps.cases import all_cases, coerce_params, get_case, studies, sweep
-from wmr_apps.cases.runner import jsonable, run_case
+from wmr_apps.cases.runner import check_terrain, jsonable, run_case
 from wmr_apps.cases.studies import run_argument_sets
 from wmr_apps.cases.sweep import cmd_sweep
 from wmr_models.errors import WMRError
@@ -40,7 +40,7 @@ def _parse_sets(items: list[str]) -> dict[str, str]:
     out: dict[str, str] = {}
     for item in items:
         if "=" not in item or not item.split("=", 1)[0].strip():
-            raise ValueError(f"--set expects key=value, got {item!r}")
+            raise ValueError(f"--set expects key=value, got {item[:200]!r}")
         k, v = item.split("=", 1)
         out[k.strip()] = v.strip()
     return out
@@ -75,7 +75,10 @@ def _list() -> int:
 
 
 def _error(text: str) -> None:
-    print(f"error: {' '.join(str(text).split())}", file=sys.stderr)
+    line = " ".join(str(text).split())
+    if len(line) > 2000:  # a value echoed back (a 2 MB --set string)
+        line = f"{line[:2000]}...(cut at 2000 characters)"
+    print(f"error: {line}", file=sys.stderr)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -94,7 +97,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         case = get_case(args.name)
         sets = _parse_sets(args.set)
-        coerce_params(case, sets)
+        check_terrain(coerce_params(case, sets))
         if args.out.exists() and not args.out.is_dir():
             raise ValueError(f"--out {args.out} exists and is not a folder")
         views = _view_paths(args)
@@ -120,6 +123,18 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
+def view_file(out: Path, path: Path, what: str) -> Path:
+    """``path`` (relative: to ``out``) if it lies inside ``out`` (``..`` and links resolved);
+    its folder is created. Else ValueError: the views are written inside the output folder."""
+    root = out.resolve()
+    target = (root / path).resolve()
+    if root not in target.parents:
+        raise ValueError(f"{what} {path}: the file must be inside the output folder {out} "
+                         "(give a name relative to --out, without '..')")
+    target.parent.mkdir(parents=True, exist_ok=True)
+    return target
+
+
 def _view_paths(args: argparse.Namespace) -> dict[str, Path | None]:
     """``--animate`` / ``--rerun`` files (relative ones inside ``--out``), checked up front."""
     views: dict[str, Path | None] = {"animate": None, "rerun": None}
@@ -129,7 +144,7 @@ def _view_paths(args: argparse.Namespace) -> dict[str, Path | None]:
             continue
         if path.suffix.lower() not in suffixes:
             raise ValueError(f"--{key} {path}: the file must end in {' or '.join(suffixes)}")
-        views[key] = path if path.is_absolute() else args.out / path
+        views[key] = view_file(args.out, path, f"--{key}")
     if views["rerun"] is not None:
         try:
             import rerun  # noqa: F401
