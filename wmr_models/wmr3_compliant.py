@@ -40,11 +40,11 @@ from scipy.integrate import BDF, DOP853, LSODA, RK45, Radau
 from scipy.optimize import brentq
 
 from wmr_models.compliant_contact import ContactLaw, contact_velocities, torus_contact_point
-from wmr_models.errors import ParameterError, require_positive
+from wmr_models.errors import ParameterError, SimulationError, require_positive
 from wmr_models.stability import force_angle_measure_series
 from wmr_models.surfaces import Surface
 from wmr_models.traction import V_EPS_DEFAULT, AdhesionCurve, PeakedCurve, combined_slip_traction
-from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia
+from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia, consistent_state
 from wmr_models.wmr3_compliant_rhs import CompliantRHS
 from wmr_models.wmr3_platform import energy, evaluate_platform, platform_kinematics
 
@@ -327,9 +327,6 @@ def compliant_equilibrium(
     all three wheels loaded is found (residual above ``tol``, m/s^2).
     """
     from scipy.optimize import least_squares
-
-    from wmr_models.errors import SimulationError
-    from wmr_models.wmr3 import consistent_state
 
     geom, ine = model.geom, model.inertia
     q0 = consistent_state(geom, ground, x_c, y_c, gamma, joints)[:12].copy()
