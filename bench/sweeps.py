@@ -24,6 +24,7 @@ import tempfile
 import time
 from pathlib import Path
 
+from bench import report
 from wmr_apps.cases.sweep import CaseModel
 from wmr_sweep import DaskExecutor, ProcessExecutor, grid, run_sweep
 
@@ -78,6 +79,7 @@ def main(argv: list[str] | None = None) -> int:
     OUT.mkdir(parents=True, exist_ok=True)
     (OUT / "sweeps.json").write_text(json.dumps(res, indent=2) + "\n")
     print(json.dumps(res, indent=2))
+    report.write("sweeps", res)
     return 0
 
 

@@ -59,7 +59,7 @@ from typing import Any
 from wmr_sweep import DesignError, Run, from_spec
 
 from .algorithms import METHODS
-from .errors import CosimError, ScenarioError
+from .errors import CosimError, ScenarioError, shorten
 from .master import LoopOptions
 from .metrics import (
     check_event_spec,
@@ -118,8 +118,24 @@ class Scenario:
     views: dict[str, ScenarioView] = field(default_factory=dict)
 
 
+#: the largest scenario file read (bytes); ``WMR_MAX_INPUT_BYTES`` raises it
+DEFAULT_MAX_INPUT_BYTES = 16 * 1024**2
+
+
+def max_input_bytes() -> int:
+    """The size limit of a scenario file: ``WMR_MAX_INPUT_BYTES`` when set, else 16 MiB."""
+    import os
+
+    text = os.environ.get("WMR_MAX_INPUT_BYTES", "").strip()
+    try:
+        value = int(float(text)) if text else DEFAULT_MAX_INPUT_BYTES
+    except ValueError:
+        raise ScenarioError(f"WMR_MAX_INPUT_BYTES={text[:50]!r} is not a number") from None
+    return max(value, 1)
+
+
 def _fail(p: Path, msg: str) -> ScenarioError:
-    return ScenarioError(f"scenario {p}: {msg}")
+    return ScenarioError(shorten(f"scenario {p}: {msg}"))  # values echoed are cut
 
 
 def _number(p: Path, key: str, value: Any, *, positive: bool = False) -> float:
@@ -234,6 +250,10 @@ def load_scenario(path: str | Path) -> Scenario:
     refused (:class:`ScenarioError`, naming the file and the key) before a run."""
     p = Path(path)
     try:
+        size, cap = p.stat().st_size, max_input_bytes()
+        if size > cap:
+            raise _fail(p, f"{size} bytes, more than the limit {cap} for a scenario file (set "
+                           "the environment variable WMR_MAX_INPUT_BYTES to raise it)")
         doc = tomllib.loads(p.read_text())
     except OSError as e:
         raise ScenarioError(f"scenario {p}: cannot be read ({e.strerror or e})") from e
@@ -402,8 +422,21 @@ def _view_paths(sc: Scenario, out: Path, asked: dict[str, Path | None]) -> dict[
         if Path(path).suffix.lower() not in vf.suffixes:
             raise ScenarioError(f"--{option} {path}: the file must end in "
                                 f"{' or '.join(vf.suffixes)}")
-        paths[option] = Path(path) if Path(path).is_absolute() else out / path
+        paths[option] = _view_target(out, Path(path), option)
+        if vf.ready is not None:
+            vf.ready()  # e.g. the package that writes it is installed: refused before the run
     return paths
+
+
+def _view_target(out: Path, path: Path, option: str) -> Path:
+    """``path`` (relative: to ``out``) if it lies inside ``out``; its folder is made now,
+    so that a missing one is not found only after the run."""
+    target = path.resolve() if path.is_absolute() else inside(out, path, f"--{option}")
+    if out.resolve() not in target.parents:
+        raise ScenarioError(f"--{option} {path}: the file must be inside the output folder "
+                            f"{out} (give a name relative to --out, without '..')")
+    target.parent.mkdir(parents=True, exist_ok=True)
+    return target
 
 
 def _write_views(sc: Scenario, res: RunResult, out: Path, views: dict[str, Path]) -> None:

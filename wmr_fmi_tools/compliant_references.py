@@ -8,6 +8,7 @@
   F from N n + F_t t + F_lat l.
 * ``WMR3Platform``: each step integrated with ``solve_ivp`` (DOP853, rtol
   1e-12) with the inputs held (zero-order hold), independently of the FMU's RK4.
+
 Tests: ``tests/test_fmu_compliant.py``.
 """
 
@@ -71,7 +72,8 @@ PLATFORM_OUT = ("x_c", "y_c", "z_c", "gamma", "beta", "alpha", "theta[1]", "thet
 SCENARIOS = {
     "TorusContact": Scenario({"terrain": "bump"}, contact_inputs, H, N, CONTACT_OUT),
     "WMR3Platform": Scenario({"terrain": "plane", "x_c0": 0.0, "y_c0": 0.0,
-                              "gamma0": math.pi / 2}, platform_inputs, 0.005, 40,
+                              "gamma0": math.pi / 2, "start_on_springs": 0}, platform_inputs,
+                             0.005, 40,
                              PLATFORM_OUT),  # fmt: skip
 }
 

@@ -8,6 +8,7 @@ slip on the peaked adhesion curve, mu_peak = 1) -> back to ``WMR3Platform``
 points, the CoM and the net load.
 
 Choices made here:
+
 - Per wheel: TorusContact.omega_roll/v_long/N/v_slip_lat -> WheelTraction
   omega/v_roll/N/v_lat (WheelTraction ``r`` = r1 + r2 = 0.3 m, so ``r omega`` is
   the tread's surface speed); WheelTraction F_t/F_lat -> TorusContact F_t/F_lat;
@@ -29,7 +30,8 @@ Choices made here:
   ``terrain`` and its ``terrain_*`` shape on WMR3Platform and TorusContact1..3
   (:data:`TERRAIN_INSTANCES`; ``--set terrain=two-hills`` sets all four), ``r1``,
   ``r2`` on the same four, ``axle_length``, ``front_offset``, ``wheel_mass``,
-  ``platform_mass`` on WMR3Platform, ``k_n``, ``c_n`` on TorusContact1..3, and
+  ``platform_mass`` on WMR3Platform, ``k_n``, ``c_n`` on TorusContact1..3 (``k_n``
+  also on WMR3Platform, whose start on the springs uses it), and
   ``mu_peak``, ``slip_peak``, ``slide_ratio``, ``v_eps`` (:data:`TRACTION`) on
   WheelTraction1..3. ``WheelTraction.r`` is r1 + r2 (derived from the record when
   the system is built; a changed ``r1``/``r2`` does not reach it).
@@ -92,7 +94,8 @@ def wmr3_compliant_system(fmu_dir: Path) -> System:
     contacts = TERRAIN_INSTANCES[1:]
     robot_parameters(s, "WMR3Platform", TERRAIN_INSTANCES, contacts)
     for key, value in (("k_n", MODEL.law.k_n), ("c_n", MODEL.law.c_n)):
-        s.add_parameter(key, value, tuple(f"{i}.{key}" for i in contacts))
+        start = ("WMR3Platform.k_n",) if key == "k_n" else ()  # its start on the springs
+        s.add_parameter(key, value, tuple(f"{i}.{key}" for i in contacts) + start)
     for key, value in TRACTION.items():
         s.add_parameter(key, value, tuple(f"WheelTraction{i}.{key}" for i in (1, 2, 3)))
     return s

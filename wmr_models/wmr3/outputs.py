@@ -17,11 +17,14 @@ from numpy.typing import ArrayLike
 
 from wmr_models.surfaces import Surface
 from wmr_models.wmr3.constraints import (
+    distance_from,
     distance_residuals,
+    holonomic_from,
     holonomic_residuals,
     max_position_residual,
     slip_velocities,
     state_rate,
+    state_rate_from,
 )
 from wmr_models.wmr3.dynamics import (
     DisturbanceFn,
@@ -32,7 +35,16 @@ from wmr_models.wmr3.dynamics import (
     contact_loads,
     evaluate,
 )
-from wmr_models.wmr3.geometry import N_STATE, Vec, WMR3Geometry, chain_wheel_pose, contact_points
+from wmr_models.wmr3.geometry import (
+    IX,
+    N_STATE,
+    Vec,
+    WMR3Geometry,
+    chain_wheel_pose,
+    check_state,
+    contact_points,
+    wheel_contact_geometry,
+)
 
 __all__ = [
     "KinematicSample",
@@ -42,14 +54,21 @@ __all__ = [
     "combine",
     "kinematic_outputs",
     "load_outputs",
+    "SLIP_LIMIT",
+    "VALID_MU",
     "no_slip_valid",
     "sample_outputs",
     "state_outputs",
 ]
 
 
+#: the no-slip model's validity test: friction coefficient [1] and largest slip speed [m/s]
+VALID_MU = 1.0
+SLIP_LIMIT = 1e-3
+
+
 def no_slip_valid(normal_load: ArrayLike, traction_ratio: ArrayLike, slip: ArrayLike,
-                  mu: float = 1.0, slip_limit: float = 1e-3) -> np.ndarray:
+                  mu: float = VALID_MU, slip_limit: float = SLIP_LIMIT) -> np.ndarray:
     """Per sample: is the no-slip model valid (every normal load > 0, traction ratios
     <= mu, slip speeds <= slip_limit (m/s))? Loads and ratios (N, 3) or (3,), slip
     (N, 3, 3) or (3, 3); returns (N,) booleans."""
@@ -87,7 +106,7 @@ class Sample(NamedTuple):
         """Largest position residual (m): centre positions and wheel-centre distances."""
         return max_position_residual(self.holonomic, self.distance)
 
-    def valid(self, mu: float = 1.0, slip_limit: float = 1e-3) -> bool:
+    def valid(self, mu: float = VALID_MU, slip_limit: float = SLIP_LIMIT) -> bool:
         """No-slip model valid here: every normal load > 0, traction ratios <= mu and
         slip speeds <= slip_limit (m/s) (the test of :meth:`DynamicsRun.invalid_from`)."""
         return bool(no_slip_valid(self.normal_load, self.traction_ratio, self.slip, mu,
@@ -115,15 +134,16 @@ def state_outputs(geom: WMR3Geometry, ground: Surface, inertia: WMR3Inertia,
                   X: ArrayLike) -> StateSample:
     """Contacts, centres, CoM, residuals, slip and x' at X (no torques needed)."""
     X = np.asarray(X, dtype=float)
-    x, u = X[:N_STATE], X[N_STATE:]
-    P, C = contact_points(geom, ground, x)
+    x, u = check_state(X[:N_STATE]), X[N_STATE:]
+    cgs = [wheel_contact_geometry(geom, ground, x[IX.q(i)]) for i in range(3)]
+    P, C = np.array([c.P for c in cgs]), np.array([c.C for c in cgs])
     ch = chain_wheel_pose(geom, x)
     masses = body_masses(geom, inertia)
     pos = np.array([x[0:3]] + [g.C_chain for g in ch] + [ch[2].C_chain])
     com = (masses @ pos) / masses.sum()
-    xdot = state_rate(geom, ground, x, u)
-    H = holonomic_residuals(geom, ground, x)
-    D = distance_residuals(geom, ground, x)
+    xdot = state_rate_from(geom, ground, x, u, ch, cgs)
+    H = holonomic_from(ch, cgs)
+    D = distance_from(geom, cgs)
     S = slip_velocities(geom, ground, x, xdot)
     return StateSample(P, C, com, H, D, S, xdot)
 
