@@ -26,7 +26,7 @@ def ensure_wmr3_built() -> Path:
     """All FMUs current, plus ``build/systems/wmr3_noslip.ssp``.
 
     The FMUs come from :func:`ensure_built`, which rebuilds *all* of them when any is
-    stale (FMUs loaded into one process share one bundled ``wmr_models``: a partial
+    stale (the systems combine them: a partial
     rebuild leaves the others stale); only the ``.ssp`` is built here.
     """
     ensure_built()  # holds the build lock shared for this process from here on

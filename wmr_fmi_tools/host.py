@@ -50,8 +50,8 @@ _READ_LOCKS: dict[Path, Any] = {}
 
 def _built_names() -> list[str]:
     """Every FMU ``build_fmus.py`` builds from ``fmus/`` (each ``fmus/<Name>/*_fmu.py``),
-    plus the LTI example: all are checked, because FMUs loaded into one process share
-    the first bundled ``wmr_models``, so one stale FMU poisons the others."""
+    plus the LTI example: all are checked (the systems and tests combine them, and a
+    stale one would run an older library beside the current ones)."""
     return [*discover(ROOT / "fmus"), LTI_EXAMPLE_NAME]
 
 

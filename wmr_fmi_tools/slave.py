@@ -49,9 +49,9 @@ the ``time`` variable (causality ``independent``) FMI 3.0 requires, the
 (``repr``) Float64 start values and the FMI 3.0 ``ModelStructure`` (by value
 reference). ``do_step`` returning False is ``fmi3Discard`` there too.
 
-This module is bundled into every FMU (``resources/wmr_fmi_tools/``, imported by
-the wrapper: ``from wmr_fmi_tools.slave import WmrSlave``); all FMUs loaded into one Python
-process share the first copy imported.
+This module is bundled into every FMU (``resources/_wmr_<tag>/wmr_fmi_tools/``,
+imported by the wrapper: ``from wmr_fmi_tools.slave import WmrSlave``, rewritten by
+:mod:`wmr_fmi_tools.bundle`); FMUs of one build share a copy, FMUs of two builds do not.
 """
 
 from __future__ import annotations
