@@ -151,7 +151,7 @@ def test_robot_parameter_refused_with_the_fmu_reason(box: Box, capsys):
     its range), not only "fmi2ExitInitializationMode returned status 4"."""
     res = check_cli(box, capsys, main, [
         "run", ROOT / "build" / "systems" / "omni3_flat.ssp", "--out", box.out,
-        "--no-progress", "--stop-time", "0.01", "--set", "OmniPlatform.M_p=0"], 1,
+        "--no-progress", "--stop-time", "0.01", "--set", "M_p=0"], 1,
         "instance 'OmniPlatform'", "fmi2ExitInitializationMode", "M_p", "must be > 0")
     assert res.summary["status"] == "failed"
 
