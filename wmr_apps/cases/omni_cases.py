@@ -41,6 +41,7 @@ from typing import Any
 import numpy as np
 
 from wmr_apps.cases.motion import MOTION_KEY, omni_motion
+from wmr_apps.cases.plotting import pyplot
 from wmr_apps.cases.registry import register
 from wmr_models import controllers as ctl
 from wmr_models.errors import ParameterError, SimulationError
@@ -139,18 +140,9 @@ def _run(sc: OmniScenario, x0: np.ndarray | None = None) -> tuple[OmniResult, st
         raise
 
 
-def _plt():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
 def plot_tracking(res: OmniResult, out: Path, title: str, stem: str) -> list[str]:
     """Path vs reference, errors, slip, traction, loads. Returns the written file names."""
-    plt = _plt()
+    plt = pyplot()
     files = []
     fig, ax = plt.subplots(figsize=(5.5, 5))
     ax.plot(res.ref_pose[:, 0], res.ref_pose[:, 1], "k--", label="reference")
@@ -312,7 +304,7 @@ def _sweep(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
 
 def _plot_sweep(path: Path, p: Mapping[str, Any], mus: list[float], results) -> None:
     traj, _ = circle_path(p)
-    plt = _plt()
+    plt = pyplot()
     fig, axs = plt.subplots(1, 2, figsize=(11, 5))
     th = np.linspace(0, 2 * math.pi, 400)
     c = traj.circle_centre
@@ -384,7 +376,7 @@ def run_curve(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
     xi = np.asarray(fa.xi)
     tip = np.nonzero(xi <= 0.0)[0]
     files = plot_tracking(res, out, "figure eight (computed torque)", "curve")
-    plt = _plt()
+    plt = pyplot()
     fig, axs = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
     for i in range(3):
         axs[0].plot(res.t, np.asarray(fa.theta)[:, i], label=f"axis {i + 1}")

@@ -41,6 +41,7 @@ from typing import Any
 
 import numpy as np
 
+from wmr_apps.cases.plotting import pyplot
 from wmr_apps.cases.registry import register
 from wmr_apps.cases.sweep import run_case_sweep
 from wmr_models.terrain import BSplineTerrain, ElevationData, synthetic_elevation
@@ -51,15 +52,6 @@ from wmr_sweep.cli import make_executor
 EXECUTOR_DEFAULTS: dict[str, Any] = {"executor": "process", "workers": 0, "scheduler": "",
                                      "dask_local": False, "retries": 2, "timeout_s": 0.0,
                                      "resume": False, "overwrite": False}
-
-
-def _plt():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
 
 
 def _sweep(case: str, runs: list, out: Path, p: Mapping[str, Any], base: Mapping[str, str]):
@@ -114,7 +106,7 @@ MAP_DEFAULTS = {"roughnesses": [0.0, 0.1, 0.2, 0.3, 0.4], "torques": [1.0, 2.0, 
 
 
 def _tipover_plot(out: Path, rough: list[float], torques: list[float], rows: list[dict]) -> None:
-    plt = _plt()
+    plt = pyplot()
     xi = np.full((len(rough), len(torques)), np.nan)
     for r in rows:
         if r["status"] == "ok":
@@ -164,7 +156,7 @@ MC_DEFAULTS = {"samples": 32, "seed": 2026, "mu_min": 0.08, "mu_max": 0.8, "slip
 
 
 def _mc_plot(out: Path, rows: list[dict], pct: dict[str, float]) -> None:
-    plt = _plt()
+    plt = pyplot()
     ok = [r for r in rows if r["status"] == "ok"]
     err = np.array([r["max_radial_error_m"] for r in ok])
     fig, axs = plt.subplots(1, 2, figsize=(11, 4.5))

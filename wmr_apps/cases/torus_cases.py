@@ -24,16 +24,13 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from wmr_apps.cases.registry import register  # noqa: E402
-from wmr_models.surfaces import BicubicPatch, Surface  # noqa: E402
-from wmr_models.terrain import BSplineTerrain, synthetic_elevation  # noqa: E402
-from wmr_models.torus_wheel import (  # noqa: E402
+from wmr_apps.cases.plotting import pyplot
+from wmr_apps.cases.registry import register
+from wmr_models.surfaces import BicubicPatch, Surface
+from wmr_models.terrain import BSplineTerrain, synthetic_elevation
+from wmr_models.torus_wheel import (
     TorusWheel,
     WheelTrajectory,
     initial_rolling_state,
@@ -61,6 +58,7 @@ def _surface_grid(ground: Surface, u: np.ndarray, v: np.ndarray) -> tuple[np.nda
 
 
 def _plot_surface(path: Path, ground: Surface, u, v, title: str, tr: WheelTrajectory | None):
+    plt = pyplot()
     X, Y, Z = _surface_grid(ground, u, v)
     fig = plt.figure(figsize=(7, 5.5))
     ax = fig.add_subplot(projection="3d")
@@ -79,6 +77,7 @@ def _plot_surface(path: Path, ground: Surface, u, v, title: str, tr: WheelTrajec
 
 
 def _plot_traces(path: Path, tr: WheelTrajectory, title: str) -> None:
+    plt = pyplot()
     fig, axs = plt.subplots(1, 2, figsize=(11, 4.5))
     axs[0].plot(tr.centre[:, 0], tr.centre[:, 1], "b-", label="wheel centre")
     axs[0].plot(tr.contact[:, 0], tr.contact[:, 1], "r--", label="ground contact")
@@ -100,6 +99,7 @@ def _plot_traces(path: Path, tr: WheelTrajectory, title: str) -> None:
 
 
 def _plot_coords(path: Path, tr: WheelTrajectory, title: str) -> None:
+    plt = pyplot()
     fig, axs = plt.subplots(3, 1, figsize=(7, 7), sharex=True)
     for ax, k, lab in zip(axs, (0, 1, 4), ("u_w [rad]", "v_w [rad]", "psi [rad]"), strict=True):
         ax.plot(tr.t, tr.q[:, k])
@@ -113,6 +113,7 @@ def _plot_coords(path: Path, tr: WheelTrajectory, title: str) -> None:
 
 
 def _plot_slip(path: Path, tr: WheelTrajectory, title: str) -> None:
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(7, 4))
     for k, lab in enumerate(("x", "y", "z")):
         ax.plot(tr.t, tr.slip[:, k], label=f"slip {lab}")
@@ -216,6 +217,7 @@ def run_kinematics(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
 )
 def run_dynamics(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
     """Synthetic 10 m x 10 m terrain (seeded), descending along +x; tau = 0."""
+    plt = pyplot()
     wheel = TorusWheel(params["r1"], params["r2"], params["mass"])
     data = synthetic_elevation(
         int(params["seed"]),

@@ -57,28 +57,25 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from wmr_apps.cases.motion import (  # noqa: E402
+from wmr_apps.cases.motion import (
     HEIGHT_KEY,
     MOTION_KEY,
     surface_height,
     wmr3_kinematics_motion,
     wmr3_motion,
 )
-from wmr_apps.cases.registry import register  # noqa: E402
-from wmr_models.stability import force_angle_measure_series  # noqa: E402
-from wmr_models.surfaces import GraphSurface, Surface  # noqa: E402
-from wmr_models.terrain import (  # noqa: E402, F401  (hills_terrain: re-exported, moved there)
+from wmr_apps.cases.plotting import pyplot
+from wmr_apps.cases.registry import register
+from wmr_models.stability import force_angle_measure_series
+from wmr_models.surfaces import GraphSurface, Surface
+from wmr_models.terrain import (  # noqa: F401  (hills_terrain: re-exported, moved there)
     hills_terrain,
     lecture_like_terrain,
     load_terrain,
 )
-from wmr_models.wmr3 import (  # noqa: E402
+from wmr_models.wmr3 import (
     ACTUATED,
     PLANAR,
     DynamicsRun,
@@ -106,6 +103,7 @@ def _terrain_grid(ground: Surface, xs: np.ndarray, ys: np.ndarray):
 
 
 def _plot_loci(path: Path, ground: Surface, contacts, centres, platform, title: str) -> None:
+    plt = pyplot()
     allp = np.concatenate((contacts.reshape(-1, 3), centres.reshape(-1, 3)))
     lo, hi = allp.min(axis=0) - 0.6, allp.max(axis=0) + 0.6
     if isinstance(ground, GraphSurface):
@@ -140,6 +138,7 @@ def _plot_series(
     logy: bool = False,
     vlines: list[tuple[float, str]] | None = None,
 ) -> None:
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(7, 4))
     for y, lab in ys:
         (ax.semilogy if logy else ax.plot)(t, np.abs(y) if logy else y, label=lab)
@@ -482,6 +481,7 @@ def _quasi_static_split(out: Path, run: DynamicsRun) -> dict[str, Any]:
     """The force-angle measure with the weight alone (same contacts and CoM: what the
     slope and the pose do) beside the full one (plus the inertial load: what the
     acceleration and the turn do); the platform's speed. Plot ``stability_split.png``."""
+    plt = pyplot()
     geom, inertia = WMR3Geometry(), WMR3Inertia()
     mass = inertia.platform_mass + 3 * geom.wheel.mass
     weight = np.array([0.0, 0.0, -mass * inertia.gravity])
