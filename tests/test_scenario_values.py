@@ -148,3 +148,31 @@ def test_terrain_set_once_reaches_every_fmu_in_libcosim(name, tmp_path):
     assert len(lc[signals[0]]) >= n
     for s in signals:
         np.testing.assert_allclose(lc[s][:m], ours[s][:m], rtol=0, atol=1e-9, err_msg=s)
+
+
+@pytest.mark.fmu
+def test_built_files_carry_the_bindings_in_both_forms():
+    """omni3_flat.ssp (for libcosim / Ecos): bindings in the annotation; omni3_flat_io.ssp
+    (system connectors, for fmu-manipulation-toolbox): SSP 1.0 connections. Both are
+    schema-valid and read back to the same system parameters."""
+    import zipfile
+
+    from cosim.ssp import read_ssp, validate_ssd
+
+    forms = {}
+    for name in ("omni3_flat", "omni3_flat_io"):
+        p = ROOT / "build" / "systems" / f"{name}.ssp"
+        assert validate_ssd(p) == []
+        ssd = zipfile.ZipFile(p).read("SystemStructure.ssd").decode()
+        forms[name] = ('<ssd:Connection startConnector="M_p" endElement="TerrainContact" '
+                       'endConnector="M_total" />' in ssd,
+                       '<cosim:Bind parameter="M_p" element="TerrainContact" '
+                       'connector="M_total" />' in ssd)
+        s = read_ssp(p)
+        forms[name] += (s.parameter_values["M_p"], tuple(s.bound_to("M_p")))
+    assert forms["omni3_flat"][:2] == (False, True)
+    assert forms["omni3_flat_io"][:2] == (True, False)
+    from wmr_models.omni import LECTURE_ROBOT
+
+    assert forms["omni3_flat"][2:] == forms["omni3_flat_io"][2:] == (
+        LECTURE_ROBOT.inertia.M_p, ("OmniPlatform.M_p", "TerrainContact.M_total", "StabilityMonitor.mass"))

@@ -243,7 +243,9 @@ def build_system(fmu_dir: Path, out_ssp: Path, controller: str = "ComputedTorque
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", CosimWarning)  # F_dist/M_dist unconnected on purpose
             s.validate()
-        written = write_ssp(s, path)
+        # the opened file has connections to system connectors anyway (not for libcosim /
+        # Ecos): its system parameters are bound by SSP 1.0 connections too
+        written = write_ssp(s, path, links="connections" if opened else "annotation")
     return written
 
 
