@@ -175,4 +175,5 @@ def test_built_files_carry_the_bindings_in_both_forms():
     from wmr_models.omni import LECTURE_ROBOT
 
     assert forms["omni3_flat"][2:] == forms["omni3_flat_io"][2:] == (
-        LECTURE_ROBOT.inertia.M_p, ("OmniPlatform.M_p", "TerrainContact.M_total", "StabilityMonitor.mass"))
+        LECTURE_ROBOT.inertia.M_p,
+        ("OmniPlatform.M_p", "TerrainContact.M_total", "StabilityMonitor.mass"))

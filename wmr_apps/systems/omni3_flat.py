@@ -35,7 +35,9 @@ Choices made here:
   forces, tip-over margin) are system output connectors: what a container of
   the whole robot exposes (fmu-manipulation-toolbox reads them from the connections to system
   connectors). libcosim 0.11.2 and Ecos 0.7.2 refuse such connections, so
-  ``omni3_flat.ssp``, the file for those tools, has none.
+  ``omni3_flat.ssp``, the file for those tools, has none: it binds the system
+  parameters in this master's annotation (:mod:`cosim.ssp_system`), the ``_io``
+  file by SSP 1.0 connections from the system's parameter connectors.
 - The default coupling: Jacobi with the consistent exchange (algebraic loop
   solved at every communication point) at h = 0.25 ms (:data:`DEFAULT_STEP`).
   The slip-traction force is stiff while a wheel's rolling speed is below
