@@ -305,3 +305,32 @@ def test_ctrl_c_on_a_pool_marks_the_unfinished_runs(box: Box):
     rows = read_table(find_table(box.out))
     assert [r["status"] for r in rows] == ["interrupted"] * 4
     assert not list(box.tmp.iterdir()), "temporary folders left behind"
+
+
+@pytest.mark.slow
+def test_ctrl_c_on_a_dask_local_cluster_ends_cleanly(box: Box):
+    """The same on ``--dask local``: the workers ignore SIGINT (they inherit it ignored
+    from the cluster's start), the sweep's process closes the cluster; exit 130, one
+    error line, no traceback, every row ``interrupted``, no scratch space left."""
+    cmd = [sys.executable, "-m", "wmr_apps.cases.cli", "sweep", "omni-line-pid", "--out",
+           str(box.out), "--dask", "local", "--workers", "2", "--no-progress",
+           "--grid", "t_end=100,101,102"]
+    proc = subprocess.Popen(cmd, cwd=box.cwd, env=box_env(box), stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, start_new_session=True)
+    try:
+        deadline = time.monotonic() + 180
+        while len(list(box.out.glob("runs/*"))) < 2:
+            assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()
+            time.sleep(0.2)
+        time.sleep(2.0)
+        os.killpg(proc.pid, signal.SIGINT)
+        out, err = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+    assert proc.returncode == 130, err
+    assert "Traceback" not in out + err, err
+    assert len([ln for ln in err.splitlines() if "error:" in ln]) == 1, err
+    assert json.loads((box.out / "sweep.json").read_text())["state"] == "interrupted"
+    assert [r["status"] for r in read_table(find_table(box.out))] == ["interrupted"] * 3
+    assert not list(box.tmp.iterdir()), "scratch space left behind"

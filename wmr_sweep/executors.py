@@ -37,11 +37,13 @@ already made it a failed row.
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing as mp
 import os
 import shutil
 import signal
 import tempfile
+import threading
 import time
 from collections import deque
 from collections.abc import Callable, Iterable, Iterator
@@ -78,6 +80,24 @@ def ignore_sigint() -> None:
     """Pool workers ignore Ctrl-C (the terminal sends it to the whole process group): the
     sweep's own process handles it and ends the workers, so none prints a traceback."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+@contextlib.contextmanager
+def _children_ignore_sigint() -> Iterator[None]:
+    """SIGINT ignored while the LocalCluster starts its worker processes.
+
+    The workers inherit the ignored SIGINT (a spawned Python keeps an ignored SIGINT),
+    so a Ctrl-C to the process group reaches only this process, which closes the
+    cluster: no worker dies half-started or mid-run with a traceback. A Ctrl-C during
+    the start itself (seconds) is not seen: press it again once the runs have begun."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, old)
 
 
 def _terminate(pool: ProcessPoolExecutor, grace_s: float = 5.0) -> None:
@@ -199,14 +219,21 @@ class DaskExecutor:
                 raise RuntimeError(f"Dask scheduler {self.scheduler}: cannot connect "
                                    f"({type(exc).__name__}: {exc})") from None
         scratch = self._scratch = tempfile.mkdtemp(prefix="wmr-dask-")
-        with dask.config.set({"distributed.scheduler.allowed-failures": 0,
-                              "distributed.scheduler.worker-saturation": 1.0,
-                              "distributed.worker.profile.enabled": False,
-                              "temporary-directory": scratch}):
-            cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
-                                   dashboard_address=":0", silence_logs=40,
-                                   local_directory=scratch)
-        return Client(cluster), cluster
+        cluster = None
+        try:
+            with dask.config.set({"distributed.scheduler.allowed-failures": 0,
+                                  "distributed.scheduler.worker-saturation": 1.0,
+                                  "distributed.worker.profile.enabled": False,
+                                  "temporary-directory": scratch}), _children_ignore_sigint():
+                cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1,
+                                       processes=True, dashboard_address=":0", silence_logs=40,
+                                       local_directory=scratch)
+            return Client(cluster), cluster
+        except BaseException:  # a Ctrl-C held back during the start arrives here
+            if cluster is not None:
+                cluster.close()
+            shutil.rmtree(scratch, ignore_errors=True)
+            raise
 
     def imap(self, call: Call, runs: Iterable[Run]) -> Iterator[dict[str, Any]]:
         from distributed import as_completed
