@@ -37,14 +37,14 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.integrate import BDF, DOP853, LSODA, RK45, Radau
-from scipy.optimize import brentq
+from scipy.optimize import brentq, least_squares
 
 from wmr_models.compliant_contact import ContactLaw, contact_velocities, torus_contact_point
-from wmr_models.errors import ParameterError, require_positive
+from wmr_models.errors import ParameterError, SimulationError, require_positive
 from wmr_models.stability import force_angle_measure_series
 from wmr_models.surfaces import Surface
 from wmr_models.traction import V_EPS_DEFAULT, AdhesionCurve, PeakedCurve, combined_slip_traction
-from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia
+from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia, consistent_state
 from wmr_models.wmr3_compliant_rhs import CompliantRHS
 from wmr_models.wmr3_platform import energy, evaluate_platform, platform_kinematics
 
@@ -172,7 +172,7 @@ class CompliantRun:
     contact and friction dissipation; contacts (T, 3, 3) m; N, gap, v_slip_long,
     v_slip_lat, F_t, F_lat (T, 3); com, f_r, n_r (T, 3); xi (T,) N,
     critical_axis (T,) 0-based; energy (T, 3) J: kinetic, potential (gravity
-    + tilt springs), contact elastic; wall_s; status.
+    + tilt springs), contact elastic; wall_s; status; nfev (right-hand side evaluations).
     """
 
     t: Vec
@@ -193,6 +193,7 @@ class CompliantRun:
     energy: Vec
     wall_s: float
     status: str
+    nfev: int = 0
 
     def energy_residual(self) -> Vec:
         """E(t) + dissipation - actuator work - E(0) (J), (T,)."""
@@ -258,7 +259,7 @@ def simulate_compliant(
     T, Y, status = _integrate(rhs, np.concatenate((X0, np.zeros(4))), t_eval, fallen,
                               method, rtol, atol)  # fmt: skip
     wall = time.perf_counter() - t0
-    return _post(model, ground, tq, T, Y, wall, status)
+    return _post(model, ground, tq, T, Y, wall, status, rhs.nfev)
 
 
 def _integrate(rhs, Y0: Vec, t_eval: Vec, fallen, method: str, rtol: float, atol: float):
@@ -326,11 +327,6 @@ def compliant_equilibrium(
     Raises :class:`~wmr_models.errors.SimulationError` when no equilibrium with
     all three wheels loaded is found (residual above ``tol``, m/s^2).
     """
-    from scipy.optimize import least_squares
-
-    from wmr_models.errors import SimulationError
-    from wmr_models.wmr3 import consistent_state
-
     geom, ine = model.geom, model.inertia
     q0 = consistent_state(geom, ground, x_c, y_c, gamma, joints)[:12].copy()
     mass = ine.platform_mass + 3 * geom.wheel.mass
@@ -365,7 +361,7 @@ def compliant_equilibrium(
     return X
 
 
-def _post(model, ground, tq, T, Y, wall, status) -> CompliantRun:
+def _post(model, ground, tq, T, Y, wall, status, nfev) -> CompliantRun:
     n = len(T)
     P = np.empty((n, 3, 3))
     arr = {k: np.empty((n, 3)) for k in ("N", "gap", "vl", "vt", "Ft", "Fl", "com", "fr", "nr")}
@@ -385,4 +381,5 @@ def _post(model, ground, tq, T, Y, wall, status) -> CompliantRun:
     return CompliantRun(
         T, Y[:, :N_X], Y[:, N_X:], P, arr["N"], arr["gap"], arr["vl"], arr["vt"], arr["Ft"],
         arr["Fl"], arr["com"], arr["fr"], arr["nr"], fa.xi, fa.critical_axis, En, wall, status,
+        nfev,
     )  # fmt: skip

@@ -89,6 +89,7 @@ CASE_RANGES.update({"wmr3-tipover-map": _STUDY, "omni-mu-montecarlo": _STUDY,
 CHOICES: dict[str, tuple[str, ...]] = {
     "controller": ("pid", "computed_torque", "lqr"),
     "start": ("rest", "on_reference"),  # omni circle sweeps (omni_cases.STARTS)
+    "model": ("noslip", "compliant"),  # wmr3 stability cases (wmr3_compliant_case.MODELS)
 }
 
 

@@ -34,6 +34,11 @@ hills) and the start poses are ours; the plots say so.
   its right rear wheel runs over the first hill (the second dip of xi, after
   the front wheel's), before it reaches the second hill).
 
+* The four stability cases take ``--set model=compliant`` (default ``noslip``):
+  the monolithic compliant robot (slip, lift-off) with the same inputs, terrain
+  and start, at ``rtol`` (default 1e-6); columns, summary keys and what is not
+  defined for it: :mod:`wmr_apps.cases.wmr3_compliant_case`.
+
 All dynamics cases use :class:`~wmr_models.wmr3.WMR3Inertia`'s defaults,
 including our steering link, actuator rotor inertias and steering damper
 (without them the incline's steering torque spins the front wheel to the
@@ -71,6 +76,7 @@ from wmr_apps.cases.motion import (  # noqa: E402
     wmr3_kinematics_motion,
     wmr3_motion,
 )
+from wmr_apps.cases.wmr3_compliant_case import compliant_case  # noqa: E402
 from wmr_models.stability import force_angle_measure_series  # noqa: E402
 from wmr_models.surfaces import GraphSurface, Surface  # noqa: E402
 from wmr_models.terrain import (  # noqa: E402, F401  (hills_terrain: re-exported, moved there)
@@ -94,6 +100,8 @@ from wmr_models.wmr3 import (  # noqa: E402
 )
 
 _RECON = "reconstruction, not the lecture's data"
+#: the stability cases' model choice (wmr_apps.cases.wmr3_compliant_case) and its rtol
+MODEL_DEFAULTS = {"model": "noslip", "rtol": 1e-6}
 
 
 # ----------------------------------------------------------------------------- plots
@@ -387,6 +395,8 @@ def case_terrain(params: Mapping[str, Any], name: str, shape: Mapping[str, float
 
 
 def _dyn_run(out: Path, params: Mapping[str, Any], ground: Surface, pose, torques, name: str):
+    if params.get("model", "noslip") == "compliant":
+        return compliant_case(out, params, ground, pose, torques, name)
     geom = WMR3Geometry()
     inertia = WMR3Inertia()
     x0 = consistent_state(geom, ground, *pose)
@@ -396,7 +406,7 @@ def _dyn_run(out: Path, params: Mapping[str, Any], ground: Surface, pose, torque
     )
     _dyn_plots(out, ground, run, name, mu)
     write_timeseries(out / "timeseries.csv", run, mu)
-    summary = {**_dyn_summary(run, mu), MOTION_KEY: wmr3_motion(run, name),
+    summary = {"model": "noslip", **_dyn_summary(run, mu), MOTION_KEY: wmr3_motion(run, name),
                HEIGHT_KEY: surface_height(ground)}
     return summary, run
 
@@ -435,7 +445,7 @@ def run_dynamics(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
 @register(
     "wmr3-stability-plane",
     "3-wheeled torus robot: curved path on a plane, force-angle stability (figs 47-48)",
-    defaults={"t_end": 10.0, "n_out": 201, "mu": 1.0, "terrain": ""},
+    defaults={"t_end": 10.0, "n_out": 201, "mu": 1.0, "terrain": "", **MODEL_DEFAULTS},
 )
 def run_plane(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
     return _dyn_case(
@@ -458,6 +468,7 @@ def run_plane(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
         "slope_rad": 0.1,
         "terrain": "",
         "heading_deg": 90.0,
+        **MODEL_DEFAULTS,
     },
 )
 def run_incline(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
@@ -521,7 +532,8 @@ def _quasi_static_split(out: Path, run: DynamicsRun) -> dict[str, Any]:
 @register(
     "wmr3-stability-obstacle",
     "3-wheeled torus robot climbing a bump on a straight path (figs 51-52)",
-    defaults={"t_end": 2.0, "n_out": 101, "mu": 1.0, "bump_height": 0.1, "terrain": ""},
+    defaults={"t_end": 2.0, "n_out": 101, "mu": 1.0, "bump_height": 0.1, "terrain": "",
+              **MODEL_DEFAULTS},
 )
 def run_obstacle(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
     ter = case_terrain(params, "bump", {"terrain_bump_height": float(params["bump_height"])})
@@ -545,6 +557,7 @@ def run_obstacle(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
         "hill1": 0.2,
         "hill2": 0.6,
         "terrain": "",
+        **MODEL_DEFAULTS,
     },
 )
 def run_uneven(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:

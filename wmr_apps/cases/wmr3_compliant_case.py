@@ -1,0 +1,163 @@
+"""The ``wmr3-stability-*`` cases with ``--set model=compliant``: the monolithic compliant robot.
+
+:func:`wmr_models.wmr3_compliant.simulate_compliant` (unilateral spring-damper
+contacts, combined-slip traction on the peaked adhesion curve with
+``mu_peak = mu``, :class:`~wmr_models.wmr3_compliant.CompliantModel`'s other
+defaults) with the no-slip case's inputs (torques), terrain and start pose
+(x_c, y_c, heading), started at rest in static equilibrium on the contact
+springs (:func:`~wmr_models.wmr3_compliant.compliant_equilibrium`: no drop).
+
+Integrator: BDF at ``rtol`` (default 1e-6, atol 1e-8), the fastest of
+BDF/LSODA/Radau on this stiff model (contact modes about 300 rad/s, slip time
+constants about 0.1 ms); the tests' reference is LSODA at rtol 1e-9. Measured
+difference of the case from the reference: plane case over 2 s, pose 2.5e-8 m,
+normal loads 6e-5 N, xi 3e-4 N; two hills over 2.5 s, 4.3e-7 m, 2e-3 N, 2e-3 N
+(tests/test_wmr3_compliant_case.py asserts 1e-6 m, 0.01 N, 0.01 N on the plane).
+The case's integration loop costs 0.9-1.1x the no-slip case's on the same
+inputs (plane 2 s, incline, obstacle, two hills; one run each, 2 shared cores).
+
+``timeseries.csv`` has the no-slip case's columns in the same order (t, the
+platform pose, xi, critical_axis (1-based), N1..N3, traction_ratio1..3, valid,
+holonomic_residual). For the compliant model ``traction_ratio_i`` is the
+resultant |(F_t, F_lat)| / N_i (NaN while wheel i is off the ground), and two
+columns are not defined: ``valid`` (the compliant model has no validity limit
+of its own) and ``holonomic_residual`` (it has no holonomic constraints) are
+NaN. The summary has the no-slip case's keys where they are defined
+(``max_holonomic_residual_m`` and ``no_slip_invalid_from_s`` are null;
+``max_slip_speed_mps`` is the largest contact slip speed, which a traction
+needs) and adds ``model``, ``liftoff_time_s`` (first output time after the
+start with some N_i = 0, null when none) beside ``tipover_time_s`` (first
+xi <= 0), ``min_normal_load_N``, ``nfev`` and ``rtol``. Plots:
+``stability.png`` and ``normal_loads.png`` with the lift-off and tip-over times.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Mapping
+from pathlib import Path
+from types import SimpleNamespace
+from typing import Any
+
+import numpy as np
+
+from wmr_models.stability import force_angle_measure_series
+from wmr_models.surfaces import Surface
+from wmr_models.traction import PeakedCurve
+from wmr_models.wmr3_compliant import (
+    CompliantModel,
+    CompliantRun,
+    compliant_equilibrium,
+    simulate_compliant,
+)
+
+__all__ = ["MODELS", "compliant_case", "write_compliant_timeseries"]
+
+#: the values of the stability cases' ``model`` parameter
+MODELS = ("noslip", "compliant")
+HEAD = ("t,x_c,y_c,z_c,gamma,beta,alpha,xi,critical_axis,N1,N2,N3,traction_ratio1,"
+        "traction_ratio2,traction_ratio3,valid,holonomic_residual")
+
+
+def traction_ratios(run: CompliantRun) -> np.ndarray:
+    """|(F_t, F_lat)| / N per wheel (T, 3); NaN where N = 0 (off the ground)."""
+    F = np.hypot(run.F_t, run.F_lat)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(run.N > 0.0, F / np.where(run.N > 0.0, run.N, 1.0), np.nan)
+
+
+def write_compliant_timeseries(path: Path, run: CompliantRun) -> None:
+    """The no-slip case's ``timeseries.csv`` columns for a compliant run (module doc)."""
+    n = len(run.t)
+    nan = np.full(n, np.nan)
+    cols = [run.t, *run.X[:, 0:6].T, run.xi, run.critical_axis + 1.0, *run.N.T,
+            *traction_ratios(run).T, nan, nan]
+    np.savetxt(path, np.column_stack(cols), delimiter=",", header=HEAD, comments="",
+               fmt="%.17g")  # fmt: skip
+
+
+def _summary(run: CompliantRun, rtol: float, nfev: int) -> dict[str, Any]:
+    E = run.energy.sum(axis=1)
+    k = int(np.argmin(run.xi))
+    slip = np.hypot(run.v_slip_long, run.v_slip_lat)
+    tr = traction_ratios(run)
+    return {
+        "model": "compliant",
+        "max_holonomic_residual_m": None,
+        "max_slip_speed_mps": float(slip.max()),
+        "t_end_s": float(run.t[-1]),
+        "wall_s": run.wall_s,
+        "real_time_factor": float(run.t[-1] / run.wall_s),
+        "energy_change_J": float(E[-1] - E[0]),
+        "min_normal_load_N": float(run.N.min()),
+        "max_traction_ratio": float(np.nanmax(tr)) if np.isfinite(tr).any() else None,
+        "min_xi": float(run.xi[k]),
+        "critical_axis": int(run.critical_axis[k]) + 1,
+        "tipover_time_s": run.tipover_time,
+        "liftoff_time_s": run.liftoff_time(0.0),
+        "no_slip_invalid_from_s": None,
+        "delta_range_rad": [float(run.X[:, 9:11].min()), float(run.X[:, 9:11].max())],
+        "phi3_range_rad": [float(run.X[:, 11].min()), float(run.X[:, 11].max())],
+        "critical_axis_start": int(run.critical_axis[0]) + 1,
+        "critical_axis_end": int(run.critical_axis[-1]) + 1,
+        "xi_start_N": float(run.xi[0]),
+        "xi_end_N": float(run.xi[-1]),
+        "rtol": rtol,
+        "nfev": nfev,
+        "solver_status": run.status,
+    }
+
+
+def _plot(path: Path, t, ys, ylabel: str, title: str, vlines) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for y, lab in ys:
+        ax.plot(t, y, label=lab)
+    for tv, lab in vlines:
+        ax.axvline(tv, color="k", ls=":", label=lab)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel(ylabel)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title(f"{title} (reconstruction, not the lecture's data)", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _plots(out: Path, run: CompliantRun, name: str, theta: np.ndarray) -> None:
+    vl = [(v, lab) for v, lab in ((run.liftoff_time(0.0), "first lift-off (N = 0)"),
+                                  (run.tipover_time, "xi <= 0")) if v is not None]
+    fr = np.linalg.norm(run.f_r, axis=1)
+    names = ("axis 1 (1-2, rear)", "axis 2 (2-3, left)", "axis 3 (3-1, right)")
+    _plot(out / "stability.png", run.t,
+          [(theta[:, i] * fr, f"theta_{i} |f_r| {names[i]}") for i in range(3)]
+          + [(run.xi, "xi = min")], "stability margin [N]",
+          f"{name} (compliant): force-angle measure", vl)  # fmt: skip
+    _plot(out / "normal_loads.png", run.t, [(run.N[:, i], f"wheel {i + 1}") for i in range(3)],
+          "normal load [N]", f"{name} (compliant): normal loads", vl)  # fmt: skip
+
+
+def compliant_case(out: Path, params: Mapping[str, Any], ground: Surface, pose, torques,
+                   name: str):
+    """Run the compliant model for a stability case: (summary, run view for the incline's
+    weight-only split: t, X, contacts, com, f_r, xi, theta)."""
+    model = CompliantModel(curve=PeakedCurve(mu_peak=float(params["mu"])))
+    t0 = time.perf_counter()
+    X0 = compliant_equilibrium(model, ground, *pose)
+    t_start = time.perf_counter() - t0
+    rtol = float(params.get("rtol", 1e-6))
+    run = simulate_compliant(model, ground, X0, torques, float(params["t_end"]),
+                             n_out=int(params["n_out"]), method="BDF", rtol=rtol, atol=1e-8)
+    write_compliant_timeseries(out / "timeseries.csv", run)
+    fa = force_angle_measure_series(run.contacts, run.com, run.f_r, run.n_r)
+    _plots(out, run, name, np.asarray(fa.theta))
+    s = _summary(run, rtol, run.nfev)
+    s["equilibrium_wall_s"] = t_start
+    view = SimpleNamespace(t=run.t, X=run.X, contacts=run.contacts, com=run.com, f_r=run.f_r,
+                           xi=run.xi, theta=np.asarray(fa.theta))
+    return s, view
