@@ -14,8 +14,8 @@ from pathlib import Path
 from typing import Any
 
 from wmr_apps.animation import animate as draw
-from wmr_apps.cases import coerce_params, get_case
 from wmr_apps.cases.motion import HEIGHT_KEY, MOTION_KEY
+from wmr_apps.cases.registry import coerce_params, get_case
 from wmr_apps.rerun_log import write_recording
 
 
@@ -30,6 +30,17 @@ def jsonable(obj: Any) -> Any:
     if isinstance(obj, float) and not math.isfinite(obj):
         return None
     return obj
+
+
+def check_terrain(params: dict[str, Any]) -> None:
+    """Read and fit a ``terrain`` file named in ``params`` before the run: a bad file is
+    invalid input (exit 2), a :class:`~wmr_models.terrain.TerrainFileError` naming it."""
+    # lazy: scipy's spline fitting is needed only when a case names a terrain
+    from wmr_models.terrain import TERRAIN_PARAMETERS, load_terrain
+
+    spec = params.get("terrain")
+    if isinstance(spec, str) and spec.strip() and spec.strip() not in TERRAIN_PARAMETERS:
+        load_terrain(spec)
 
 
 def _views(summary: dict[str, Any], motion: Any, height: Any, animate: Path | None,

@@ -68,7 +68,6 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from wmr_apps.cases import register  # noqa: E402
 from wmr_apps.cases.motion import (  # noqa: E402
     HEIGHT_KEY,
     MOTION_KEY,
@@ -76,6 +75,7 @@ from wmr_apps.cases.motion import (  # noqa: E402
     wmr3_kinematics_motion,
     wmr3_motion,
 )
+from wmr_apps.cases.registry import register  # noqa: E402
 from wmr_apps.cases.wmr3_compliant_case import compliant_case  # noqa: E402
 from wmr_models.stability import force_angle_measure_series  # noqa: E402
 from wmr_models.surfaces import GraphSurface, Surface  # noqa: E402
