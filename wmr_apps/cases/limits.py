@@ -132,6 +132,7 @@ def _check_cap(case: str, key: str, value: Any) -> None:
 CHOICES: dict[str, tuple[str, ...]] = {
     "controller": ("pid", "computed_torque", "lqr"),
     "start": ("rest", "on_reference"),  # omni circle sweeps (omni_cases.STARTS)
+    "model": ("noslip", "compliant"),  # wmr3 stability cases (wmr3_compliant_case.MODELS)
 }
 
 
