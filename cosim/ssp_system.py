@@ -124,7 +124,7 @@ def apply_bindings(system: System, bindings: list[tuple[str, dict[str, Value]]],
 def reconcile(system: System, where: str) -> None:
     """Drop the component copies of the system parameters' values (written for tools
     that do not apply system bindings); a copy that differs is an error. A parameter
-    without a system value takes its copies' one value."""
+    without a system value takes its copies' value (they must agree)."""
     for name in system.parameter_names():
         copies = {}
         for endpoint in system.bound_to(name):
@@ -132,9 +132,9 @@ def reconcile(system: System, where: str) -> None:
             if var in system.instances[inst].parameters:
                 copies[endpoint] = system.instances[inst].parameters.pop(var)
         value = system.parameter_values.get(name)
-        if value is None and len(set(map(repr, copies.values()))) == 1:
+        if value is None and copies:  # no system value: the copies' one value
             value = system.parameter_values[name] = next(iter(copies.values()))
-        bad = {e: v for e, v in copies.items() if value is not None and v != value}
+        bad = {e: v for e, v in copies.items() if v != value}
         if bad:
             shown = ", ".join(f"{e} = {v!r}" for e, v in bad.items())
             raise SSPError(f"{where}: system parameter {name} = {value!r}, but the "

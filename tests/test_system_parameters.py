@@ -190,3 +190,14 @@ def test_other_tools_neither_apply_system_bindings_nor_accept_their_connections(
     assert got["y1"][-1] > 1.0  # the FMU default k = 1: the system value was not applied
     refused = _tool(tool, write_ssp(two_loops(), tmp_path / "conn.ssp", links="connections"))
     assert not refused["ok"]
+
+
+def test_without_a_system_value_the_copies_must_agree(tmp_path):
+    p = write_ssp(two_loops(), tmp_path / "loops.ssp")
+    system_value = ('<ssv:Parameter name="gain">\n                <ssv:Real value="-3.0" />\n'
+                    '              </ssv:Parameter>')
+    no_value = _edit(p, system_value, "")
+    assert read_ssp(no_value).parameter_values == {"gain": K}  # the copies' one value
+    bad = _edit(no_value, '<ssv:Real value="-3.0" />', '<ssv:Real value="-4.0" />')
+    with pytest.raises(SSPError, match="G2.k = -3.0 differ"):
+        read_ssp(bad)
