@@ -59,6 +59,7 @@ from typing import Any
 from wmr_sweep import DesignError, Run, from_spec
 
 from .algorithms import METHODS
+from .checks import run_checks
 from .errors import CosimError, ScenarioError, shorten
 from .master import LoopOptions
 from .metrics import (
@@ -385,6 +386,7 @@ def _run_scenario(sc: Scenario, out: Path, *, parameters: dict[str, Value] | Non
     apply_overrides(system, {**sc.parameters, **(parameters or {})}, {**sc.swap, **(swap or {})})
     resolved = system.validate()
     _check_columns(sc, resolved)
+    run_checks(resolved)  # the application's checks (cosim.checks), before any FMU loads
     alg = algorithm or sc.algorithm
     opts = dict(algorithm_options if algorithm_options is not None else
                 (sc.algorithm_options if alg in (None, sc.algorithm) else {}))

@@ -211,16 +211,26 @@ def test_npz_members_are_checked_before_loading(tmp_path, monkeypatch):
         load_terrain(str(p))
 
 
-@pytest.mark.fmu
-def test_fmu_terrain_binding_may_not_read_a_host_file(box: Box, capsys):
-    """The real WMR3NoSlip FMU with ``terrain = ../../..../host.csv`` (a system parameter
-    here, an archive's binding in general): refused by the FMU at initialization, the
-    message names the path as given and neither the FMU's extraction folder nor the
-    host file's contents; the run fails (exit 1: the FMU refused its parameters)."""
+@pytest.fixture()
+def noslip_ssp(box: Box) -> Path:
     from wmr_apps.systems.wmr3_noslip import build_system
 
     root = Path(__file__).resolve().parents[1]
-    ssp = build_system(root / "build" / "fmus", box.inp / "wmr3_noslip.ssp")
+    return build_system(root / "build" / "fmus", box.inp / "wmr3_noslip.ssp")
+
+
+@pytest.mark.fmu
+def test_fmu_terrain_binding_may_not_read_a_host_file(box: Box, capsys, noslip_ssp,
+                                                      monkeypatch):
+    """The real WMR3NoSlip FMU with ``terrain = ../../..../host.csv`` (a system parameter
+    here, an archive's binding in general), with the master's pre-run checks off (a
+    host without wmr_apps): refused by the FMU at initialization, the message names the
+    path as given and neither the FMU's extraction folder nor the host file's contents;
+    the run fails (exit 1: the FMU refused its parameters)."""
+    import cosim.checks
+
+    monkeypatch.setattr(cosim.checks, "_CHECKS", {})
+    ssp = noslip_ssp
     host = box.root / "host.csv"
     host.write_text(SECRET + "\n")
     spec = "../" * 12 + str(host).lstrip("/")
@@ -229,3 +239,24 @@ def test_fmu_terrain_binding_may_not_read_a_host_file(box: Box, capsys):
                                               f"terrain={spec}"], 1,
                     "WMR3NoSlip", f"terrain file '{spec}'", "may not climb out")
     assert "SECRET" not in res.err and "cosim-" not in res.err and str(box.tmp) not in res.err
+
+
+@pytest.mark.fmu
+@pytest.mark.parametrize("spec, culprits", [
+    ("{inp}/ragged.csv", ["line 4", "7 columns expected"]),
+    ("{inp}/missing.csv", ["no such file"]),
+    ("../../x/host.csv", ["may not climb out"]),
+], ids=["ragged-file", "missing-absolute", "climbs-out"])
+def test_wmr_cosim_refuses_a_bad_terrain_file_before_the_run(box: Box, capsys, noslip_ssp,
+                                                             spec, culprits):
+    """``wmr-cosim`` (wmr_apps.cosim_cli, with the robots' checks): a bad terrain file of
+    an instance is invalid input, exit 2, named with the instance, before any FMU
+    loads (no results.csv)."""
+    from wmr_apps.cosim_cli import main as wmr_cosim
+
+    (box.inp / "ragged.csv").write_text(GRID6.replace("2,0,0,0,0.2,0,0", "2,0,0"))
+    spec = spec.format(inp=box.inp)
+    check_cli(box, capsys, wmr_cosim, ["run", noslip_ssp, "--out", box.out, "--no-progress",
+                                       "--stop-time", "0.01", "--set", f"terrain={spec}"], 2,
+              "instance WMR3NoSlip", f"terrain file '{spec}'", *culprits)
+    assert not (box.out / "results.csv").exists()
