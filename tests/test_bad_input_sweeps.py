@@ -138,6 +138,20 @@ def test_second_sweep_into_a_finished_folder_is_refused(tmp_path):
     assert [r["w"] for r in read_table(new.table)] == [5.0]
 
 
+@pytest.mark.parametrize("content, culprit", [
+    ("a,b\n1,2\n", "no run_id / status column"),
+    (b"\x00\xff garbage", "cannot be read as a sweep table"),
+], ids=["foreign-csv", "garbage"])
+def test_resume_of_a_table_that_is_not_ours_names_it(tmp_path, content, culprit):
+    out = tmp_path / "s"
+    out.mkdir()
+    table = out / "sweep.csv"
+    (table.write_bytes if isinstance(content, bytes) else table.write_text)(content)
+    with pytest.raises(SweepError, match=culprit):
+        run_sweep(toy_model, from_spec({"grid": {"w": [1.0]}}), out,
+                  executor=SerialExecutor(), progress=False, resume=True)
+
+
 @pytest.fixture()
 def sweep_toml(box: Box) -> Path:
     ssp = write_fault_ssp(box.inp / "faulty.ssp")

@@ -74,7 +74,15 @@ def _resume_rows(path: Path | None, runs: Sequence[Run], rerun_failed: bool) -> 
     if path is None:
         return {}
     by_id = {r.run_id: r for r in runs}
-    done = {k: v for k, v in index_rows(read_table(path)).items()
+    try:
+        table = read_table(path)
+    except Exception as exc:  # noqa: BLE001 - pyarrow / csv errors of a damaged table
+        raise SweepError(f"--resume: {path} cannot be read as a sweep table "
+                         f"({type(exc).__name__}); run into a new folder") from None
+    if any("run_id" not in r or "status" not in r for r in table):
+        raise SweepError(f"--resume: {path} is not a sweep table (it has no run_id / status "
+                         "column); run into a new folder")
+    done = {k: v for k, v in index_rows(table).items()
             if v.get("status") in ("ok", "failed")}  # interrupted rows are run again
     for rid, row in done.items():
         run = by_id.get(rid)
