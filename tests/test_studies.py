@@ -50,3 +50,31 @@ def test_study_rejects_a_scheduler_for_a_plain_case(tmp_path, capsys):
 
     assert main(["run", "omni-line-pid", "--out", str(tmp_path), "--scheduler", "tcp://x:1"]) == 2
     assert "scheduler" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_compliant_tipover_map_beside_the_noslip_one(tmp_path):
+    """2 x 2 grid, 1.2 s (53 s under load 17, so slow): both sweeps ran, one row per cell,
+    the comparison figure written, and the disagreement list is exactly the cells where
+    one model's table says tipped and the other's not. Physics: on the flat terrain
+    (roughness 0) neither model tips nor lifts a wheel, and the compliant robot starts
+    on its springs (min normal load above 30 N of 42.5 N)."""
+    s = run_case("wmr3-tipover-map", tmp_path, {
+        "roughnesses": "0.0,0.4", "torques": "2.0,5.0", "t_end": "1.2", "n_out": "13",
+        "executor": "serial", "model": "compliant"})
+    c_rows = read_table(tmp_path / s["table"])
+    ns_rows = read_table(tmp_path / s["noslip_table"])
+    cells = [(0.0, 2.0), (0.0, 5.0), (0.4, 2.0), (0.4, 5.0)]
+    assert [(r["roughness"], r["torque"]) for r in c_rows] == cells
+    assert [(r["roughness"], r["torque"]) for r in ns_rows] == cells
+    assert all(r["status"] == "ok" for r in c_rows + ns_rows)
+    assert all(r["model"] == "compliant" for r in c_rows)
+    assert all(r["model"] == "noslip" for r in ns_rows)
+    differ = [(n["roughness"], n["torque"]) for n, c in zip(ns_rows, c_rows, strict=True)
+              if bool(n["tipped"]) != bool(c["tipped"])]
+    assert [(d["roughness"], d["torque"]) for d in s["disagreements"]] == differ
+    for r in c_rows[:2]:
+        assert r["liftoff_time_s"] is None and not r["tipped"] and r["min_normal_load_N"] > 30
+    assert not any(bool(r["tipped"]) for r in ns_rows[:2])
+    assert (tmp_path / "tipover_map_compliant.png").stat().st_size > 10_000
+    assert (tmp_path / "noslip" / "tipover_map.png").exists()

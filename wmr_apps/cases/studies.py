@@ -18,6 +18,9 @@
 * ``wmr3-tipover-map``: the point case over the grid ``roughnesses`` x
   ``torques``; a heatmap of min xi with the tip-over time written in the
   tipped cells (``tipover_map.png``).
+* Both take ``--set model=compliant`` (default ``noslip``): the compliant robot
+  (slip, lift-off, the actual fall) and, for the map, the no-slip sweep beside it
+  and ``tipover_map_compliant.png`` (:mod:`wmr_apps.cases.tipover_compliant`).
 * ``omni-mu-montecarlo``: the omni circle (``omni-circle-model-based``, its
   own defaults and start conditions) over ``samples`` seeded uniform draws of
   mu_peak in [``mu_min``, ``mu_max``] and slip_peak in [``slip_min``,
@@ -43,6 +46,7 @@ import numpy as np
 
 from wmr_apps.cases.registry import register
 from wmr_apps.cases.sweep import run_case_sweep
+from wmr_apps.cases.tipover_compliant import comparison_plot, compliant_point, disagreements
 from wmr_models.terrain import BSplineTerrain, ElevationData, synthetic_elevation
 from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia, consistent_state, simulate_dynamics
 from wmr_sweep import grid, monte_carlo
@@ -82,7 +86,7 @@ def tipover_terrain(roughness: float, seed: int, wavelength_min: float):
 
 
 POINT_DEFAULTS = {"roughness": 0.2, "torque": 3.0, "seed": 7, "wavelength_min": 2.0,
-                  "t_end": 3.0, "n_out": 61, "mu": 1.0}
+                  "t_end": 3.0, "n_out": 61, "mu": 1.0, "model": "noslip"}
 
 
 @register("wmr3-tipover-point",
@@ -90,6 +94,8 @@ POINT_DEFAULTS = {"roughness": 0.2, "torque": 3.0, "seed": 7, "wavelength_min": 
           POINT_DEFAULTS)
 def run_tipover_point(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
     ter = tipover_terrain(p["roughness"], p["seed"], p["wavelength_min"])
+    if p["model"] == "compliant":
+        return compliant_point(ter, p)
     geom = WMR3Geometry()
     x0 = consistent_state(geom, ter, 4.0, 0.5, math.pi / 2)
     tq = float(p["torque"])
@@ -99,7 +105,7 @@ def run_tipover_point(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
     times = [t for t in (run.tipover_time, float(run.t[-1]) if lifted else None)
              if t is not None]
     k = int(np.argmin(run.xi))
-    return {"min_xi": float(run.xi[k]), "min_xi_time_s": float(run.t[k]),
+    return {"model": "noslip", "min_xi": float(run.xi[k]), "min_xi_time_s": float(run.t[k]),
             "critical_axis": int(run.critical_axis[k]) + 1, "tipped": bool(times),
             "tipover_time_s": min(times) if times else None,
             "tilt_limit": "tilt limit" in run.status, "stop_reason": run.status,
@@ -145,16 +151,30 @@ def _tipover_plot(out: Path, rough: list[float], torques: list[float], rows: lis
 def run_tipover_map(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
     rough = [float(v) for v in p["roughnesses"]]
     torques = [float(v) for v in p["torques"]]
-    base = {k: str(p[k]) for k in ("seed", "wavelength_min", "t_end", "n_out", "mu")}
-    res = _sweep("wmr3-tipover-point", grid({"roughness": rough, "torque": torques}), out, p,
-                 base)
-    _tipover_plot(out, rough, torques, res.rows)
+    base = {k: str(p[k]) for k in ("seed", "wavelength_min", "t_end", "n_out", "mu", "model")}
+    design = grid({"roughness": rough, "torque": torques})
+    res = _sweep("wmr3-tipover-point", design, out, p, base)
     ok = [r for r in res.rows if r["status"] == "ok"]
-    return {"runs": len(res.rows), "failed_runs": res.n_failed, "table": res.table.name,
-            "tipped_runs": sum(bool(r.get("tipped")) for r in ok),
-            "tilt_limit_runs": sum(bool(r.get("tilt_limit")) for r in ok),
-            "min_xi": min((r["min_xi"] for r in ok), default=None),
-            "plots": ["tipover_map.png"]}
+    s = {"runs": len(res.rows), "failed_runs": res.n_failed, "table": res.table.name,
+         "tipped_runs": sum(bool(r.get("tipped")) for r in ok),
+         "tilt_limit_runs": sum(bool(r.get("tilt_limit")) for r in ok),
+         "min_xi": min((r["min_xi"] for r in ok), default=None), "model": p["model"]}
+    if p["model"] != "compliant":
+        _tipover_plot(out, rough, torques, res.rows)
+        return {**s, "plots": ["tipover_map.png"]}
+    # the compliant map: the no-slip sweep of the same grid beside it (tipover_compliant)
+    ns = _sweep("wmr3-tipover-point", design, out / "noslip", p, {**base, "model": "noslip"})
+    _tipover_plot(out / "noslip", rough, torques, ns.rows)
+    comparison_plot(out / "tipover_map_compliant.png", rough, torques, ns.rows, res.rows, _plt())
+    ns_ok = [r for r in ns.rows if r["status"] == "ok"]
+    return {**s, "fell_runs": s["tipped_runs"],
+            "liftoff_runs": sum(r.get("liftoff_time_s") is not None for r in ok),
+            "noslip_tipped_runs": sum(bool(r.get("tipped")) for r in ns_ok),
+            "noslip_invalid_runs": sum(r.get("no_slip_invalid_from_s") is not None
+                                       for r in ns_ok),
+            "noslip_failed_runs": ns.n_failed, "noslip_table": f"noslip/{ns.table.name}",
+            "disagreements": disagreements(ns.rows, res.rows),
+            "plots": ["tipover_map_compliant.png", "noslip/tipover_map.png"]}
 
 
 # ----------------------------------------------------------------------------- omni mu MC
