@@ -28,9 +28,9 @@ terminates): once ``_uarray`` is loaded, register a C exit handler
 (``__cxa_atexit``), which therefore runs before ``_uarray``'s static
 destructors, and take the one reference that destructor drops (the type lives
 on to the end of the process, as every static type does). A Python ``atexit``
-callback disarms the handler and runs it early (``__cxa_finalize`` on this
-module's own handle) when the interpreter is finalized before ``exit()``, as in
-every Python host, so it never calls into a finalized interpreter. Nothing here
+callback takes it instead when the interpreter is finalized before ``exit()``,
+as in every Python host, and runs the C handler early (``__cxa_finalize`` on
+this module's own handle), so it never calls into a finalized interpreter. Nothing here
 exits or touches the host's exit status.
 """
 
@@ -45,13 +45,13 @@ UARRAY = "scipy._lib._uarray._uarray"
 
 _HANDLER_TYPE = ctypes.CFUNCTYPE(None, ctypes.c_void_p)
 #: this copy's state: the registered handler and everything it needs stays alive here
-_state: dict = {"registered": False, "disarmed": False, "ran": False}
+_state: dict = {"registered": False, "ran": False}
 
 
 def _release(_arg: int | None = None) -> None:
-    """The exit handler: one reference more to ``BackendNotImplementedError`` (nothing once
-    disarmed)."""
-    if _state["disarmed"] or _state["ran"]:
+    """One reference more to ``BackendNotImplementedError``, once (the C exit handler, or
+    the Python ``atexit`` callback, whichever runs first)."""
+    if _state["ran"]:
         return
     _state["ran"] = True
     module = sys.modules.get(UARRAY)
@@ -65,10 +65,12 @@ def _release(_arg: int | None = None) -> None:
 
 
 def _disarm() -> None:
-    """Python ``atexit``: the interpreter is being finalized now, so the C handler must
-    never run later; ``__cxa_finalize`` on our handle runs it now (disarmed: a no-op)
-    and removes it from the C library's list."""
-    _state["disarmed"] = True
+    """Python ``atexit``: the interpreter is being finalized now (a Python host, or
+    pythonfmu after the C handler ran), so the C handler must never run later. The
+    reference is taken now (in a Python host the static's destructor then drops it at
+    ``exit()`` after ``Py_Finalize``, a harmless decrement), and ``__cxa_finalize`` on our
+    handle runs the C handler (a no-op by then) and removes it from the C library's list."""
+    _release()
     handle = _state.get("handle")
     if handle is not None:
         _state["libc"].__cxa_finalize(ctypes.addressof(handle))
