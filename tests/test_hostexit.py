@@ -6,7 +6,8 @@ only once ``_uarray`` is loaded, takes its reference exactly once (at Python's
 ``atexit``, while the interpreter is whole: the reference count of
 ``BackendNotImplementedError`` is one higher then), the C handler is consumed
 before ``Py_Finalize`` (it never runs into a finalized interpreter), and the
-process exits with its own status (3 here, from ``sys.exit``).
+process exits with its own status (3 here, from ``sys.exit``); and nothing is
+registered once Python's exit has begun.
 """
 
 from __future__ import annotations
@@ -35,3 +36,23 @@ def test_python_host_takes_the_reference_once_and_keeps_its_status():
                           timeout=300)
     assert proc.returncode == 3, proc.stderr[-2000:]
     assert proc.stdout.split() == ["False", "True", "True", "1"]
+
+
+LATE = r"""
+import atexit
+import scipy.optimize
+def late():  # runs after hostexit's own atexit callback: Python's exit has begun
+    print("late", hostexit.prepare(), flush=True)
+atexit.register(late)
+from wmr_fmi_tools import hostexit
+"""
+
+
+def test_nothing_registers_once_python_exits():
+    """An FMU terminated while the interpreter is being finalized (libcosimpy frees its
+    execution then) must not register a C handler: nothing would disarm it, and it would
+    run after ``Py_Finalize`` (measured: SIGSEGV in PyGILState_Ensure, status 139)."""
+    proc = subprocess.run([sys.executable, "-c", LATE], capture_output=True, text=True,
+                          timeout=300)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert proc.stdout.split() == ["late", "False"]

@@ -30,7 +30,10 @@ destructors, and take the one reference that destructor drops (the type lives
 on to the end of the process, as every static type does). A Python ``atexit``
 callback takes it instead when the interpreter is finalized before ``exit()``,
 as in every Python host, and runs the C handler early (``__cxa_finalize`` on
-this module's own handle), so it never calls into a finalized interpreter. Nothing here
+this module's own handle), so it never calls into a finalized interpreter; for the
+same reason nothing is registered once Python's exit has begun (a Python host such
+as libcosimpy terminates its FMUs while the interpreter is finalized: measured, a
+handler registered then ran after ``Py_Finalize`` and crashed the process). Nothing here
 exits or touches the host's exit status.
 """
 
@@ -45,7 +48,16 @@ UARRAY = "scipy._lib._uarray._uarray"
 
 _HANDLER_TYPE = ctypes.CFUNCTYPE(None, ctypes.c_void_p)
 #: this copy's state: the registered handler and everything it needs stays alive here
-_state: dict = {"registered": False, "ran": False}
+_state: dict = {"registered": False, "ran": False, "closing": False}
+
+
+def _closing() -> None:
+    """Python ``atexit`` (registered at import, so it runs after every later callback):
+    from here on :func:`prepare` registers nothing."""
+    _state["closing"] = True
+
+
+atexit.register(_closing)
 
 
 def _release(_arg: int | None = None) -> None:
@@ -81,6 +93,8 @@ def prepare() -> bool:
     registered (now or before)."""
     if _state["registered"]:
         return True
+    if _state["closing"] or sys.is_finalizing():  # too late for Python's atexit: never
+        return False  # register a C handler that nothing would disarm (module docstring)
     if UARRAY not in sys.modules or not sys.platform.startswith("linux"):
         return False
     libc = ctypes.CDLL(None)
