@@ -88,3 +88,19 @@ def test_compliant_case_within_3x_the_noslip_loop(tmp_path):
     ns = run_case("wmr3-stability-plane", tmp_path / "ns", common)
     co = run_case("wmr3-stability-plane", tmp_path / "co", {**common, "model": "compliant"})
     assert co["wall_s"] < 3.0 * ns["wall_s"], (co["wall_s"], ns["wall_s"])
+
+
+def test_wheel_tilt_limit_stops_the_run_and_keeps_the_samples():
+    """The plane case's turn tilts the rear wheels by about 1e-3 rad within 0.5 s: a
+    limit of 2e-4 rad stops the run there (status says which limit), the samples up
+    to the stop are kept and the last one is at the limit."""
+    def tq(t, X):
+        return (-0.5, -0.75, -0.004 * t)
+
+    model = CompliantModel()
+    X0 = compliant_equilibrium(model, Plane(), 0.0, 0.0, math.pi / 2)
+    run = simulate_compliant(model, Plane(), X0, tq, 0.5, n_out=26, method="BDF", rtol=1e-6,
+                             max_wheel_tilt=2e-4)  # fmt: skip
+    assert "tilt limit" in run.status and run.t[-1] < 0.5
+    assert np.max(np.abs(run.X[:-1, 9:11])) < 2e-4
+    assert np.max(np.abs(run.X[-1, 9:11])) == pytest.approx(2e-4, rel=1e-3)

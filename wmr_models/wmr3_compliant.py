@@ -223,6 +223,7 @@ def simulate_compliant(
     rtol: float = 1e-7,
     atol: float = 1e-8,
     max_tilt: float = 1.2,
+    max_wheel_tilt: float = 1.0,
 ) -> CompliantRun:
     """Integrate from the platform state X0 (24,) = (q, s) (see :mod:`wmr_models.wmr3_platform`).
 
@@ -233,7 +234,10 @@ def simulate_compliant(
     :class:`~wmr_models.wmr3_compliant_rhs.CompliantRHS`, equal to
     :func:`wheel_loads` + :func:`~wmr_models.wmr3_platform.evaluate_platform`).
     Stops early (status says so) when |beta| or |alpha| (platform pitch, roll)
-    exceeds ``max_tilt`` (rad): the robot has fallen over; a failure of the
+    exceeds ``max_tilt`` (rad): the robot has fallen over, and when a rear wheel's
+    tilt |delta_i| exceeds ``max_wheel_tilt`` (rad, "tilt limit": the wheel folds
+    towards lying flat on its passive tilt joint, where the torus contact becomes a
+    circle; the no-slip model stops at its tilt limit too); a failure of the
     contact geometry or of the solver also stops the run, keeping the samples
     so far (``status`` names the error).
     """
@@ -255,14 +259,20 @@ def simulate_compliant(
     def fallen(t: float, Y: Vec) -> float:
         return max_tilt - float(max(abs(Y[4]), abs(Y[5])))
 
+    def folded(t: float, Y: Vec) -> float:
+        return max_wheel_tilt - float(max(abs(Y[9]), abs(Y[10])))
+
+    stops = ((fallen, "the platform tilted past max_tilt (fallen)"),
+             (folded, "a rear wheel tilted past max_wheel_tilt (tilt limit)"))
+
     t0 = time.perf_counter()
-    T, Y, status = _integrate(rhs, np.concatenate((X0, np.zeros(4))), t_eval, fallen,
+    T, Y, status = _integrate(rhs, np.concatenate((X0, np.zeros(4))), t_eval, stops,
                               method, rtol, atol)  # fmt: skip
     wall = time.perf_counter() - t0
     return _post(model, ground, tq, T, Y, wall, status, rhs.nfev)
 
 
-def _integrate(rhs, Y0: Vec, t_eval: Vec, fallen, method: str, rtol: float, atol: float):
+def _integrate(rhs, Y0: Vec, t_eval: Vec, stops, method: str, rtol: float, atol: float):
     """One solver (scipy's OdeSolver ``method``) stepped to t_eval[-1], sampled at t_eval
     with its dense output, so that a failure (a contact the geometry cannot resolve, a
     solver breakdown) keeps the samples already computed: (times, states, status)."""
@@ -279,16 +289,17 @@ def _integrate(rhs, Y0: Vec, t_eval: Vec, fallen, method: str, rtol: float, atol
             if solver.status == "failed":
                 return np.array(T), np.array(Y), f"stopped after t = {T[-1]:.4g} s: {msg}"
             sol = solver.dense_output()
-            if fallen(solver.t, solver.y) < 0:
-                te = brentq(lambda t, f=sol: fallen(t, f(t)), solver.t_old, solver.t)
+            hit = [(fn, what) for fn, what in stops if fn(solver.t, solver.y) < 0]
+            if hit:
+                fn, what = hit[0]
+                te = brentq(lambda t, f=sol, g=fn: g(t, f(t)), solver.t_old, solver.t)
                 while k < len(t_eval) and t_eval[k] < te:
                     T.append(float(t_eval[k]))
                     Y.append(sol(t_eval[k]))
                     k += 1
                 T.append(te)
                 Y.append(sol(te))
-                return np.array(T), np.array(Y), (
-                    f"stopped at t = {te:.4g} s: the platform tilted past max_tilt (fallen)")
+                return np.array(T), np.array(Y), f"stopped at t = {te:.4g} s: {what}"
             while k < len(t_eval) and t_eval[k] <= solver.t:
                 T.append(float(t_eval[k]))
                 Y.append(solver.y.copy() if t_eval[k] == solver.t else sol(t_eval[k]))

@@ -6,7 +6,9 @@
   (x_c, y_c, heading), started in equilibrium on its springs, same torques.
   Summary: ``liftoff_time_s`` (first output time with some N_i = 0),
   ``fell`` / ``fall_time_s`` (the platform pitch or roll passed 1.2 rad: the
-  robot actually fell over), ``tipover_time_s`` (first xi <= 0), ``tipped`` (=
+  robot actually fell over), ``tilt_limit`` (the run stopped because a rear
+  wheel's tilt passed 1.0 rad, the wheel folding flat: not a fall, as in the
+  no-slip point case), ``tipover_time_s`` (first xi <= 0), ``tipped`` (=
   ``fell``: for the compliant robot a tip-over is a fall, a lifted wheel that
   lands again is not one), ``min_xi``, ``distance_m``, ``max_slip_speed_mps``.
 * ``wmr3-tipover-map --set model=compliant``: the compliant sweep in OUT and the
@@ -19,7 +21,9 @@
   (``disagreements``) with the reason read from the runs: the no-slip model
   tips after it has become invalid (a load below zero or a traction above
   mu N: the ground would have to pull or the wheels would slip), while the
-  compliant robot lifts a wheel and lands again, or slips and travels less far.
+  compliant robot lifts a wheel and lands again (its slip and lift-off take the
+  load the no-slip constraints would need), or its run ends at the tilt limit (a
+  rear wheel folding flat, ``tilt_limit``) without falling.
 """
 
 from __future__ import annotations
@@ -57,7 +61,8 @@ def compliant_point(ter, p) -> dict[str, Any]:
             "fall_time_s": float(run.t[-1]) if fell else None,
             "tipover_time_s": run.tipover_time, "liftoff_time_s": lift, "landed": landed,
             "lifted_at_end": bool(np.any(run.N[-1] <= 0.0)),
-            "tilt_limit": False, "stop_reason": run.status, "t_end_s": float(run.t[-1]),
+            "tilt_limit": "tilt limit" in run.status, "stop_reason": run.status,
+            "t_end_s": float(run.t[-1]),
             "distance_m": float(np.linalg.norm(run.X[-1, :2] - run.X[0, :2])),
             "max_slip_speed_mps": float(slip.max()),
             "min_normal_load_N": float(run.N.min()), "no_slip_invalid_from_s": None,
@@ -77,6 +82,15 @@ def _lift_story(c: dict) -> str:
     return f"lifts a wheel at {_fmt(c['liftoff_time_s'])} s and lands again"
 
 
+def _stop_story(c: dict) -> str:
+    if c.get("tilt_limit"):
+        return (f"; its run stops at {_fmt(c['t_end_s'])} s at the tilt limit (a rear wheel "
+                "folds towards flat on its tilt joint), not fallen")
+    if "stopped" in str(c.get("stop_reason", "")) and not c.get("fell"):
+        return f"; its run stops at {_fmt(c['t_end_s'])} s ({c['stop_reason'][:80]}), not fallen"
+    return ""
+
+
 def disagreements(ns_rows: list[dict], c_rows: list[dict]) -> list[dict[str, Any]]:
     """Cells where one model tips and the other does not, with the reason (module doc)."""
     c_by = {(r["roughness"], r["torque"]): r for r in c_rows if r["status"] == "ok"}
@@ -88,9 +102,8 @@ def disagreements(ns_rows: list[dict], c_rows: list[dict]) -> list[dict[str, Any
         if n.get("tipped"):
             why = (f"the no-slip model tips at {_fmt(n['tipover_time_s'])} s, after it became "
                    f"invalid at {_fmt(n.get('no_slip_invalid_from_s'))} s; the compliant robot "
-                   + _lift_story(c) + f" (min xi {c['min_xi']:.1f} N, loaded wheels' slip up to "
-                   f"{c['max_slip_speed_mps']:.2f} m/s, {c['distance_m']:.2f} m travelled vs "
-                   f"{n['distance_m']:.2f} m)")
+                   + _lift_story(c) + f" (loaded wheels' slip up to "
+                   f"{c['max_slip_speed_mps']:.2f} m/s)" + _stop_story(c))
         else:
             why = (f"the compliant robot falls at {_fmt(c['fall_time_s'])} s (lift-off "
                    f"{_fmt(c['liftoff_time_s'])} s); the no-slip model does not tip (min xi "

@@ -13,8 +13,8 @@ constants about 0.1 ms); the tests' reference is LSODA at rtol 1e-9. Measured
 difference of the case from the reference: plane case over 2 s, pose 2.5e-8 m,
 normal loads 6e-5 N, xi 3e-4 N; two hills over 2.5 s, 4.3e-7 m, 2e-3 N, 2e-3 N
 (tests/test_wmr3_compliant_case.py asserts 1e-6 m, 0.01 N, 0.01 N on the plane).
-The case's integration loop costs 0.9-1.1x the no-slip case's on the same
-inputs (plane 2 s, incline, obstacle, two hills; one run each, 2 shared cores).
+The case's integration loop costs 0.8-1.1x the no-slip case's on the same
+inputs (plane 10 s, incline, obstacle, two hills at their defaults; one run each).
 
 ``timeseries.csv`` has the no-slip case's columns in the same order (t, the
 platform pose, xi, critical_axis (1-based), N1..N3, traction_ratio1..3, valid,
