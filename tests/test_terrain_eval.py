@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from wmr_models.spline_patches import SplinePatches
-from wmr_models.surfaces import ParametricSurface
+from wmr_models.surfaces import ParametricSurface, Plane
 from wmr_models.terrain import (
     BSplineTerrain,
     OutOfTerrainError,
@@ -104,12 +104,14 @@ def test_scalar_spline_clamps_like_fitpack_and_terrain_still_refuses_outside() -
         builtin_terrain("two-hills"),
         SinusoidTerrain(amplitude=0.2, kx=1.7, ky=0.8, slope_x=0.1, slope_y=-0.3),
         TwoPlanesTerrain(slope=0.3, y0=1.0, blend=0.4),
+        Plane(e1=np.array([1.0, 0.2, 0.05]), e2=np.array([0.1, 1.0, 0.08])),
     ],
-    ids=["bspline", "sinusoid", "two-planes"],
+    ids=["bspline", "sinusoid", "two-planes", "skew plane"],
 )
 def test_graph_frame_and_forms_equal_the_generic_ones(ter) -> None:
-    """The graph's closed-form frame and forms against the generic construction
-    (ParametricSurface.frame_and_forms: cross products, M^-T II M^-1); rounding only."""
+    """The graphs' closed-form frame and forms (and the plane's kept ones) against the
+    generic construction (ParametricSurface.frame_and_forms: cross products,
+    M^-T II M^-1); rounding only."""
     rng = np.random.default_rng(3)
     for _ in range(50):
         x, y = float(rng.uniform(0.0, 3.5)), float(rng.uniform(0.0, 8.0))
@@ -121,3 +123,5 @@ def test_graph_frame_and_forms_equal_the_generic_ones(ter) -> None:
             assert a.shape == b.shape
             np.testing.assert_allclose(a, b, rtol=0, atol=1e-13)
         np.testing.assert_allclose(ter.point(x, y), p0.f, rtol=0, atol=1e-15)
+    E[:] = 0.0  # the arrays handed out are the caller's: changing them changes nothing kept
+    np.testing.assert_allclose(ter.frame_and_forms(x, y)[1], E0, rtol=0, atol=1e-13)

@@ -245,10 +245,18 @@ class Plane(ParametricSurface):
         c = np.cross(self.e1, self.e2)
         if np.linalg.norm(c) <= 1e-12 * max(np.linalg.norm(self.e1) * np.linalg.norm(self.e2), 1):
             raise ParameterError("Plane.e1, e2", (self.e1, self.e2), "linearly independent")
+        # frame and forms do not depend on (u, v): computed once (generic construction)
+        object.__setattr__(self, "_frame_forms", super().frame_and_forms(0.0, 0.0)[1:])
 
     def partials(self, u: float, v: float) -> Partials:
         z = np.zeros(3)
         return Partials(self.origin + u * self.e1 + v * self.e2, self.e1, self.e2, z, z, z)
+
+    def frame_and_forms(self, u: float, v: float) -> tuple[Partials, Vec, Forms]:
+        """Partials, frame and forms; the frame and forms are the plane's constant ones
+        (fresh copies)."""
+        E, (M, K, T) = self._frame_forms
+        return self.partials(u, v), E.copy(), Forms(M.copy(), K.copy(), T.copy())
 
 
 @dataclass(frozen=True)

@@ -20,6 +20,7 @@ from wmr_fmi_tools.faces import (
 )
 from wmr_fmi_tools.slave import WmrSlave
 from wmr_models.wmr3 import IX
+from wmr_models.wmr3.dynamics import motion
 from wmr_models.wmr3.outputs import combine, load_outputs, state_outputs
 from wmr_models.wmr3.stepping import CarriedAdvance, advance, check_on_terrain, initial_state
 
@@ -95,7 +96,9 @@ class WMR3NoSlip(WmrSlave):
         sets this step's inputs; the load outputs wait for the inputs)."""
         key = self._X.tobytes()
         if getattr(self, "_memo_key", None) != key:
-            st = state_outputs(self._geom, self._ground, self._inertia, self._X)
+            self._motion = None
+            self._motion = motion(self._geom, self._ground, self._inertia, self._X)
+            st = state_outputs(self._geom, self._ground, self._inertia, self._X, self._motion)
             self._memo = (st, self._state_dict(st))
             self._memo_key = key
         return self._memo
@@ -130,7 +133,7 @@ class WMR3NoSlip(WmrSlave):
         tau = self.vec("tau[{}]")
         F, M = self._wrench()
         ld = load_outputs(self._geom, self._ground, self._inertia, self._time, self._X,
-                          lambda t, X: tau, lambda t, X: (F, M))
+                          lambda t, X: tau, lambda t, X: (F, M), self._motion)
         s = combine(st, ld)
         out = dict(out)
         for i in range(3):

@@ -36,27 +36,40 @@ __all__ = ["bias_accelerations"]
 _UNACT = [j for j in range(12) if j not in ACTUATED]
 
 
-def _cross(a: Vec, b: Vec) -> Vec:
-    return np.array(
-        [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-    )
+def _cross(a: Sequence[float], b: Sequence[float]) -> tuple[float, float, float]:
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
 
-def _euler_rates(x: Vec, s: Vec) -> tuple[Vec, Vec]:
-    """(omega_p, (dE/dt)|_s s_e): the platform's angular velocity and the rate of
-    E(gamma, beta) s_e at fixed s_e = (gamma', beta', alpha')."""
+def _add(*vs: Sequence[float]) -> tuple[float, float, float]:
+    x = y = z = 0.0
+    for v in vs:
+        x += v[0]
+        y += v[1]
+        z += v[2]
+    return (x, y, z)
+
+
+def _sub(a: Sequence[float], b: Sequence[float]) -> tuple[float, float, float]:
+    return (a[0] - b[0], a[1] - b[1], a[2] - b[2])
+
+
+def _mul(k: float, a: Sequence[float]) -> tuple[float, float, float]:
+    return (k * a[0], k * a[1], k * a[2])
+
+
+def _euler(x: Sequence[float], s: Sequence[float]) -> tuple[tuple, tuple, tuple]:
+    """(E as rows, omega_p = E s_e, (dE/dt)|_s s_e) for s_e = (gamma', beta', alpha')."""
     cg, sg, cb, sb = math.cos(x[3]), math.sin(x[3]), math.cos(x[4]), math.sin(x[4])
-    gd, bd, ad = float(s[3]), float(s[4]), float(s[5])
-    wp = np.array([-sg * bd + cb * cg * ad, cg * bd + cb * sg * ad, gd - sb * ad])
+    gd, bd, ad = s[3], s[4], s[5]
+    E = ((0.0, -sg, cb * cg), (0.0, cg, cb * sg), (1.0, 0.0, -sb))
+    wp = (-sg * bd + cb * cg * ad, cg * bd + cb * sg * ad, gd - sb * ad)
     # dE/dgamma gamma' + dE/dbeta beta', times s_e
-    wpd = np.array(
-        [
-            -cg * gd * bd + (-cb * sg * gd - sb * cg * bd) * ad,
-            -sg * gd * bd + (cb * cg * gd - sb * sg * bd) * ad,
-            -cb * bd * ad,
-        ]
+    wpd = (
+        -cg * gd * bd + (-cb * sg * gd - sb * cg * bd) * ad,
+        -sg * gd * bd + (cb * cg * gd - sb * sg * bd) * ad,
+        -cb * bd * ad,
     )
-    return wp, wpd
+    return E, wp, wpd
 
 
 def bias_accelerations(
@@ -67,49 +80,53 @@ def bias_accelerations(
 
     ``x`` (27,), body rates ``s`` (12,), ``xdot`` (27,) with ``xdot[:12] = s``;
     ``ch`` the chain poses, ``P`` the ground contact points, ``ground_tangents`` the
-    terrain's (f_u, f_v) there, ``A`` the 9 x 12 no-slip matrix, all at x.
+    terrain's (f_u, f_v) there, ``A`` the 9 x 12 no-slip matrix, all at x. Scalar
+    code (3-vectors as float tuples); one 9 x 9 solve.
     """
-    p, v0 = x[0:3], s[0:3]
-    wp, wpd = _euler_rates(x, s)
-    axes, rates = [], []
-    Dc = np.empty(9)
+    xl, sl, xd = x.tolist(), s.tolist(), xdot.tolist()
+    p, v0 = xl[0:3], sl[0:3]
+    E, wp, wpd = _euler(xl, sl)
+    geo = []
+    Dc: list[float] = []
     for i in range(3):
         c0, c1 = IX.joints(i)
-        a0, a1 = ch[i].axes[0], ch[i].axes[1]
+        a0, a1 = ch[i].axes.tolist()
+        C = ch[i].C_chain.tolist()
         # the tilt / steering axis turns with the platform, the spin axis with that link
         a0d = _cross(wp, a0)
-        a1d = _cross(wp + a0 * s[c0], a1)
-        axes.append((a0, a1))
-        rates.append((a0d, a1d))
-        C = ch[i].C_chain
-        Cd = v0 + _cross(wp, C - p)
-        gu, gv = ground_tangents[i]
+        a1d = _cross(_add(wp, _mul(sl[c0], a0)), a1)
+        d = _sub(C, p)
+        Cd = _add(v0, _cross(wp, d))
+        gu, gv = (t.tolist() for t in ground_tangents[i])
         j = 12 + 5 * i
-        Pd = gu * xdot[j + 2] + gv * xdot[j + 3]
-        rP, rC = P[i] - p, P[i] - C
-        Dc[3 * i : 3 * i + 3] = (
-            _cross(wpd, rP) + _cross(wp, Pd - v0)
-            + s[c0] * (_cross(a0d, rC) + _cross(a0, Pd - Cd))
-            + s[c1] * (_cross(a1d, rC) + _cross(a1, Pd - Cd))
+        Pd = _add(_mul(xd[j + 2], gu), _mul(xd[j + 3], gv))
+        Pi = P[i].tolist()
+        rP, rC = _sub(Pi, p), _sub(Pi, C)
+        Dc += _add(
+            _cross(wpd, rP), _cross(wp, _sub(Pd, v0)),
+            _mul(sl[c0], _add(_cross(a0d, rC), _cross(a0, _sub(Pd, Cd)))),
+            _mul(sl[c1], _add(_cross(a1d, rC), _cross(a1, _sub(Pd, Cd)))),
         )
-    sd = np.zeros(12)
+        geo.append((c0, c1, a0, a1, a0d, a1d, d))
     try:
-        sd[_UNACT] = np.linalg.solve(A[:, _UNACT], -Dc)
+        sol = np.linalg.solve(A[:, _UNACT], -np.array(Dc)).tolist()
     except np.linalg.LinAlgError as exc:
         raise SingularGeometryError(
             "no-slip rate system is singular (e.g. the front wheel steered by 90 degrees)"
         ) from exc
-    cg, sg, cb, sb = math.cos(x[3]), math.sin(x[3]), math.cos(x[4]), math.sin(x[4])
-    E = np.array([[0.0, -sg, cb * cg], [0.0, cg, cb * sg], [1.0, 0.0, -sb]])
-    alp = wpd + E @ sd[3:6]  # the platform's angular acceleration at fixed u
-    a, al = np.empty((5, 3)), np.empty((5, 3))
-    a[0], al[0] = sd[0:3], alp
-    for i in range(3):
-        c0, c1 = IX.joints(i)
-        (a0, a1), (a0d, a1d) = axes[i], rates[i]
-        d = ch[i].C_chain - p
-        a[1 + i] = sd[0:3] + _cross(alp, d) + _cross(wp, _cross(wp, d))
-        al[1 + i] = alp + a0d * s[c0] + a1d * s[c1] + a0 * sd[c0] + a1 * sd[c1]
-    a[4] = a[3]
-    al[4] = alp + rates[2][0] * s[11] + axes[2][0] * sd[11]
-    return a, al
+    sd = [0.0] * 12
+    for k, j in enumerate(_UNACT):
+        sd[j] = sol[k]
+    # the platform's angular acceleration at fixed u
+    alp = tuple(wpd[r] + E[r][0] * sd[3] + E[r][1] * sd[4] + E[r][2] * sd[5] for r in range(3))
+    a, al = [tuple(sd[0:3])], [alp]
+    wheel_al = []
+    for c0, c1, a0, a1, a0d, a1d, d in geo:
+        a.append(_add(sd[0:3], _cross(alp, d), _cross(wp, _cross(wp, d))))
+        wheel_al.append(_add(alp, _mul(sl[c0], a0d), _mul(sl[c1], a1d), _mul(sd[c0], a0),
+                             _mul(sd[c1], a1)))
+    al += wheel_al
+    a.append(a[3])
+    a0f, a0fd = geo[2][2], geo[2][4]
+    al.append(_add(alp, _mul(sl[11], a0fd), _mul(sd[11], a0f)))
+    return np.array(a), np.array(al)

@@ -110,14 +110,16 @@ def constraint_matrix(x: Vec, ch: list[WheelGeometry], P: Sequence[Vec]) -> Vec:
     A = np.zeros((9, 12))
     for i in range(3):
         r0 = 3 * i
-        A[r0 : r0 + 3, 0:3] = np.eye(3)
+        A[r0 : r0 + 3, 0:3] = _EYE3
         # omega x d = -[d]x omega
         A[r0 : r0 + 3, 3:6] = -skew(P[i] - p) @ E
-        Jr = -skew(P[i] - ch[i].C_chain) @ ch[i].axes.T
         c0, c1 = IX.joints(i)
-        A[r0 : r0 + 3, c0] = Jr[:, 0]
-        A[r0 : r0 + 3, c1] = Jr[:, 1]
+        # joint axis a_j: a_j x (P - C) = -[P - C]x a_j
+        A[r0 : r0 + 3, [c0, c1]] = -skew(P[i] - ch[i].C_chain) @ ch[i].axes.T
     return A
+
+
+_EYE3 = np.eye(3)
 
 
 def _solve_rates(A: Vec, known: Sequence[int], values: ArrayLike) -> Vec:

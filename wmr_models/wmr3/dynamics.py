@@ -96,12 +96,14 @@ __all__ = [
     "DisturbanceFn",
     "Evaluation",
     "TorqueFn",
+    "Motion",
     "WMR3Inertia",
     "body_masses",
     "contact_loads",
     "dynamics_rhs",
     "energy",
     "evaluate",
+    "motion",
 ]
 
 GRAVITY = 9.81
@@ -299,6 +301,43 @@ class Evaluation:
     )
 
 
+class Motion:
+    """The state-only part of an evaluation at X: contact geometry, velocity maps, body
+    rates, x' and the bias accelerations (no torques; :func:`motion`)."""
+
+    __slots__ = ("X", "x", "u", "cps", "kin", "s", "xdot", "v", "w", "a0", "al0", "m", "I0",
+                 "V", "Om", "fd_step")
+
+
+def motion(geom: WMR3Geometry, ground: Surface, inertia: WMR3Inertia, X: ArrayLike,
+           fd_step: float | None = None) -> Motion:
+    """What :func:`evaluate` computes at X before the torques enter (reusable by
+    :func:`evaluate` and the state outputs at the same X)."""
+    X = np.asarray(X, dtype=float)
+    x, u = X[:N_STATE], X[N_STATE:]
+    cps = [wheel_contact_and_partials(geom, ground, x[IX.q(i)]) for i in range(3)]
+    kin = _Kin(geom, ground, x, [c.P for c, _ in cps])
+    s = kin.N @ u
+    xdot = np.concatenate((s, contact_rates(geom, ground, x, s, kin.ch, [c for c, _ in cps])))
+    # Bias accelerations: d/dt of (v_b, omega_b) at fixed u
+    if fd_step is None:
+        a0, al0 = bias_accelerations(x, s, xdot, kin.ch, [c.P for c, _ in cps],
+                                     [(pg.f_u, pg.f_v) for _, pg in cps], kin.A)
+    else:
+        h = fd_step
+        vp, wp = _body_velocities(geom, ground, x + h * xdot, u)
+        vm, wm = _body_velocities(geom, ground, x - h * xdot, u)
+        a0 = (vp - vm) / (2 * h)
+        al0 = (wp - wm) / (2 * h)
+    mo = Motion()
+    mo.X, mo.x, mo.u, mo.cps, mo.kin, mo.s, mo.xdot = X, x, u, cps, kin, s, xdot
+    mo.v, mo.w, mo.a0, mo.al0 = kin.J @ s, kin.W @ s, a0, al0
+    mo.m, mo.I0 = body_masses(geom, inertia), _body_inertias(geom, inertia, kin)
+    mo.V, mo.Om = kin.J @ kin.N, kin.W @ kin.N  # (5, 3, 3)
+    mo.fd_step = fd_step
+    return mo
+
+
 def evaluate(
     geom: WMR3Geometry,
     ground: Surface,
@@ -308,32 +347,17 @@ def evaluate(
     torques: TorqueFn,
     disturbance: DisturbanceFn | None = None,
     fd_step: float | None = None,
+    motion_at_X: Motion | None = None,
 ) -> Evaluation:
     """Rates and body accelerations at (t, X) (see module docstring). ``fd_step``:
     None for the closed-form bias accelerations, or the step (s) of the central
-    differences that check them."""
+    differences that check them. ``motion_at_X``: :func:`motion` at this X (same
+    ``fd_step``), computed here when None."""
     X = np.asarray(X, dtype=float)
-    x, u = X[:N_STATE], X[N_STATE:]
-    cps = [wheel_contact_and_partials(geom, ground, x[IX.q(i)]) for i in range(3)]
-    cgs = [c for c, _ in cps]
-    kin = _Kin(geom, ground, x, [c.P for c in cgs])
-    s = kin.N @ u
-    xdot = np.concatenate((s, contact_rates(geom, ground, x, s, kin.ch, cgs)))
-    v, w = kin.J @ s, kin.W @ s
-    # Bias accelerations: d/dt of (v_b, omega_b) at fixed u
-    if fd_step is None:
-        a0, al0 = bias_accelerations(x, s, xdot, kin.ch, [c.P for c in cgs],
-                                     [(pg.f_u, pg.f_v) for _, pg in cps], kin.A)
-    else:
-        h = fd_step
-        vp, wp = _body_velocities(geom, ground, x + h * xdot, u)
-        vm, wm = _body_velocities(geom, ground, x - h * xdot, u)
-        a0 = (vp - vm) / (2 * h)
-        al0 = (wp - wm) / (2 * h)
-    m = body_masses(geom, inertia)
-    I0 = _body_inertias(geom, inertia, kin)
-    V = kin.J @ kin.N  # (5, 3, 3)
-    Om = kin.W @ kin.N
+    mo = motion_at_X
+    if mo is None or mo.fd_step != fd_step or not np.array_equal(mo.X, X):
+        mo = motion(geom, ground, inertia, X, fd_step)
+    x, s, kin, w, m, I0, V, Om = mo.x, mo.s, mo.kin, mo.w, mo.m, mo.I0, mo.V, mo.Om
     tau = np.asarray(torques(t, X), dtype=float).reshape(3)
     Qs = np.zeros(12)
     Qs[list(ACTUATED)] = tau
@@ -349,19 +373,19 @@ def evaluate(
     Mu = np.diag(inertia.rotor_inertias) + np.tensordot(m, Vt @ V, axes=1) + (
         Omt @ I0 @ Om).sum(axis=0)
     Iw = (I0 @ w[:, :, None])[:, :, 0]
-    Ia = (I0 @ al0[:, :, None])[:, :, 0]
-    lin = m[:, None] * (g - a0)
+    Ia = (I0 @ mo.al0[:, :, None])[:, :, 0]
+    lin = m[:, None] * (g - mo.a0)
     lin[0] += Fd
     rot = -(Ia + _cross(w, Iw))
     rot[0] += Md
     f = kin.N.T @ Qs + np.einsum("bji,bj->i", V, lin) + np.einsum("bji,bj->i", Om, rot)
     udot = np.linalg.solve(Mu, f)
     ev = Evaluation()
-    ev.xdot, ev.udot, ev.v, ev.w = xdot, udot, v, w
-    ev.a = np.einsum("bij,j->bi", V, udot) + a0
-    ev.alpha = np.einsum("bij,j->bi", Om, udot) + al0
+    ev.xdot, ev.udot, ev.v, ev.w = mo.xdot, udot, mo.v, w
+    ev.a = np.einsum("bij,j->bi", V, udot) + mo.a0
+    ev.alpha = np.einsum("bij,j->bi", Om, udot) + mo.al0
     ev.I0, ev.masses, ev.pos, ev.kin, ev.Fd, ev.Md, ev.Qs, ev.s = I0, m, kin.pos, kin, Fd, Md, Qs, s
-    ev.x, ev.contacts = x, cgs  # the coordinates and each wheel's ContactGeometry
+    ev.x, ev.contacts = x, [c for c, _ in mo.cps]  # each wheel's ContactGeometry
     return ev
 
 

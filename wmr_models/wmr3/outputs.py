@@ -29,11 +29,13 @@ from wmr_models.wmr3.constraints import (
 from wmr_models.wmr3.dynamics import (
     DisturbanceFn,
     Evaluation,
+    Motion,
     TorqueFn,
     WMR3Inertia,
     body_masses,
     contact_loads,
     evaluate,
+    motion,
 )
 from wmr_models.wmr3.geometry import (
     IX,
@@ -124,17 +126,23 @@ class StateSample(NamedTuple):
 
 
 def state_outputs(geom: WMR3Geometry, ground: Surface, inertia: WMR3Inertia,
-                  X: ArrayLike) -> StateSample:
-    """Contacts, centres, CoM, residuals, slip and x' at X (no torques needed)."""
+                  X: ArrayLike, motion_at_X: Motion | None = None) -> StateSample:
+    """Contacts, centres, CoM, residuals, slip and x' at X (no torques needed).
+    ``motion_at_X``: :func:`~wmr_models.wmr3.dynamics.motion` at X, reused (then x' is
+    the dynamics' own), else x' from the kinematics (:func:`state_rate`)."""
     X = np.asarray(X, dtype=float)
     x, u = check_state(X[:N_STATE]), X[N_STATE:]
-    cgs = [wheel_contact_geometry(geom, ground, x[IX.q(i)]) for i in range(3)]
+    if motion_at_X is not None and np.array_equal(motion_at_X.X, X):
+        cgs = [c for c, _ in motion_at_X.cps]
+        ch, xdot = motion_at_X.kin.ch, motion_at_X.xdot
+    else:
+        cgs = [wheel_contact_geometry(geom, ground, x[IX.q(i)]) for i in range(3)]
+        ch = chain_wheel_pose(geom, x)
+        xdot = state_rate_from(geom, ground, x, u, ch, cgs)
     P, C = np.array([c.P for c in cgs]), np.array([c.C for c in cgs])
-    ch = chain_wheel_pose(geom, x)
     masses = body_masses(geom, inertia)
     pos = np.array([x[0:3]] + [g.C_chain for g in ch] + [ch[2].C_chain])
     com = (masses @ pos) / masses.sum()
-    xdot = state_rate_from(geom, ground, x, u, ch, cgs)
     H = holonomic_from(ch, cgs)
     D = distance_from(geom, cgs)
     S = slip_velocities(geom, ground, x, xdot)
@@ -160,10 +168,12 @@ def load_outputs(
     X: ArrayLike,
     torques: TorqueFn,
     disturbance: DisturbanceFn | None = None,
+    motion_at_X: Motion | None = None,
 ) -> LoadSample:
-    """Net load at the CoM, contact forces, normal loads and traction ratios at (t, X)."""
+    """Net load at the CoM, contact forces, normal loads and traction ratios at (t, X)
+    (``motion_at_X``: as :func:`state_outputs`)."""
     X = np.asarray(X, dtype=float)
-    ev = evaluate(geom, ground, inertia, t, X, torques, disturbance)
+    ev = evaluate(geom, ground, inertia, t, X, torques, disturbance, motion_at_X=motion_at_X)
     fr, nr, _com, Fc, nrm = contact_loads(geom, ground, inertia, ev, X[:N_STATE])
     Nl = np.einsum("ij,ij->i", Fc, nrm)
     Ft = Fc - Nl[:, None] * nrm
@@ -188,8 +198,9 @@ def sample_outputs(
 ) -> Sample:
     """The model's outputs at (t, X) (:class:`Sample`; what :class:`DynamicsRun` samples):
     :func:`state_outputs` and :func:`load_outputs` together."""
-    return combine(state_outputs(geom, ground, inertia, X),
-                   load_outputs(geom, ground, inertia, t, X, torques, disturbance))
+    mo = motion(geom, ground, inertia, X)
+    return combine(state_outputs(geom, ground, inertia, X, mo),
+                   load_outputs(geom, ground, inertia, t, X, torques, disturbance, mo))
 
 
 class KinematicSample(NamedTuple):
