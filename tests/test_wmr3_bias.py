@@ -65,3 +65,19 @@ def test_closed_form_bias_on_a_rest_state_is_zero() -> None:
     V = ev.kin.J @ ev.kin.N
     np.testing.assert_allclose(ev.a, V @ ev.udot, rtol=0, atol=1e-15)
     assert math.isfinite(float(np.sum(ev.udot)))
+
+
+def test_velocity_maps_equal_the_direct_no_slip_solve() -> None:
+    """The body velocity maps (J, W times the null space N) against the bodies'
+    velocities from one solve of the no-slip system for the same actuated rates
+    (two constructions of the same chain kinematics; rounding only)."""
+    from wmr_models.wmr3.dynamics import _body_velocities, _Kin
+
+    g, ground = WMR3Geometry(), load_terrain("two-hills", {})
+    for x0, y0, gam, joints, u in STATES:
+        x = consistent_state(g, ground, x0, y0, gam, joints)
+        v, w = _Kin(g, ground, x).velocities(np.array(u))
+        v2, w2 = _body_velocities(g, ground, x, np.array(u))
+        np.testing.assert_allclose(v, v2, rtol=0, atol=1e-13)
+        np.testing.assert_allclose(w, w2, rtol=0, atol=1e-13)
+        assert np.max(np.abs(v)) > 0.1

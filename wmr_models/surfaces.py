@@ -330,8 +330,8 @@ class Torus(ParametricSurface):
         su, cu = math.sin(u), math.cos(u)
         rho = self.r2 + self.r1 * su
         return Forms(
-            np.diag([self.r1, rho]),
-            np.diag([1.0 / self.r1, su / rho]),
+            np.array([[self.r1, 0.0], [0.0, rho]]),
+            np.array([[1.0 / self.r1, 0.0], [0.0, su / rho]]),
             np.array([[0.0, cu / rho]]),
         )
 
@@ -499,15 +499,11 @@ class GraphSurface(ParametricSurface):
         t0, t1 = yz * huu / a, yz * huv / a
         T = np.array([[t0 * i00, t0 * i01 + t1 * i11]])
         M = np.array([[a, m01], [0.0, m11]])
-        p = Partials(
-            np.array([u, v, h], dtype=float),
-            np.array([1.0, 0.0, hu]),
-            np.array([0.0, 1.0, hv]),
-            np.array([0.0, 0.0, huu]),
-            np.array([0.0, 0.0, huv]),
-            np.array([0.0, 0.0, hvv]),
+        rows = np.array(
+            [[u, v, h], [1.0, 0.0, hu], [0.0, 1.0, hv], [0.0, 0.0, huu], [0.0, 0.0, huv],
+             [0.0, 0.0, hvv]], dtype=float,
         )
-        return p, E, Forms(M, K, T)
+        return Partials(*rows), E, Forms(M, K, T)
 
     def partials(self, u: float, v: float) -> Partials:
         h, hu, hv, huu, huv, hvv = self.height_partials(u, v)

@@ -85,7 +85,6 @@ from wmr_models.wmr3.geometry import (
     euler_rate_matrix,
     ground_points,
     platform_rotation,
-    skew,
     wheel_contact_and_partials,
     wheel_contact_geometry,
 )
@@ -193,10 +192,12 @@ class _Kin:
         # steering axis through C3)
         J = np.zeros((N_BODIES, 3, 12))
         W = np.zeros((N_BODIES, 3, 12))
-        J[:, :, 0:3] = np.eye(3)
+        J[:, :, 0:3] = _EYE3
         W[:, :, 3:6] = E
+        # wheel i: -[C_i - p]x E, column j = E_j x (C_i - p)
+        d = np.array([g.C_chain for g in ch]) - x[0:3]
+        J[1:4, :, 3:6] = _cross(E.T[None, :, :], d[:, None, :]).transpose(0, 2, 1)
         for i in range(3):
-            J[1 + i, :, 3:6] = -skew(ch[i].C_chain - x[0:3]) @ E
             c0, c1 = IX.joints(i)
             W[1 + i, :, c0] = ch[i].axes[0]
             W[1 + i, :, c1] = ch[i].axes[1]
@@ -211,6 +212,7 @@ class _Kin:
 
 
 _UNACTUATED = [j for j in range(12) if j not in ACTUATED]
+_EYE3 = np.eye(3)
 
 
 def _cross(a: Vec, b: Vec) -> Vec:
