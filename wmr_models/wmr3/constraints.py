@@ -57,6 +57,7 @@ __all__ = [
 
 #: Rates larger than this times the inputs flag a near-singular no-slip system.
 _RATE_LIMIT = 1e6
+_EYE3 = np.eye(3)
 
 
 def holonomic_residuals(geom: WMR3Geometry, ground: Surface, x: ArrayLike) -> Vec:
@@ -119,8 +120,6 @@ def constraint_matrix(x: Vec, ch: list[WheelGeometry], P: Sequence[Vec]) -> Vec:
     return A
 
 
-_EYE3 = np.eye(3)
-
 
 def _solve_rates(A: Vec, known: Sequence[int], values: ArrayLike) -> Vec:
     known = list(known)
@@ -166,13 +165,16 @@ def body_rates(
     return _solve_rates(constraint_matrix(x, ch, P), known, values)
 
 
+_UNK = np.array([j for j in range(12) if j not in ACTUATED])
+_ACT = np.array(ACTUATED)
+
+
 def null_space_rates(A: Vec) -> Vec:
     """N (12 x 3): body rates s = N u for unit actuated rates u (no slip, A N = 0)."""
-    unk = [j for j in range(12) if j not in ACTUATED]
     N = np.zeros((12, 3))
-    N[list(ACTUATED), :] = np.eye(3)
+    N[_ACT, :] = _EYE3
     try:
-        N[unk, :] = np.linalg.solve(A[:, unk], -A[:, list(ACTUATED)])
+        N[_UNK, :] = np.linalg.solve(A[:, _UNK], -A[:, _ACT])
     except np.linalg.LinAlgError as exc:
         raise SingularGeometryError(
             "no-slip rate system is singular (e.g. the front wheel steered by 90 degrees)"

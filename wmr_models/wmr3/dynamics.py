@@ -371,11 +371,10 @@ def evaluate(
     else:
         Fd, Md = np.zeros(3), np.zeros(3)
     # M_u = sum_b m_b V_b^T V_b + Om_b^T I_b Om_b (+ rotors); f as in the module docstring
-    Vt, Omt = V.transpose(0, 2, 1), Om.transpose(0, 2, 1)
-    Mu = np.diag(inertia.rotor_inertias) + np.tensordot(m, Vt @ V, axes=1) + (
-        Omt @ I0 @ Om).sum(axis=0)
-    Iw = (I0 @ w[:, :, None])[:, :, 0]
-    Ia = (I0 @ mo.al0[:, :, None])[:, :, 0]
+    Mu = np.diag(inertia.rotor_inertias) + np.einsum("b,bji,bjk->ik", m, V, V) + np.einsum(
+        "bji,bjk,bkl->il", Om, I0, Om)
+    Iw = np.einsum("bij,bj->bi", I0, w)
+    Ia = np.einsum("bij,bj->bi", I0, mo.al0)
     lin = m[:, None] * (g - mo.a0)
     lin[0] += Fd
     rot = -(Ia + _cross(w, Iw))
