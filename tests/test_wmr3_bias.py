@@ -68,16 +68,28 @@ def test_closed_form_bias_on_a_rest_state_is_zero() -> None:
 
 
 def test_velocity_maps_equal_the_direct_no_slip_solve() -> None:
-    """The body velocity maps (J, W times the null space N) against the bodies'
-    velocities from one solve of the no-slip system for the same actuated rates
-    (two constructions of the same chain kinematics; rounding only)."""
-    from wmr_models.wmr3.dynamics import _body_velocities, _Kin
+    """The bodies' velocities of an evaluation (velocity maps J, W times the null
+    space N) against the chain kinematics written out here from one direct solve of
+    the no-slip system for the same actuated rates (constraints.body_rates): platform
+    v = s[0:3], wheel centre v_p + omega_p x (C_i - p), wheel omega from the joint axes
+    (constraints.wheel_omegas); rounding only."""
+    from wmr_models.wmr3 import body_rates, chain_wheel_pose
+    from wmr_models.wmr3.constraints import wheel_omegas
+    from wmr_models.wmr3.geometry import euler_rate_matrix
 
     g, ground = WMR3Geometry(), load_terrain("two-hills", {})
     for x0, y0, gam, joints, u in STATES:
         x = consistent_state(g, ground, x0, y0, gam, joints)
-        v, w = _Kin(g, ground, x).velocities(np.array(u))
-        v2, w2 = _body_velocities(g, ground, x, np.array(u))
-        np.testing.assert_allclose(v, v2, rtol=0, atol=1e-13)
-        np.testing.assert_allclose(w, w2, rtol=0, atol=1e-13)
-        assert np.max(np.abs(v)) > 0.1
+        ev = evaluate(g, ground, WMR3Inertia(), 0.0, np.concatenate((x, u)),
+                      lambda t, X: np.zeros(3))
+        s = body_rates(g, ground, x, u)
+        np.testing.assert_allclose(ev.s, s, rtol=0, atol=1e-13)
+        wp = euler_rate_matrix(x[3], x[4]) @ s[3:6]
+        ch = chain_wheel_pose(g, x)
+        np.testing.assert_allclose(ev.v[0], s[0:3], rtol=0, atol=1e-13)
+        np.testing.assert_allclose(ev.w[0], wp, rtol=0, atol=1e-13)
+        for i, w_i in enumerate(wheel_omegas(x, s, ch)):
+            vc = s[0:3] + np.cross(wp, ch[i].C_chain - x[0:3])
+            np.testing.assert_allclose(ev.v[1 + i], vc, rtol=0, atol=1e-13)
+            np.testing.assert_allclose(ev.w[1 + i], w_i, rtol=0, atol=1e-13)
+        assert np.max(np.abs(ev.v)) > 0.1
