@@ -51,6 +51,10 @@ DEFAULT_STEP = 5e-5
 #: instances that carry the ``terrain`` parameter
 TERRAIN_INSTANCES = ("WMR3Platform", "TorusContact1", "TorusContact2", "TorusContact3")
 XYZ = "xyz"
+#: TorusContact / WheelTraction outputs of the linearised coupling (WMR3Platform inputs [i])
+CONTACT_SLOPES = ("dN_dgap", "dN_dgap_rate")
+TRACTION_SLOPES = ("dF_t_domega", "dF_t_dv_roll", "dF_t_dv_lat", "dF_lat_domega",
+                   "dF_lat_dv_roll", "dF_lat_dv_lat", "dF_t_dN", "dF_lat_dN", "mu_max")
 
 
 def wmr3_compliant_system(fmu_dir: Path) -> System:
@@ -73,6 +77,13 @@ def wmr3_compliant_system(fmu_dir: Path) -> System:
             s.connect(f"{tc}.{out}", f"{wt}.{inp}")
         s.connect(f"{wt}.F_t", f"{tc}.F_t")
         s.connect(f"{wt}.F_lat", f"{tc}.F_lat")
+        # the linearised coupling: the local contact and traction model of wheel i
+        for c in XYZ:
+            s.connect(f"{tc}.n.{c}", f"WMR3Platform.n[{i}].{c}")
+        for name in CONTACT_SLOPES:
+            s.connect(f"{tc}.{name}", f"WMR3Platform.{name}[{i}]")
+        for name in TRACTION_SLOPES:
+            s.connect(f"{wt}.{name}", f"WMR3Platform.{name}[{i}]")
     connect_monitor(s, "WMR3Platform")
     return s
 

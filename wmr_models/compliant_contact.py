@@ -76,7 +76,7 @@ from wmr_models.errors import (
     require_nonnegative,
     require_positive,
 )
-from wmr_models.surfaces import Forms, GraphSurface, Surface
+from wmr_models.surfaces import Forms, GraphSurface, Plane, Surface
 
 __all__ = [
     "ContactLaw",
@@ -250,6 +250,8 @@ def torus_contact_point(
     r2 = require_positive("torus r2 [m]", r2)
     c = _vec3("wheel centre [m]", centre)
     a = _unit3("axle direction", axle)
+    if isinstance(ground, Plane):
+        return _plane_contact(r1, r2, ground, c, a)
     starts = [c[:2].copy()]
     if guess is not None:
         starts.insert(0, np.asarray(guess, dtype=float).reshape(2).copy())
@@ -268,6 +270,30 @@ def torus_contact_point(
     lat = _cross(t, n)
     r_eff = float(np.linalg.norm(_cross(a, P - c)))
     return ContactPoint(P, Q - r1 * n, n, t, lat, gap, r_eff, uv, iterations)
+
+
+def _plane_contact(r1: float, r2: float, ground: Plane, c: Vec, a: Vec) -> ContactPoint:
+    """The common-normal contact on a plane in closed form (no Newton; iterations = 0):
+    the normal is the plane's, Q = C - r2 e(n), P = Q - n n.(Q - origin)."""
+    n = _cross(ground.e1, ground.e2)
+    n /= math.sqrt(float(n @ n))
+    n_perp = n - float(n @ a) * a
+    ne = math.sqrt(float(n_perp @ n_perp))
+    if ne < 1e-9:
+        raise SingularGeometryError(
+            "torus contact: the axle is normal to the ground (wheel lying flat), "
+            "the contact is a circle, not a point"
+        )
+    Q = c - (r2 / ne) * n_perp
+    h = float(n @ (Q - ground.origin))
+    P = Q - h * n
+    t = _cross(n, a)
+    t /= math.sqrt(float(t @ t))
+    lat = _cross(t, n)
+    E2 = np.column_stack((ground.e1, ground.e2))
+    uv = np.linalg.lstsq(E2, P - ground.origin, rcond=None)[0]
+    r_eff = math.sqrt(float(np.sum(_cross(a, P - c) ** 2)))
+    return ContactPoint(P, Q - r1 * n, n, t, lat, h - r1, r_eff, uv, 0)
 
 
 class ContactVelocities(NamedTuple):

@@ -463,3 +463,44 @@ def combined_slip_traction(
     if s == 0.0:
         return 0.0, 0.0, lam_x, lam_y, 0.0
     return mu * load * lam_x / s, mu * load * lam_y / s, lam_x, lam_y, math.copysign(mu, lam_x)
+
+
+def combined_slip_partials(
+    curve: AdhesionCurve,
+    omega: float,
+    v_roll: float,
+    v_lat: float,
+    N: float,
+    r: float,
+    v_eps: float = V_EPS_DEFAULT,
+) -> tuple[float, float, float, float, float, float, float, float]:
+    """Interface Jacobian of :func:`combined_slip_traction` (scalars).
+
+    Returns ``(dF_t/domega, dF_t/dv_roll, dF_t/dv_lat, dF_lat/domega,
+    dF_lat/dv_roll, dF_lat/dv_lat, dF_t/dN, dF_lat/dN)`` (N s/rad, N s/m,
+    N s/m, ..., 1, 1), for a coupling that integrates the linearised traction
+    inside another component's step (WMR3Platform). The force is linear in
+    the load (``F = N m(omega, v_roll, v_lat)`` for ``N >= 0``), so
+    ``dF/dN = m`` exactly, also at ``N = 0`` (a wheel that touches down
+    inside the step gets its traction coefficient). The velocity partials
+    are central differences with steps ``1e-7 max(v_eps, |v|)`` (the law
+    has kinks where the slip denominator switches branch and where the slip
+    is clipped: a difference there gives the mean of the two slopes); their
+    truncation error is below 1e-6 of the slope on the smooth branches
+    (tested against the longitudinal closed form, :func:`traction_partials`).
+    """
+    load = max(float(N), 0.0)
+    x = [float(omega), float(v_roll), float(v_lat)]
+    scale = (max(v_eps, abs(x[0]) * r) / r, max(v_eps, abs(x[1])), max(v_eps, abs(x[2])))
+    d: list[float] = [0.0] * 6
+    for k in range(3):
+        hk = 1e-7 * scale[k]
+        xp, xm = list(x), list(x)
+        xp[k] += hk
+        xm[k] -= hk
+        fp = combined_slip_traction(curve, xp[0], xp[1], xp[2], 1.0, r, v_eps)
+        fm = combined_slip_traction(curve, xm[0], xm[1], xm[2], 1.0, r, v_eps)
+        d[k] = load * (fp[0] - fm[0]) / (2.0 * hk)
+        d[3 + k] = load * (fp[1] - fm[1]) / (2.0 * hk)
+    m_t, m_lat, *_ = combined_slip_traction(curve, x[0], x[1], x[2], 1.0, r, v_eps)
+    return d[0], d[1], d[2], d[3], d[4], d[5], float(m_t), float(m_lat)

@@ -116,11 +116,37 @@ class WheelKinematics(NamedTuple):
     w: Vec
 
 
+_BODY_INERTIAS: dict = {}
+
+
+def _body_inertias(geom: WMR3Geometry, inertia: WMR3Inertia) -> Vec:
+    """(5, 3, 3) inertias in the body frames (platform, wheels 1-3, steering link) and the
+    masses (5,), computed once per (geom, inertia) pair (both frozen records)."""
+    key = (id(geom), id(inertia))
+    hit = _BODY_INERTIAS.get(key)
+    if hit is not None and hit[0] is geom and hit[1] is inertia:
+        return hit[2], hit[3]
+    Js = inertia.steering_inertia
+    Ib = np.array([inertia.plate_inertia(geom), geom.wheel.inertia, geom.wheel.inertia,
+                   geom.wheel.inertia, np.diag([Js / 2, Js / 2, Js])])  # fmt: skip
+    if len(_BODY_INERTIAS) > 64:
+        _BODY_INERTIAS.clear()
+    _BODY_INERTIAS[key] = (geom, inertia, Ib, _masses(geom, inertia))
+    return Ib, _BODY_INERTIAS[key][3]
+
+
+def _cross_rows(a: Vec, b: Vec) -> Vec:
+    """Row-wise a x b for (n, 3) arrays."""
+    return np.stack((a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1], a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
+                     a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]), axis=1)  # fmt: skip
+
+
 class PlatformKinematics:
     """At one state: Jacobians J, W (5, 3, 12), bias accelerations a0, alpha0 (5, 3),
-    inertias I0 (5, 3, 3) in {0}, body positions (5, 3), wheel axles (3, 3), v, w (5, 3)."""
+    inertias I0 (5, 3, 3) in {0}, body positions (5, 3), wheel axles (3, 3), v, w (5, 3);
+    masses m (5,)."""
 
-    __slots__ = ("J", "W", "a0", "al0", "I0", "pos", "axle", "v", "w")
+    __slots__ = ("J", "W", "a0", "al0", "I0", "pos", "axle", "v", "w", "m")
 
     def __init__(self, geom: WMR3Geometry, inertia: WMR3Inertia, q: Vec, s: Vec) -> None:
         ch = chain_wheel_pose(geom, q)
@@ -133,10 +159,13 @@ class PlatformKinematics:
         J[:, :, 0:3] = np.eye(3)
         W[:, :, 3:6] = E
         a0 = np.zeros((N_BODIES, 3))
-        al0 = np.tile(alp, (N_BODIES, 1))
+        al0 = np.empty((N_BODIES, 3))
+        al0[:] = alp
         pos = np.empty((N_BODIES, 3))
         pos[0] = q[0:3]
         axle = np.empty((3, 3))
+        R = np.empty((N_BODIES, 3, 3))
+        R[0] = R[4] = Rp
         for i in range(3):
             rho = ch[i].C_chain - q[0:3]
             pos[1 + i] = ch[i].C_chain
@@ -149,17 +178,13 @@ class PlatformKinematics:
             w_joint = wp + s[jc] * j_axis
             al0[1 + i] += s[jc] * _cross(wp, j_axis) + s[sc] * _cross(w_joint, a_i)
             axle[i] = a_i
+            R[1 + i] = ch[i].R_chain
         J[4], a0[4], pos[4] = J[3], a0[3], pos[3]
         W[4, :, 11] = Rp[:, 2]
         al0[4] += s[11] * _cross(wp, Rp[:, 2])
-        I0 = np.empty((N_BODIES, 3, 3))
-        I0[0] = Rp @ inertia.plate_inertia(geom) @ Rp.T
-        for i in range(3):
-            R = ch[i].R_chain
-            I0[1 + i] = R @ geom.wheel.inertia @ R.T
-        Js = inertia.steering_inertia
-        I0[4] = Rp @ np.diag([Js / 2, Js / 2, Js]) @ Rp.T
-        self.J, self.W, self.a0, self.al0, self.I0 = J, W, a0, al0, I0
+        Ib, self.m = _body_inertias(geom, inertia)
+        self.I0 = R @ Ib @ R.transpose(0, 2, 1)
+        self.J, self.W, self.a0, self.al0 = J, W, a0, al0
         self.pos, self.axle = pos, axle
         self.v, self.w = J @ s, W @ s
 
@@ -198,7 +223,8 @@ def wheel_kinematics(geom: WMR3Geometry, inertia: WMR3Inertia, X: ArrayLike) -> 
 class PlatformEval(NamedTuple):
     """One evaluation: sdot (12,) (rad/s^2, m/s^2); wheels (kinematics); com (3,) m;
     f_r (3,) N and n_r (3,) N m (net load at the CoM, contact forces excluded,
-    gravity - inertial, as :mod:`wmr_models.wmr3.dynamics`); Qj (12,) joint forces."""
+    gravity - inertial, as :mod:`wmr_models.wmr3.dynamics`); Qj (12,) joint forces;
+    M (12, 12) the mass matrix."""
 
     sdot: Vec
     wheels: WheelKinematics
@@ -206,6 +232,7 @@ class PlatformEval(NamedTuple):
     f_r: Vec
     n_r: Vec
     Qj: Vec
+    M: Vec
 
 
 def _joint_forces(inertia: WMR3Inertia, q: Vec, s: Vec, tau: Vec) -> Vec:
@@ -233,28 +260,25 @@ def evaluate_platform(
     F = np.asarray(F_c, dtype=float).reshape(3, 3)
     P = np.asarray(p, dtype=float).reshape(3, 3)
     k = PlatformKinematics(geom, inertia, q, s) if kin is None else kin
-    m = _masses(geom, inertia)
+    m = k.m
     g = np.array([0.0, 0.0, -inertia.gravity])
     Qj = _joint_forces(inertia, q, s, tau)
-    M = np.zeros((N_Q, N_Q))
-    M[_ACT, _ACT] = inertia.rotor_inertias
-    f = Qj.copy()
-    for b in range(N_BODIES):
-        Jb, Wb, Ib = k.J[b], k.W[b], k.I0[b]
-        M += m[b] * Jb.T @ Jb + Wb.T @ Ib @ Wb
-        f += Jb.T @ (m[b] * (g - k.a0[b])) - Wb.T @ (Ib @ k.al0[b] + _cross(k.w[b], Ib @ k.w[b]))
-    for i in range(3):
-        f += k.J[1 + i].T @ F[i] + k.W[1 + i].T @ _cross(P[i] - k.pos[1 + i], F[i])
+    M = np.einsum("b,bki,bkj->ij", m, k.J, k.J) + np.einsum("bki,bkl,blj->ij", k.W, k.I0, k.W)
+    M[_ACT, _ACT] += inertia.rotor_inertias
+    Iw = np.einsum("bij,bj->bi", k.I0, k.w)
+    f = (Qj + np.einsum("bki,bk->i", k.J, m[:, None] * (g - k.a0))
+         - np.einsum("bki,bk->i", k.W, np.einsum("bij,bj->bi", k.I0, k.al0)
+                     + _cross_rows(k.w, Iw)))
+    f += np.einsum("bki,bk->i", k.J[1:4], F) + np.einsum(
+        "bki,bk->i", k.W[1:4], _cross_rows(P - k.pos[1:4], F))
     sdot = np.linalg.solve(M, f)
     a = np.einsum("bij,j->bi", k.J, sdot) + k.a0
     al = np.einsum("bij,j->bi", k.W, sdot) + k.al0
     com = (m @ k.pos) / m.sum()
     f_r = m.sum() * g - (m[:, None] * a).sum(axis=0)
-    n_r = np.zeros(3)
-    for b in range(N_BODIES):
-        Ib = k.I0[b]
-        n_r -= Ib @ al[b] + _cross(k.w[b], Ib @ k.w[b]) + _cross(k.pos[b] - com, m[b] * a[b])
-    return PlatformEval(sdot, k.wheels(), com, f_r, n_r, Qj)
+    n_r = -(np.einsum("bij,bj->i", k.I0, al) + _cross_rows(k.w, Iw).sum(axis=0)
+            + _cross_rows(k.pos - com, m[:, None] * a).sum(axis=0))
+    return PlatformEval(sdot, k.wheels(), com, f_r, n_r, Qj, M)
 
 
 def platform_accelerations(
@@ -270,10 +294,12 @@ def platform_accelerations(
     return np.concatenate((np.asarray(X, dtype=float)[N_Q:], ev.sdot))
 
 
-def energy(geom: WMR3Geometry, inertia: WMR3Inertia, X: ArrayLike) -> Vec:
-    """(kinetic, gravitational + tilt-spring potential) energy (J) at X."""
+def energy(geom: WMR3Geometry, inertia: WMR3Inertia, X: ArrayLike,
+           kin: PlatformKinematics | None = None) -> Vec:
+    """(kinetic, gravitational + tilt-spring potential) energy (J) at X (``kin``: its
+    kinematics, if already computed)."""
     q, s = _split(X)
-    k = PlatformKinematics(geom, inertia, q, s)
+    k = PlatformKinematics(geom, inertia, q, s) if kin is None else kin
     m = _masses(geom, inertia)
     ke = 0.5 * sum(m[b] * k.v[b] @ k.v[b] + k.w[b] @ k.I0[b] @ k.w[b] for b in range(N_BODIES))
     ke += 0.5 * float(np.asarray(inertia.rotor_inertias) @ (s[list(_ACT)] ** 2))

@@ -61,6 +61,9 @@ class TorusContact(WmrSlave):
         for c in XYZ:
             out(f"F.{c}", "N", MOTION + FORCE,
                 f"contact force on the wheel N n + F_t t + F_lat l, {c} in {{0}}")
+        out("dN_dgap", "N/m", (), "dN/dgap on the law's contact branch (-k_n; also off the "
+            "ground, so that a touch-down inside a step is seen): WMR3Platform's coupling")
+        out("dN_dgap_rate", "N.s/m", (), "dN/dgap_rate on the law's contact branch (-c_n)")
 
     def _build(self):
         self._law = ContactLaw(self.p("k_n"), self.p("c_n"))
@@ -74,11 +77,18 @@ class TorusContact(WmrSlave):
         self._uv_next = None  # the contact found at the last output evaluation
 
     def _contact(self):
-        c = np.array([self.p(f"c.{k}") for k in XYZ])
-        return evaluate_contact(
-            self.p("r1"), self.p("r2"), self._ground, self._law, c,
-            [self.p(f"axle.{k}") for k in XYZ], [self.p(f"v_c.{k}") for k in XYZ],
-            [self.p(f"w.{k}") for k in XYZ], self._uv)
+        """The contact at the current motion inputs (kept while they stay the same: the
+        exchange sets F_t, F_lat after them, which changes F only)."""
+        key = (tuple(self._val[k] for k in MOTION), None if self._uv is None
+               else tuple(self._uv))
+        memo = getattr(self, "_memo", None)
+        if memo is not None and memo[0] == key and memo[1] is self._ground:
+            return memo[2]
+        c = np.array(key[0][0:3])
+        res = evaluate_contact(self.p("r1"), self.p("r2"), self._ground, self._law, c,
+                               key[0][3:6], key[0][6:9], key[0][9:12], self._uv)
+        self._memo = (key, self._ground, res)
+        return res
 
     def _outputs(self):
         res = self._contact()
@@ -88,7 +98,7 @@ class TorusContact(WmrSlave):
         out = {"gap": cp.gap, "N": res.N, "v_long": vel.v_long, "v_surf": vel.v_surf,
                "omega_roll": vel.v_surf / (self.p("r1") + self.p("r2")),
                "v_slip_long": vel.v_slip_long, "v_slip_lat": vel.v_slip_lat,
-               "r_eff": cp.r_eff}
+               "r_eff": cp.r_eff, "dN_dgap": -self._law.k_n, "dN_dgap_rate": -self._law.c_n}
         for k, c in enumerate(XYZ):
             out[f"p.{c}"] = float(cp.p[k])
             out[f"n.{c}"] = float(cp.n[k])

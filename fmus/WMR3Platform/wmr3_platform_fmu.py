@@ -5,6 +5,8 @@ with springs and dampers, steering, three wheel spins), driven by the torques
 and the contact forces F_c[i] at the points p[i] (see README.md).
 """
 
+import math
+
 import numpy as np
 from wmr_fmu_base import (
     WmrSlave,
@@ -18,11 +20,54 @@ from wmr_fmu_base import (
 )
 
 from wmr_fmi_tools.experiments import WMR3_COMPLIANT
-from wmr_models.wmr3_platform import evaluate_platform, initial_platform_state, step
+from wmr_models.compliant_coupling import WheelInterface, interface_forces, interface_step
+from wmr_models.wmr3_platform import (
+    PlatformKinematics,
+    energy,
+    evaluate_platform,
+    initial_platform_state,
+    step,
+)
 
 XYZ = "xyz"
 TAU = ("tau[1]", "tau[2]", "tau[3]")
-LOADS = TAU + tuple(f"{v}[{i}].{c}" for v in ("F_c", "p") for i in (1, 2, 3) for c in XYZ)
+#: the local contact and traction model of wheel i (compliant_coupling.WheelInterface)
+JAC = ("dF_t_domega", "dF_t_dv_roll", "dF_t_dv_lat", "dF_lat_domega", "dF_lat_dv_roll",
+       "dF_lat_dv_lat")
+LINEAR = (("dN_dgap", "N/m", "TorusContact's dN/dgap on the contact branch (0 on all three "
+           "wheels: F_c held over the step; else the linearised coupling, see README)"),
+          ("dN_dgap_rate", "N.s/m", "TorusContact's dN/dgap_rate on the contact branch"),
+          ("dF_t_domega", "N.s/rad", "WheelTraction dF_t/domega at the step start"),
+          ("dF_t_dv_roll", "N.s/m", "WheelTraction dF_t/dv_roll at the step start"),
+          ("dF_t_dv_lat", "N.s/m", "WheelTraction dF_t/dv_lat at the step start"),
+          ("dF_lat_domega", "N.s/rad", "WheelTraction dF_lat/domega at the step start"),
+          ("dF_lat_dv_roll", "N.s/m", "WheelTraction dF_lat/dv_roll at the step start"),
+          ("dF_lat_dv_lat", "N.s/m", "WheelTraction dF_lat/dv_lat at the step start"),
+          ("dF_t_dN", "1", "WheelTraction dF_t/dN (traction coefficient) at the step start"),
+          ("dF_lat_dN", "1", "WheelTraction dF_lat/dN at the step start"),
+          ("mu_max", "1", "WheelTraction's largest adhesion coefficient (clip)"))
+NORMALS = tuple(f"n[{i}].{c}" for i in (1, 2, 3) for c in XYZ)
+LOADS = (TAU + tuple(f"{v}[{i}].{c}" for v in ("F_c", "p") for i in (1, 2, 3) for c in XYZ)
+         + NORMALS + tuple(f"{n}[{i}]" for n, _, _ in LINEAR for i in (1, 2, 3)))
+
+NET_LOAD = tuple(f"{v}.{c}" for v in ("com", "f_r", "n_r") for c in XYZ)
+
+
+class _Lazy(dict):
+    """Outputs with a costly part (the net load) computed on the first read of one of it."""
+
+    def __init__(self, values: dict, fill) -> None:
+        super().__init__(values)
+        self._fill = fill
+
+    def __missing__(self, key: str) -> float:
+        if key not in NET_LOAD:
+            raise KeyError(key)
+        try:
+            self.update(self._fill())
+        except ValueError:  # a library error: undefined, as WmrSlave's other outputs
+            self.update(dict.fromkeys(NET_LOAD, math.nan))
+        return self[key]
 
 
 class WMR3Platform(WmrSlave):
@@ -42,6 +87,13 @@ class WMR3Platform(WmrSlave):
         for i in range(1, 4):
             for c in XYZ:
                 self.input(f"p[{i}].{c}", 0.0, "m", f"point where F_c[{i}] acts, {c} in {{0}}")
+        for i in range(1, 4):
+            for c, v in zip(XYZ, (0.0, 0.0, 1.0), strict=True):
+                self.input(f"n[{i}].{c}", v, "1", f"ground normal at p[{i}], {c} in {{0}} "
+                           "(TorusContact n; the linearised coupling's tangent plane)")
+        for name, unit, what in LINEAR:
+            for i in range(1, 4):
+                self.input(f"{name}[{i}]", 0.0, unit, f"wheel {i}: {what}")
         declare_wmr3_pose(self)
         declare_wmr3_joints(self)
         out = self.output
@@ -52,6 +104,8 @@ class WMR3Platform(WmrSlave):
                 for c in XYZ:
                     out(f"{name}[{i}].{c}", unit, (), f"wheel {i} {what}, {c} in {{0}} (state)")
         declare_wmr3_net_load(self, LOADS)
+        out("energy", "J", (), "kinetic + gravitational + tilt-spring energy of the bodies "
+            "(contact springs excluded; state)")
 
     def _build(self):
         self._geom, self._ground, self._inertia = wmr3_robot_from_parameters(self)
@@ -60,32 +114,69 @@ class WMR3Platform(WmrSlave):
         self._X = initial_platform_state(self._geom, self._ground, self.p("x_c0"),
                                          self.p("y_c0"), self.p("gamma0"))
 
-    def _loads(self):
+    def _interfaces(self):
+        """The three wheels' local models, None when the coupling is off (all dN_dgap 0)."""
+        v = self._val
+        if all(v[f"dN_dgap[{i}]"] == 0.0 for i in (1, 2, 3)):
+            return None
+        out = []
+        for i in (1, 2, 3):
+            n = np.array([v[f"n[{i}].{c}"] for c in XYZ])
+            out.append(WheelInterface(
+                np.array([v[f"p[{i}].{c}"] for c in XYZ]), n / math.sqrt(float(n @ n)),
+                v[f"dN_dgap[{i}]"], v[f"dN_dgap_rate[{i}]"],
+                np.array([[v[f"{j}[{i}]"] for j in JAC[:3]], [v[f"{j}[{i}]"] for j in JAC[3:]]]),
+                np.array([v[f"dF_t_dN[{i}]"], v[f"dF_lat_dN[{i}]"]]), v[f"mu_max[{i}]"]))
+        return tuple(out)
+
+    def _loads(self, kin=None):
+        """(tau, F_c, p): the inputs, or with the coupling on the local models' forces at
+        the current state (``kin``: its kinematics)."""
+        wheels = self._interfaces()
+        if wheels is not None:
+            X = self._X
+            if kin is None:
+                kin = PlatformKinematics(self._geom, self._inertia, X[:12], X[12:])
+            F, P, _ = interface_forces(self._geom, kin, wheels)
+            return self.vec("tau[{}]"), F, P
         F = np.array([[self.p(f"F_c[{i}].{c}") for c in XYZ] for i in (1, 2, 3)])
         P = np.array([[self.p(f"p[{i}].{c}") for c in XYZ] for i in (1, 2, 3)])
         return self.vec("tau[{}]"), F, P
 
     def _outputs(self):
+        """State outputs now; com, f_r, n_r (they need the loads) on their first read
+        (the exchange reads the state outputs before it sets this step's inputs)."""
         X = self._X
-        ev = evaluate_platform(self._geom, self._inertia, X, *self._loads())
+        kin = PlatformKinematics(self._geom, self._inertia, X[:12], X[12:])
         out = wmr3_pose_outputs(X)
-        wk = ev.wheels
         for i in range(3):
             out[f"theta[{i + 1}]"] = float(X[6 + i])
             out[f"theta_dot[{i + 1}]"] = float(X[18 + i])
             for k, c in enumerate(XYZ):
-                out[f"c[{i + 1}].{c}"] = float(wk.centre[i, k])
-                out[f"axle[{i + 1}].{c}"] = float(wk.axle[i, k])
-                out[f"v_c[{i + 1}].{c}"] = float(wk.v_c[i, k])
-                out[f"w[{i + 1}].{c}"] = float(wk.w[i, k])
+                out[f"c[{i + 1}].{c}"] = float(kin.pos[1 + i, k])
+                out[f"axle[{i + 1}].{c}"] = float(kin.axle[i, k])
+                out[f"v_c[{i + 1}].{c}"] = float(kin.v[1 + i, k])
+                out[f"w[{i + 1}].{c}"] = float(kin.w[1 + i, k])
         out["delta[1]"], out["delta[2]"] = float(X[9]), float(X[10])
         out["phi_3"], out["phi_3_dot"] = float(X[11]), float(X[23])
-        for k, c in enumerate(XYZ):
-            out[f"com.{c}"] = float(ev.com[k])
-            out[f"f_r.{c}"] = float(ev.f_r[k])
-            out[f"n_r.{c}"] = float(ev.n_r[k])
-        return out
+        out["energy"] = float(np.sum(energy(self._geom, self._inertia, X, kin)))
+
+        def net_load():
+            ev = evaluate_platform(self._geom, self._inertia, X, *self._loads(kin), kin)
+            res = {}
+            for k, c in enumerate(XYZ):
+                res[f"com.{c}"] = float(ev.com[k])
+                res[f"f_r.{c}"] = float(ev.f_r[k])
+                res[f"n_r.{c}"] = float(ev.n_r[k])
+            return res
+
+        return _Lazy(out, net_load)
 
     def _advance(self, t, h):
+        wheels = self._interfaces()
+        if wheels is not None:
+            self._X = interface_step(self._geom, self._inertia, self._X, h, self.vec("tau[{}]"),
+                                     wheels, self.p("n_sub"))
+            return
         self._X = step(self._geom, self._inertia, t, self._X, h, *self._loads(),
                        n_sub=self.p("n_sub"))

@@ -15,8 +15,10 @@ from wmr_models.traction import (
     V_EPS_DEFAULT,
     TractionModel,
     TransientTraction,
+    combined_slip_partials,
     combined_slip_traction,
     make_curve,
+    peak_of,
     slip_ratio,
     traction_partials,
 )
@@ -28,6 +30,24 @@ CURVE_PARAMETERS = {
     2: ("mu_peak", "B", "C", "E"),
     3: ("mu_peak", "c_stiff", "decay"),
 }
+#: the combined-slip partials beyond dF_t_domega, dF_t_dv_roll (combined_slip_partials order)
+COMBINED = ("dF_t_dv_lat", "dF_lat_domega", "dF_lat_dv_roll", "dF_lat_dv_lat", "dF_t_dN",
+            "dF_lat_dN")
+
+
+class _Lazy(dict):
+    """Outputs whose costly part (the combined-slip partials, 8 law evaluations) is
+    computed on the first read of one of them (the omni systems never read them)."""
+
+    def __init__(self, values: dict, fill) -> None:
+        super().__init__(values)
+        self._fill = fill
+
+    def __missing__(self, key: str) -> float:
+        if key not in COMBINED:
+            raise KeyError(key)
+        self.update(self._fill())
+        return self[key]
 
 
 class WheelTraction(WmrSlave):
@@ -70,11 +90,21 @@ class WheelTraction(WmrSlave):
         self.output("mu", "1", ("omega", "v_roll", "v_lat"), "adhesion coefficient used")
         self.output("F_lat", "N", ins, "lateral force, opposing v_lat (0 when v_lat = 0 or "
                     "sigma > 0)")
-        self.output("dF_t_domega", "N.s/rad", ins[:3], "dF_t/domega at the current inputs "
-                    "(interface "
-                    "Jacobian for OmniPlatform's linearised coupling; 0 when sigma > 0)")
-        self.output("dF_t_dv_roll", "N.s/m", ins[:3], "dF_t/dv_roll at the current inputs (0 when "
+        self.output("dF_t_domega", "N.s/rad", ins, "dF_t/domega at the current inputs "
+                    "(interface Jacobian for OmniPlatform's and WMR3Platform's linearised "
+                    "couplings; 0 when sigma > 0)")
+        self.output("dF_t_dv_roll", "N.s/m", ins, "dF_t/dv_roll at the current inputs (0 when "
                     "sigma > 0)")
+        for name, unit, what in (("dF_t_dv_lat", "N.s/m", "dF_t/dv_lat"),
+                                 ("dF_lat_domega", "N.s/rad", "dF_lat/domega"),
+                                 ("dF_lat_dv_roll", "N.s/m", "dF_lat/dv_roll"),
+                                 ("dF_lat_dv_lat", "N.s/m", "dF_lat/dv_lat"),
+                                 ("dF_t_dN", "1", "dF_t/dN (the traction coefficient)"),
+                                 ("dF_lat_dN", "1", "dF_lat/dN")):
+            self.output(name, unit, ins, f"{what} of the combined-slip law at the current "
+                        "inputs (WMR3Platform's linearised coupling; 0 when sigma > 0)")
+        self.output("mu_max", "1", (), "largest adhesion coefficient of the curve (the "
+                    "coupling's clip)")
 
     def _build(self):
         model = int(self.p("model"))
@@ -83,6 +113,7 @@ class WheelTraction(WmrSlave):
                              f"{sorted(CURVE_PARAMETERS)}")
         curve = make_curve(model, **{k: self.p(k) for k in CURVE_PARAMETERS[model]})
         self._traction = TractionModel(curve, r=self.p("r"), v_eps=self.p("v_eps"))
+        self._mu_max = abs(peak_of(curve)[1])
         sigma = self.p("sigma")
         self._transient = TransientTraction(self._traction, sigma) if sigma > 0.0 else None
 
@@ -98,7 +129,7 @@ class WheelTraction(WmrSlave):
         if self._transient is not None:
             F, lam, mu = self._transient.evaluate(self._kappa, self.p("N"))
             return {"F_t": F, "slip": lam, "mu": mu, "dF_t_domega": 0.0, "dF_t_dv_roll": 0.0,
-                    "F_lat": 0.0}
+                    "F_lat": 0.0, **dict.fromkeys(COMBINED, 0.0), "mu_max": self._mu_max}
         omega, v_roll, N = self.p("omega"), self.p("v_roll"), self.p("N")
         dw, dv = traction_partials(self._traction, omega, v_roll, N)
         if self.p("v_lat") == 0.0:
@@ -109,5 +140,17 @@ class WheelTraction(WmrSlave):
             F, F_lat, _, _, mu = combined_slip_traction(tm.curve, omega, v_roll,
                                                         self.p("v_lat"), N, tm.r, tm.v_eps)
             lam = slip_ratio(omega, v_roll, tm.r, tm.v_eps)
-        return {"F_t": F, "slip": lam, "mu": mu, "dF_t_domega": dw, "dF_t_dv_roll": dv,
-                "F_lat": F_lat}
+        tm, v_lat = self._traction, self.p("v_lat")
+        done = []
+
+        def partials():
+            if not done:
+                done.append(combined_slip_partials(tm.curve, omega, v_roll, v_lat, N, tm.r,
+                                                   tm.v_eps))
+            return dict(zip(COMBINED, done[0][2:], strict=True))
+
+        if v_lat != 0.0:  # the combined law's partials (traction_partials: v_lat = 0's)
+            partials()
+            dw, dv = done[0][0], done[0][1]
+        return _Lazy({"F_t": F, "slip": lam, "mu": mu, "dF_t_domega": dw, "dF_t_dv_roll": dv,
+                      "F_lat": F_lat, "mu_max": self._mu_max}, partials)

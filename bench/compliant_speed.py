@@ -1,0 +1,147 @@
+"""Compliant vs no-slip co-simulation loop cost and per-FMU cost table.
+
+``python -m bench.compliant_speed [--keys plane ...] [--stop-time 2]``.
+
+For each scenario key (plane, incline, obstacle, uneven) runs, in this one
+process and one after the other, ``scenarios/wmr3_compliant_KEY.toml`` and
+``scenarios/wmr3_KEY.toml`` (no-slip) to the same simulated time with our
+master, and reports
+
+* the loop's wall time and process CPU time (``time.process_time()`` around
+  the run, the FMUs are in-process; it includes the FMUs' loading), the
+  real-time factor (simulated time / loop wall time) and the ratio
+  compliant loop / no-slip loop: the issue's figure;
+* the compliant run's per-FMU cost: ``fmi2DoStep`` and the get/set calls of
+  each instance (a get of a feedthrough output includes that output's
+  computation), the master's own work as the rest of the loop.
+
+Writes ``bench/out/compliant_speed.json`` and ``bench/out/compliant_speed.md``
+(the table) and prints ``uptime``'s load beside the figures: on a shared
+machine only the ratios in one run mean much.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import tempfile
+import time
+import warnings
+from collections import defaultdict
+from contextlib import contextmanager
+from pathlib import Path
+
+from cosim import load_scenario, run_scenario
+from cosim import master as _master
+
+ROOT = Path(__file__).resolve().parents[1]
+OUT = ROOT / "bench" / "out"
+SCEN = ROOT / "scenarios"
+KEYS = ("plane", "incline", "obstacle", "uneven")
+
+
+@contextmanager
+def per_instance_timing():
+    """Attribute the profiled FMI calls of :class:`cosim.master.Coupling` to instances:
+    yields a dict instance -> {"do_step_s", "get_set_s", "calls"}."""
+    table: dict[str, dict[str, float]] = defaultdict(
+        lambda: {"do_step_s": 0.0, "get_set_s": 0.0, "calls": 0})
+    cls = _master.Coupling
+    timed, step = cls._timed_call, cls.do_step
+
+    def timed_call(self, g):
+        t0 = time.perf_counter()
+        s = timed(self, g)
+        row = table[g.slave.name]
+        row["get_set_s"] += time.perf_counter() - t0
+        row["calls"] += 1
+        return s
+
+    def do_step(self, slave, t, h):
+        t0 = time.perf_counter()
+        step(self, slave, t, h)
+        row = table[slave.name]
+        row["do_step_s"] += time.perf_counter() - t0
+        row["calls"] += 1
+
+    cls._timed_call, cls.do_step = timed_call, do_step
+    try:
+        yield table
+    finally:
+        cls._timed_call, cls.do_step = timed, step
+
+
+def _run(name: str, out: Path, stop: float, profile: bool = False) -> dict:
+    sc = load_scenario(SCEN / name)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        c0 = time.process_time()
+        res = run_scenario(sc, out / name.removesuffix(".toml"), stop_time=stop,
+                           profile=profile)  # fmt: skip
+        cpu = time.process_time() - c0
+    s = res.summary
+    if s.get("status") != "ok":
+        raise RuntimeError(f"{name}: {s.get('status')}: {s.get('error')}")
+    return {"step_s": s["step_size"] if "step_size" in s else sc.step_size,
+            "final_time_s": s["final_time"], "loop_wall_s": s["wall_time_loop_s"],
+            "process_cpu_s": cpu, "real_time_factor": s["final_time"] / s["wall_time_loop_s"],
+            "cpu_real_time_factor": s["final_time"] / cpu}  # fmt: skip
+
+
+def compare(key: str, stop: float, out: Path) -> dict:
+    """One compliant and one no-slip run of scenario ``key`` to ``stop`` s (module doc)."""
+    with per_instance_timing() as table:
+        comp = _run(f"wmr3_compliant_{key}.toml", out, stop, profile=True)
+    noslip = _run(f"wmr3_{key}.toml", out, stop)
+    return {"compliant": comp, "noslip": noslip,
+            "loop_ratio_compliant_to_noslip": comp["loop_wall_s"] / noslip["loop_wall_s"],
+            "cpu_ratio_compliant_to_noslip": comp["process_cpu_s"] / noslip["process_cpu_s"],
+            "per_fmu": {k: dict(v) for k, v in sorted(table.items())}}  # fmt: skip
+
+
+def markdown(res: dict) -> str:
+    """The per-FMU cost table and the ratios as Markdown."""
+    lines = [f"load (uptime): {res['load']}", "",
+             "| scenario | compliant h [s] | compliant x real time (wall / CPU) | "
+             "no-slip x real time (wall / CPU) | loop ratio compliant/no-slip (wall / CPU) |",
+             "|---|---|---|---|---|"]  # fmt: skip
+    for key, r in res["runs"].items():
+        c, n = r["compliant"], r["noslip"]
+        lines.append(f"| {key} | {c['step_s']:g} | {c['real_time_factor']:.2f} / "
+                     f"{c['cpu_real_time_factor']:.2f} | {n['real_time_factor']:.2f} / "
+                     f"{n['cpu_real_time_factor']:.2f} | "
+                     f"{r['loop_ratio_compliant_to_noslip']:.2f} / "
+                     f"{r['cpu_ratio_compliant_to_noslip']:.2f} |")
+    for key, r in res["runs"].items():
+        loop = r["compliant"]["loop_wall_s"]
+        lines += ["", f"per-FMU cost, compliant {key} (share of the loop's wall time)", "",
+                  "| instance | doStep [%] | get/set [%] | calls |", "|---|---|---|---|"]
+        fmus = 0.0
+        for name, row in r["per_fmu"].items():
+            fmus += row["do_step_s"] + row["get_set_s"]
+            lines.append(f"| {name} | {100 * row['do_step_s'] / loop:.1f} | "
+                         f"{100 * row['get_set_s'] / loop:.1f} | {row['calls']} |")
+        lines.append(f"| master (rest of the loop) | {100 * (1 - fmus / loop):.1f} | | |")
+    return "\n".join(lines) + "\n"
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--keys", nargs="+", default=list(KEYS), choices=KEYS)
+    ap.add_argument("--stop-time", type=float, default=2.0,
+                    help="simulated time of every run (s; default 2)")
+    a = ap.parse_args()
+    OUT.mkdir(parents=True, exist_ok=True)
+    res = {"load": " ".join(f"{x:.2f}" for x in os.getloadavg()), "runs": {}}
+    with tempfile.TemporaryDirectory() as tmp:
+        for key in a.keys:
+            res["runs"][key] = compare(key, a.stop_time, Path(tmp))
+    res["load_after"] = " ".join(f"{x:.2f}" for x in os.getloadavg())
+    (OUT / "compliant_speed.json").write_text(json.dumps(res, indent=2))
+    (OUT / "compliant_speed.md").write_text(markdown(res))
+    print(markdown(res))
+
+
+if __name__ == "__main__":
+    main()

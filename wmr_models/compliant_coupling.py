@@ -1,0 +1,224 @@
+"""Linearised contact and traction integrated inside the platform's step (compliant robot).
+
+The compliant robot's co-simulation (TorusContact, WheelTraction,
+WMR3Platform) exchanges contact forces once per macro step. Held over the
+step they are explicit Euler on the stiff modes (contact ~ 300 rad/s, lateral
+slip time constant ~ 0.1 ms), which bounds the macro step near 5e-5 s.
+Here the platform receives, per wheel, the *local model* of its contact and
+traction at the step start and evaluates the forces from its own state at
+every stage of a stiffly stable integration:
+
+* ground: the tangent plane at TorusContact's contact point ``p0`` with its
+  normal ``n0``. The torus-plane contact is closed form: with
+  ``e = (n - (n.a) a) / |n - (n.a) a|`` and ``Q = C - r2 e`` (the tube-centre
+  point nearest the plane), gap ``g = n.(Q - p0) - r1``, ground point
+  ``p = Q - n n.(Q - p0)``; at the step start this *is* TorusContact's
+  contact (same common-normal point), so the start forces are the
+  exchanged ones. On a plane the model is exact; on a curved terrain its gap
+  error is about ``kappa s^2 / 2`` for a contact travel ``s`` in the step.
+* normal force: ``N = max(0, dN_dgap g + dN_dgap_rate g')`` for ``g < 0``
+  (TorusContact's slopes of its law on the contact branch, through the touch
+  point: exact for the Kelvin-Voigt law ``max(0, k_n d + c_n d')``);
+  ``g' = n.v_m``, ``v_m = v_c + w x (p - C)``.
+* traction: ``F = N m(omega, v_roll, v_lat)`` with ``m`` linearised at the
+  step start, ``m = m0 + (dF/dv)/N0 (v - v0)``: ``m0 = dF/dN`` and ``dF/dv``
+  from WheelTraction (:func:`wmr_models.traction.combined_slip_partials`);
+  ``omega = v_surf / (r1 + r2)``, ``v_roll = v_c.t``, ``v_lat = v_m.l``
+  as TorusContact defines them; ``v0`` is the start state's. The resultant
+  coefficient is clipped to ``max(|m0|, mu_cap)`` (``mu_cap`` from the
+  slope-free part: the linearisation cannot create friction above the
+  start value or the curve's peak, which WheelTraction sends as
+  ``mu_max``). A wheel off the ground at the start (N0 = 0) gets ``F = N m0``.
+* force on wheel i: ``F_i = N n + F_t t + F_lat l`` at ``p`` (generalised force
+  ``J_m^T F_i``, ``J_m`` the Jacobian of ``v_m``).
+
+Integrator (modelling choice): Verwer's ROS2, the two-stage Rosenbrock
+(W-)method of order 2 for any Jacobian approximation, L-stable with
+gamma = 1 + 1/sqrt(2). Its matrix is the stiff part only: the contact and
+traction force Jacobians mapped through the contact Jacobians,
+``C = sum J_m^T dF/dv J``, ``K = sum J_m^T dF/dg n^T J_m`` on the 12 rates and
+coordinates, reduced to one 12 x 12 system ``M - gamma h C - gamma^2 h^2 K``
+(``M`` the mass matrix) per sub-step, two right-hand sides. ``n_sub`` such
+sub-steps per communication step; the macro step is then set by accuracy,
+not by the stability of the slip and contact modes.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+from numpy.typing import NDArray
+
+from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia
+from wmr_models.wmr3_platform import N_Q, PlatformKinematics, evaluate_platform
+
+__all__ = ["LocalContact", "WheelInterface", "interface_forces", "interface_step",
+           "local_contact", "start_values"]
+
+Vec = NDArray[np.float64]
+GAMMA = 1.0 + 1.0 / math.sqrt(2.0)
+
+
+class WheelInterface(NamedTuple):
+    """What a wheel's TorusContact and WheelTraction send at the step start.
+
+    p0, n0 (3,): contact point and ground normal (m, 1, {0}); dN_dgap (N/m),
+    dN_dgap_rate (N s/m): slopes of the contact law's branch; jac (2, 3):
+    d(F_t, F_lat)/d(omega, v_roll, v_lat); mu (2,): dF_t/dN, dF_lat/dN;
+    mu_max: the adhesion curve's largest coefficient (clip of the
+    linearised coefficient; inf: none).
+    """
+
+    p0: Vec
+    n0: Vec
+    dN_dgap: float
+    dN_dgap_rate: float
+    jac: Vec
+    mu: Vec
+    mu_max: float = math.inf
+
+
+class LocalContact(NamedTuple):
+    """The local model's contact quantities of one wheel at one state (see module doc)."""
+
+    gap: float
+    gap_rate: float
+    p: Vec
+    t: Vec
+    l: Vec
+    v: Vec  # (omega, v_roll, v_lat)
+
+
+def _cross(a, b) -> Vec:
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                     a[0] * b[1] - a[1] * b[0]])  # fmt: skip
+
+
+def local_contact(r1: float, r2: float, C: Vec, a: Vec, v_c: Vec, w: Vec,
+                  wi: WheelInterface) -> LocalContact:
+    """Torus (r1, r2; centre C, unit axle a) on the plane (p0, n0) of ``wi``."""
+    n = wi.n0
+    n_perp = n - float(n @ a) * a
+    Q = C - (r2 / math.sqrt(float(n_perp @ n_perp))) * n_perp
+    h = float(n @ (Q - wi.p0))
+    p = Q - h * n
+    t = _cross(n, a)
+    t /= math.sqrt(float(t @ t))
+    lat = _cross(t, n)
+    spin = _cross(w, p - C)
+    vm = v_c + spin
+    v = np.array([-float(spin @ t) / (r1 + r2), float(v_c @ t), float(vm @ lat)])
+    return LocalContact(h - r1, float(vm @ n), p, t, lat, v)
+
+
+def _coefficients(wi: WheelInterface, lc: LocalContact, v0: Vec, N0: float) -> Vec:
+    """(m_t, m_lat): the linearised traction coefficients, clipped (module doc)."""
+    m = wi.mu + (wi.jac @ (lc.v - v0)) / N0 if N0 > 0.0 else wi.mu.copy()
+    cap = max(math.hypot(wi.mu[0], wi.mu[1]), wi.mu_max)
+    size = math.hypot(m[0], m[1])
+    return m * (cap / size) if size > cap else m
+
+
+def _normal(wi: WheelInterface, lc: LocalContact) -> float:
+    if lc.gap >= 0.0:
+        return 0.0
+    return max(0.0, wi.dN_dgap * lc.gap + wi.dN_dgap_rate * lc.gap_rate)
+
+
+def _wheel_states(geom: WMR3Geometry, kin: PlatformKinematics,
+                  wheels: tuple[WheelInterface, ...]) -> list[LocalContact]:
+    r1, r2 = geom.wheel.r1, geom.wheel.r2
+    return [local_contact(r1, r2, kin.pos[1 + i], kin.axle[i], kin.v[1 + i], kin.w[1 + i],
+                          wheels[i]) for i in range(3)]  # fmt: skip
+
+
+def interface_forces(geom: WMR3Geometry, kin: PlatformKinematics,
+                     wheels: tuple[WheelInterface, ...], base: tuple | None = None
+                     ) -> tuple[Vec, Vec, Vec]:
+    """(F (3, 3) N, p (3, 3) m, N (3,) N) of the local models at the state of ``kin``.
+
+    ``base`` = (v0 (3, 3), N0 (3,)): the traction inputs and loads at the step start
+    (:func:`start_values`; None: this state is the step start)."""
+    v0, N0 = start_values(geom, kin, wheels) if base is None else base
+    F, P, N = np.zeros((3, 3)), np.zeros((3, 3)), np.zeros(3)
+    for i, lc in enumerate(_wheel_states(geom, kin, wheels)):
+        N[i] = _normal(wheels[i], lc)
+        m = _coefficients(wheels[i], lc, v0[i], N0[i])
+        F[i] = N[i] * (wheels[i].n0 + m[0] * lc.t + m[1] * lc.l)
+        P[i] = lc.p
+    return F, P, N
+
+
+def start_values(geom: WMR3Geometry, kin: PlatformKinematics,
+                 wheels: tuple[WheelInterface, ...]) -> tuple[Vec, Vec]:
+    """(v0 (3, 3), N0 (3,)): traction inputs (omega, v_roll, v_lat) and loads at ``kin``."""
+    lcs = _wheel_states(geom, kin, wheels)
+    return (np.array([lc.v for lc in lcs]),
+            np.array([_normal(w, lc) for w, lc in zip(wheels, lcs, strict=True)]))
+
+
+def _stiff_matrices(geom: WMR3Geometry, kin: PlatformKinematics,
+                    wheels: tuple[WheelInterface, ...], base: tuple) -> tuple[Vec, Vec]:
+    """(C, K) (12, 12): d(generalised contact force)/d(rates, coordinates), stiff part."""
+    v0, N0 = base
+    r = geom.wheel.r1 + geom.wheel.r2
+    Cm, Km = np.zeros((N_Q, N_Q)), np.zeros((N_Q, N_Q))
+    for i, lc in enumerate(_wheel_states(geom, kin, wheels)):
+        wi = wheels[i]
+        N = _normal(wi, lc)
+        if lc.gap >= 0.0:
+            continue
+        n, t, lat = wi.n0, lc.t, lc.l
+        rho = lc.p - kin.pos[1 + i]
+        Jc = kin.J[1 + i]
+        Jm = Jc - np.array([[0.0, -rho[2], rho[1]], [rho[2], 0.0, -rho[0]],
+                            [-rho[1], rho[0], 0.0]]) @ kin.W[1 + i]  # fmt: skip
+        m = _coefficients(wi, lc, v0[i], N0[i])
+        b = n + m[0] * t + m[1] * lat
+        g = wi.jac / N0[i] if N0[i] > 0.0 else np.zeros((2, 3))
+        # d(omega, v_roll, v_lat)/dv_m and /dv_c (3 x 3 each)
+        dvm = np.array([-t / r, np.zeros(3), lat])
+        dvc = np.array([t / r, t, np.zeros(3)])
+        tl = np.column_stack((t, lat))  # 3 x 2
+        Gm = N * tl @ (g @ dvm)
+        Gc = N * tl @ (g @ dvc)
+        if N > 0.0:
+            Gm += wi.dN_dgap_rate * np.outer(b, n)
+            Km += Jm.T @ (wi.dN_dgap * np.outer(b, n)) @ Jm
+        Cm += Jm.T @ (Gm @ Jm + Gc @ Jc)
+    return Cm, Km
+
+
+def _accel(geom, inertia, X, tau, wheels, base, kin=None):
+    if kin is None:
+        kin = PlatformKinematics(geom, inertia, X[:N_Q], X[N_Q:])
+    F, P, _ = interface_forces(geom, kin, wheels, base)
+    return kin, evaluate_platform(geom, inertia, X, tau, F, P, kin)
+
+
+def interface_step(geom: WMR3Geometry, inertia: WMR3Inertia, X: Vec, h: float, tau: Vec,
+                   wheels: tuple[WheelInterface, ...], n_sub: int = 1) -> Vec:
+    """Advance the platform state X (24,) over h with the torques ``tau`` held and the
+    contact forces of the local models ``wheels`` (module doc): ``n_sub`` ROS2 sub-steps."""
+    X = np.asarray(X, dtype=float)
+    kin = PlatformKinematics(geom, inertia, X[:N_Q], X[N_Q:])
+    base = start_values(geom, kin, wheels)
+    dt = h / int(n_sub)
+    for k in range(int(n_sub)):
+        kin, ev = _accel(geom, inertia, X, tau, wheels, base, kin if k == 0 else None)
+        Cm, Km = _stiff_matrices(geom, kin, wheels, base)
+        M = ev.M
+        Wm = M - (GAMMA * dt) * Cm - (GAMMA * dt) ** 2 * Km
+        s = X[N_Q:]
+        # stage 1: f = (s, a); reduced system for k_s, then k_q = r_q + gamma dt k_s
+        k1s = np.linalg.solve(Wm, M @ ev.sdot + GAMMA * dt * (Km @ s))
+        k1q = s + GAMMA * dt * k1s
+        X2 = X + dt * np.concatenate((k1q, k1s))
+        _, ev2 = _accel(geom, inertia, X2, tau, wheels, base)
+        rq, rs = X2[N_Q:] - 2.0 * k1q, ev2.sdot - 2.0 * k1s
+        k2s = np.linalg.solve(Wm, M @ rs + GAMMA * dt * (Km @ rq))
+        k2q = rq + GAMMA * dt * k2s
+        X = X + dt * np.concatenate((1.5 * k1q + 0.5 * k2q, 1.5 * k1s + 0.5 * k2s))
+    return X
