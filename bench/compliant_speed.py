@@ -7,8 +7,8 @@ process and one after the other, ``scenarios/wmr3_compliant_KEY.toml`` and
 ``scenarios/wmr3_KEY.toml`` (no-slip) to the same simulated time with our
 master, and reports
 
-* the loop's wall time and process CPU time (``time.process_time()`` around
-  the run, the FMUs are in-process; it includes the FMUs' loading), the
+* the loop's wall time and process CPU time (``time.process_time()`` summed
+  over the scheme's macro steps; the FMUs run in this process), the
   real-time factor (simulated time / loop wall time) and the ratio
   compliant loop / no-slip loop: the issue's figure;
 * the compliant run's per-FMU cost: ``fmi2DoStep`` and the get/set calls of
@@ -32,6 +32,10 @@ from collections import defaultdict
 from contextlib import contextmanager
 from pathlib import Path
 
+# The project's wmr_models first (before any FMU is loaded): an FMU loaded first would leave
+# wmr_models pointing at its extraction folder, deleted after the run (tests/conftest.py).
+import wmr_models  # noqa: F401
+from cosim import algorithms as _algorithms
 from cosim import load_scenario, run_scenario
 from cosim import master as _master
 
@@ -39,6 +43,28 @@ ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "bench" / "out"
 SCEN = ROOT / "scenarios"
 KEYS = ("plane", "incline", "obstacle", "uneven")
+
+
+@contextmanager
+def loop_cpu():
+    """Process CPU time spent in the Jacobi scheme's ``advance`` (the macro-step loop without
+    the recording): yields a one-element list holding the seconds."""
+    acc = [0.0]
+    cls = _algorithms.Jacobi
+    adv = cls.advance
+
+    def advance(self, cs, n):
+        c0 = time.process_time()
+        try:
+            return adv(self, cs, n)
+        finally:
+            acc[0] += time.process_time() - c0
+
+    cls.advance = advance
+    try:
+        yield acc
+    finally:
+        cls.advance = adv
 
 
 @contextmanager
@@ -74,12 +100,11 @@ def per_instance_timing():
 
 def _run(name: str, out: Path, stop: float, profile: bool = False) -> dict:
     sc = load_scenario(SCEN / name)
-    with warnings.catch_warnings():
+    with warnings.catch_warnings(), loop_cpu() as acc:
         warnings.simplefilter("ignore")
-        c0 = time.process_time()
         res = run_scenario(sc, out / name.removesuffix(".toml"), stop_time=stop,
                            profile=profile)  # fmt: skip
-        cpu = time.process_time() - c0
+    cpu = acc[0]
     s = res.summary
     if s.get("status") != "ok":
         raise RuntimeError(f"{name}: {s.get('status')}: {s.get('error')}")

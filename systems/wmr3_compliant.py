@@ -17,12 +17,17 @@ Choices made here:
   (F depends on F_t, F_t does not depend on F).
 - The compliant contact and the slip traction are stiff (contact about
   300 rad/s per wheel, slip-force time constant about 0.1 ms at v_eps 0.1 m/s
-  and 43 N per wheel): an explicit coupling needs a small step. The forces
-  held over a step are explicit Euler on the lateral slip mode: at h = 1e-4 s
-  it is at its stability limit (the lateral force flips sign every step at the
-  friction limit, tests/test_cosim_compliant.py), at 5e-5 s smooth. Default
-  h = 5e-5 s, Jacobi, the plane inputs, 1 s (the monolithic reference,
-  wmr_models.wmr3_compliant, integrates the same model implicitly).
+  and 43 N per wheel): forces held over a macro step are explicit Euler on
+  them and need h <= 5e-5 s. So the platform integrates them itself
+  (:mod:`wmr_models.compliant_coupling`): per wheel TorusContact's n, p and
+  law slopes dN_dgap, dN_dgap_rate and WheelTraction's combined-slip partials
+  dF_*_d*, dF_*_dN, mu_max go to WMR3Platform's inputs of the same names
+  [i]; WMR3Platform evaluates the tangent-plane contact and the linearised
+  traction from its own state in :data:`N_SUB` ROS2 sub-steps per macro
+  step. Default h = :data:`DEFAULT_STEP` = 0.01 s, set by accuracy (plane,
+  2 s: pose within 1e-4 m and normal loads within 1 N RMS of the monolithic
+  model, tests/test_cosim_compliant.py). F_c and p stay connected: with all
+  dN_dgap inputs 0 the platform holds F_c over the step as before.
 - Terrain: ``plane`` on WMR3Platform and the three TorusContacts; a scenario
   sets ``terrain`` (and ``terrain_*``) on all four.
 """
@@ -41,13 +46,15 @@ from systems.wmr3_parts import (
     write_validated,
 )
 
-__all__ = ["DEFAULT_STEP", "ROBOT_MASS", "STOP_TIME", "TERRAIN_INSTANCES", "TORQUES",
+__all__ = ["DEFAULT_STEP", "N_SUB", "ROBOT_MASS", "STOP_TIME", "TERRAIN_INSTANCES", "TORQUES",
            "TRACTION", "build_system", "wmr3_compliant_system"]
 
 TRACTION = {"model": 0, "mu_peak": 1.0, "slip_peak": 0.1, "slide_ratio": 0.7, "r": 0.3,
             "v_eps": 0.1}  # fmt: skip
 STOP_TIME = 1.0
-DEFAULT_STEP = 5e-5
+DEFAULT_STEP = 0.01
+#: WMR3Platform's ROS2 sub-steps per macro step (dt = 2.5 ms)
+N_SUB = 4
 #: instances that carry the ``terrain`` parameter
 TERRAIN_INSTANCES = ("WMR3Platform", "TorusContact1", "TorusContact2", "TorusContact3")
 XYZ = "xyz"
@@ -61,6 +68,7 @@ def wmr3_compliant_system(fmu_dir: Path) -> System:
     """Assemble the system from ``fmu_dir/<Name>.fmu`` (see module docstring)."""
     fmu_dir = Path(fmu_dir)
     s = wmr3_system("wmr3_compliant", fmu_dir, "WMR3Platform", STOP_TIME, DEFAULT_STEP)
+    s.instances["WMR3Platform"].parameters["n_sub"] = N_SUB
     for i in (1, 2, 3):
         tc, wt = f"TorusContact{i}", f"WheelTraction{i}"
         s.add_instance(tc, fmu_dir / "TorusContact.fmu", {"terrain": "plane"})

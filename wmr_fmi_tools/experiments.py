@@ -13,8 +13,8 @@ None) uses the step at which the system is right:
   uses too; it has no state, and the smaller step is safe in both).
 - :data:`WMR3_NOSLIP`: ``systems/wmr3_noslip.py`` (10 s at h = 0.05 s).
   Written by TorqueProfile and WMR3NoSlip.
-- :data:`WMR3_COMPLIANT`: ``systems/wmr3_compliant.py`` (1 s at h = 5e-5 s,
-  the step at which the explicit exchange of the lateral slip loop is stable).
+- :data:`WMR3_COMPLIANT`: ``systems/wmr3_compliant.py`` (1 s at h = 0.01 s;
+  WMR3Platform integrates the linearised contact and traction inside its step).
   Written by TorusContact and WMR3Platform, which are in no other system; the
   compliant system's WheelTraction, TorqueProfile and StabilityMonitor keep
   their own systems' defaults (our master and the systems state the step).
@@ -34,4 +34,4 @@ OMNI3_FLAT = DefaultExperiment(start_time=0.0, stop_time=16.755, step_size=2.5e-
 #: systems/wmr3_noslip.py: STOP_TIME, DEFAULT_STEP
 WMR3_NOSLIP = DefaultExperiment(start_time=0.0, stop_time=10.0, step_size=0.05)
 #: systems/wmr3_compliant.py: STOP_TIME, DEFAULT_STEP
-WMR3_COMPLIANT = DefaultExperiment(start_time=0.0, stop_time=1.0, step_size=5e-5)
+WMR3_COMPLIANT = DefaultExperiment(start_time=0.0, stop_time=1.0, step_size=0.01)

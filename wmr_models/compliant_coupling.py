@@ -52,7 +52,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia
-from wmr_models.wmr3_platform import N_Q, PlatformKinematics, evaluate_platform
+from wmr_models.wmr3_platform import N_Q, PlatformKinematics, mass_and_forces
 
 __all__ = ["LocalContact", "WheelInterface", "interface_forces", "interface_step",
            "local_contact", "start_values"]
@@ -113,9 +113,38 @@ def local_contact(r1: float, r2: float, C: Vec, a: Vec, v_c: Vec, w: Vec,
     return LocalContact(h - r1, float(vm @ n), p, t, lat, v)
 
 
-def _coefficients(wi: WheelInterface, lc: LocalContact, v0: Vec, N0: float) -> Vec:
-    """(m_t, m_lat): the linearised traction coefficients, clipped (module doc)."""
-    m = wi.mu + (wi.jac @ (lc.v - v0)) / N0 if N0 > 0.0 else wi.mu.copy()
+def _slopes(wi: WheelInterface, N0: float, v0: Vec, r: float) -> Vec:
+    """d(m_t, m_lat)/d(omega, v_roll, v_lat) (2, 3): the traction slopes per unit load.
+
+    The tangent of the law (WheelTraction's partials / N0) where it damps the slip; a
+    row on the falling branch of the curve (friction growing with its own slip velocity:
+    dF_t/domega < 0 or dF_lat/dv_lat > 0) takes instead the secant through zero slip,
+    m = m0 u / u0 in its slip velocity u (v_slip_long = v_roll - r omega, v_slip_lat):
+    the tangent there would be anti-damping and wrong once the slip returns past the
+    peak, the secant damps and keeps the force opposing the slip through the step."""
+    if N0 <= 0.0:
+        return np.zeros((2, 3))
+    g = wi.jac / N0
+    if g[0, 0] < 0.0:
+        u0 = v0[1] - r * v0[0]
+        k = wi.mu[0] / u0 if abs(u0) > 1e-12 else 0.0
+        g[0] = (-r * k, k, 0.0)
+    if g[1, 2] > 0.0:
+        k = wi.mu[1] / v0[2] if abs(v0[2]) > 1e-12 else 0.0
+        g[1] = (0.0, 0.0, k)
+    return g
+
+
+def _coefficients(wi: WheelInterface, lc: LocalContact, v0: Vec, N0: float,
+                  r: float) -> Vec:
+    """(m_t, m_lat): the linearised traction coefficients, clipped (module doc): a
+    component that would push along its slip velocity is 0, the resultant at most
+    max(|m0|, mu_max)."""
+    m = wi.mu + _slopes(wi, N0, v0, r) @ (lc.v - v0)
+    if m[0] * (lc.v[1] - r * lc.v[0]) > 0.0:  # v_slip_long = v_roll - r omega
+        m[0] = 0.0
+    if m[1] * lc.v[2] > 0.0:  # v_slip_lat
+        m[1] = 0.0
     cap = max(math.hypot(wi.mu[0], wi.mu[1]), wi.mu_max)
     size = math.hypot(m[0], m[1])
     return m * (cap / size) if size > cap else m
@@ -142,10 +171,11 @@ def interface_forces(geom: WMR3Geometry, kin: PlatformKinematics,
     ``base`` = (v0 (3, 3), N0 (3,)): the traction inputs and loads at the step start
     (:func:`start_values`; None: this state is the step start)."""
     v0, N0 = start_values(geom, kin, wheels) if base is None else base
+    r = geom.wheel.r1 + geom.wheel.r2
     F, P, N = np.zeros((3, 3)), np.zeros((3, 3)), np.zeros(3)
     for i, lc in enumerate(_wheel_states(geom, kin, wheels)):
         N[i] = _normal(wheels[i], lc)
-        m = _coefficients(wheels[i], lc, v0[i], N0[i])
+        m = _coefficients(wheels[i], lc, v0[i], N0[i], r)
         F[i] = N[i] * (wheels[i].n0 + m[0] * lc.t + m[1] * lc.l)
         P[i] = lc.p
     return F, P, N
@@ -160,65 +190,73 @@ def start_values(geom: WMR3Geometry, kin: PlatformKinematics,
 
 
 def _stiff_matrices(geom: WMR3Geometry, kin: PlatformKinematics,
-                    wheels: tuple[WheelInterface, ...], base: tuple) -> tuple[Vec, Vec]:
-    """(C, K) (12, 12): d(generalised contact force)/d(rates, coordinates), stiff part."""
+                    wheels: tuple[WheelInterface, ...], base: tuple, dt: float
+                    ) -> tuple[Vec, Vec]:
+    """(C, K) (12, 12): d(generalised contact force)/d(rates, coordinates), stiff part.
+
+    A wheel counts as in contact when it is, or will be within ``dt`` at its current
+    gap rate (so that a touch-down inside the sub-step is implicit too)."""
     v0, N0 = base
     r = geom.wheel.r1 + geom.wheel.r2
     Cm, Km = np.zeros((N_Q, N_Q)), np.zeros((N_Q, N_Q))
     for i, lc in enumerate(_wheel_states(geom, kin, wheels)):
         wi = wheels[i]
-        N = _normal(wi, lc)
-        if lc.gap >= 0.0:
+        if lc.gap + dt * min(lc.gap_rate, 0.0) >= 0.0:
             continue
+        N = _normal(wi, lc)
         n, t, lat = wi.n0, lc.t, lc.l
         rho = lc.p - kin.pos[1 + i]
         Jc = kin.J[1 + i]
         Jm = Jc - np.array([[0.0, -rho[2], rho[1]], [rho[2], 0.0, -rho[0]],
                             [-rho[1], rho[0], 0.0]]) @ kin.W[1 + i]  # fmt: skip
-        m = _coefficients(wi, lc, v0[i], N0[i])
+        m = _coefficients(wi, lc, v0[i], N0[i], r)
         b = n + m[0] * t + m[1] * lat
-        g = wi.jac / N0[i] if N0[i] > 0.0 else np.zeros((2, 3))
+        g = _slopes(wi, N0[i], v0[i], r)
         # d(omega, v_roll, v_lat)/dv_m and /dv_c (3 x 3 each)
         dvm = np.array([-t / r, np.zeros(3), lat])
         dvc = np.array([t / r, t, np.zeros(3)])
         tl = np.column_stack((t, lat))  # 3 x 2
-        Gm = N * tl @ (g @ dvm)
+        Gm = N * tl @ (g @ dvm) + wi.dN_dgap_rate * np.outer(b, n)
         Gc = N * tl @ (g @ dvc)
-        if N > 0.0:
-            Gm += wi.dN_dgap_rate * np.outer(b, n)
-            Km += Jm.T @ (wi.dN_dgap * np.outer(b, n)) @ Jm
+        Km += Jm.T @ (wi.dN_dgap * np.outer(b, n)) @ Jm
         Cm += Jm.T @ (Gm @ Jm + Gc @ Jc)
     return Cm, Km
 
 
 def _accel(geom, inertia, X, tau, wheels, base, kin=None):
+    """(kin, M, s') at X with the local models' forces."""
     if kin is None:
         kin = PlatformKinematics(geom, inertia, X[:N_Q], X[N_Q:])
     F, P, _ = interface_forces(geom, kin, wheels, base)
-    return kin, evaluate_platform(geom, inertia, X, tau, F, P, kin)
+    M, f = mass_and_forces(geom, inertia, kin, X, tau, F, P)
+    return kin, M, np.linalg.solve(M, f)
 
 
 def interface_step(geom: WMR3Geometry, inertia: WMR3Inertia, X: Vec, h: float, tau: Vec,
                    wheels: tuple[WheelInterface, ...], n_sub: int = 1) -> Vec:
     """Advance the platform state X (24,) over h with the torques ``tau`` held and the
-    contact forces of the local models ``wheels`` (module doc): ``n_sub`` ROS2 sub-steps."""
+    contact forces of the local models ``wheels`` (module doc): ``n_sub`` ROS2 sub-steps,
+    all with the step start's matrix (a W-method: order 2 with any matrix)."""
     X = np.asarray(X, dtype=float)
     kin = PlatformKinematics(geom, inertia, X[:N_Q], X[N_Q:])
     base = start_values(geom, kin, wheels)
     dt = h / int(n_sub)
+    gd = GAMMA * dt
+    Cm, Km = _stiff_matrices(geom, kin, wheels, base, h)
     for k in range(int(n_sub)):
-        kin, ev = _accel(geom, inertia, X, tau, wheels, base, kin if k == 0 else None)
-        Cm, Km = _stiff_matrices(geom, kin, wheels, base)
-        M = ev.M
-        Wm = M - (GAMMA * dt) * Cm - (GAMMA * dt) ** 2 * Km
+        kin, M, sdot = _accel(geom, inertia, X, tau, wheels, base, kin if k == 0 else None)
+        if k == 0:
+            M0 = M
+            Winv = np.linalg.inv(M - gd * Cm - gd * gd * Km)
+            gK = gd * Km
         s = X[N_Q:]
-        # stage 1: f = (s, a); reduced system for k_s, then k_q = r_q + gamma dt k_s
-        k1s = np.linalg.solve(Wm, M @ ev.sdot + GAMMA * dt * (Km @ s))
-        k1q = s + GAMMA * dt * k1s
+        # stage 1: f = (s, s'); reduced system for k_s, then k_q = r_q + gamma dt k_s
+        k1s = Winv @ (M0 @ sdot + gK @ s)
+        k1q = s + gd * k1s
         X2 = X + dt * np.concatenate((k1q, k1s))
-        _, ev2 = _accel(geom, inertia, X2, tau, wheels, base)
-        rq, rs = X2[N_Q:] - 2.0 * k1q, ev2.sdot - 2.0 * k1s
-        k2s = np.linalg.solve(Wm, M @ rs + GAMMA * dt * (Km @ rq))
-        k2q = rq + GAMMA * dt * k2s
+        _, _, sdot2 = _accel(geom, inertia, X2, tau, wheels, base)
+        rq, rs = X2[N_Q:] - 2.0 * k1q, sdot2 - 2.0 * k1s
+        k2s = Winv @ (M0 @ rs + gK @ rq)
+        k2q = rq + gd * k2s
         X = X + dt * np.concatenate((1.5 * k1q + 0.5 * k2q, 1.5 * k1s + 0.5 * k2s))
     return X

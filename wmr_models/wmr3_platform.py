@@ -67,6 +67,7 @@ __all__ = [
     "energy",
     "evaluate_platform",
     "initial_platform_state",
+    "mass_and_forces",
     "platform_accelerations",
     "platform_kinematics",
     "power_balance",
@@ -243,6 +244,31 @@ def _joint_forces(inertia: WMR3Inertia, q: Vec, s: Vec, tau: Vec) -> Vec:
     return Q
 
 
+def _mass_and_forces(inertia: WMR3Inertia, k: PlatformKinematics, q: Vec, s: Vec, tau: Vec,
+                     F: Vec, P: Vec) -> tuple[Vec, Vec, Vec, Vec]:
+    """(M, f, Q_joint, I0 w): M s' = f (module docstring) at the state of ``k``."""
+    m = k.m
+    g = np.array([0.0, 0.0, -inertia.gravity])
+    Qj = _joint_forces(inertia, q, s, tau)
+    M = np.einsum("b,bki,bkj->ij", m, k.J, k.J) + np.einsum("bki,bkl,blj->ij", k.W, k.I0, k.W)
+    M[_ACT, _ACT] += inertia.rotor_inertias
+    Iw = np.einsum("bij,bj->bi", k.I0, k.w)
+    f = (Qj + np.einsum("bki,bk->i", k.J, m[:, None] * (g - k.a0))
+         - np.einsum("bki,bk->i", k.W, np.einsum("bij,bj->bi", k.I0, k.al0)
+                     + _cross_rows(k.w, Iw)))
+    f += np.einsum("bki,bk->i", k.J[1:4], F) + np.einsum(
+        "bki,bk->i", k.W[1:4], _cross_rows(P - k.pos[1:4], F))
+    return M, f, Qj, Iw
+
+
+def mass_and_forces(geom: WMR3Geometry, inertia: WMR3Inertia, kin: PlatformKinematics,
+                    X: Vec, tau: Vec, F_c: Vec, p: Vec) -> tuple[Vec, Vec]:
+    """(M (12, 12), f (12,)) with M s' = f at X (``kin``: its kinematics), for torques
+    ``tau`` and contact forces F_c at p (:func:`evaluate_platform` without its loads)."""
+    M, f, _, _ = _mass_and_forces(inertia, kin, X[:N_Q], X[N_Q:], tau, F_c, p)
+    return M, f
+
+
 def evaluate_platform(
     geom: WMR3Geometry,
     inertia: WMR3Inertia,
@@ -262,15 +288,7 @@ def evaluate_platform(
     k = PlatformKinematics(geom, inertia, q, s) if kin is None else kin
     m = k.m
     g = np.array([0.0, 0.0, -inertia.gravity])
-    Qj = _joint_forces(inertia, q, s, tau)
-    M = np.einsum("b,bki,bkj->ij", m, k.J, k.J) + np.einsum("bki,bkl,blj->ij", k.W, k.I0, k.W)
-    M[_ACT, _ACT] += inertia.rotor_inertias
-    Iw = np.einsum("bij,bj->bi", k.I0, k.w)
-    f = (Qj + np.einsum("bki,bk->i", k.J, m[:, None] * (g - k.a0))
-         - np.einsum("bki,bk->i", k.W, np.einsum("bij,bj->bi", k.I0, k.al0)
-                     + _cross_rows(k.w, Iw)))
-    f += np.einsum("bki,bk->i", k.J[1:4], F) + np.einsum(
-        "bki,bk->i", k.W[1:4], _cross_rows(P - k.pos[1:4], F))
+    M, f, Qj, Iw = _mass_and_forces(inertia, k, q, s, tau, F, P)
     sdot = np.linalg.solve(M, f)
     a = np.einsum("bij,j->bi", k.J, sdot) + k.a0
     al = np.einsum("bij,j->bi", k.W, sdot) + k.al0

@@ -50,7 +50,7 @@ NORMALS = tuple(f"n[{i}].{c}" for i in (1, 2, 3) for c in XYZ)
 LOADS = (TAU + tuple(f"{v}[{i}].{c}" for v in ("F_c", "p") for i in (1, 2, 3) for c in XYZ)
          + NORMALS + tuple(f"{n}[{i}]" for n, _, _ in LINEAR for i in (1, 2, 3)))
 
-NET_LOAD = tuple(f"{v}.{c}" for v in ("com", "f_r", "n_r") for c in XYZ)
+NET_LOAD = tuple(f"{v}.{c}" for v in ("f_r", "n_r") for c in XYZ)
 
 
 class _Lazy(dict):
@@ -144,7 +144,7 @@ class WMR3Platform(WmrSlave):
         return self.vec("tau[{}]"), F, P
 
     def _outputs(self):
-        """State outputs now; com, f_r, n_r (they need the loads) on their first read
+        """State outputs now; f_r, n_r (they need the loads) on their first read
         (the exchange reads the state outputs before it sets this step's inputs)."""
         X = self._X
         kin = PlatformKinematics(self._geom, self._inertia, X[:12], X[12:])
@@ -160,12 +160,14 @@ class WMR3Platform(WmrSlave):
         out["delta[1]"], out["delta[2]"] = float(X[9]), float(X[10])
         out["phi_3"], out["phi_3_dot"] = float(X[11]), float(X[23])
         out["energy"] = float(np.sum(energy(self._geom, self._inertia, X, kin)))
+        com = (kin.m @ kin.pos) / kin.m.sum()
+        for k, c in enumerate(XYZ):
+            out[f"com.{c}"] = float(com[k])
 
         def net_load():
             ev = evaluate_platform(self._geom, self._inertia, X, *self._loads(kin), kin)
             res = {}
             for k, c in enumerate(XYZ):
-                res[f"com.{c}"] = float(ev.com[k])
                 res[f"f_r.{c}"] = float(ev.f_r[k])
                 res[f"n_r.{c}"] = float(ev.n_r[k])
             return res
