@@ -64,11 +64,15 @@ TRACTION_SLOPES = ("dF_t_domega", "dF_t_dv_roll", "dF_t_dv_lat", "dF_lat_domega"
                    "dF_lat_dv_roll", "dF_lat_dv_lat", "dF_t_dN", "dF_lat_dN", "mu_max")
 
 
-def wmr3_compliant_system(fmu_dir: Path) -> System:
-    """Assemble the system from ``fmu_dir/<Name>.fmu`` (see module docstring)."""
+def wmr3_compliant_system(fmu_dir: Path, linearised: bool = True) -> System:
+    """Assemble the system from ``fmu_dir/<Name>.fmu`` (see module docstring).
+
+    ``linearised=False``: without the coupling's connections (WMR3Platform holds F_c
+    over the step; stable only for h <= 5e-5 s, the tests show why)."""
     fmu_dir = Path(fmu_dir)
     s = wmr3_system("wmr3_compliant", fmu_dir, "WMR3Platform", STOP_TIME, DEFAULT_STEP)
-    s.instances["WMR3Platform"].parameters["n_sub"] = N_SUB
+    if linearised:
+        s.instances["WMR3Platform"].parameters["n_sub"] = N_SUB
     for i in (1, 2, 3):
         tc, wt = f"TorusContact{i}", f"WheelTraction{i}"
         s.add_instance(tc, fmu_dir / "TorusContact.fmu", {"terrain": "plane"})
@@ -85,6 +89,8 @@ def wmr3_compliant_system(fmu_dir: Path) -> System:
             s.connect(f"{tc}.{out}", f"{wt}.{inp}")
         s.connect(f"{wt}.F_t", f"{tc}.F_t")
         s.connect(f"{wt}.F_lat", f"{tc}.F_lat")
+        if not linearised:
+            continue
         # the linearised coupling: the local contact and traction model of wheel i
         for c in XYZ:
             s.connect(f"{tc}.n.{c}", f"WMR3Platform.n[{i}].{c}")

@@ -1,20 +1,29 @@
 """The ``wmr3_compliant`` system (8 FMUs) co-simulated, against two independent references.
 
 1. Our Jacobi vs the monolithic :func:`wmr_models.wmr3_compliant.simulate_compliant`
-   of the same model (same library functions, one ODE, LSODA at rtol 1e-9):
-   the co-simulation differs from it only by the exchange, a zero-order hold
-   of the contact and traction forces over the macro step h (the platform
-   FMU's RK4 error is O(h^4), far smaller), so the difference is O(h).
-   The stiffest coupled mode is the lateral slip of a wheel: slip stiffness
-   mu'(0) N / v_eps = 20 x 43 N / 0.1 m/s = 8.6e3 N s/m (mu'(0) = 2 mu_peak /
-   slip_peak) on an effective mass below 1 kg, a time constant below 0.12 ms.
-   A force held over h is explicit Euler on it: stable only for h < 2 tau_eff.
-   Measured: at h = 1e-4 s the lateral force flips sign every step at the
-   friction limit (a period-2 limit cycle, +-65 N) while the pose stays within
-   3e-6 m (it averages out); at h = 5e-5 s it is smooth. So the system's default step is 5e-5 s.
+   of the same model (same library functions, one ODE, LSODA at rtol 1e-9).
+   The system couples the stiff contact and slip forces through WMR3Platform's
+   linearised coupling (:mod:`wmr_models.compliant_coupling`: tangent-plane
+   contact, law slopes and traction partials exchanged once per macro step,
+   integrated by the platform in ROS2 sub-steps), at h = 0.01 s. Its
+   differences to the monolithic run: the linearisation of the traction
+   coefficients over the step (the tangent on the curve's rising branch, the
+   secant on the falling one), the tangent plane (exact on the plane), the
+   held torques, and ROS2's O(dt^2) error (dt = 2.5 ms), which damps the
+   contact bounce of the drop at the start (the robot starts with its wheels
+   touching, unloaded) faster than the reference: the load differences are
+   largest there (up to 7 N in the first 20 ms), below 0.7 N after 0.1 s.
+   Without the coupling (forces held over the step, ``linearised=False``) the
+   stiffest mode, the lateral slip of a wheel (slip stiffness mu'(0) N / v_eps
+   = 20 x 43 N / 0.1 m/s = 8.6e3 N s/m on an effective mass below 1 kg, a time
+   constant below 0.12 ms), is explicit Euler: at h = 1e-4 s the lateral force
+   flips sign every step at the friction limit (a period-2 limit cycle, +-65 N),
+   the reason for the coupling.
 2. libcosim running the written .ssp vs our Jacobi with libcosim's exchange
-   (``exchange="direct"``) and initialization (``init_passes=2``, see
-   tests/test_interop_ssp.py): same FMUs, same arithmetic, 1e-9 m (the issue's).
+   (``exchange="direct"``) and initialization (``init_passes=3``: the coupling's
+   chain WMR3Platform -> TorusContact -> WheelTraction -> WMR3Platform is three
+   feedthrough levels deep; see tests/test_interop_ssp.py): same FMUs, same
+   arithmetic, 1e-9 m (the issue's).
 """
 
 from __future__ import annotations
@@ -56,25 +65,31 @@ def fmu_dir() -> Path:
     return ensure_built()
 
 
-def _system(fmu_dir: Path, T: float, h: float):
-    s = wmr3_compliant_system(fmu_dir)
+def _system(fmu_dir: Path, T: float, h: float, linearised: bool = True):
+    s = wmr3_compliant_system(fmu_dir, linearised)
     s.experiment.stop_time, s.experiment.step_size = T, h
     return s
 
 
-def _jacobi(fmu_dir: Path, T: float, h: float, **options) -> dict[str, np.ndarray]:
+def _jacobi(fmu_dir: Path, T: float, h: float, linearised: bool = True,
+            **options) -> dict[str, np.ndarray]:
     from cosim import simulate
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        d = simulate(_system(fmu_dir, T, h), keep_in_memory=True, record=REC,
+        d = simulate(_system(fmu_dir, T, h, linearised), keep_in_memory=True, record=REC,
                      algorithm_options=options or None).data  # fmt: skip
     return {k: np.asarray(v) for k, v in d.items()}
 
 
+_REFERENCES: dict[float, object] = {}
+
+
 def _reference(T: float, dt: float = 1e-3):
     """The monolithic run with the system's parameters (TorusContact's defaults k_n, c_n
-    are ContactLaw's; the traction parameters are the system's TRACTION)."""
+    are ContactLaw's; the traction parameters are the system's TRACTION); one per T."""
+    if T in _REFERENCES:
+        return _REFERENCES[T]
     model = CompliantModel(curve=PeakedCurve(TRACTION["mu_peak"], TRACTION["slip_peak"],
                                              TRACTION["slide_ratio"]),
                            v_eps=TRACTION["v_eps"])  # fmt: skip
@@ -85,19 +100,25 @@ def _reference(T: float, dt: float = 1e-3):
         return [a[i] + b[i] * t for i in range(3)]
 
     X0 = initial_platform_state(WMR3Geometry(), Plane(), 0.0, 0.0, math.pi / 2)
-    return simulate_compliant(model, Plane(), X0, tq, T, n_out=int(round(T / dt)) + 1,
-                              rtol=1e-9, atol=1e-11)  # fmt: skip
+    _REFERENCES[T] = simulate_compliant(model, Plane(), X0, tq, T,
+                                        n_out=int(round(T / dt)) + 1, rtol=1e-9,
+                                        atol=1e-11)  # fmt: skip
+    return _REFERENCES[T]
 
 
-def _differences(d: dict[str, np.ndarray], ref) -> dict[str, float]:
-    k = np.minimum(np.searchsorted(d["time"], ref.t - 1e-12), len(d["time"]) - 1)
-    assert np.allclose(d["time"][k], ref.t, atol=1e-12)
-    pose = np.column_stack([d[f"WMR3Platform.{v}"][k] for v in ("x_c", "y_c", "z_c")])
-    N = np.column_stack([d[f"TorusContact{i}.N"][k] for i in WHEELS])
-    return {"pose": float(np.max(np.linalg.norm(pose - ref.X[:, :3], axis=1))),
-            "gamma": float(np.max(np.abs(d["WMR3Platform.gamma"][k] - ref.X[:, 3]))),
-            "N": float(np.max(np.abs(N - ref.N))),
-            "xi": float(np.max(np.abs(d["StabilityMonitor.xi"][k] - ref.xi)))}  # fmt: skip
+def _differences(d: dict[str, np.ndarray], ref, t_from: float = 0.0) -> dict[str, float]:
+    """Largest pose / yaw / load / xi differences and the loads' RMS difference at the
+    co-simulation's communication points (the reference is sampled every 1 ms)."""
+    k = np.searchsorted(ref.t, d["time"] - 1e-12)
+    keep = (k < len(ref.t)) & (d["time"] >= t_from - 1e-12)
+    k = k[keep]
+    assert np.allclose(d["time"][keep], ref.t[k], atol=1e-12)
+    pose = np.column_stack([d[f"WMR3Platform.{v}"][keep] for v in ("x_c", "y_c", "z_c")])
+    N = np.column_stack([d[f"TorusContact{i}.N"][keep] for i in WHEELS]) - ref.N[k]
+    return {"pose": float(np.max(np.linalg.norm(pose - ref.X[k, :3], axis=1))),
+            "gamma": float(np.max(np.abs(d["WMR3Platform.gamma"][keep] - ref.X[k, 3]))),
+            "N": float(np.max(np.abs(N))), "N_rms": float(np.sqrt(np.mean(N ** 2))),
+            "xi": float(np.max(np.abs(d["StabilityMonitor.xi"][keep] - ref.xi[k])))}  # fmt: skip
 
 
 def _flip(d: dict[str, np.ndarray]) -> float:
@@ -105,41 +126,47 @@ def _flip(d: dict[str, np.ndarray]) -> float:
     return max(float(np.max(np.abs(np.diff(d[f"WheelTraction{i}.F_lat"])))) for i in WHEELS)
 
 
-def test_jacobi_matches_the_monolithic_reference(fmu_dir):
-    """20 ms at the system's default step 5e-5 s (400 steps: the drop onto the contact
-    springs, the start).
+def test_linearised_coupling_matches_the_monolithic_reference(fmu_dir):
+    """0.2 s on the plane at the system's default step 0.01 s (20 steps: the drop onto
+    the contact springs and the start of the drive).
 
-    Measured differences: pose 1e-6 m, N 0.15 N, xi 0.4 N. Tolerances: 1e-5 m
-    (40x below the static contact deflection of 0.4 mm), 1 N on loads of 43-66 N
-    (1.5 %), 2 N on xi of about 150 N; and no lateral-force flip above 5 N per step
-    (at 1e-4 s it is 130 N)."""
-    T = 0.02
+    Measured: pose 2.2e-4 m; loads 6.9 N at most (the drop's bounce, damped faster by
+    ROS2), 2.2 N RMS, below 0.7 N after 0.1 s; xi 1.5 N after 0.1 s.
+    Tolerances: 1e-3 m and 1e-3 rad (a 3x margin, 5x inside the issue's 5 mm over 2 s),
+    loads 10 N at most and 1 N after 0.1 s (2 % of 43-66 N), xi 3 N after 0.1 s (of
+    about 150 N); the slow test asserts the issue's 2 s figures."""
+    T = 0.2
     d = _jacobi(fmu_dir, T, DEFAULT_STEP)
-    diff = _differences(d, _reference(T))
-    assert _flip(d) < 5.0
-    assert diff["pose"] < 1e-5 and diff["gamma"] < 1e-5, diff
-    assert diff["N"] < 1.0 and diff["xi"] < 2.0, diff
+    ref = _reference(T)
+    diff, late = _differences(d, ref), _differences(d, ref, t_from=0.1)
+    assert diff["pose"] < 1e-3 and diff["gamma"] < 1e-3, diff
+    assert diff["N"] < 10.0 and late["N"] < 1.0 and late["xi"] < 3.0, (diff, late)
 
 
 @pytest.mark.slow
-def test_jacobi_difference_is_first_order_in_h_and_1e4_is_unstable(fmu_dir):
-    """50 ms (the largest differences are in the drop onto the contacts, the first
-    20 ms; over 0.3 s they were the same): at h = 1e-4 s the lateral slip loop is at
-    the stability limit (F_lat flips by more than 50 N per step); at 5e-5 and 2.5e-5 s
-    it is smooth and the differences to the monolithic run in pose and N shrink like
-    h (measured ratio 2.0 per halving; asserted 1.5-3: first order with a margin)."""
-    T = 0.05
-    ref = _reference(T)
-    assert _flip(_jacobi(fmu_dir, T, 1e-4)) > 50.0
-    diffs = []
-    for h in (5e-5, 2.5e-5):
-        d = _jacobi(fmu_dir, T, h)
-        assert _flip(d) < 5.0, h
-        diffs.append(_differences(d, ref))
-    for key in ("pose", "N"):
-        ratio = diffs[0][key] / diffs[1][key]
-        assert 1.5 < ratio < 3.0, (key, diffs)
-    assert diffs[0]["pose"] < 1e-5 and diffs[0]["N"] < 1.0, diffs
+def test_plane_2s_within_5mm_and_1N_rms_of_the_monolithic_model(fmu_dir):
+    """The issue's accuracy on the plane: 2 s at h = 0.01 s, pose within 5 mm and the
+    normal loads within 1 N RMS of the monolithic model (rtol 1e-9).
+
+    Measured: pose 8.2e-4 m (the largest, near 1 s), loads 0.70 N RMS (0.07 N RMS after
+    the drop, t > 0.1 s), xi 1.5 N after 0.1 s."""
+    T = 2.0
+    d = _jacobi(fmu_dir, T, DEFAULT_STEP)
+    diff = _differences(d, _reference(T))
+    assert diff["pose"] < 5e-3, diff
+    assert diff["N_rms"] < 1.0, diff
+
+
+@pytest.mark.slow
+def test_held_forces_are_unstable_at_1e4_and_the_coupling_is_not(fmu_dir):
+    """Why the coupling: without it (F_c held over the step) the lateral slip loop is at
+    its stability limit at h = 1e-4 s, F_lat flips by more than 50 N per step (50 ms);
+    with it the same forces are smooth at h = 0.01 s (F_lat changes by less than 5 N per
+    step after the drop; measured 0.6 N)."""
+    assert _flip(_jacobi(fmu_dir, 0.05, 1e-4, linearised=False)) > 50.0
+    d = _jacobi(fmu_dir, 0.5, DEFAULT_STEP)
+    late = {k: v[d["time"] >= 0.1] for k, v in d.items()}
+    assert _flip(late) < 5.0
 
 
 LIBCOSIM_CHILD = r"""
@@ -174,11 +201,11 @@ os._exit(0)
 
 
 def test_ssp_in_libcosim_equals_our_jacobi_with_its_exchange(fmu_dir, tmp_path):
-    """The written .ssp (10 ms, 200 steps of 5e-5 s) in libcosim with nothing but the
+    """The written .ssp (0.2 s, 20 steps of 0.01 s) in libcosim with nothing but the
     file, and in our Jacobi with libcosim's exchange: pose to 1e-9 m, loads to 1e-6 N."""
     from cosim.ssp import write_ssp
 
-    T, h = 0.01, 5e-5
+    T, h = 0.2, DEFAULT_STEP
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         ssp = write_ssp(_system(fmu_dir, T, h), tmp_path / "wmr3_compliant.ssp")
@@ -190,7 +217,7 @@ def test_ssp_in_libcosim_equals_our_jacobi_with_its_exchange(fmu_dir, tmp_path):
         pytest.skip("libcosimpy not installed")
     assert proc.returncode == 0, proc.stderr[-3000:]
     lc = json.loads(proc.stdout.strip().splitlines()[-1])
-    ours = _jacobi(fmu_dir, T, h, exchange="direct", init_passes=2)
+    ours = _jacobi(fmu_dir, T, h, exchange="direct", init_passes=3)
     m = len(lc["time"])
     assert m >= round(T / h)
     np.testing.assert_allclose(ours["time"][:m], lc["time"], rtol=0, atol=1e-12)
