@@ -31,8 +31,10 @@ from types import SimpleNamespace
 
 import numpy as np
 
+from bench import report
 from bench.compliant_wmr3 import plot
 from cosim import load_scenario, run_scenario
+from wmr_apps.views import register_views
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "bench" / "out"
@@ -58,6 +60,7 @@ def run(name: str, out: Path, stop_time: float | None = None):
     Taken from ``REUSE[0]/NAME/`` instead when that holds a finished run of it
     (status ok, final time = ``stop_time`` or the scenario's)."""
     stem = name.removesuffix(".toml")
+    register_views()  # the scenarios' [animation] table, as wmr-cosim reads them
     sc = load_scenario(SCEN / name)
     want = stop_time if stop_time is not None else sc.stop_time
     old = REUSE[0] / stem if REUSE else None
@@ -166,6 +169,7 @@ def main() -> None:
         res["plane"] = plane(Path(tmp), 0.2 if a.quick else 0.5)
         res["uneven"] = uneven(Path(tmp), 2.7 if a.quick else 2.8)
     (OUT / "compliant_cosim.json").write_text(json.dumps(res, indent=2))
+    report.write("compliant_cosim", res)
     print(json.dumps(res, indent=2))
 
 

@@ -2,7 +2,7 @@
 
     python -m bench.container [--stop 1.0] [--rounds 2]
 
-The same 1 s of the circle (``systems/omni3_flat.py``, h = 0.25 ms, 4000
+The same 1 s of the circle (``wmr_apps/systems/omni3_flat.py``, h = 0.25 ms, 4000
 steps) three ways, each timed around the run only (FMU loading included, the
 interpreter start not), each in a fresh process, in alternating rounds:
 
@@ -25,6 +25,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from bench import report
+
 ROOT = Path(__file__).resolve().parents[1]
 
 _CONTAINER = """
@@ -40,7 +42,7 @@ _MASTER = """
 import json, os, sys, time, warnings
 from pathlib import Path
 from cosim import simulate
-from systems import omni3_flat as m
+from wmr_apps.systems import omni3_flat as m
 s = m.omni3_flat_system(Path(sys.argv[1]))
 opts = json.loads(sys.argv[3])
 warnings.simplefilter("ignore")
@@ -80,6 +82,8 @@ def main(argv: list[str] | None = None) -> int:
     base = min(times["master_direct"])
     out = {k: {"s": v, "ratio_to_master_direct": min(v) / base} for k, v in times.items()}
     print(json.dumps(out, indent=2))
+    (report.OUT / "container.json").write_text(json.dumps(out, indent=2) + "\n")
+    report.write("container", out)
     return 0
 
 

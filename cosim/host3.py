@@ -18,6 +18,7 @@ picks the host from the model description's ``fmiVersion``. What differs:
   (FMI 3.0 has no setupExperiment).
 * Log messages come through the instance's own callback (FMI 3.0 passes no
   instance name) with the same problem-level filter as FMI 2.0.
+
 Only the types our master exchanges are supported: Float64, Int32, Boolean,
 String (:func:`cosim.system` refuses an FMU with others).
 """
@@ -32,6 +33,15 @@ from fmpy.fmi3 import FMU3Slave, fmi3Boolean, fmi3Float64, fmi3FMUState
 from .host import KEEP_ALIVE, Slave, log_text, problem_categories
 from .system import FMUInfo
 from .values import INT_TYPES
+
+
+def make_slave(name: str, info: FMUInfo, unzipdir: str, step_multiple: int = 1,
+               logging_on: bool = False, log_size: int | None = 50) -> Slave:
+    """The host of ``info``'s FMI version: :class:`cosim.host.Slave` (FMI 2.0) or
+    :class:`Slave3` (FMI 3.0, same interface)."""
+    if info.fmi_version.startswith("3"):
+        return Slave3(name, info, unzipdir, step_multiple, logging_on, log_size)
+    return Slave(name, info, unzipdir, step_multiple, logging_on, log_size)
 
 #: FMI 2.0 call name (what the master asks for) -> the FMI 3.0 function used
 FMI3_CALLS = {

@@ -11,7 +11,8 @@ over ``instance.variable`` parameters::
     grid = {"WheelTraction1.mu_peak" = [0.8, 0.2], "Trajectory.speed" = [0.5, 0.75]}
     tie = {"WheelTraction1.mu_peak" = ["WheelTraction2.mu_peak", "WheelTraction3.mu_peak"]}
 
-Each run is :func:`cosim.scenario.run_scenario` into ``OUT/runs/<run_id>/``
+:func:`run_scenario_sweep` runs them (``wmr-cosim run`` of a scenario with a
+``[sweep]``). Each run is :func:`cosim.scenario.run_scenario` into ``OUT/runs/<run_id>/``
 (results.csv, summary.json, plots); a run whose co-simulation fails is a
 failed row with the master's message. The table ``OUT/sweep.parquet`` (or
 ``.csv``) has the parameters, status, error, the scenario's metrics and
@@ -24,20 +25,24 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from wmr_sweep import ProcessExecutor, SerialExecutor, SweepError, run_sweep
+
 from .errors import CosimError, ScenarioError
+from .overrides import apply_overrides
 from .recording import write_summary
+from .safefiles import temp_scope
+from .scenario import Scenario, design_of, run_scenario
+from .ssp import read_ssp
 
 
 @dataclass(frozen=True)
 class ScenarioModel:
     """Sweep model: one scenario run with the designed parameters (picklable)."""
 
-    scenario: Any
+    scenario: Scenario
     options: dict[str, Any] = field(default_factory=dict)
 
     def __call__(self, params: dict[str, Any], run_dir: Path) -> dict[str, Any]:
-        from .scenario import run_scenario
-
         kw = dict(self.options)
         kw["parameters"] = {**(kw.get("parameters") or {}), **params}
         res = run_scenario(self.scenario, run_dir, **kw)
@@ -53,29 +58,33 @@ class ScenarioModel:
         return out
 
 
-def design_of(spec: dict[str, Any]):
-    """The runs of a ``[sweep]`` table; a bad table raises ScenarioError."""
-    from wmr_sweep import DesignError, from_spec
+def _check_names(sc: Scenario, params: dict[str, Any]) -> None:
+    """Every designed name is a system parameter or an instance's variable of the
+    scenario's system (checked once, before any run)."""
+    with temp_scope():
+        system = read_ssp(sc.ssp)
+        try:
+            apply_overrides(system, {**sc.parameters, **params}, {})
+        except ScenarioError as e:
+            raise ScenarioError(f"scenario {sc.source or sc.name}: [sweep] parameters: {e}") \
+                from None
 
-    try:
-        return from_spec(spec)
-    except DesignError as exc:
-        raise ScenarioError(f"[sweep]: {exc}") from exc
 
-
-def run_scenario_sweep(sc: Any, out_dir: str | Path, *, workers: int | None = None,
+def run_scenario_sweep(sc: Scenario, out_dir: str | Path, *, workers: int | None = None,
                        executor: Any = None, timeout_s: float | None = None,
                        resume: bool = False, rerun_failed: bool = False,
                        table_format: str = "auto", progress: bool = True,
+                       overwrite: bool = False,
                        **kw: Any) -> dict[str, Any]:
     """Run the sweep of ``sc``; ``kw`` are :func:`run_scenario` options for every run.
 
     ``executor`` (a :mod:`wmr_sweep.executors` instance) wins over ``workers``
     (a local process pool of that many processes; 1 = serial in this process).
+    ``overwrite``: replace the table of an earlier sweep in ``out_dir`` (refused
+    without it or ``resume``).
     """
-    from wmr_sweep import ProcessExecutor, SerialExecutor, SweepError, run_sweep
-
     runs = design_of(sc.sweep)
+    _check_names(sc, runs[0].all_params)
     if executor is None:
         if workers is not None and int(workers) < 1:
             raise ScenarioError(f"sweep workers must be >= 1, got {workers}")
@@ -85,6 +94,7 @@ def run_scenario_sweep(sc: Any, out_dir: str | Path, *, workers: int | None = No
     try:
         res = run_sweep(ScenarioModel(sc, kw), runs, out_dir, executor=executor,
                         timeout_s=timeout_s, resume=resume, rerun_failed=rerun_failed,
+                        overwrite=overwrite,
                         progress=progress, table_format=table_format, description=sc.name,
                         context={"scenario": sc.name, "ssp": str(sc.ssp), "options": kw})
     except (SweepError, ValueError) as exc:

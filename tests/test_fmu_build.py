@@ -42,7 +42,8 @@ def test_build_after_loading_an_fmu_still_has_binaries(fmu_dir, tmp_path):
         names = zf.namelist()
     assert "binaries/linux64/WheelTraction.so" in names
     assert "resources/wmr_models/traction.py" in names
-    assert "resources/wmr_fmu_base.py" in names
+    assert "resources/wmr_fmi_tools/__init__.py" in names  # checks the host's packages
+    assert not any(n.startswith("resources/wmr_fmu_base") for n in names)  # no shim
     assert "documentation/README.md" in names
 
 
@@ -88,9 +89,9 @@ def test_fmu_runs_on_its_bundled_library(fmu_dir):
 
 
 def test_build_systems_writes_a_readable_ssp(fmu_dir, tmp_path):
-    """``systems.build_systems`` runs each system's ``build_system`` in a child process."""
+    """``wmr_apps.systems.build_systems`` runs each system's ``build_system`` in a child process."""
     from cosim import read_ssp
-    from systems import build_systems
+    from wmr_apps.systems import build_systems
 
     outs = {p.stem: p for p in build_systems(fmu_dir, tmp_path / "systems")}
     assert outs["omni3_flat"] == tmp_path / "systems" / "omni3_flat.ssp"

@@ -260,13 +260,13 @@ def test_hand_written_csv_runs_through_the_fmu_system(fmu_dir, tmp_path):
     incline of the same slope: the degree-5 spline of linear data is that plane to
     rounding, so the trajectories agree to the integrators' reproducibility (1e-8 m)."""
     from cosim import simulate
-    from systems.wmr3_noslip import wmr3_noslip_system
+    from wmr_apps.systems.wmr3_noslip import wmr3_noslip_system
 
     ramp = _ramp_csv(tmp_path / "ramp.csv", math.tan(0.1))
     res = {}
     for tag, ter in (("builtin", "incline"), ("file", str(ramp))):
         s = wmr3_noslip_system(fmu_dir)
-        s.set_parameter("WMR3NoSlip", "terrain", ter)
+        s.set_system_parameter("terrain", ter)  # the system parameter (WMR3NoSlip.terrain)
         for k, v in {"a[1]": -2.4, "a[2]": -4.0, "b[3]": -0.08}.items():
             s.set_parameter("TorqueProfile", k, v)
         s.experiment.stop_time, s.experiment.step_size = 0.4, 0.05
@@ -316,10 +316,10 @@ def test_ssp_in_libcosim_equals_our_jacobi(fmu_dir, tmp_path):
     pytest.importorskip("libcosimpy")
     from cosim import simulate
     from cosim.ssp import write_ssp
-    from systems.wmr3_noslip import wmr3_noslip_system
+    from wmr_apps.systems.wmr3_noslip import wmr3_noslip_system
 
     s = wmr3_noslip_system(fmu_dir)
-    s.set_parameter("WMR3NoSlip", "terrain", "bump")
+    s.set_system_parameter("terrain", "bump")  # the system parameter (WMR3NoSlip.terrain)
     s.set_parameter("WMR3NoSlip", "x_c0", 1.0 / 3.0)
     for k, v in {"a[1]": -4.0, "a[2]": -4.0, "b[3]": 0.0}.items():
         s.set_parameter("TorqueProfile", k, v)

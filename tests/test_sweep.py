@@ -7,6 +7,7 @@ real-case tests are marked slow.
 
 from __future__ import annotations
 
+import json
 import os
 import subprocess
 import sys
@@ -114,7 +115,10 @@ def test_resume_after_an_interrupt_runs_only_the_missing_rows(tmp_path):
         run_sweep(toy_model, runs, tmp_path, executor=SerialExecutor(), progress=False,
                   context={"zeta": 0.1})
     first = read_table(tmp_path / "sweep.parquet")
-    assert [r["run_id"] for r in first] == ["0000", "0001", "0002"]  # kept on disk
+    assert [r["run_id"] for r in first] == ["0000", "0001", "0002", "0003", "0004"]
+    assert [r["status"] for r in first] == ["ok"] * 3 + ["interrupted"] * 2  # marked
+    meta = json.loads((tmp_path / "sweep.json").read_text())
+    assert meta["state"] == "interrupted" and meta["interrupted"] == 2
     runs[3].params["interrupt"] = False
     called = []
 
@@ -127,7 +131,7 @@ def test_resume_after_an_interrupt_runs_only_the_missing_rows(tmp_path):
     assert called == [4.0, 5.0] and res.n_skipped == 3 and res.n_run == 2
     final = read_table(res.table)
     assert len(final) == 5 and all(r["status"] == "ok" for r in final)
-    assert final[:3] == first  # the earlier rows untouched
+    assert final[:3] == first[:3]  # the earlier rows untouched
     with pytest.raises(SweepError, match="new folder"):  # other fixed settings: refused
         run_sweep(toy_model, runs, tmp_path, executor=SerialExecutor(), resume=True,
                   progress=False, context={"zeta": 0.3})
@@ -151,7 +155,7 @@ def test_wmr_models_and_engine_import_without_dask_or_pyarrow(tmp_path):
     code = (
         "import sys; sys.modules['dask'] = None; sys.modules['distributed'] = None; "
         "sys.modules['pyarrow'] = None\n"
-        "import wmr_models, wmr_models.cases as c; c.all_cases()\n"
+        "import wmr_models, wmr_apps.cases as c; c.all_cases()\n"
         "from wmr_sweep import run_sweep, grid, SerialExecutor\n"
         "from wmr_sweep.testing import toy_model\n"
         f"r = run_sweep(toy_model, grid({{'w': [1.0, 2.0]}}), {str(tmp_path)!r}, "
@@ -164,7 +168,7 @@ def test_wmr_models_and_engine_import_without_dask_or_pyarrow(tmp_path):
 
 # ----------------------------------------------------------------- wmr-cases sweep
 def test_cases_sweep_cli_records_model_errors_and_rejects_bad_keys(tmp_path, capsys):
-    from wmr_models.cases.cli import main
+    from wmr_apps.cases.cli import main
 
     assert main(["sweep", "wmr3-tipover-point", "--out", str(tmp_path / "x"),
                  "--grid", "nope=1,2"]) == 2
@@ -192,7 +196,7 @@ def test_dask_local_cluster_gives_the_serial_table_on_a_real_case(tmp_path):
     """2-worker LocalCluster vs serial on the omni circle case (LSODA is deterministic:
     the metrics must be bit-identical), plus a Dask worker killed once (retried)
     and a run that times out in a Dask worker thread."""
-    from wmr_models.cases.sweep import CaseModel
+    from wmr_apps.cases.sweep import CaseModel
     from wmr_sweep import DaskExecutor
 
     runs = monte_carlo({"mu_peak": {"uniform": [0.1, 0.8]},
@@ -219,7 +223,7 @@ def test_dask_local_cluster_gives_the_serial_table_on_a_real_case(tmp_path):
 def test_cases_sweep_cli_interrupted_then_resumed(tmp_path):
     """A real interrupt (SIGINT) of `wmr-cases sweep` on the process pool, then --resume."""
     out = tmp_path / "s"
-    cmd = [sys.executable, "-m", "wmr_models.cases.cli", "sweep", "wmr3-tipover-point",
+    cmd = [sys.executable, "-m", "wmr_apps.cases.cli", "sweep", "wmr3-tipover-point",
            "--out", str(out), "--workers", "2", "--no-progress", "--set", "t_end=0.3",
            "--set", "n_out=7", "--grid", "roughness=0.0,0.1,0.2,0.3", "--grid", "torque=1,3"]
     p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
@@ -228,8 +232,10 @@ def test_cases_sweep_cli_interrupted_then_resumed(tmp_path):
         time.sleep(0.2)
     p.send_signal(2)
     p.communicate(timeout=120)
-    done = {r["run_id"] for r in read_table(out / "sweep.parquet")}
-    assert p.returncode != 0 and 0 < len(done) < 8  # interrupted part-way, rows kept
+    rows = read_table(out / "sweep.parquet")
+    done = {r["run_id"] for r in rows if r["status"] != "interrupted"}
+    assert p.returncode == 130 and 0 < len(done) < 8  # interrupted part-way, rows kept
+    assert len(rows) == 8  # the unfinished runs are marked, not absent
     r = subprocess.run([*cmd, "--resume"], capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr
     assert f"8 ok, 0 failed, {len(done)} already done" in r.stdout

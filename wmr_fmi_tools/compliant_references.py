@@ -8,6 +8,7 @@
   F from N n + F_t t + F_lat l.
 * ``WMR3Platform``: each step integrated with ``solve_ivp`` (DOP853, rtol
   1e-12) with the inputs held (zero-order hold), independently of the FMU's RK4.
+
 Tests: ``tests/test_fmu_compliant.py``.
 """
 
@@ -17,6 +18,15 @@ import math
 from pathlib import Path
 
 import numpy as np
+
+from wmr_models.compliant_contact import ContactLaw, evaluate_contact
+from wmr_models.terrain import load_terrain
+from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia
+from wmr_models.wmr3_platform import (
+    evaluate_platform,
+    initial_platform_state,
+    platform_accelerations,
+)
 
 from .host import ROOT, Scenario, write_csv
 
@@ -62,15 +72,13 @@ PLATFORM_OUT = ("x_c", "y_c", "z_c", "gamma", "beta", "alpha", "theta[1]", "thet
 SCENARIOS = {
     "TorusContact": Scenario({"terrain": "bump"}, contact_inputs, H, N, CONTACT_OUT),
     "WMR3Platform": Scenario({"terrain": "plane", "x_c0": 0.0, "y_c0": 0.0,
-                              "gamma0": math.pi / 2}, platform_inputs, 0.005, 40,
+                              "gamma0": math.pi / 2, "start_on_springs": 0}, platform_inputs,
+                             0.005, 40,
                              PLATFORM_OUT),  # fmt: skip
 }
 
 
 def ref_torus_contact(sc: Scenario) -> np.ndarray:
-    from wmr_models.compliant_contact import ContactLaw, evaluate_contact
-    from wmr_models.terrain import load_terrain
-
     ter = load_terrain(sc.params["terrain"])
     law = ContactLaw()
     rows = []
@@ -94,14 +102,6 @@ def _platform_loads(u):
 
 def ref_wmr3_platform(sc: Scenario) -> np.ndarray:
     from scipy.integrate import solve_ivp
-
-    from wmr_models.terrain import load_terrain
-    from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia
-    from wmr_models.wmr3_platform import (
-        evaluate_platform,
-        initial_platform_state,
-        platform_accelerations,
-    )
 
     geom, ine = WMR3Geometry(), WMR3Inertia()
     p = sc.params

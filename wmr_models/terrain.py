@@ -55,6 +55,7 @@ Modelling choices
 from __future__ import annotations
 
 import math
+import os
 import warnings
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -71,6 +72,7 @@ from wmr_models.elevation import (
     synthetic_elevation,
 )
 from wmr_models.errors import ParameterError, WMRError
+from wmr_models.spline_patches import SplinePatches
 from wmr_models.surfaces import GraphSurface, HeightPartials, Plane, Surface
 
 __all__ = [
@@ -103,7 +105,9 @@ class TerrainFileError(WMRError, ValueError):
     def __init__(self, path: str | Path, problem: str) -> None:
         self.path = str(path)
         self.problem = problem
-        super().__init__(f"terrain file {str(path)!r}: {problem}")
+        text = str(path)
+        shown = text if len(text) <= 200 else f"{text[:200]}... ({len(text)} characters)"
+        super().__init__(f"terrain file {shown!r}: {problem}")
 
 
 @dataclass(frozen=True)
@@ -112,7 +116,10 @@ class BSplineTerrain(GraphSurface):
 
     Build with :meth:`fit`, :meth:`from_grid` or :meth:`from_scattered`.
     ``spline`` is any :class:`scipy.interpolate.BivariateSpline`;
-    ``bounds`` (m) is the data's bounding box.
+    ``bounds`` (m) is the data's bounding box. scipy fits the spline and stays the
+    reference; points are evaluated from its knots and coefficients in scalar code
+    (:class:`~wmr_models.spline_patches.SplinePatches`, equal to ``spline.ev`` to
+    rounding).
     """
 
     spline: interpolate.BivariateSpline
@@ -122,6 +129,7 @@ class BSplineTerrain(GraphSurface):
     def __post_init__(self) -> None:
         if self.degree < 4:
             raise ParameterError("BSplineTerrain.degree", self.degree, ">= 4 (C3 or better)")
+        object.__setattr__(self, "_patches", SplinePatches.from_spline(self.spline))
 
     @classmethod
     def fit(
@@ -204,7 +212,7 @@ class BSplineTerrain(GraphSurface):
                 ) from exc
         return cls(spl, (x0, x1, y0, y1), k)
 
-    def height_partials(self, x: float, y: float) -> HeightPartials:
+    def _check_inside(self, x: float, y: float) -> None:
         x0, x1, y0, y1 = self.bounds
         tol = 1e-9 * max(1.0, x1 - x0, y1 - y0)
         if not (x0 - tol <= x <= x1 + tol and y0 - tol <= y <= y1 + tol):
@@ -212,15 +220,16 @@ class BSplineTerrain(GraphSurface):
                 f"terrain evaluated at (x, y) = ({x:.6g}, {y:.6g}) m, outside its data domain "
                 f"[{x0:g}, {x1:g}] x [{y0:g}, {y1:g}] m"
             )
-        ev = self.spline.ev
-        return (
-            float(ev(x, y)),
-            float(ev(x, y, dx=1)),
-            float(ev(x, y, dy=1)),
-            float(ev(x, y, dx=2)),
-            float(ev(x, y, dx=1, dy=1)),
-            float(ev(x, y, dy=2)),
-        )
+
+    def height_partials(self, x: float, y: float) -> HeightPartials:
+        x, y = float(x), float(y)
+        self._check_inside(x, y)
+        return self._patches.partials(x, y)
+
+    def height(self, x: float, y: float) -> float:
+        x, y = float(x), float(y)
+        self._check_inside(x, y)
+        return self._patches.height(x, y)
 
 
 def _check_degree(degree: int) -> int:
@@ -361,17 +370,40 @@ def builtin_terrain(name: str, params: Mapping[str, float] | None = None) -> Sur
     return lecture_like_terrain(int(seed))
 
 
+def _within(base: Path, rel: Path) -> Path | None:
+    """``base / rel`` if it exists as a file and does not leave ``base`` (links resolved)."""
+    root = base.resolve()
+    target = (root / rel).resolve()
+    if (target == root or root in target.parents) and target.is_file():
+        return target
+    return None
+
+
 def _find_file(spec: str, search: Sequence[str | Path]) -> Path:
+    """The file ``spec``: absolute as given; relative inside a ``search`` folder (an FMU's
+    ``resources/``, links and ``..`` may not lead out of it), then in the working folder
+    (with ``search``, i.e. from an FMU, ``..`` may not climb out of it). Messages show
+    ``spec`` as given, never the search folders (an FMU's temporary extraction folder)."""
     p = Path(spec).expanduser()
-    tried = [p] if p.is_absolute() else [Path(d) / p for d in search] + [p]
-    for c in tried:
-        if c.is_file():
-            return c
-    raise TerrainFileError(
-        spec,
-        f"no such file (looked for {', '.join(repr(str(c)) for c in tried)}); give an existing "
-        f"elevation file or a built-in terrain name ({', '.join(BUILTIN_TERRAINS)})",
-    )
+    if p.is_absolute():
+        if p.is_file():
+            return p
+        raise TerrainFileError(spec, "no such file; give an existing elevation file or a "
+                                     f"built-in terrain name ({', '.join(BUILTIN_TERRAINS)})")
+    if search and ".." in Path(os.path.normpath(p)).parts:
+        raise TerrainFileError(spec, "a relative terrain path may not climb out of the FMU's "
+                                     "resources or the working folder with '..'; give a path "
+                                     "inside them or an absolute path")
+    for d in search:
+        found = _within(Path(d), p)
+        if found is not None:
+            return found
+    if p.is_file():
+        return p
+    where = "the FMU's resources/ nor " if search else ""
+    raise TerrainFileError(spec, f"no such file in {where}the working folder {Path.cwd()}; "
+                                 "give an existing elevation file or a built-in terrain name "
+                                 f"({', '.join(BUILTIN_TERRAINS)})")
 
 
 def load_terrain(
@@ -403,4 +435,4 @@ def load_terrain(
         data = load_elevation(path)
         return BSplineTerrain.fit(data, degree=degree)
     except (ParameterError, OSError, UnicodeDecodeError, ValueError) as exc:
-        raise TerrainFileError(path, str(exc)) from exc
+        raise TerrainFileError(spec, getattr(exc, "problem", None) or str(exc)) from None

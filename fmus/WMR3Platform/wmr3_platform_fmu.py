@@ -8,8 +8,9 @@ and the contact forces F_c[i] at the points p[i] (see README.md).
 import math
 
 import numpy as np
-from wmr_fmu_base import (
-    WmrSlave,
+
+from wmr_fmi_tools.experiments import WMR3_COMPLIANT
+from wmr_fmi_tools.faces import (
     declare_wmr3_joints,
     declare_wmr3_net_load,
     declare_wmr3_pose,
@@ -18,9 +19,10 @@ from wmr_fmu_base import (
     wmr3_pose_outputs,
     wmr3_robot_from_parameters,
 )
-
-from wmr_fmi_tools.experiments import WMR3_COMPLIANT
+from wmr_fmi_tools.slave import WmrSlave
+from wmr_models.compliant_contact import ContactLaw
 from wmr_models.compliant_coupling import WheelInterface, interface_forces, interface_step
+from wmr_models.wmr3_compliant import CompliantModel, compliant_equilibrium
 from wmr_models.wmr3_platform import (
     PlatformKinematics,
     energy,
@@ -106,13 +108,22 @@ class WMR3Platform(WmrSlave):
         declare_wmr3_net_load(self, LOADS)
         out("energy", "J", (), "kinetic + gravitational + tilt-spring energy of the bodies "
             "(contact springs excluded; state)")
+        par("start_on_springs", 1, None, 0, 1, "1: start at rest in static equilibrium on the "
+            "contact springs (wmr3_compliant.compliant_equilibrium with k_n); 0: wheels touching "
+            "(gap 0)", kind="Integer")
+        par("k_n", 1.0e5, "N/m", 1e-6, 1e12, "contact stiffness of the start on the springs "
+            "(set it to TorusContact's k_n)")
 
     def _build(self):
         self._geom, self._ground, self._inertia = wmr3_robot_from_parameters(self)
 
     def _initial_state(self):
-        self._X = initial_platform_state(self._geom, self._ground, self.p("x_c0"),
-                                         self.p("y_c0"), self.p("gamma0"))
+        pose = (self.p("x_c0"), self.p("y_c0"), self.p("gamma0"))
+        if self.p("start_on_springs"):
+            model = CompliantModel(self._geom, self._inertia, ContactLaw(k_n=self.p("k_n")))
+            self._X = compliant_equilibrium(model, self._ground, *pose)
+        else:
+            self._X = initial_platform_state(self._geom, self._ground, *pose)
 
     def _interfaces(self):
         """The three wheels' local models, None when the coupling is off (all dN_dgap 0)."""
