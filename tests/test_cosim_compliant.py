@@ -9,10 +9,8 @@
    differences to the monolithic run: the linearisation of the traction
    coefficients over the step (the tangent on the curve's rising branch, the
    secant on the falling one), the tangent plane (exact on the plane), the
-   held torques, and ROS2's O(dt^2) error (dt = 2.5 ms), which damps the
-   contact bounce of the drop at the start (the robot starts with its wheels
-   touching, unloaded) faster than the reference: the load differences are
-   largest there (up to 7 N in the first 20 ms), below 0.7 N after 0.1 s.
+   held torques, and ROS2's O(dt^2) error (dt = 2.5 ms). Both forms start at
+   rest on the contact springs (wmr3_compliant.compliant_equilibrium).
    Without the coupling (forces held over the step, ``linearised=False``) the
    stiffest mode, the lateral slip of a wheel (slip stiffness mu'(0) N / v_eps
    = 20 x 43 N / 0.1 m/s = 8.6e3 N s/m on an effective mass below 1 kg, a time
@@ -125,20 +123,18 @@ def _flip(d: dict[str, np.ndarray]) -> float:
 
 
 def test_linearised_coupling_matches_the_monolithic_reference(fmu_dir):
-    """0.2 s on the plane at the system's default step 0.01 s (20 steps: the drop onto
-    the contact springs and the start of the drive).
+    """0.2 s on the plane at the system's default step 0.01 s (20 steps: the start of
+    the drive from rest on the springs).
 
-    Measured: pose 2.2e-4 m; loads 6.9 N at most (the drop's bounce, damped faster by
-    ROS2), 2.2 N RMS, below 0.7 N after 0.1 s; xi 1.5 N after 0.1 s.
-    Tolerances: 1e-3 m and 1e-3 rad (a 3x margin, 5x inside the issue's 5 mm over 2 s),
-    loads 10 N at most and 1 N after 0.1 s (2 % of 43-66 N), xi 3 N after 0.1 s (of
-    about 150 N); the slow test asserts the issue's 2 s figures."""
+    Measured: pose 7e-8 m, loads 0.21 N at most, xi 0.14 N. Tolerances: 1e-5 m (40x below
+    the static contact deflection of 0.4 mm), 1 N on loads of 43 N (the issue's RMS
+    figure as a maximum), 1 N on xi of about 150 N; the slow test asserts the issue's
+    2 s figures."""
     T = 0.2
     d = _jacobi(fmu_dir, T, DEFAULT_STEP)
-    ref = _reference(T)
-    diff, late = _differences(d, ref), _differences(d, ref, t_from=0.1)
-    assert diff["pose"] < 1e-3 and diff["gamma"] < 1e-3, diff
-    assert diff["N"] < 10.0 and late["N"] < 1.0 and late["xi"] < 3.0, (diff, late)
+    diff = _differences(d, _reference(T))
+    assert diff["pose"] < 1e-5 and diff["gamma"] < 1e-5, diff
+    assert diff["N"] < 1.0 and diff["xi"] < 1.0, diff
 
 
 @pytest.mark.slow
@@ -146,8 +142,7 @@ def test_plane_2s_within_5mm_and_1N_rms_of_the_monolithic_model(fmu_dir):
     """The issue's accuracy on the plane: 2 s at h = 0.01 s, pose within 5 mm and the
     normal loads within 1 N RMS of the monolithic model (rtol 1e-9).
 
-    Measured: pose 8.2e-4 m (the largest, near 1 s), loads 0.70 N RMS (0.07 N RMS after
-    the drop, t > 0.1 s), xi 1.5 N after 0.1 s."""
+    Measured: pose 6.7e-6 m, loads 0.012 N RMS (0.21 N at most), xi 0.14 N."""
     T = 2.0
     d = _jacobi(fmu_dir, T, DEFAULT_STEP)
     diff = _differences(d, _reference(T))
@@ -160,11 +155,87 @@ def test_held_forces_are_unstable_at_1e4_and_the_coupling_is_not(fmu_dir):
     """Why the coupling: without it (F_c held over the step) the lateral slip loop is at
     its stability limit at h = 1e-4 s, F_lat flips by more than 50 N per step (50 ms);
     with it the same forces are smooth at h = 0.01 s (F_lat changes by less than 5 N per
-    step after the drop; measured 0.6 N)."""
+    step)."""
     assert _flip(_jacobi(fmu_dir, 0.05, 1e-4, linearised=False)) > 50.0
-    d = _jacobi(fmu_dir, 0.5, DEFAULT_STEP)
-    late = {k: v[d["time"] >= 0.1] for k, v in d.items()}
-    assert _flip(late) < 5.0
+    assert _flip(_jacobi(fmu_dir, 0.5, DEFAULT_STEP)) < 5.0
+
+
+def _first_crossing(t: np.ndarray, y: np.ndarray) -> float | None:
+    """First time ``y`` reaches 0 from above, linearly interpolated between samples."""
+    k = np.flatnonzero(y <= 0.0)
+    if not k.size:
+        return None
+    k = int(k[0])
+    if k == 0:
+        return float(t[0])
+    return float(t[k - 1] + (t[k] - t[k - 1]) * y[k - 1] / (y[k - 1] - y[k]))
+
+
+def _uneven_system(fmu_dir: Path, T: float):
+    s = _system(fmu_dir, T, DEFAULT_STEP)
+    s.set_system_parameter("terrain", "two-hills")
+    s.set_parameter("WMR3Platform", "x_c0", 1.0 / 3.0)
+    for k, v in (("a[1]", -4.0), ("a[2]", -4.0), ("a[3]", 0.0), ("b[3]", 0.0)):
+        s.set_parameter("TorqueProfile", k, v)
+    return s
+
+
+@pytest.mark.slow
+def test_two_hills_liftoff_and_tipover_instants_within_10ms(fmu_dir):
+    """scenarios/wmr3_compliant_uneven.toml's inputs (two hills, tau = -4, -4, 0) to 2.8 s:
+    the first lift-off (some N_i reaching 0) and the first xi <= 0 of the co-simulation
+    within 10 ms (the issue's) of the monolithic model's (rtol 1e-9, sampled every 2 ms),
+    both instants linearly interpolated between samples."""
+    from cosim import simulate
+    from wmr_models.terrain import builtin_terrain
+
+    T = 2.8
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        d = simulate(_uneven_system(fmu_dir, T), keep_in_memory=True, record=REC).data
+    g = builtin_terrain("two-hills")
+    model = CompliantModel()
+    X0 = compliant_equilibrium(model, g, 1.0 / 3.0, 0.0, math.pi / 2)
+    ref = simulate_compliant(model, g, X0, (-4.0, -4.0, 0.0), T, n_out=1401, rtol=1e-9,
+                             atol=1e-11)  # fmt: skip
+    t = np.asarray(d["time"])
+    N = np.column_stack([d[f"TorusContact{i}.N"] for i in WHEELS])
+    xi = np.asarray(d["StabilityMonitor.xi"])
+    co = (_first_crossing(t, N.min(axis=1)), _first_crossing(t, xi))
+    mono = (_first_crossing(ref.t, ref.N.min(axis=1)), _first_crossing(ref.t, ref.xi))
+    assert None not in co and None not in mono, (co, mono)
+    assert abs(co[0] - mono[0]) <= 0.01 and abs(co[1] - mono[1]) <= 0.01, (co, mono)
+
+
+@pytest.mark.slow
+def test_passive_roll_down_never_gains_energy(fmu_dir):
+    """scenarios/wmr3_compliant_incline.toml's incline (slope 0.1, facing uphill) with zero
+    torques, 1 s at the system's step 0.01 s: the energy (WMR3Platform.energy + the contact
+    springs' 1/2 k_n d^2) never rises by more than 1e-6 of the energy turned over (the
+    gravitational energy released, m g (z_com(0) - z_com(t))). Everything that dissipates
+    (joint and contact dampers, friction, the integrator's damping of the stiff modes) only
+    takes energy out."""
+    from cosim import simulate
+
+    T = 1.0
+    s = _system(fmu_dir, T, DEFAULT_STEP)
+    s.set_system_parameter("terrain", "incline")
+    s.set_system_parameter("terrain_slope", 0.1)
+    for k in ("a[1]", "a[2]", "a[3]", "b[1]", "b[2]", "b[3]"):
+        s.set_parameter("TorqueProfile", k, 0.0)
+    rec = ["WMR3Platform.energy", "WMR3Platform.com.z"] + [f"TorusContact{i}.gap" for i in WHEELS]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        d = simulate(s, keep_in_memory=True, record=rec).data
+    k_n = CompliantModel().law.k_n
+    gaps = np.column_stack([d[f"TorusContact{i}.gap"] for i in WHEELS])
+    E = np.asarray(d["WMR3Platform.energy"]) + 0.5 * k_n * np.sum(np.minimum(gaps, 0.0) ** 2,
+                                                                  axis=1)
+    rise = float(np.max(E - np.minimum.accumulate(E)))
+    z = np.asarray(d["WMR3Platform.com.z"])
+    turned = 13.0 * 9.81 * float(z[0] - z.min())
+    assert turned > 1.0, turned  # it rolled down
+    assert rise <= 1e-6 * turned, (rise, turned)
 
 
 LIBCOSIM_CHILD = r"""
