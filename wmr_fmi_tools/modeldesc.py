@@ -36,6 +36,7 @@ UNIT_DEFINITIONS: dict[str, dict[str, float]] = {
     "N": {"kg": 1, "m": 1, "s": -2},
     "N.m": {"kg": 1, "m": 2, "s": -2},
     "J": {"kg": 1, "m": 2, "s": -2},
+    "1/m": {"m": -1},
     "N.m/s": {"kg": 1, "m": 2, "s": -3},
     "N.m/rad": {"kg": 1, "m": 2, "s": -2, "rad": -1},
     "N.m.s/rad": {"kg": 1, "m": 2, "s": -1, "rad": -1},

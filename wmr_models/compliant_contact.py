@@ -86,6 +86,7 @@ __all__ = [
     "contact_velocities",
     "evaluate_contact",
     "graph_frame_and_forms",
+    "ground_second_form",
     "torus_contact_point",
 ]
 
@@ -294,6 +295,18 @@ def _plane_contact(r1: float, r2: float, ground: Plane, c: Vec, a: Vec) -> Conta
     uv = np.linalg.lstsq(E2, P - ground.origin, rcond=None)[0]
     r_eff = math.sqrt(float(np.sum(_cross(a, P - c) ** 2)))
     return ContactPoint(P, Q - r1 * n, n, t, lat, h - r1, r_eff, uv, 0)
+
+
+def ground_second_form(ground: Surface, p: ArrayLike) -> tuple[float, float, float]:
+    """(B_xx, B_xy, B_yy) (1/m): the second fundamental form of a terrain graph at the
+    ground point p on the {0} x, y components of tangent vectors, (h_xx, h_xy, h_yy) /
+    sqrt(1 + h_x^2 + h_y^2) (positive where the ground bends towards its normal);
+    zeros on a :class:`Plane` and on other surfaces (the coupling's tangent plane)."""
+    if not isinstance(ground, GraphSurface):
+        return 0.0, 0.0, 0.0
+    _, hx, hy, hxx, hxy, hyy = ground.height_partials(float(p[0]), float(p[1]))
+    W = math.sqrt(1.0 + hx * hx + hy * hy)
+    return hxx / W, hxy / W, hyy / W
 
 
 class ContactVelocities(NamedTuple):

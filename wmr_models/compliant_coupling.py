@@ -68,7 +68,9 @@ class WheelInterface(NamedTuple):
     dN_dgap_rate (N s/m): slopes of the contact law's branch; jac (2, 3):
     d(F_t, F_lat)/d(omega, v_roll, v_lat); mu (2,): dF_t/dN, dF_lat/dN;
     mu_max: the adhesion curve's largest coefficient (clip of the
-    linearised coefficient; inf: none).
+    linearised coefficient; inf: none); B (2, 2) (1/m): the ground's second
+    fundamental form at p0 in the {0} x, y components of tangent vectors
+    (TorusContact's kappa_xx, kappa_xy, kappa_yy; zero: the tangent plane).
     """
 
     p0: Vec
@@ -78,6 +80,7 @@ class WheelInterface(NamedTuple):
     jac: Vec
     mu: Vec
     mu_max: float = math.inf
+    B: Vec = np.zeros((2, 2))
 
 
 class LocalContact(NamedTuple):
@@ -89,6 +92,7 @@ class LocalContact(NamedTuple):
     t: Vec
     l: Vec
     v: Vec  # (omega, v_roll, v_lat)
+    n: Vec  # the local ground's normal at p
 
 
 def _cross(a, b) -> Vec:
@@ -98,19 +102,31 @@ def _cross(a, b) -> Vec:
 
 def local_contact(r1: float, r2: float, C: Vec, a: Vec, v_c: Vec, w: Vec,
                   wi: WheelInterface) -> LocalContact:
-    """Torus (r1, r2; centre C, unit axle a) on the plane (p0, n0) of ``wi``."""
+    """Torus (r1, r2; centre C, unit axle a) on the local ground of ``wi``: the plane
+    (p0, n0) bent by its second fundamental form B, w = xi^T B xi / 2 above the plane
+    at the tangential offset xi of the plane contact point (x, y components); the
+    normal there n0 - (B xi, 0), normalised."""
     n = wi.n0
     n_perp = n - float(n @ a) * a
     Q = C - (r2 / math.sqrt(float(n_perp @ n_perp))) * n_perp
     h = float(n @ (Q - wi.p0))
     p = Q - h * n
+    B = wi.B
+    if B[0, 0] != 0.0 or B[0, 1] != 0.0 or B[1, 1] != 0.0:
+        xi = p[:2] - wi.p0[:2]
+        Bx = B @ xi
+        bend = 0.5 * float(xi @ Bx)
+        h -= bend
+        p = p + bend * n
+        n = n - np.array([Bx[0], Bx[1], 0.0])
+        n /= math.sqrt(float(n @ n))
     t = _cross(n, a)
     t /= math.sqrt(float(t @ t))
     lat = _cross(t, n)
     spin = _cross(w, p - C)
     vm = v_c + spin
     v = np.array([-float(spin @ t) / (r1 + r2), float(v_c @ t), float(vm @ lat)])
-    return LocalContact(h - r1, float(vm @ n), p, t, lat, v)
+    return LocalContact(h - r1, float(vm @ n), p, t, lat, v, n)
 
 
 def _slopes(wi: WheelInterface, N0: float, v0: Vec, r: float) -> Vec:
@@ -176,7 +192,7 @@ def interface_forces(geom: WMR3Geometry, kin: PlatformKinematics,
     for i, lc in enumerate(_wheel_states(geom, kin, wheels)):
         N[i] = _normal(wheels[i], lc)
         m = _coefficients(wheels[i], lc, v0[i], N0[i], r)
-        F[i] = N[i] * (wheels[i].n0 + m[0] * lc.t + m[1] * lc.l)
+        F[i] = N[i] * (lc.n + m[0] * lc.t + m[1] * lc.l)
         P[i] = lc.p
     return F, P, N
 
@@ -204,7 +220,7 @@ def _stiff_matrices(geom: WMR3Geometry, kin: PlatformKinematics,
         if lc.gap + dt * min(lc.gap_rate, 0.0) >= 0.0:
             continue
         N = _normal(wi, lc)
-        n, t, lat = wi.n0, lc.t, lc.l
+        n, t, lat = lc.n, lc.t, lc.l
         rho = lc.p - kin.pos[1 + i]
         Jc = kin.J[1 + i]
         Jm = Jc - np.array([[0.0, -rho[2], rho[1]], [rho[2], 0.0, -rho[0]],

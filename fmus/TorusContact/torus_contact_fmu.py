@@ -9,7 +9,7 @@ import numpy as np
 from wmr_fmi_tools.experiments import WMR3_COMPLIANT
 from wmr_fmi_tools.faces import declare_terrain, terrain_from_parameters
 from wmr_fmi_tools.slave import WmrSlave
-from wmr_models.compliant_contact import ContactLaw, evaluate_contact
+from wmr_models.compliant_contact import ContactLaw, evaluate_contact, ground_second_form
 from wmr_models.torus_wheel import TorusWheel
 
 #: the defaults: the library's records (the lecture's wheel, the contact law)
@@ -69,6 +69,10 @@ class TorusContact(WmrSlave):
         out("dN_dgap", "N/m", (), "dN/dgap on the law's contact branch (-k_n; also off the "
             "ground, so that a touch-down inside a step is seen): WMR3Platform's coupling")
         out("dN_dgap_rate", "N.s/m", (), "dN/dgap_rate on the law's contact branch (-c_n)")
+        for k in ("xx", "xy", "yy"):
+            out(f"kappa_{k}", "1/m", POSE, f"ground's second fundamental form at p, {k} "
+                "component on the x, y components of tangent vectors (terrain graph: h_"
+                f"{k} / sqrt(1 + |grad h|^2); 0 on a plane): WMR3Platform's local ground")
 
     def _build(self):
         self._law = ContactLaw(self.p("k_n"), self.p("c_n"))
@@ -104,6 +108,8 @@ class TorusContact(WmrSlave):
                "omega_roll": vel.v_surf / (self.p("r1") + self.p("r2")),
                "v_slip_long": vel.v_slip_long, "v_slip_lat": vel.v_slip_lat,
                "r_eff": cp.r_eff, "dN_dgap": -self._law.k_n, "dN_dgap_rate": -self._law.c_n}
+        out.update(zip(("kappa_xx", "kappa_xy", "kappa_yy"),
+                       ground_second_form(self._ground, cp.p), strict=True))
         for k, c in enumerate(XYZ):
             out[f"p.{c}"] = float(cp.p[k])
             out[f"n.{c}"] = float(cp.n[k])

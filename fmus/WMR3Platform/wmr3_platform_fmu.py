@@ -47,7 +47,10 @@ LINEAR = (("dN_dgap", "N/m", "TorusContact's dN/dgap on the contact branch (0 on
           ("dF_lat_dv_lat", "N.s/m", "WheelTraction dF_lat/dv_lat at the step start"),
           ("dF_t_dN", "1", "WheelTraction dF_t/dN (traction coefficient) at the step start"),
           ("dF_lat_dN", "1", "WheelTraction dF_lat/dN at the step start"),
-          ("mu_max", "1", "WheelTraction's largest adhesion coefficient (clip)"))
+          ("mu_max", "1", "WheelTraction's largest adhesion coefficient (clip)"),
+          ("kappa_xx", "1/m", "TorusContact's ground second fundamental form, xx"),
+          ("kappa_xy", "1/m", "TorusContact's ground second fundamental form, xy"),
+          ("kappa_yy", "1/m", "TorusContact's ground second fundamental form, yy"))
 NORMALS = tuple(f"n[{i}].{c}" for i in (1, 2, 3) for c in XYZ)
 LOADS = (TAU + tuple(f"{v}[{i}].{c}" for v in ("F_c", "p") for i in (1, 2, 3) for c in XYZ)
          + NORMALS + tuple(f"{n}[{i}]" for n, _, _ in LINEAR for i in (1, 2, 3)))
@@ -137,7 +140,9 @@ class WMR3Platform(WmrSlave):
                 np.array([v[f"p[{i}].{c}"] for c in XYZ]), n / math.sqrt(float(n @ n)),
                 v[f"dN_dgap[{i}]"], v[f"dN_dgap_rate[{i}]"],
                 np.array([[v[f"{j}[{i}]"] for j in JAC[:3]], [v[f"{j}[{i}]"] for j in JAC[3:]]]),
-                np.array([v[f"dF_t_dN[{i}]"], v[f"dF_lat_dN[{i}]"]]), v[f"mu_max[{i}]"]))
+                np.array([v[f"dF_t_dN[{i}]"], v[f"dF_lat_dN[{i}]"]]), v[f"mu_max[{i}]"],
+                np.array([[v[f"kappa_xx[{i}]"], v[f"kappa_xy[{i}]"]],
+                          [v[f"kappa_xy[{i}]"], v[f"kappa_yy[{i}]"]]])))
         return tuple(out)
 
     def _loads(self, kin=None):

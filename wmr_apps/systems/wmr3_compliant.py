@@ -76,7 +76,7 @@ N_SUB = 4
 TERRAIN_INSTANCES = ("WMR3Platform", "TorusContact1", "TorusContact2", "TorusContact3")
 XYZ = "xyz"
 #: TorusContact / WheelTraction outputs of the linearised coupling (WMR3Platform inputs [i])
-CONTACT_SLOPES = ("dN_dgap", "dN_dgap_rate")
+CONTACT_SLOPES = ("dN_dgap", "dN_dgap_rate", "kappa_xx", "kappa_xy", "kappa_yy")
 TRACTION_SLOPES = ("dF_t_domega", "dF_t_dv_roll", "dF_t_dv_lat", "dF_lat_domega",
                    "dF_lat_dv_roll", "dF_lat_dv_lat", "dF_t_dN", "dF_lat_dN", "mu_max")
 
