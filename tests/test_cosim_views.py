@@ -17,9 +17,9 @@ import numpy as np
 import pytest
 from cosim_fixtures.helpers import decay_ssp as decay_ssp_file
 
-from cosim.cli import main
 from cosim.errors import ScenarioError
 from cosim.recording import read_results
+from wmr_apps.cosim_cli import main  # wmr-cosim: the master's CLI with the robot views
 from wmr_apps.views import animation_columns, check_spec, motion_from_results
 
 ROOT = Path(__file__).resolve().parents[1]
