@@ -10,7 +10,7 @@ temp folders, no temporary folder left, and the rows up to the failure kept
 in ``results.csv`` (step 0.1 s from 0: a fault in the step ending at 0.6 s
 keeps the 6 rows 0 .. 0.5 s).
 
-The interrupt and the ``os._exit`` cleanup need a real process: ``python -m
+The interrupt and the exit-time cleanup need a real process: ``python -m
 cosim.cli`` is started with ``TMPDIR`` in the sandbox, sent SIGINT while it
 runs, and must leave with 130, ``status: "interrupted"``, its rows, and an
 empty ``TMPDIR``.
@@ -131,8 +131,8 @@ def test_interrupt_stops_at_step_boundary(box: Box):
     (["run", "{ssp}", "--out", "{out}", "--stop-time", "nan"], 2),
 ], ids=["ok-run", "failed-run", "validate", "invalid"])
 def test_console_script_leaves_no_temp(box: Box, args, rc):
-    """The console entry point ends with ``os._exit`` (no ``atexit``): the SSP and FMU
-    extraction folders must be gone anyway, whatever the exit status."""
+    """The console entry point ends through the normal interpreter exit: the SSP and FMU
+    extraction folders must be gone, whatever the exit status."""
     ssp = write_fault_ssp(box.inp / "faulty.ssp")
     argv = [a.format(ssp=ssp, out=box.out) for a in args]
     res = subprocess.run([sys.executable, "-m", "cosim.cli", *argv], cwd=box.cwd,
@@ -145,14 +145,13 @@ def test_console_script_leaves_no_temp(box: Box, args, rc):
 FMUS = ROOT / "build" / "fmus"
 
 
-@pytest.mark.skipif(not (ROOT / "build" / "systems" / "omni3_flat.ssp").exists(),
-                    reason="robot FMUs missing: run `python build_fmus.py` first")
+@pytest.mark.systems
 def test_robot_parameter_refused_with_the_fmu_reason(box: Box, capsys):
     """``M_p = 0``: the error quotes the OmniPlatform's own log message (the variable and
     its range), not only "fmi2ExitInitializationMode returned status 4"."""
     res = check_cli(box, capsys, main, [
         "run", ROOT / "build" / "systems" / "omni3_flat.ssp", "--out", box.out,
-        "--no-progress", "--stop-time", "0.01", "--set", "OmniPlatform.M_p=0"], 1,
+        "--no-progress", "--stop-time", "0.01", "--set", "M_p=0"], 1,
         "instance 'OmniPlatform'", "fmi2ExitInitializationMode", "M_p", "must be > 0")
     assert res.summary["status"] == "failed"
 
@@ -166,8 +165,7 @@ def test_fmu_log_written_on_request(box: Box, capsys):
 
 
 @pytest.mark.slow
-@pytest.mark.skipif(not (ROOT / "build" / "systems" / "omni3_flat.ssp").exists(),
-                    reason="robot FMUs missing: run `python build_fmus.py` first")
+@pytest.mark.systems
 def test_robot_lift_off_is_a_warning(box: Box, capsys):
     """The omni robot with its CoM 5 m high lifts a wheel within 3 ms (monolithic
     ``omni-curve-stability --set h_com=5``: lift-off and tip-over at 2.7 ms). The
