@@ -6,8 +6,8 @@ this copy's FMI version): a wrapper's first ``from wmr_fmi_tools... import``
 runs this check, so a missing package fails the instantiation with a message
 naming it and the fix before anything imports it.
 
-Modules bundled into every FMU under ``resources/`` (the builder's
-:data:`~wmr_fmi_tools.builder.RUNTIME`, with ``wmr_models``):
+Modules bundled into FMUs (with the ``wmr_models`` modules a wrapper imports,
+under ``resources/_wmr_<tag>/``: :mod:`wmr_fmi_tools.bundle`):
 
 - :mod:`wmr_fmi_tools.slave`: :class:`~wmr_fmi_tools.slave.WmrSlave`, the
   pythonfmu base of every wrapper (declarative variables, cached feedthrough,
@@ -19,12 +19,14 @@ Modules bundled into every FMU under ``resources/`` (the builder's
   records (imports :mod:`wmr_models`: the robot, the terrain, the wheels);
 - :mod:`wmr_fmi_tools.experiments`, :mod:`wmr_fmi_tools.fmi`,
   :mod:`wmr_fmi_tools.fmi_version`, :mod:`wmr_fmi_tools.requirements`: the
-  default experiments, the pythonfmu binding of the FMI version, the check above.
+  default experiments, the pythonfmu binding of the FMI version, the check above;
+- :mod:`wmr_fmi_tools.hostexit`: what a C host's ``exit()`` needs (scipy's statics).
 
 Host-side modules (never bundled):
 
 - :mod:`wmr_fmi_tools.builder`: the fresh-process builder and the checks
-  (``build_fmus.py`` and the cosim test fixtures use it);
+  (``build_fmus.py`` and the cosim test fixtures use it); :mod:`wmr_fmi_tools.bundle`:
+  the project code an FMU carries, under a package name of its build's own;
 - :mod:`wmr_fmi_tools.container`: a system as one FMU (fmu-manipulation-toolbox);
 - :mod:`wmr_fmi_tools.host`: name-based FMU instances (on the master's FMU host
   :mod:`cosim.host`), reference scenarios and CSV files, build-if-stale;

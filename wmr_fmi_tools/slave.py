@@ -27,6 +27,9 @@ and fills four hooks; everything pythonfmu gets wrong for us lives here once
   :meth:`WmrSlave.__init__` imports the packages in ``REQUIRES`` (LQRController:
   ``control``); the one message the host gets names the package and the fix
   (:mod:`wmr_fmi_tools.requirements`).
+* **A C host's exit**: :mod:`wmr_fmi_tools.hostexit` takes, before ``exit()``, the
+  reference a scipy C++ static drops too early (an instance registers it when created
+  and when terminated).
 * **Errors**: a parameter outside its range is refused when it is set, and
   the library's own validation runs in ``exit_initialization_mode``; both log
   a ``logStatusError`` message that names the variable and the allowed range
@@ -46,9 +49,9 @@ the ``time`` variable (causality ``independent``) FMI 3.0 requires, the
 (``repr``) Float64 start values and the FMI 3.0 ``ModelStructure`` (by value
 reference). ``do_step`` returning False is ``fmi3Discard`` there too.
 
-This module is bundled into every FMU (``resources/wmr_fmi_tools/``, imported by
-the wrapper: ``from wmr_fmi_tools.slave import WmrSlave``); all FMUs loaded into one Python
-process share the first copy imported.
+This module is bundled into every FMU (``resources/_wmr_<tag>/wmr_fmi_tools/``,
+imported by the wrapper: ``from wmr_fmi_tools.slave import WmrSlave``, rewritten by
+:mod:`wmr_fmi_tools.bundle`); FMUs of one build share a copy, FMUs of two builds do not.
 """
 
 from __future__ import annotations
@@ -60,6 +63,7 @@ from xml.etree.ElementTree import Element
 
 import numpy as np
 
+from . import hostexit
 from .fmi import CAUSALITY, FMI_VERSION, TYPES, VARIABILITY, Causality, SlaveBase, Status
 from .modeldesc import (
     UNIT_DEFINITIONS,
@@ -140,6 +144,7 @@ class WmrSlave(SlaveBase):
 
     def __init__(self, **kwargs: Any) -> None:
         require(self.REQUIRES, f"{type(self).__name__} FMU")
+        hostexit.prepare()  # a C host's exit() with scipy loaded (wmr_fmi_tools.hostexit)
         super().__init__(**kwargs)
         self._specs: dict[str, VarSpec] = {}
         self._val: dict[str, Any] = {}
@@ -311,6 +316,10 @@ class WmrSlave(SlaveBase):
         self._initial_state()
         self._initialized = True
         self._cache = None
+
+    def terminate(self) -> None:
+        hostexit.prepare()  # modules imported since the instance was created
+        super().terminate()
 
     def setup_experiment(self, start_time: float, stop_time=None, tolerance=None) -> None:
         self._time = float(start_time)
