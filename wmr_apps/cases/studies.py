@@ -157,7 +157,7 @@ def run_tipover_map(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
     # the compliant map: the no-slip sweep of the same grid beside it (tipover_compliant)
     ns = _sweep("wmr3-tipover-point", design, out / "noslip", p, {**base, "model": "noslip"})
     _tipover_plot(out / "noslip", rough, torques, ns.rows)
-    comparison_plot(out / "tipover_map_compliant.png", rough, torques, ns.rows, res.rows, _plt())
+    comparison_plot(out / "tipover_map_compliant.png", rough, torques, ns.rows, res.rows, pyplot())
     ns_ok = [r for r in ns.rows if r["status"] == "ok"]
     return {**s, "fell_runs": s["tipped_runs"],
             "liftoff_runs": sum(r.get("liftoff_time_s") is not None for r in ok),
