@@ -37,6 +37,7 @@ from unittest import mock
 
 import numpy as np
 
+from bench import report
 from bench.libcosim import libcosim_on
 from cosim import master as M
 from cosim import read_ssp, simulate
@@ -189,6 +190,7 @@ def run(out_dir: Path) -> dict:
         "speedup_fast_over_plain_cpu": (cpu_plain / T_plain) / (res["loop_cpu_s"] / T)}
     (out_dir / "fast.json").write_text(json.dumps(res, indent=2) + "\n")
     _print(res)
+    report.write("fast", res)
     return res
 
 

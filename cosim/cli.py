@@ -27,7 +27,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import os
 import sys
 import traceback
 import warnings
@@ -37,10 +36,10 @@ from wmr_sweep.cli import add_executor_arguments, sweep_options
 from wmr_sweep.design import parse_value
 
 from .algorithms import METHODS
-from .errors import CosimError, CosimWarning, ScenarioError
+from .errors import CosimError, CosimWarning, ScenarioError, shorten
 from .plan import make_plan
 from .run import NONFINITE_MODES
-from .safefiles import cleanup_temp, temp_scope
+from .safefiles import temp_scope
 from .scenario import (
     Scenario,
     apply_overrides,
@@ -70,7 +69,8 @@ def _float_arg(positive: bool):  # noqa: ANN202 - an argparse type
         try:
             value = float(text)
         except ValueError:
-            raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+            raise argparse.ArgumentTypeError(f"{shorten(repr(text))} is not a number") \
+                from None
         if not math.isfinite(value):
             raise argparse.ArgumentTypeError(f"{text!r} is not finite")
         if positive and value <= 0:
@@ -179,7 +179,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         print(f"warning: {nf['variable']} is not finite from t = {nf['first_time']:.9g} s "
               "(flagged, not stopped)", file=sys.stderr)
     if res.status != "ok":
-        print(f"error: {res.error}", file=sys.stderr)
+        print(f"error: {shorten(res.error or '')}", file=sys.stderr)
         return _exit_code(res.status, s.get("error_kind"))
     if "metrics_error" in s:
         print(f"error: {s['metrics_error']}", file=sys.stderr)
@@ -311,42 +311,28 @@ def main(argv: list[str] | None = None) -> int:
     except CosimError as e:
         if debug:
             traceback.print_exc()
-        print(f"error: {e}", file=sys.stderr)
+        print(f"error: {shorten(str(e))}", file=sys.stderr)
         return EXIT_INVALID
     except Exception as e:  # noqa: BLE001 - a bug or an unforeseen input: one line
         if debug:
             traceback.print_exc()
-        print(f"error: internal error {type(e).__name__}: {e} (run with --debug for the "
-              "traceback)", file=sys.stderr)
+        print(f"error: internal error {type(e).__name__}: {shorten(str(e))} (run with "
+              "--debug for the traceback)", file=sys.stderr)
         return EXIT_FAILED
     finally:
         warnings.formatwarning = old_format
 
 
 def console_main() -> None:
-    """Entry point of the ``wmr-cosim`` console script.
-
-    Results and summaries are written and flushed by :func:`main`; the process
-    then leaves with ``os._exit``, skipping interpreter finalization. pythonfmu
-    binaries stay loaded for the life of the process (unloading them corrupts
-    the heap), and tearing the interpreter down under them occasionally
-    aborted with "corrupted double-linked list" *after* a successful run,
-    turning its exit status into a crash. ``os._exit`` skips ``atexit``, so the
-    temporary folders are removed here first.
-    """
+    """Entry point of the ``wmr-cosim`` console script: :func:`main`'s status through the
+    normal interpreter exit (``atexit`` handlers run; the temporary folders are removed by
+    :func:`~cosim.safefiles.temp_scope` in :func:`main` and by the ``atexit`` hook of
+    :mod:`cosim.safefiles`)."""
     try:
         rc = main()
-    except SystemExit as e:  # argparse errors and --help
-        rc = e.code if isinstance(e.code, int) else (0 if e.code is None else 2)
     except KeyboardInterrupt:
         rc = EXIT_INTERRUPTED
-    except BaseException as e:  # noqa: BLE001
-        print(f"error: internal error {type(e).__name__}: {e}", file=sys.stderr)
-        rc = EXIT_FAILED
-    cleanup_temp()
-    sys.stdout.flush()
-    sys.stderr.flush()
-    os._exit(int(rc))
+    sys.exit(int(rc))
 
 
 if __name__ == "__main__":

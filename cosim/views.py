@@ -36,6 +36,9 @@ class ViewFile:
     help: str = ""
     #: the summary key the CLI prints after the run (the writer sets it)
     summary_key: str = ""
+    #: called before the run when the file is asked for; raises
+    #: :class:`cosim.errors.ScenarioError` when it could not be written (a missing package)
+    ready: Callable[[], None] | None = None
 
 
 @dataclass(frozen=True)

@@ -129,6 +129,14 @@ def write_rerun(data: Mapping[str, np.ndarray], spec: Mapping[str, Any],
     return {"recording": str(write_recording(motion_from_results(data, spec), path))}
 
 
+def rerun_ready() -> None:
+    """``--rerun`` needs rerun-sdk: refused before the run (as ``wmr-cases`` does)."""
+    try:
+        import rerun  # noqa: F401
+    except ImportError:
+        raise ScenarioError("--rerun needs rerun-sdk: pip install 'wmr-fmi[viz]'") from None
+
+
 #: the ``[animation]`` table and the files drawn from it
 ANIMATION = ViewTable(
     name="animation", check=check_spec, columns=animation_columns,
@@ -138,7 +146,7 @@ ANIMATION = ViewTable(
                     summary_key="animation",
                     help="write an animation of the robot named by the scenario's "
                          "[animation] table (.gif or .mp4; default OUT/animation.gif)"),
-           ViewFile("rerun", (".rrd",), write_rerun, summary_key="recording",
+           ViewFile("rerun", (".rrd",), write_rerun, summary_key="recording", ready=rerun_ready,
                     help="write a 3-D recording for the Rerun viewer (relative: inside OUT)")))
 
 

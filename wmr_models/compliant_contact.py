@@ -6,7 +6,7 @@ a free rigid body (centre C, axle direction a, both in {0}) and the contact is
 *computed* from its pose, so that it can open (lift-off) and slip.
 
 Contact geometry (Montana's contact condition, solved for the pose)
-------------------------------------------------------------------
+-------------------------------------------------------------------
 The torus (tube radius r1, tube-centre circle of radius r2 about the axle) is
 the set of points within r1 of its tube-centre circle. Its point with outward
 normal -n is Q(n) - r1 n, where Q(n) = C - r2 e(n) is the point of the
@@ -48,7 +48,7 @@ v_slip_long = v_m . t, v_slip_lat = v_m . l, and the tread's surface speed
 v_surf = v_long - v_slip_long = -(w x (p - C)) . t (the traction's r omega).
 
 Normal force (modelling choice: linear spring-damper, unilateral)
-----------------------------------------------------------------
+-----------------------------------------------------------------
 With penetration d = max(0, -g) and its rate d' = -dg/dt (for d > 0):
 
     N = max(0, k_n d + c_n d')   (N),   N = 0 when g >= 0 (lift-off).
@@ -76,7 +76,7 @@ from wmr_models.errors import (
     require_nonnegative,
     require_positive,
 )
-from wmr_models.surfaces import Forms, GraphSurface, Surface
+from wmr_models.surfaces import Forms, GraphSurface, Plane, Surface
 
 __all__ = [
     "ContactLaw",
@@ -86,6 +86,7 @@ __all__ = [
     "contact_velocities",
     "evaluate_contact",
     "graph_frame_and_forms",
+    "ground_second_form",
     "torus_contact_point",
 ]
 
@@ -250,6 +251,8 @@ def torus_contact_point(
     r2 = require_positive("torus r2 [m]", r2)
     c = _vec3("wheel centre [m]", centre)
     a = _unit3("axle direction", axle)
+    if isinstance(ground, Plane):
+        return _plane_contact(r1, r2, ground, c, a)
     starts = [c[:2].copy()]
     if guess is not None:
         starts.insert(0, np.asarray(guess, dtype=float).reshape(2).copy())
@@ -268,6 +271,42 @@ def torus_contact_point(
     lat = _cross(t, n)
     r_eff = float(np.linalg.norm(_cross(a, P - c)))
     return ContactPoint(P, Q - r1 * n, n, t, lat, gap, r_eff, uv, iterations)
+
+
+def _plane_contact(r1: float, r2: float, ground: Plane, c: Vec, a: Vec) -> ContactPoint:
+    """The common-normal contact on a plane in closed form (no Newton; iterations = 0):
+    the normal is the plane's, Q = C - r2 e(n), P = Q - n n.(Q - origin)."""
+    n = _cross(ground.e1, ground.e2)
+    n /= math.sqrt(float(n @ n))
+    n_perp = n - float(n @ a) * a
+    ne = math.sqrt(float(n_perp @ n_perp))
+    if ne < 1e-9:
+        raise SingularGeometryError(
+            "torus contact: the axle is normal to the ground (wheel lying flat), "
+            "the contact is a circle, not a point"
+        )
+    Q = c - (r2 / ne) * n_perp
+    h = float(n @ (Q - ground.origin))
+    P = Q - h * n
+    t = _cross(n, a)
+    t /= math.sqrt(float(t @ t))
+    lat = _cross(t, n)
+    E2 = np.column_stack((ground.e1, ground.e2))
+    uv = np.linalg.lstsq(E2, P - ground.origin, rcond=None)[0]
+    r_eff = math.sqrt(float(np.sum(_cross(a, P - c) ** 2)))
+    return ContactPoint(P, Q - r1 * n, n, t, lat, h - r1, r_eff, uv, 0)
+
+
+def ground_second_form(ground: Surface, p: ArrayLike) -> tuple[float, float, float]:
+    """(B_xx, B_xy, B_yy) (1/m): the second fundamental form of a terrain graph at the
+    ground point p on the {0} x, y components of tangent vectors, (h_xx, h_xy, h_yy) /
+    sqrt(1 + h_x^2 + h_y^2) (positive where the ground bends towards its normal);
+    zeros on a :class:`Plane` and on other surfaces (the coupling's tangent plane)."""
+    if not isinstance(ground, GraphSurface):
+        return 0.0, 0.0, 0.0
+    _, hx, hy, hxx, hxy, hyy = ground.height_partials(float(p[0]), float(p[1]))
+    W = math.sqrt(1.0 + hx * hx + hy * hy)
+    return hxx / W, hxy / W, hyy / W
 
 
 class ContactVelocities(NamedTuple):

@@ -37,8 +37,14 @@ already made it a failed row.
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing as mp
 import os
+import shutil
+import signal
+import tempfile
+import threading
+import time
 from collections import deque
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
@@ -46,6 +52,7 @@ from concurrent.futures.process import BrokenProcessPool
 from typing import Any
 
 from .design import Run
+from .probe import probe_scheduler
 from .task import lost_row
 
 Call = Callable[[Run, int], dict[str, Any]]
@@ -67,6 +74,44 @@ def _cpu_count() -> int:
         return len(os.sched_getaffinity(0))
     except AttributeError:  # pragma: no cover - not Linux
         return os.cpu_count() or 1
+
+
+def ignore_sigint() -> None:
+    """Pool workers ignore Ctrl-C (the terminal sends it to the whole process group): the
+    sweep's own process handles it and ends the workers, so none prints a traceback."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+@contextlib.contextmanager
+def _children_ignore_sigint() -> Iterator[None]:
+    """SIGINT ignored while the LocalCluster starts its worker processes.
+
+    The workers inherit the ignored SIGINT (a spawned Python keeps an ignored SIGINT),
+    so a Ctrl-C to the process group reaches only this process, which closes the
+    cluster: no worker dies half-started or mid-run with a traceback. A Ctrl-C during
+    the start itself (seconds) is not seen: press it again once the runs have begun."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, old)
+
+
+def _terminate(pool: ProcessPoolExecutor, grace_s: float = 5.0) -> None:
+    """Cancel the queued runs; workers whose run stops within ``grace_s`` (a run that saw
+    the same Ctrl-C and cleans up) exit on their own, the others are terminated."""
+    procs = list((getattr(pool, "_processes", None) or {}).values())
+    pool.shutdown(wait=False, cancel_futures=True)
+    deadline = time.monotonic() + grace_s
+    for p in procs:
+        p.join(max(0.0, deadline - time.monotonic()))
+    for p in procs:
+        if p.is_alive():
+            p.terminate()
+            p.join(5)
 
 
 class ProcessExecutor:
@@ -91,7 +136,8 @@ class ProcessExecutor:
         n = max(1, min(self.workers, len(pending)))
         while pending or suspects:
             lost: list[Run] = []
-            pool = ProcessPoolExecutor(max_workers=n, mp_context=mp.get_context("spawn"))
+            pool = ProcessPoolExecutor(max_workers=n, mp_context=mp.get_context("spawn"),
+                                       initializer=ignore_sigint)
             try:
                 inflight: dict[Any, Run] = {}
                 while (pending or suspects or inflight) and not lost:
@@ -109,6 +155,10 @@ class ProcessExecutor:
                         sus.discard(run.run_id)
                         yield row
                 lost.extend(inflight.values())  # the pool is broken: all in flight are lost
+            except BaseException:  # Ctrl-C, or the consumer stopped: no worker outlives it
+                _terminate(pool)
+                lost.append(None)  # type: ignore[arg-type] - the finally must not wait
+                raise
             finally:
                 pool.shutdown(wait=not lost, cancel_futures=True)
             if len(lost) == 1:  # it ran alone: it is the one whose worker died
@@ -147,6 +197,8 @@ class DaskExecutor:
             raise ValueError("Dask needs either a scheduler address or local=True (not both)")
         if int(retries) < 0:
             raise ValueError(f"retries must be >= 0, got {retries}")
+        if workers is not None and int(workers) < 1:
+            raise ValueError(f"workers must be >= 1, got {workers}")
         self.scheduler = scheduler
         self.local = local
         self.workers = int(workers) if workers else _cpu_count()
@@ -160,13 +212,28 @@ class DaskExecutor:
             raise RuntimeError("the Dask executor needs dask[distributed]: "
                                "pip install 'dask[distributed]'") from exc
         if not self.local:
-            return Client(self.scheduler), None
-        with dask.config.set({"distributed.scheduler.allowed-failures": 0,
-                              "distributed.scheduler.worker-saturation": 1.0,
-                              "distributed.worker.profile.enabled": False}):
-            cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
-                                   dashboard_address=":0", silence_logs=40)
-        return Client(cluster), cluster
+            probe_scheduler(self.scheduler)
+            try:
+                return Client(self.scheduler, timeout=30), None
+            except (OSError, TimeoutError) as exc:
+                raise RuntimeError(f"Dask scheduler {self.scheduler}: cannot connect "
+                                   f"({type(exc).__name__}: {exc})") from None
+        scratch = self._scratch = tempfile.mkdtemp(prefix="wmr-dask-")
+        cluster = None
+        try:
+            with dask.config.set({"distributed.scheduler.allowed-failures": 0,
+                                  "distributed.scheduler.worker-saturation": 1.0,
+                                  "distributed.worker.profile.enabled": False,
+                                  "temporary-directory": scratch}), _children_ignore_sigint():
+                cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1,
+                                       processes=True, dashboard_address=":0", silence_logs=40,
+                                       local_directory=scratch)
+            return Client(cluster), cluster
+        except BaseException:  # a Ctrl-C held back during the start arrives here
+            if cluster is not None:
+                cluster.close()
+            shutil.rmtree(scratch, ignore_errors=True)
+            raise
 
     def imap(self, call: Call, runs: Iterable[Run]) -> Iterator[dict[str, Any]]:
         from distributed import as_completed
@@ -200,3 +267,4 @@ class DaskExecutor:
             client.close()
             if cluster is not None:
                 cluster.close()
+                shutil.rmtree(self._scratch, ignore_errors=True)  # dask-scratch-space
