@@ -50,7 +50,6 @@ from .host3 import make_slave
 from .loops import LoopOptions, LoopStats
 from .loops import solve as solve_loop
 from .plan import Batch, LoopPlan, Op, Plan, make_plan
-from .runtimes import check_runtimes, note_loaded
 from .safefiles import make_temp_dir, safe_extract
 from .system import ResolvedSystem
 from .values import CTYPES, call_name, status_label
@@ -148,7 +147,6 @@ class Coupling:
         self.timing = Timing()
         self.time = self.t0
         self.plan = make_plan(resolved, record)
-        check_runtimes(resolved.infos)  # before anything is extracted or loaded
         self._tmp = make_temp_dir("cosim-")
         self.slaves: dict[str, Slave] = {}
         self._loops: list[_Loop] = []
@@ -163,7 +161,6 @@ class Coupling:
 
     # ------------------------------------------------------------------ set-up
     def _load(self, stop_time: float | None, logging_on: bool) -> None:
-        note_loaded(self.resolved.infos)
         unzipped: dict[Path, str] = {}
         for inst in self.system.instances.values():
             info = self.resolved.infos[inst.name]

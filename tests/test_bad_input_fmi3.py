@@ -1,23 +1,30 @@
-"""FMI 3.0 archives that cannot run: refused with one line, before anything is loaded.
+"""FMI 3.0 archives that cannot run: one line, no temporary folder left; and a mix that runs.
 
 The archives are made here from the fault FMU's interface (``badinput_fixtures``):
-an FMI 3.0 model description with the same variables and no binaries, so a
-refusal that came only after loading would fail the test (there is nothing to
-load). Checked through ``wmr-cosim run --swap A=...`` in the sandbox
-(``badinput_fixtures.harness``): exit status 2, one error line naming the
-file or the instances, nothing written outside the output folder, no
-temporary folder left, no rows.
+an FMI 3.0 model description with the same variables and no binaries. Checked
+through ``wmr-cosim run --swap A=...`` in the sandbox
+(``badinput_fixtures.harness``): one error line naming the file or the instance,
+nothing written outside the output folder, no temporary folder left, no rows.
+A model description without ``instantiationToken`` is invalid input (exit 2,
+read before anything is loaded). The FMI 3.0 build of a controller of ours in an
+FMI 2.0 system used to crash the process; it now runs (slow test).
 """
 
 from __future__ import annotations
 
+import subprocess
+import sys
 import zipfile
 from pathlib import Path
 
+import numpy as np
 import pytest
-from badinput_fixtures.harness import Box, check_cli, make_box, write_fault_ssp
+from badinput_fixtures.harness import Box, box_env, check_cli, make_box, write_fault_ssp
 
 from cosim.cli import main
+from cosim.recording import read_results
+
+ROOT = Path(__file__).resolve().parents[1]
 
 _REALS = {"k": ("parameter", "1"), "b": ("parameter", "0"), "fail_time": ("parameter", "-1"),
           "event_time": ("parameter", "-1"), "step_delay": ("parameter", "0"),
@@ -73,21 +80,42 @@ def test_fmi3_without_instantiation_token_is_named(box: Box, capsys):
     _run(box, capsys, fmu, "NoToken.fmu", "FMI 3.0", "no instantiationToken")
 
 
-def test_fmi3_python_fmu_in_an_fmi2_system_is_refused_before_loading(box: Box, capsys):
-    """pythonfmu3 next to pythonfmu FMUs crashed the process after printing an error;
-    now refused before extraction (the archive has no binaries: loading it would fail
-    differently, and the sandbox's tmp/ must stay empty)."""
-    fmu = fmi3_fmu(box.inp / "Controller3.fmu")
-    _run(box, capsys, fmu, "instances A (FMI 3.0, pythonfmu3) and B (FMI 2.0, pythonfmu)",
-         "cannot run in one process")
-
-
-def test_fmi3_fmu_of_another_tool_is_not_refused_for_the_mix(box: Box, capsys):
-    """The refusal is about the two Python runtimes, not FMI 3.0: another tool's FMI 3.0
-    FMU next to pythonfmu FMUs passes the check (and fails here only because this one
-    has no binary: a failed run, exit 1, naming the instantiation)."""
+def test_fmi3_fmu_without_binaries_fails_at_instantiation(box: Box, capsys):
+    """An FMI 3.0 archive with no binary for this platform: a failed run (exit 1), one
+    line naming the instance and the instantiation, no temporary folder left."""
     fmu = fmi3_fmu(box.inp / "Other3.fmu", tool="SomeTool 1.0")
     ssp = write_fault_ssp(box.inp / "faulty.ssp")
-    res = check_cli(box, capsys, main, ["run", ssp, "--out", box.out, "--no-progress",
-                                        "--swap", f"A={fmu}"], 1, "instance 'A'")
-    assert "cannot run in one process" not in res.err
+    check_cli(box, capsys, main, ["run", ssp, "--out", box.out, "--no-progress",
+                                  "--swap", f"A={fmu}"], 1, "instance 'A'", "Instantiate")
+
+
+@pytest.mark.slow
+@pytest.mark.fmu
+def test_fmi3_controller_in_an_fmi2_system_runs(box: Box):
+    """The FMI 3.0 build of LQRController swapped into omni3_flat (FMI 2.0 FMUs): this
+    crashed the process (pythonfmu3 beside pythonfmu) and left its temporary folders;
+    with every FMU carrying its own runtime (wmr_fmi_tools.bundle) it runs, in a
+    fresh process with TMPDIR in the sandbox: exit 0, nothing left in TMPDIR, and the
+    same rows as the FMI 2.0 controller to 1e-12 (the same Python code on the same
+    doubles)."""
+    from wmr_apps.systems.omni3_flat import build_system
+    from wmr_fmi_tools.builder import build_fmu, discover
+    from wmr_fmi_tools.host import ensure_built
+
+    fmus = ensure_built()
+    ctl3 = build_fmu("LQRController", discover(ROOT / "fmus")["LQRController"],
+                     box.root / "fmi3", fmi=3)
+    ssp = build_system(fmus, box.inp / "omni3_flat.ssp")
+    outs = {}
+    for tag, swap in (("fmi2", fmus / "LQRController.fmu"), ("fmi3", ctl3)):
+        out = box.out / tag
+        res = subprocess.run([sys.executable, "-m", "cosim.cli", "run", str(ssp), "--out",
+                              str(out), "--no-progress", "--stop-time", "0.05", "--swap",
+                              f"Controller={swap}"], cwd=box.cwd, env=box_env(box),
+                             capture_output=True, text=True, timeout=300)
+        assert res.returncode == 0, res.stderr[-2000:]
+        assert not list(box.tmp.iterdir()), "temporary folders left behind"
+        outs[tag] = read_results(out / "results.csv")
+    assert outs["fmi2"].keys() == outs["fmi3"].keys()
+    for k, v in outs["fmi2"].items():
+        np.testing.assert_allclose(outs["fmi3"][k], v, rtol=1e-12, atol=1e-12, err_msg=k)
