@@ -44,6 +44,7 @@ from typing import Any
 
 import numpy as np
 
+from wmr_apps.cases.plotting import pyplot
 from wmr_apps.cases.registry import register
 from wmr_apps.cases.sweep import run_case_sweep
 from wmr_apps.cases.tipover_compliant import comparison_plot, compliant_point, disagreements
@@ -55,15 +56,6 @@ from wmr_sweep.cli import make_executor
 EXECUTOR_DEFAULTS: dict[str, Any] = {"executor": "process", "workers": 0, "scheduler": "",
                                      "dask_local": False, "retries": 2, "timeout_s": 0.0,
                                      "resume": False, "overwrite": False}
-
-
-def _plt():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
 
 
 def _sweep(case: str, runs: list, out: Path, p: Mapping[str, Any], base: Mapping[str, str]):
@@ -120,7 +112,7 @@ MAP_DEFAULTS = {"roughnesses": [0.0, 0.1, 0.2, 0.3, 0.4], "torques": [1.0, 2.0, 
 
 
 def _tipover_plot(out: Path, rough: list[float], torques: list[float], rows: list[dict]) -> None:
-    plt = _plt()
+    plt = pyplot()
     xi = np.full((len(rough), len(torques)), np.nan)
     for r in rows:
         if r["status"] == "ok":
@@ -165,7 +157,7 @@ def run_tipover_map(out: Path, p: Mapping[str, Any]) -> dict[str, Any]:
     # the compliant map: the no-slip sweep of the same grid beside it (tipover_compliant)
     ns = _sweep("wmr3-tipover-point", design, out / "noslip", p, {**base, "model": "noslip"})
     _tipover_plot(out / "noslip", rough, torques, ns.rows)
-    comparison_plot(out / "tipover_map_compliant.png", rough, torques, ns.rows, res.rows, _plt())
+    comparison_plot(out / "tipover_map_compliant.png", rough, torques, ns.rows, res.rows, pyplot())
     ns_ok = [r for r in ns.rows if r["status"] == "ok"]
     return {**s, "fell_runs": s["tipped_runs"],
             "liftoff_runs": sum(r.get("liftoff_time_s") is not None for r in ok),
@@ -184,7 +176,7 @@ MC_DEFAULTS = {"samples": 32, "seed": 2026, "mu_min": 0.08, "mu_max": 0.8, "slip
 
 
 def _mc_plot(out: Path, rows: list[dict], pct: dict[str, float]) -> None:
-    plt = _plt()
+    plt = pyplot()
     ok = [r for r in rows if r["status"] == "ok"]
     err = np.array([r["max_radial_error_m"] for r in ok])
     fig, axs = plt.subplots(1, 2, figsize=(11, 4.5))
