@@ -16,7 +16,8 @@
   map ``tipover_map.png`` (of the no-slip runs) and ``tipover_map_compliant.png``:
   per cell, where the no-slip model declares itself invalid (``NS invalid``) and
   where it tips (``NS tip``), where the compliant robot first lifts a wheel
-  (``C lift``) and where it falls (``C fell``); cells where the two models
+  (``C lift``), where it falls (``C fell``) and where its run ends at the tilt
+  limit (``tilt limit``); cells where the two models
   disagree (one tips, the other does not) are framed, and the summary lists them
   (``disagreements``) with the reason read from the runs: the no-slip model
   tips after it has become invalid (a load below zero or a traction above
@@ -24,6 +25,21 @@
   compliant robot lifts a wheel and lands again (its slip and lift-off take the
   load the no-slip constraints would need), or its run ends at the tilt limit (a
   rear wheel folding flat, ``tilt_limit``) without falling.
+
+At the map's defaults (5 x 5: roughness 0-0.4 m, torque 1-5 N m, seed 7, 3 s;
+``docs/img/tipover_map_compliant.png``): 9 cells agree with nothing happening
+(roughness 0, and 0.1 m up to 4 N m); at 0.2 m both models end without a tip
+(the no-slip run at its own tilt limit in 3 cells, the compliant one at its
+wheel-tilt limit in all 5). The 11 cells that disagree are 0.1 m at 5 N m and
+all of 0.3 and 0.4 m: the no-slip model tips (a load would have to pull, after
+it became invalid 0.05-1.45 s earlier), the compliant robot does not fall but
+its run ends at the tilt limit within -0.08..+0.18 s of the no-slip tip: a rear
+wheel folds on its soft passive tilt joint (16.24 N m/rad) under the lateral
+friction force while all three loads stay positive (7 cells) or just after a
+wheel lifts (4 cells: 0.3 m at 5 N m, 0.4 m at 3-5 N m). Both models see the
+loss of stability at the same time; they differ in how: the bilateral contact
+makes it a tip, the compliant one a collapse of the rear suspension, after
+which neither model applies (the torus contact degenerates as a wheel lies flat).
 """
 
 from __future__ import annotations
@@ -134,7 +150,8 @@ def comparison_plot(path: Path, rough: list[float], torques: list[float], ns_row
                 txt = "failed"
             elif r.get("model") == "compliant":
                 txt = (f"C lift {_fmt(r.get('liftoff_time_s'))}\n"
-                       f"C fell {_fmt(r.get('fall_time_s'))}")
+                       f"C fell {_fmt(r.get('fall_time_s'))}"
+                       + (f"\ntilt limit {_fmt(r['t_end_s'])}" if r.get("tilt_limit") else ""))
             else:
                 txt = (f"NS invalid {_fmt(r.get('no_slip_invalid_from_s'))}\n"
                        f"NS tip {_fmt(r.get('tipover_time_s') if r.get('tipped') else None)}")
