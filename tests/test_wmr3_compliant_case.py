@@ -4,10 +4,10 @@
   columns (same names, same order; ``valid`` and ``holonomic_residual`` NaN, not
   defined for the compliant model), the summary has ``liftoff_time_s`` beside
   ``tipover_time_s``; an unknown model is refused naming the allowed values.
-* The case's integrator (BDF, rtol 1e-6) against the tests' reference (LSODA,
-  rtol 1e-9), another solver at a 1000x tighter tolerance. Measured on the plane
-  case over 2 s: pose 2.5e-8 m, N 6e-5 N, xi 3e-4 N; over the two hills (2.5 s):
-  4.3e-7 m, 2e-3 N, 2e-3 N. Asserted here (plane, 0.5 s): 1e-6 m, 0.01 N, 0.01 N:
+* The case's integrator (BDF, rtol 1e-5) against the tests' reference (LSODA,
+  rtol 1e-9), another solver at a 1e4x tighter tolerance. Measured on the plane
+  case over 2 s: pose 3e-7 m, N 3e-4 N, xi 1.1e-3 N; over the two hills (2.5 s):
+  2.5e-6 m, 0.017 N, 0.035 N. Asserted here (plane, 0.5 s): 1e-6 m, 0.01 N, 0.01 N:
   above the measured, 1e3-1e4x below a wrong force or a wrong start (the drop
   start differs by 0.4 mm and 40 N).
 * Its cost, slow tier: the compliant case's integration loop within 3x the
@@ -71,8 +71,8 @@ def test_case_tolerance_against_the_rtol_1e9_reference():
 
     model = CompliantModel()
     X0 = compliant_equilibrium(model, Plane(), 0.0, 0.0, math.pi / 2)
-    case = simulate_compliant(model, Plane(), X0, tq, 0.5, n_out=26, method="BDF", rtol=1e-6,
-                              atol=1e-8)  # fmt: skip
+    case = simulate_compliant(model, Plane(), X0, tq, 0.5, n_out=26, method="BDF", rtol=1e-5,
+                              atol=1e-7)  # fmt: skip
     ref = simulate_compliant(model, Plane(), X0, tq, 0.5, n_out=26, method="LSODA", rtol=1e-9,
                              atol=1e-11)  # fmt: skip
     assert np.max(np.linalg.norm(case.X[:, :3] - ref.X[:, :3], axis=1)) < 1e-6
@@ -83,7 +83,7 @@ def test_case_tolerance_against_the_rtol_1e9_reference():
 @pytest.mark.slow
 def test_compliant_case_within_3x_the_noslip_loop(tmp_path):
     """Plane case, 2 s: the integration loops (summary wall_s) in one process; measured
-    0.5-1.1 on the four cases under load 11 (2 cores shared)."""
+    1.78 (plane, 2 s) and 1.19 (two hills) under load 8 (2 cores shared)."""
     common = {"t_end": "2.0"}
     ns = run_case("wmr3-stability-plane", tmp_path / "ns", common)
     co = run_case("wmr3-stability-plane", tmp_path / "co", {**common, "model": "compliant"})

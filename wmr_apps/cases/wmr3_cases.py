@@ -36,7 +36,7 @@ hills) and the start poses are ours; the plots say so.
 
 * The four stability cases take ``--set model=compliant`` (default ``noslip``):
   the monolithic compliant robot (slip, lift-off) with the same inputs, terrain
-  and start, at ``rtol`` (default 1e-6); columns, summary keys and what is not
+  and start, at ``rtol`` (default 1e-5); columns, summary keys and what is not
   defined for it: :mod:`wmr_apps.cases.wmr3_compliant_case`.
 
 All dynamics cases use :class:`~wmr_models.wmr3.WMR3Inertia`'s defaults,
@@ -98,7 +98,7 @@ from wmr_models.wmr3 import (
 
 _RECON = "reconstruction, not the lecture's data"
 #: the stability cases' model choice (wmr_apps.cases.wmr3_compliant_case) and its rtol
-MODEL_DEFAULTS = {"model": "noslip", "rtol": 1e-6}
+MODEL_DEFAULTS = {"model": "noslip", "rtol": 1e-5}
 
 
 # ----------------------------------------------------------------------------- plots

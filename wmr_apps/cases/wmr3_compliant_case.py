@@ -7,14 +7,15 @@ defaults) with the no-slip case's inputs (torques), terrain and start pose
 (x_c, y_c, heading), started at rest in static equilibrium on the contact
 springs (:func:`~wmr_models.wmr3_compliant.compliant_equilibrium`: no drop).
 
-Integrator: BDF at ``rtol`` (default 1e-6, atol 1e-8), the fastest of
+Integrator: BDF at ``rtol`` (default 1e-5, atol 1e-2 rtol), the fastest of
 BDF/LSODA/Radau on this stiff model (contact modes about 300 rad/s, slip time
 constants about 0.1 ms); the tests' reference is LSODA at rtol 1e-9. Measured
-difference of the case from the reference: plane case over 2 s, pose 2.5e-8 m,
-normal loads 6e-5 N, xi 3e-4 N; two hills over 2.5 s, 4.3e-7 m, 2e-3 N, 2e-3 N
-(tests/test_wmr3_compliant_case.py asserts 1e-6 m, 0.01 N, 0.01 N on the plane).
-The case's integration loop costs 0.8-1.1x the no-slip case's on the same
-inputs (plane 10 s, incline, obstacle, two hills at their defaults; one run each).
+difference of the case from the reference: plane case over 2 s, pose 3e-7 m,
+normal loads 3e-4 N, xi 1.1e-3 N; two hills over 2.5 s, 2.5e-6 m, 0.017 N,
+0.035 N (tests/test_wmr3_compliant_case.py asserts 1e-6 m, 0.01 N, 0.01 N on
+the plane over 0.5 s). Integration loop, compliant / no-slip case on the same
+inputs, one run each on 2 shared cores: plane 2 s 1.78, two hills 1.19 (at
+rtol 1e-6: 3.76 and 1.51; 1e-4: 0.68 and 0.65, 10x the differences).
 
 ``timeseries.csv`` has the no-slip case's columns in the same order (t, the
 platform pose, xi, critical_axis (1-based), N1..N3, traction_ratio1..3, valid,
@@ -150,9 +151,10 @@ def compliant_case(out: Path, params: Mapping[str, Any], ground: Surface, pose, 
     t0 = time.perf_counter()
     X0 = compliant_equilibrium(model, ground, *pose)
     t_start = time.perf_counter() - t0
-    rtol = float(params.get("rtol", 1e-6))
+    rtol = float(params.get("rtol", 1e-5))
     run = simulate_compliant(model, ground, X0, torques, float(params["t_end"]),
-                             n_out=int(params["n_out"]), method="BDF", rtol=rtol, atol=1e-8)
+                             n_out=int(params["n_out"]), method="BDF", rtol=rtol,
+                             atol=1e-2 * rtol)  # fmt: skip
     write_compliant_timeseries(out / "timeseries.csv", run)
     fa = force_angle_measure_series(run.contacts, run.com, run.f_r, run.n_r)
     _plots(out, run, name, np.asarray(fa.theta))
