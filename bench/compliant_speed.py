@@ -38,6 +38,8 @@ import wmr_models  # noqa: F401
 from cosim import algorithms as _algorithms
 from cosim import load_scenario, run_scenario
 from cosim import master as _master
+from wmr_apps.checks import register_checks
+from wmr_apps.views import register_views
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "bench" / "out"
@@ -157,6 +159,8 @@ def main() -> None:
     ap.add_argument("--stop-time", type=float, default=2.0,
                     help="simulated time of every run (s; default 2)")
     a = ap.parse_args()
+    register_views()  # the scenarios' [animation] tables (wmr-cosim registers them too)
+    register_checks()
     OUT.mkdir(parents=True, exist_ok=True)
     res = {"load": " ".join(f"{x:.2f}" for x in os.getloadavg()), "runs": {}}
     with tempfile.TemporaryDirectory() as tmp:

@@ -92,13 +92,6 @@ class WMR3Platform(WmrSlave):
         for i in range(1, 4):
             for c in XYZ:
                 self.input(f"p[{i}].{c}", 0.0, "m", f"point where F_c[{i}] acts, {c} in {{0}}")
-        for i in range(1, 4):
-            for c, v in zip(XYZ, (0.0, 0.0, 1.0), strict=True):
-                self.input(f"n[{i}].{c}", v, "1", f"ground normal at p[{i}], {c} in {{0}} "
-                           "(TorusContact n; the linearised coupling's tangent plane)")
-        for name, unit, what in LINEAR:
-            for i in range(1, 4):
-                self.input(f"{name}[{i}]", 0.0, unit, f"wheel {i}: {what}")
         declare_wmr3_pose(self)
         declare_wmr3_joints(self)
         out = self.output
@@ -109,13 +102,22 @@ class WMR3Platform(WmrSlave):
                 for c in XYZ:
                     out(f"{name}[{i}].{c}", unit, (), f"wheel {i} {what}, {c} in {{0}} (state)")
         declare_wmr3_net_load(self, LOADS)
-        out("energy", "J", (), "kinetic + gravitational + tilt-spring energy of the bodies "
-            "(contact springs excluded; state)")
         par("start_on_springs", 1, None, 0, 1, "1: start at rest in static equilibrium on the "
             "contact springs (wmr3_compliant.compliant_equilibrium with k_n); 0: wheels touching "
             "(gap 0)", kind="Integer")
         par("k_n", 1.0e5, "N/m", 1e-6, 1e12, "contact stiffness of the start on the springs "
             "(set it to TorusContact's k_n)")
+        # appended (the earlier variables keep their value references): the linearised
+        # coupling's local model of each wheel, and the bodies' energy
+        for i in range(1, 4):
+            for c, v in zip(XYZ, (0.0, 0.0, 1.0), strict=True):
+                self.input(f"n[{i}].{c}", v, "1", f"ground normal at p[{i}], {c} in {{0}} "
+                           "(TorusContact n; the linearised coupling's tangent plane)")
+        for name, unit, what in LINEAR:
+            for i in range(1, 4):
+                self.input(f"{name}[{i}]", 0.0, unit, f"wheel {i}: {what}")
+        self.output("energy", "J", (), "kinetic + gravitational + tilt-spring energy of the bodies "
+            "(contact springs excluded; state)")
 
     def _build(self):
         self._geom, self._ground, self._inertia = wmr3_robot_from_parameters(self)

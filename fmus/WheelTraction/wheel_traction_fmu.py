@@ -109,7 +109,9 @@ class WheelTraction(WmrSlave):
                                  ("dF_lat_dv_lat", "N.s/m", "dF_lat/dv_lat"),
                                  ("dF_t_dN", "1", "dF_t/dN (the traction coefficient)"),
                                  ("dF_lat_dN", "1", "dF_lat/dN")):
-            self.output(name, unit, ins, f"{what} of the combined-slip law at the current "
+            # F is linear in N: dF/dN does not depend on N
+            dep = ins if name.endswith(("omega", "roll", "lat")) else ("omega", "v_roll", "v_lat")
+            self.output(name, unit, dep, f"{what} of the combined-slip law at the current "
                         "inputs (WMR3Platform's linearised coupling; 0 when sigma > 0)")
         self.output("mu_max", "1", (), "largest adhesion coefficient of the curve (the "
                     "coupling's clip)")

@@ -4,6 +4,9 @@
     <Unit name="1">
       <BaseUnit />
     </Unit>
+    <Unit name="1/m">
+      <BaseUnit m="-1" />
+    </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2" />
     </Unit>
@@ -33,7 +36,7 @@
     <Category description="Log messages with fmi2Fatal status." name="logStatusFatal" />
     <Category description="Log all messages." name="logAll" />
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stepSize="5e-05" stopTime="1.0" />
+  <DefaultExperiment startTime="0.0" stepSize="0.01" stopTime="1.0" />
   <ModelVariables>
     <ScalarVariable causality="parameter" description="built-in terrain (plane, incline, two-planes, bump, two-hills, lecture) or an elevation file (grid or point CSV, .npy, .npz; relative paths: resources/ first)" name="terrain" valueReference="0" variability="fixed">
       <String start="plane" />
@@ -191,6 +194,21 @@
     <ScalarVariable causality="output" description="contact force on the wheel N n + F_t t + F_lat l, z in {0}" name="F.z" valueReference="51" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
+    <ScalarVariable causality="output" description="dN/dgap on the law's contact branch (-k_n; also off the ground, so that a touch-down inside a step is seen): WMR3Platform's coupling" name="dN_dgap" valueReference="52" variability="continuous">
+      <Real unit="N/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="output" description="dN/dgap_rate on the law's contact branch (-c_n)" name="dN_dgap_rate" valueReference="53" variability="continuous">
+      <Real unit="N.s/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="output" description="ground's second fundamental form at p, xx component on the x, y components of tangent vectors (terrain graph: h_xx / sqrt(1 + |grad h|^2); 0 on a plane): WMR3Platform's local ground" name="kappa_xx" valueReference="54" variability="continuous">
+      <Real unit="1/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="output" description="ground's second fundamental form at p, xy component on the x, y components of tangent vectors (terrain graph: h_xy / sqrt(1 + |grad h|^2); 0 on a plane): WMR3Platform's local ground" name="kappa_xy" valueReference="55" variability="continuous">
+      <Real unit="1/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="output" description="ground's second fundamental form at p, yy component on the x, y components of tangent vectors (terrain graph: h_yy / sqrt(1 + |grad h|^2); 0 on a plane): WMR3Platform's local ground" name="kappa_yy" valueReference="56" variability="continuous">
+      <Real unit="1/m" />
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -217,6 +235,11 @@
       <Unknown dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29" index="50" />
       <Unknown dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29" index="51" />
       <Unknown dependencies="16 17 18 19 20 21 22 23 24 25 26 27 28 29" index="52" />
+      <Unknown dependencies="" index="53" />
+      <Unknown dependencies="" index="54" />
+      <Unknown dependencies="16 17 18 19 20 21" index="55" />
+      <Unknown dependencies="16 17 18 19 20 21" index="56" />
+      <Unknown dependencies="16 17 18 19 20 21" index="57" />
     </Outputs>
     <InitialUnknowns>
       <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21" index="30" />
@@ -242,6 +265,11 @@
       <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29" index="50" />
       <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29" index="51" />
       <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29" index="52" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15" index="53" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15" index="54" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21" index="55" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21" index="56" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21" index="57" />
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -4,6 +4,12 @@
     <Unit name="1">
       <BaseUnit />
     </Unit>
+    <Unit name="1/m">
+      <BaseUnit m="-1" />
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2" />
+    </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2" />
     </Unit>
@@ -15,6 +21,12 @@
     </Unit>
     <Unit name="N.m/rad">
       <BaseUnit kg="1" m="2" rad="-1" s="-2" />
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1" />
+    </Unit>
+    <Unit name="N.s/rad">
+      <BaseUnit kg="1" m="1" rad="-1" s="-1" />
     </Unit>
     <Unit name="N/m">
       <BaseUnit kg="1" s="-2" />
@@ -48,7 +60,7 @@
     <Category description="Log messages with fmi2Fatal status." name="logStatusFatal" />
     <Category description="Log all messages." name="logAll" />
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stepSize="5e-05" stopTime="1.0" />
+  <DefaultExperiment startTime="0.0" stepSize="0.01" stopTime="1.0" />
   <ModelVariables>
     <ScalarVariable causality="parameter" description="built-in terrain (plane, incline, two-planes, bump, two-hills, lecture) or an elevation file (grid or point CSV, .npy, .npz; relative paths: resources/ first)" name="terrain" valueReference="0" variability="fixed">
       <String start="plane" />
@@ -389,6 +401,162 @@
     <ScalarVariable causality="parameter" description="contact stiffness of the start on the springs (set it to TorusContact's k_n)" name="k_n" valueReference="112" variability="fixed">
       <Real max="1000000000000.0" min="1e-06" start="100000" unit="N/m" />
     </ScalarVariable>
+    <ScalarVariable causality="input" description="ground normal at p[1], x in {0} (TorusContact n; the linearised coupling's tangent plane)" name="n[1].x" valueReference="113" variability="continuous">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="ground normal at p[1], y in {0} (TorusContact n; the linearised coupling's tangent plane)" name="n[1].y" valueReference="114" variability="continuous">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="ground normal at p[1], z in {0} (TorusContact n; the linearised coupling's tangent plane)" name="n[1].z" valueReference="115" variability="continuous">
+      <Real start="1" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="ground normal at p[2], x in {0} (TorusContact n; the linearised coupling's tangent plane)" name="n[2].x" valueReference="116" variability="continuous">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="ground normal at p[2], y in {0} (TorusContact n; the linearised coupling's tangent plane)" name="n[2].y" valueReference="117" variability="continuous">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="ground normal at p[2], z in {0} (TorusContact n; the linearised coupling's tangent plane)" name="n[2].z" valueReference="118" variability="continuous">
+      <Real start="1" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="ground normal at p[3], x in {0} (TorusContact n; the linearised coupling's tangent plane)" name="n[3].x" valueReference="119" variability="continuous">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="ground normal at p[3], y in {0} (TorusContact n; the linearised coupling's tangent plane)" name="n[3].y" valueReference="120" variability="continuous">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="ground normal at p[3], z in {0} (TorusContact n; the linearised coupling's tangent plane)" name="n[3].z" valueReference="121" variability="continuous">
+      <Real start="1" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 1: TorusContact's dN/dgap on the contact branch (0 on all three wheels: F_c held over the step; else the linearised coupling, see README)" name="dN_dgap[1]" valueReference="122" variability="continuous">
+      <Real start="0" unit="N/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 2: TorusContact's dN/dgap on the contact branch (0 on all three wheels: F_c held over the step; else the linearised coupling, see README)" name="dN_dgap[2]" valueReference="123" variability="continuous">
+      <Real start="0" unit="N/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 3: TorusContact's dN/dgap on the contact branch (0 on all three wheels: F_c held over the step; else the linearised coupling, see README)" name="dN_dgap[3]" valueReference="124" variability="continuous">
+      <Real start="0" unit="N/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 1: TorusContact's dN/dgap_rate on the contact branch" name="dN_dgap_rate[1]" valueReference="125" variability="continuous">
+      <Real start="0" unit="N.s/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 2: TorusContact's dN/dgap_rate on the contact branch" name="dN_dgap_rate[2]" valueReference="126" variability="continuous">
+      <Real start="0" unit="N.s/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 3: TorusContact's dN/dgap_rate on the contact branch" name="dN_dgap_rate[3]" valueReference="127" variability="continuous">
+      <Real start="0" unit="N.s/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 1: WheelTraction dF_t/domega at the step start" name="dF_t_domega[1]" valueReference="128" variability="continuous">
+      <Real start="0" unit="N.s/rad" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 2: WheelTraction dF_t/domega at the step start" name="dF_t_domega[2]" valueReference="129" variability="continuous">
+      <Real start="0" unit="N.s/rad" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 3: WheelTraction dF_t/domega at the step start" name="dF_t_domega[3]" valueReference="130" variability="continuous">
+      <Real start="0" unit="N.s/rad" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 1: WheelTraction dF_t/dv_roll at the step start" name="dF_t_dv_roll[1]" valueReference="131" variability="continuous">
+      <Real start="0" unit="N.s/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 2: WheelTraction dF_t/dv_roll at the step start" name="dF_t_dv_roll[2]" valueReference="132" variability="continuous">
+      <Real start="0" unit="N.s/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 3: WheelTraction dF_t/dv_roll at the step start" name="dF_t_dv_roll[3]" valueReference="133" variability="continuous">
+      <Real start="0" unit="N.s/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 1: WheelTraction dF_t/dv_lat at the step start" name="dF_t_dv_lat[1]" valueReference="134" variability="continuous">
+      <Real start="0" unit="N.s/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 2: WheelTraction dF_t/dv_lat at the step start" name="dF_t_dv_lat[2]" valueReference="135" variability="continuous">
+      <Real start="0" unit="N.s/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 3: WheelTraction dF_t/dv_lat at the step start" name="dF_t_dv_lat[3]" valueReference="136" variability="continuous">
+      <Real start="0" unit="N.s/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 1: WheelTraction dF_lat/domega at the step start" name="dF_lat_domega[1]" valueReference="137" variability="continuous">
+      <Real start="0" unit="N.s/rad" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 2: WheelTraction dF_lat/domega at the step start" name="dF_lat_domega[2]" valueReference="138" variability="continuous">
+      <Real start="0" unit="N.s/rad" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 3: WheelTraction dF_lat/domega at the step start" name="dF_lat_domega[3]" valueReference="139" variability="continuous">
+      <Real start="0" unit="N.s/rad" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 1: WheelTraction dF_lat/dv_roll at the step start" name="dF_lat_dv_roll[1]" valueReference="140" variability="continuous">
+      <Real start="0" unit="N.s/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 2: WheelTraction dF_lat/dv_roll at the step start" name="dF_lat_dv_roll[2]" valueReference="141" variability="continuous">
+      <Real start="0" unit="N.s/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 3: WheelTraction dF_lat/dv_roll at the step start" name="dF_lat_dv_roll[3]" valueReference="142" variability="continuous">
+      <Real start="0" unit="N.s/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 1: WheelTraction dF_lat/dv_lat at the step start" name="dF_lat_dv_lat[1]" valueReference="143" variability="continuous">
+      <Real start="0" unit="N.s/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 2: WheelTraction dF_lat/dv_lat at the step start" name="dF_lat_dv_lat[2]" valueReference="144" variability="continuous">
+      <Real start="0" unit="N.s/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 3: WheelTraction dF_lat/dv_lat at the step start" name="dF_lat_dv_lat[3]" valueReference="145" variability="continuous">
+      <Real start="0" unit="N.s/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 1: WheelTraction dF_t/dN (traction coefficient) at the step start" name="dF_t_dN[1]" valueReference="146" variability="continuous">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 2: WheelTraction dF_t/dN (traction coefficient) at the step start" name="dF_t_dN[2]" valueReference="147" variability="continuous">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 3: WheelTraction dF_t/dN (traction coefficient) at the step start" name="dF_t_dN[3]" valueReference="148" variability="continuous">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 1: WheelTraction dF_lat/dN at the step start" name="dF_lat_dN[1]" valueReference="149" variability="continuous">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 2: WheelTraction dF_lat/dN at the step start" name="dF_lat_dN[2]" valueReference="150" variability="continuous">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 3: WheelTraction dF_lat/dN at the step start" name="dF_lat_dN[3]" valueReference="151" variability="continuous">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 1: WheelTraction's largest adhesion coefficient (clip)" name="mu_max[1]" valueReference="152" variability="continuous">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 2: WheelTraction's largest adhesion coefficient (clip)" name="mu_max[2]" valueReference="153" variability="continuous">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 3: WheelTraction's largest adhesion coefficient (clip)" name="mu_max[3]" valueReference="154" variability="continuous">
+      <Real start="0" unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 1: TorusContact's ground second fundamental form, xx" name="kappa_xx[1]" valueReference="155" variability="continuous">
+      <Real start="0" unit="1/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 2: TorusContact's ground second fundamental form, xx" name="kappa_xx[2]" valueReference="156" variability="continuous">
+      <Real start="0" unit="1/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 3: TorusContact's ground second fundamental form, xx" name="kappa_xx[3]" valueReference="157" variability="continuous">
+      <Real start="0" unit="1/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 1: TorusContact's ground second fundamental form, xy" name="kappa_xy[1]" valueReference="158" variability="continuous">
+      <Real start="0" unit="1/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 2: TorusContact's ground second fundamental form, xy" name="kappa_xy[2]" valueReference="159" variability="continuous">
+      <Real start="0" unit="1/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 3: TorusContact's ground second fundamental form, xy" name="kappa_xy[3]" valueReference="160" variability="continuous">
+      <Real start="0" unit="1/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 1: TorusContact's ground second fundamental form, yy" name="kappa_yy[1]" valueReference="161" variability="continuous">
+      <Real start="0" unit="1/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 2: TorusContact's ground second fundamental form, yy" name="kappa_yy[2]" valueReference="162" variability="continuous">
+      <Real start="0" unit="1/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="input" description="wheel 3: TorusContact's ground second fundamental form, yy" name="kappa_yy[3]" valueReference="163" variability="continuous">
+      <Real start="0" unit="1/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="output" description="kinetic + gravitational + tilt-spring energy of the bodies (contact springs excluded; state)" name="energy" valueReference="164" variability="continuous">
+      <Real unit="J" />
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -447,12 +615,13 @@
       <Unknown dependencies="" index="103" />
       <Unknown dependencies="" index="104" />
       <Unknown dependencies="" index="105" />
-      <Unknown dependencies="30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50" index="106" />
-      <Unknown dependencies="30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50" index="107" />
-      <Unknown dependencies="30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50" index="108" />
-      <Unknown dependencies="30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50" index="109" />
-      <Unknown dependencies="30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50" index="110" />
-      <Unknown dependencies="30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50" index="111" />
+      <Unknown dependencies="30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164" index="106" />
+      <Unknown dependencies="30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164" index="107" />
+      <Unknown dependencies="30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164" index="108" />
+      <Unknown dependencies="30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164" index="109" />
+      <Unknown dependencies="30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164" index="110" />
+      <Unknown dependencies="30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164" index="111" />
+      <Unknown dependencies="" index="165" />
     </Outputs>
     <InitialUnknowns>
       <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 112 113" index="51" />
@@ -510,12 +679,13 @@
       <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 112 113" index="103" />
       <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 112 113" index="104" />
       <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 112 113" index="105" />
-      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 112 113" index="106" />
-      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 112 113" index="107" />
-      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 112 113" index="108" />
-      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 112 113" index="109" />
-      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 112 113" index="110" />
-      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 112 113" index="111" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164" index="106" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164" index="107" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164" index="108" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164" index="109" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164" index="110" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164" index="111" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 112 113" index="165" />
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

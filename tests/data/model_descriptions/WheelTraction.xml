@@ -101,11 +101,32 @@
     <ScalarVariable causality="output" description="lateral force, opposing v_lat (0 when v_lat = 0 or sigma &gt; 0)" name="F_lat" valueReference="22" variability="continuous">
       <Real unit="N" />
     </ScalarVariable>
-    <ScalarVariable causality="output" description="dF_t/domega at the current inputs (interface Jacobian for OmniPlatform's linearised coupling; 0 when sigma &gt; 0)" name="dF_t_domega" valueReference="23" variability="continuous">
+    <ScalarVariable causality="output" description="dF_t/domega at the current inputs (interface Jacobian for OmniPlatform's and WMR3Platform's linearised couplings; 0 when sigma &gt; 0)" name="dF_t_domega" valueReference="23" variability="continuous">
       <Real unit="N.s/rad" />
     </ScalarVariable>
     <ScalarVariable causality="output" description="dF_t/dv_roll at the current inputs (0 when sigma &gt; 0)" name="dF_t_dv_roll" valueReference="24" variability="continuous">
       <Real unit="N.s/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="output" description="dF_t/dv_lat of the combined-slip law at the current inputs (WMR3Platform's linearised coupling; 0 when sigma &gt; 0)" name="dF_t_dv_lat" valueReference="25" variability="continuous">
+      <Real unit="N.s/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="output" description="dF_lat/domega of the combined-slip law at the current inputs (WMR3Platform's linearised coupling; 0 when sigma &gt; 0)" name="dF_lat_domega" valueReference="26" variability="continuous">
+      <Real unit="N.s/rad" />
+    </ScalarVariable>
+    <ScalarVariable causality="output" description="dF_lat/dv_roll of the combined-slip law at the current inputs (WMR3Platform's linearised coupling; 0 when sigma &gt; 0)" name="dF_lat_dv_roll" valueReference="27" variability="continuous">
+      <Real unit="N.s/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="output" description="dF_lat/dv_lat of the combined-slip law at the current inputs (WMR3Platform's linearised coupling; 0 when sigma &gt; 0)" name="dF_lat_dv_lat" valueReference="28" variability="continuous">
+      <Real unit="N.s/m" />
+    </ScalarVariable>
+    <ScalarVariable causality="output" description="dF_t/dN (the traction coefficient) of the combined-slip law at the current inputs (WMR3Platform's linearised coupling; 0 when sigma &gt; 0)" name="dF_t_dN" valueReference="29" variability="continuous">
+      <Real unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="output" description="dF_lat/dN of the combined-slip law at the current inputs (WMR3Platform's linearised coupling; 0 when sigma &gt; 0)" name="dF_lat_dN" valueReference="30" variability="continuous">
+      <Real unit="1" />
+    </ScalarVariable>
+    <ScalarVariable causality="output" description="largest adhesion coefficient of the curve (the coupling's clip)" name="mu_max" valueReference="31" variability="continuous">
+      <Real unit="1" />
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -114,16 +135,30 @@
       <Unknown dependencies="16 17" index="21" />
       <Unknown dependencies="16 17 19" index="22" />
       <Unknown dependencies="16 17 18 19" index="23" />
-      <Unknown dependencies="16 17 18" index="24" />
-      <Unknown dependencies="16 17 18" index="25" />
+      <Unknown dependencies="16 17 18 19" index="24" />
+      <Unknown dependencies="16 17 18 19" index="25" />
+      <Unknown dependencies="16 17 18 19" index="26" />
+      <Unknown dependencies="16 17 18 19" index="27" />
+      <Unknown dependencies="16 17 18 19" index="28" />
+      <Unknown dependencies="16 17 18 19" index="29" />
+      <Unknown dependencies="16 17 19" index="30" />
+      <Unknown dependencies="16 17 19" index="31" />
+      <Unknown dependencies="" index="32" />
     </Outputs>
     <InitialUnknowns>
       <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19" index="20" />
       <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17" index="21" />
       <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 19" index="22" />
       <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19" index="23" />
-      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18" index="24" />
-      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18" index="25" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19" index="24" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19" index="25" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19" index="26" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19" index="27" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19" index="28" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19" index="29" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 19" index="30" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 19" index="31" />
+      <Unknown dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15" index="32" />
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
