@@ -245,10 +245,18 @@ class Plane(ParametricSurface):
         c = np.cross(self.e1, self.e2)
         if np.linalg.norm(c) <= 1e-12 * max(np.linalg.norm(self.e1) * np.linalg.norm(self.e2), 1):
             raise ParameterError("Plane.e1, e2", (self.e1, self.e2), "linearly independent")
+        # frame and forms do not depend on (u, v): computed once (generic construction)
+        object.__setattr__(self, "_frame_forms", super().frame_and_forms(0.0, 0.0)[1:])
 
     def partials(self, u: float, v: float) -> Partials:
         z = np.zeros(3)
         return Partials(self.origin + u * self.e1 + v * self.e2, self.e1, self.e2, z, z, z)
+
+    def frame_and_forms(self, u: float, v: float) -> tuple[Partials, Vec, Forms]:
+        """Partials, frame and forms; the frame and forms are the plane's constant ones
+        (fresh copies)."""
+        E, (M, K, T) = self._frame_forms
+        return self.partials(u, v), E.copy(), Forms(M.copy(), K.copy(), T.copy())
 
 
 @dataclass(frozen=True)
@@ -322,8 +330,8 @@ class Torus(ParametricSurface):
         su, cu = math.sin(u), math.cos(u)
         rho = self.r2 + self.r1 * su
         return Forms(
-            np.diag([self.r1, rho]),
-            np.diag([1.0 / self.r1, su / rho]),
+            np.array([[self.r1, 0.0], [0.0, rho]]),
+            np.array([[1.0 / self.r1, 0.0], [0.0, su / rho]]),
             np.array([[0.0, cu / rho]]),
         )
 
@@ -491,15 +499,11 @@ class GraphSurface(ParametricSurface):
         t0, t1 = yz * huu / a, yz * huv / a
         T = np.array([[t0 * i00, t0 * i01 + t1 * i11]])
         M = np.array([[a, m01], [0.0, m11]])
-        p = Partials(
-            np.array([u, v, h], dtype=float),
-            np.array([1.0, 0.0, hu]),
-            np.array([0.0, 1.0, hv]),
-            np.array([0.0, 0.0, huu]),
-            np.array([0.0, 0.0, huv]),
-            np.array([0.0, 0.0, hvv]),
+        rows = np.array(
+            [[u, v, h], [1.0, 0.0, hu], [0.0, 1.0, hv], [0.0, 0.0, huu], [0.0, 0.0, huv],
+             [0.0, 0.0, hvv]], dtype=float,
         )
-        return p, E, Forms(M, K, T)
+        return Partials(*rows), E, Forms(M, K, T)
 
     def partials(self, u: float, v: float) -> Partials:
         h, hu, hv, huu, huv, hvv = self.height_partials(u, v)

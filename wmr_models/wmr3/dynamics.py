@@ -86,7 +86,6 @@ from wmr_models.wmr3.geometry import (
     euler_rate_matrix,
     ground_points,
     platform_rotation,
-    skew,
     wheel_contact_and_partials,
     wheel_contact_geometry,
 )
@@ -96,12 +95,14 @@ __all__ = [
     "DisturbanceFn",
     "Evaluation",
     "TorqueFn",
+    "Motion",
     "WMR3Inertia",
     "body_masses",
     "contact_loads",
     "dynamics_rhs",
     "energy",
     "evaluate",
+    "motion",
 ]
 
 #: Bodies: platform, wheels 1-3, steering link.
@@ -190,10 +191,12 @@ class _Kin:
         # steering axis through C3)
         J = np.zeros((N_BODIES, 3, 12))
         W = np.zeros((N_BODIES, 3, 12))
-        J[:, :, 0:3] = np.eye(3)
+        J[:, :, 0:3] = _EYE3
         W[:, :, 3:6] = E
+        # wheel i: -[C_i - p]x E, column j = E_j x (C_i - p)
+        d = np.array([g.C_chain for g in ch]) - x[0:3]
+        J[1:4, :, 3:6] = _cross(E.T[None, :, :], d[:, None, :]).transpose(0, 2, 1)
         for i in range(3):
-            J[1 + i, :, 3:6] = -skew(ch[i].C_chain - x[0:3]) @ E
             c0, c1 = IX.joints(i)
             W[1 + i, :, c0] = ch[i].axes[0]
             W[1 + i, :, c1] = ch[i].axes[1]
@@ -208,6 +211,7 @@ class _Kin:
 
 
 _UNACTUATED = [j for j in range(12) if j not in ACTUATED]
+_EYE3 = np.eye(3)
 
 
 def _cross(a: Vec, b: Vec) -> Vec:
@@ -298,6 +302,43 @@ class Evaluation:
     )
 
 
+class Motion:
+    """The state-only part of an evaluation at X: contact geometry, velocity maps, body
+    rates, x' and the bias accelerations (no torques; :func:`motion`)."""
+
+    __slots__ = ("X", "x", "u", "cps", "kin", "s", "xdot", "v", "w", "a0", "al0", "m", "I0",
+                 "V", "Om", "fd_step")
+
+
+def motion(geom: WMR3Geometry, ground: Surface, inertia: WMR3Inertia, X: ArrayLike,
+           fd_step: float | None = None) -> Motion:
+    """What :func:`evaluate` computes at X before the torques enter (reusable by
+    :func:`evaluate` and the state outputs at the same X)."""
+    X = np.asarray(X, dtype=float)
+    x, u = X[:N_STATE], X[N_STATE:]
+    cps = [wheel_contact_and_partials(geom, ground, x[IX.q(i)]) for i in range(3)]
+    kin = _Kin(geom, ground, x, [c.P for c, _ in cps])
+    s = kin.N @ u
+    xdot = np.concatenate((s, contact_rates(geom, ground, x, s, kin.ch, [c for c, _ in cps])))
+    # Bias accelerations: d/dt of (v_b, omega_b) at fixed u
+    if fd_step is None:
+        a0, al0 = bias_accelerations(x, s, xdot, kin.ch, [c.P for c, _ in cps],
+                                     [(pg.f_u, pg.f_v) for _, pg in cps], kin.A)
+    else:
+        h = fd_step
+        vp, wp = _body_velocities(geom, ground, x + h * xdot, u)
+        vm, wm = _body_velocities(geom, ground, x - h * xdot, u)
+        a0 = (vp - vm) / (2 * h)
+        al0 = (wp - wm) / (2 * h)
+    mo = Motion()
+    mo.X, mo.x, mo.u, mo.cps, mo.kin, mo.s, mo.xdot = X, x, u, cps, kin, s, xdot
+    mo.v, mo.w, mo.a0, mo.al0 = kin.J @ s, kin.W @ s, a0, al0
+    mo.m, mo.I0 = body_masses(geom, inertia), _body_inertias(geom, inertia, kin)
+    mo.V, mo.Om = kin.J @ kin.N, kin.W @ kin.N  # (5, 3, 3)
+    mo.fd_step = fd_step
+    return mo
+
+
 def evaluate(
     geom: WMR3Geometry,
     ground: Surface,
@@ -307,32 +348,17 @@ def evaluate(
     torques: TorqueFn,
     disturbance: DisturbanceFn | None = None,
     fd_step: float | None = None,
+    motion_at_X: Motion | None = None,
 ) -> Evaluation:
     """Rates and body accelerations at (t, X) (see module docstring). ``fd_step``:
     None for the closed-form bias accelerations, or the step (s) of the central
-    differences that check them."""
+    differences that check them. ``motion_at_X``: :func:`motion` at this X (same
+    ``fd_step``), computed here when None."""
     X = np.asarray(X, dtype=float)
-    x, u = X[:N_STATE], X[N_STATE:]
-    cps = [wheel_contact_and_partials(geom, ground, x[IX.q(i)]) for i in range(3)]
-    cgs = [c for c, _ in cps]
-    kin = _Kin(geom, ground, x, [c.P for c in cgs])
-    s = kin.N @ u
-    xdot = np.concatenate((s, contact_rates(geom, ground, x, s, kin.ch, cgs)))
-    v, w = kin.J @ s, kin.W @ s
-    # Bias accelerations: d/dt of (v_b, omega_b) at fixed u
-    if fd_step is None:
-        a0, al0 = bias_accelerations(x, s, xdot, kin.ch, [c.P for c in cgs],
-                                     [(pg.f_u, pg.f_v) for _, pg in cps], kin.A)
-    else:
-        h = fd_step
-        vp, wp = _body_velocities(geom, ground, x + h * xdot, u)
-        vm, wm = _body_velocities(geom, ground, x - h * xdot, u)
-        a0 = (vp - vm) / (2 * h)
-        al0 = (wp - wm) / (2 * h)
-    m = body_masses(geom, inertia)
-    I0 = _body_inertias(geom, inertia, kin)
-    V = kin.J @ kin.N  # (5, 3, 3)
-    Om = kin.W @ kin.N
+    mo = motion_at_X
+    if mo is None or mo.fd_step != fd_step or not np.array_equal(mo.X, X):
+        mo = motion(geom, ground, inertia, X, fd_step)
+    x, s, kin, w, m, I0, V, Om = mo.x, mo.s, mo.kin, mo.w, mo.m, mo.I0, mo.V, mo.Om
     tau = np.asarray(torques(t, X), dtype=float).reshape(3)
     Qs = np.zeros(12)
     Qs[list(ACTUATED)] = tau
@@ -344,23 +370,22 @@ def evaluate(
     else:
         Fd, Md = np.zeros(3), np.zeros(3)
     # M_u = sum_b m_b V_b^T V_b + Om_b^T I_b Om_b (+ rotors); f as in the module docstring
-    Vt, Omt = V.transpose(0, 2, 1), Om.transpose(0, 2, 1)
-    Mu = np.diag(inertia.rotor_inertias) + np.tensordot(m, Vt @ V, axes=1) + (
-        Omt @ I0 @ Om).sum(axis=0)
-    Iw = (I0 @ w[:, :, None])[:, :, 0]
-    Ia = (I0 @ al0[:, :, None])[:, :, 0]
-    lin = m[:, None] * (g - a0)
+    Mu = np.diag(inertia.rotor_inertias) + np.einsum("b,bji,bjk->ik", m, V, V) + np.einsum(
+        "bji,bjk,bkl->il", Om, I0, Om)
+    Iw = np.einsum("bij,bj->bi", I0, w)
+    Ia = np.einsum("bij,bj->bi", I0, mo.al0)
+    lin = m[:, None] * (g - mo.a0)
     lin[0] += Fd
     rot = -(Ia + _cross(w, Iw))
     rot[0] += Md
     f = kin.N.T @ Qs + np.einsum("bji,bj->i", V, lin) + np.einsum("bji,bj->i", Om, rot)
     udot = np.linalg.solve(Mu, f)
     ev = Evaluation()
-    ev.xdot, ev.udot, ev.v, ev.w = xdot, udot, v, w
-    ev.a = np.einsum("bij,j->bi", V, udot) + a0
-    ev.alpha = np.einsum("bij,j->bi", Om, udot) + al0
+    ev.xdot, ev.udot, ev.v, ev.w = mo.xdot, udot, mo.v, w
+    ev.a = np.einsum("bij,j->bi", V, udot) + mo.a0
+    ev.alpha = np.einsum("bij,j->bi", Om, udot) + mo.al0
     ev.I0, ev.masses, ev.pos, ev.kin, ev.Fd, ev.Md, ev.Qs, ev.s = I0, m, kin.pos, kin, Fd, Md, Qs, s
-    ev.x, ev.contacts = x, cgs  # the coordinates and each wheel's ContactGeometry
+    ev.x, ev.contacts = x, [c for c, _ in mo.cps]  # each wheel's ContactGeometry
     return ev
 
 
