@@ -18,12 +18,17 @@ Choices made here:
   (F depends on F_t, F_t does not depend on F).
 - The compliant contact and the slip traction are stiff (contact about
   300 rad/s per wheel, slip-force time constant about 0.1 ms at v_eps 0.1 m/s
-  and 43 N per wheel): an explicit coupling needs a small step. The forces
-  held over a step are explicit Euler on the lateral slip mode: at h = 1e-4 s
-  it is at its stability limit (the lateral force flips sign every step at the
-  friction limit, tests/test_cosim_compliant.py), at 5e-5 s smooth. Default
-  h = 5e-5 s, Jacobi, the plane inputs, 1 s (the monolithic reference,
-  wmr_models.wmr3_compliant, integrates the same model implicitly).
+  and 43 N per wheel): forces held over a macro step are explicit Euler on
+  them and need h <= 5e-5 s. So the platform integrates them itself
+  (:mod:`wmr_models.compliant_coupling`): per wheel TorusContact's n, p and
+  law slopes dN_dgap, dN_dgap_rate and WheelTraction's combined-slip partials
+  dF_*_d*, dF_*_dN, mu_max go to WMR3Platform's inputs of the same names
+  [i]; WMR3Platform evaluates the tangent-plane contact and the linearised
+  traction from its own state in :data:`N_SUB` ROS2 sub-steps per macro
+  step. Default h = :data:`DEFAULT_STEP` = 0.01 s, set by accuracy (plane,
+  2 s: pose within 1e-4 m and normal loads within 1 N RMS of the monolithic
+  model, tests/test_cosim_compliant.py). F_c and p stay connected: with all
+  dN_dgap inputs 0 the platform holds F_c over the step as before.
 - System parameters, each one value bound to every instance that takes it
   (:func:`wmr_apps.systems.wmr3_parts.robot_parameters`, values from the library's
   records, :data:`MODEL` = ``wmr_models.wmr3_compliant.CompliantModel()``):
@@ -53,8 +58,8 @@ from wmr_apps.systems.wmr3_parts import (
 )
 from wmr_models.wmr3_compliant import CompliantModel
 
-__all__ = ["DEFAULT_STEP", "MODEL", "ROBOT_MASS", "STOP_TIME", "TERRAIN_INSTANCES", "TORQUES",
-           "TRACTION", "TREAD_RADIUS", "build_system", "wmr3_compliant_system"]
+__all__ = ["DEFAULT_STEP", "MODEL", "N_SUB", "ROBOT_MASS", "STOP_TIME", "TERRAIN_INSTANCES",
+           "TORQUES", "TRACTION", "TREAD_RADIUS", "build_system", "wmr3_compliant_system"]
 
 #: the library's compliant robot: geometry, mass model, contact law, adhesion curve, v_eps
 MODEL = CompliantModel()
@@ -64,16 +69,27 @@ TRACTION = {"mu_peak": MODEL.curve.mu_peak, "slip_peak": MODEL.curve.slip_peak,
 #: WheelTraction.r: the tread radius r1 + r2, so that ``r omega`` is the tread's speed
 TREAD_RADIUS = MODEL.geom.wheel.r1 + MODEL.geom.wheel.r2
 STOP_TIME = 1.0
-DEFAULT_STEP = 5e-5
+DEFAULT_STEP = 0.01
+#: WMR3Platform's ROS2 sub-steps per macro step (dt = 2.5 ms)
+N_SUB = 4
 #: instances that carry the ``terrain`` parameter
 TERRAIN_INSTANCES = ("WMR3Platform", "TorusContact1", "TorusContact2", "TorusContact3")
 XYZ = "xyz"
+#: TorusContact / WheelTraction outputs of the linearised coupling (WMR3Platform inputs [i])
+CONTACT_SLOPES = ("dN_dgap", "dN_dgap_rate", "kappa_xx", "kappa_xy", "kappa_yy")
+TRACTION_SLOPES = ("dF_t_domega", "dF_t_dv_roll", "dF_t_dv_lat", "dF_lat_domega",
+                   "dF_lat_dv_roll", "dF_lat_dv_lat", "dF_t_dN", "dF_lat_dN", "mu_max")
 
 
-def wmr3_compliant_system(fmu_dir: Path) -> System:
-    """Assemble the system from ``fmu_dir/<Name>.fmu`` (see module docstring)."""
+def wmr3_compliant_system(fmu_dir: Path, linearised: bool = True) -> System:
+    """Assemble the system from ``fmu_dir/<Name>.fmu`` (see module docstring).
+
+    ``linearised=False``: without the coupling's connections (WMR3Platform holds F_c
+    over the step; stable only for h <= 5e-5 s, the tests show why)."""
     fmu_dir = Path(fmu_dir)
     s = wmr3_system("wmr3_compliant", fmu_dir, "WMR3Platform", STOP_TIME, DEFAULT_STEP)
+    if linearised:
+        s.instances["WMR3Platform"].parameters["n_sub"] = N_SUB
     for i in (1, 2, 3):
         tc, wt = f"TorusContact{i}", f"WheelTraction{i}"
         s.add_instance(tc, fmu_dir / "TorusContact.fmu")
@@ -90,6 +106,15 @@ def wmr3_compliant_system(fmu_dir: Path) -> System:
             s.connect(f"{tc}.{out}", f"{wt}.{inp}")
         s.connect(f"{wt}.F_t", f"{tc}.F_t")
         s.connect(f"{wt}.F_lat", f"{tc}.F_lat")
+        if not linearised:
+            continue
+        # the linearised coupling: the local contact and traction model of wheel i
+        for c in XYZ:
+            s.connect(f"{tc}.n.{c}", f"WMR3Platform.n[{i}].{c}")
+        for name in CONTACT_SLOPES:
+            s.connect(f"{tc}.{name}", f"WMR3Platform.{name}[{i}]")
+        for name in TRACTION_SLOPES:
+            s.connect(f"{wt}.{name}", f"WMR3Platform.{name}[{i}]")
     connect_monitor(s, "WMR3Platform")
     contacts = TERRAIN_INSTANCES[1:]
     robot_parameters(s, "WMR3Platform", TERRAIN_INSTANCES, contacts)
