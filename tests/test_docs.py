@@ -221,3 +221,38 @@ def test_the_performance_page_holds_only_bench_tables():
     outside = re.sub(r"<!-- bench:(\w+) -->.*?<!-- /bench:\1 -->", "", text, flags=re.S)
     assert "| quantity |" not in outside
     assert set(re.findall(r"<!-- bench:(\w+) -->", text)) <= set(report.BENCHES)
+
+
+# ---------------------------------------------------------------------- no diary
+#: what a page of a finished product does not hold: measurement history, issue numbers,
+#: times of day, machine-load anecdotes (a bench table's heading states its load)
+DIARY = [r"\bissue\s*#?\d*\b", r"\bload average\b", r"\bUTC\b", r"\bwas\b[^.|]*\bbefore\b",
+         r"\b\d{1,2}:\d{2}\b", r"\bthis round\b", r"\bmain [0-9a-f]{7}\b"]
+
+
+def test_the_readme_is_short_and_has_its_parts():
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    assert len(text.splitlines()) <= 200
+    for heading in ("## Two commands", "## Five worked examples", "## The FMUs", "## Results",
+                    "## Documentation", "## Troubleshooting"):
+        assert heading in text, heading
+    assert len(blocks(ROOT / "README.md")) >= 6  # the two commands + five examples (+ env)
+    assert text.count("![") == 1  # one picture
+
+
+@pytest.mark.parametrize("page", PAGES, ids=_ids(PAGES))
+def test_no_diary_in_the_pages(page):
+    text = page.read_text(encoding="utf-8")
+    text = re.sub(r"<!-- bench:(\w+) -->.*?<!-- /bench:\1 -->", "", text, flags=re.S)
+    text = re.sub(r"^```.*?^```", "", text, flags=re.M | re.S)
+    found = [m.group(0) for pat in DIARY for m in re.finditer(pat, text, flags=re.I)]
+    assert not found, f"{page.relative_to(ROOT)}: {found}"
+
+
+def test_every_fmu_is_in_the_readme_table():
+    from wmr_fmi_tools.docs import NAMES, SUMMARY
+
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    missing = [n for n in NAMES
+               if f"| [{n}](fmus/{n}/README.md) | {SUMMARY[n]} |" not in text]
+    assert not missing, f"README's table of FMUs lacks (or words differently) {missing}"
