@@ -1,4 +1,4 @@
-"""Force-angle tip-over stability measure (Papadopoulos and Rey, 1996), in 3-D.
+r"""Force-angle tip-over stability measure (Papadopoulos and Rey, 1996), in 3-D.
 
 Lecture notes: "STABILITY ANALYSIS - FORCE-ANGLE STABILITY MEASURE (FOR WMR)".
 
@@ -15,8 +15,8 @@ Definitions (``p_i`` support points, ``p_c`` centre of mass, all in one frame):
   moment about the axis line equals ``n_i``);
 * ``theta_i = sigma_i * angle(f_i*, l̂_i)`` in ``(-pi, pi]``, computed as
   ``atan2(s (l̂_i x f_i*) . â_i, l̂_i . f_i*)``;
-* ``xi = min_i(theta_i) * |f_r|`` [N] (rad x N), ``critical_axis = argmin``,
-  ``tipover = xi <= 0``.
+* :math:`\xi = \min_i(\theta_i)\, \lVert f_r \rVert` [N] (rad x N),
+  ``critical_axis = argmin``, ``tipover = xi <= 0``.
 
 Sign convention (positive = stable). For contacts ordered counter-clockwise
 seen from "up" (``s = +1``), the force points into the support polygon when it

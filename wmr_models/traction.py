@@ -1,11 +1,14 @@
-"""Wheel slip and traction (lecture 1, "Modeling of wheel slip").
+r"""Wheel slip and traction (lecture 1, "Modeling of wheel slip").
 
 Slip
 ----
 The lecture defines, for a wheel of radius ``r`` spinning at ``theta_dot`` whose
-centre moves at ``v`` (so ``omega* = v / r``)::
+centre moves at ``v`` (so ``omega* = v / r``):
 
-    lambda = (theta_dot - omega*) / y,   y = max(theta_dot, omega*)
+.. math::
+
+    \lambda = \frac{\dot\theta - \omega^*}{y}, \qquad
+    y = \max(\dot\theta, \omega^*)
 
 which lies in [-1, 1] for non-negative speeds: 0 is pure rolling, +1 is
 spinning in place (driving), -1 is a locked wheel sliding (braking).
