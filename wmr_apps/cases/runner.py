@@ -32,6 +32,17 @@ def jsonable(obj: Any) -> Any:
     return obj
 
 
+def check_terrain(params: dict[str, Any]) -> None:
+    """Read and fit a ``terrain`` file named in ``params`` before the run: a bad file is
+    invalid input (exit 2), a :class:`~wmr_models.terrain.TerrainFileError` naming it."""
+    # lazy: scipy's spline fitting is needed only when a case names a terrain
+    from wmr_models.terrain import TERRAIN_PARAMETERS, load_terrain
+
+    spec = params.get("terrain")
+    if isinstance(spec, str) and spec.strip() and spec.strip() not in TERRAIN_PARAMETERS:
+        load_terrain(spec)
+
+
 def _views(summary: dict[str, Any], motion: Any, height: Any, animate: Path | None,
            rerun: Path | None) -> None:
     """Write the animation / Rerun recording of ``motion``; note them in ``summary``."""

@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from wmr_apps.cases.registry import coerce_params, get_case
-from wmr_apps.cases.runner import run_case
+from wmr_apps.cases.runner import check_terrain, run_case
 from wmr_sweep import DesignError, SweepError, run_sweep
 from wmr_sweep.cli import (
     add_design_arguments,
@@ -53,9 +53,9 @@ class CaseModel:
     def overrides(self, params: Mapping[str, Any]) -> dict[str, str]:
         return {**self.base, **{k: _text(v) for k, v in params.items()}}
 
-    def check(self, params: Mapping[str, Any]) -> None:
-        """Raise KeyError/ValueError (naming the key) before anything runs."""
-        coerce_params(get_case(self.name), self.overrides(params))
+    def check(self, params: Mapping[str, Any]) -> dict[str, Any]:
+        """The run's parameters; KeyError/ValueError (naming the key) before anything runs."""
+        return coerce_params(get_case(self.name), self.overrides(params))
 
     def __call__(self, params: dict[str, Any], run_dir: Path) -> dict[str, Any]:
         summary = run_case(self.name, run_dir, self.overrides(params))
@@ -66,8 +66,12 @@ def run_case_sweep(name: str, runs: list, out: Path, base: Mapping[str, str] | N
                    **sweep_kw: Any):
     """Check every run's parameters, then run the sweep; returns the SweepResult."""
     model = CaseModel(name, dict(base or {}))
+    terrains = set()
     for run in runs:
-        model.check(run.all_params)
+        params = model.check(run.all_params)
+        terrains.add(params.get("terrain"))
+    for spec in terrains:  # a bad terrain file is invalid input, before anything runs
+        check_terrain({"terrain": spec})
     return run_sweep(model, runs, out, description=name,
                      context={"case": name, "set": dict(model.base)}, **sweep_kw)
 
@@ -93,6 +97,13 @@ def cmd_sweep(args: argparse.Namespace, base: Mapping[str, str]) -> int:
     except (KeyError, ValueError, DesignError, SweepError) as exc:
         print(f"error: {exc.args[0] if exc.args else exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print(f"error: sweep interrupted (Ctrl-C); the unfinished runs are marked "
+              f"'interrupted' in {args.out}; --resume runs them", file=sys.stderr)
+        return 130
+    except RuntimeError as exc:  # the executor failed (a lost Dask scheduler)
+        print(f"error: sweep stopped: {exc}", file=sys.stderr)
+        return 1
     print(f"{res.n_ok} ok, {res.n_failed} failed, {res.n_skipped} already done -> {res.table}")
     for r in res.rows:
         if r["status"] != "ok":
