@@ -169,17 +169,13 @@ def test_every_page_is_reached_from_the_readme():
     assert not missing, f"README.md does not link {missing}"
 
 
-def test_the_block_marks_are_read():
+def test_the_block_marks_are_read(tmp_path):
     """The parser sees the marks: a planted page with one block of each kind."""
-    page = ROOT / "build" / "docs-test-plant.md"
-    page.parent.mkdir(exist_ok=True)
+    page = tmp_path / "plant.md"
     page.write_text("<!-- docs-test: slow expect \"ok\" -->\n```console\n$ echo ok\n```\n\n"
                     "<!-- docs-test: skip (a cluster) -->\n```console\n$ dask scheduler\n```\n"
                     "\n```python\nprint(1)\n```\n\n```toml\nx = 1\n```\n", encoding="utf-8")
-    try:
-        got = [(b.lang, b.tier, b.expect) for b in blocks(page)]
-    finally:
-        page.unlink()
+    got = [(b.lang, b.tier, b.expect) for b in blocks(page)]
     assert got == [("console", "slow", ["ok"]), ("console", "skip", []), ("python", "fast", [])]
 
 
