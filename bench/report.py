@@ -138,6 +138,27 @@ def wmr3_rows(r: dict) -> Rows:
     return rows
 
 
+def compliant_speed_rows(r: dict) -> Rows:
+    """``python -m bench.compliant_speed``: the compliant system against the no-slip one."""
+    rows: Rows = []
+    for key, v in (r.get("runs") or {}).items():
+        c, n = v.get("compliant", {}), v.get("noslip", {})
+        rows.append((f"{key}: compliant loop / no-slip loop (wall / CPU)",
+                     f"{_f(v.get('loop_ratio_compliant_to_noslip'), '.2f')} / "
+                     f"{_f(v.get('cpu_ratio_compliant_to_noslip'), '.2f')}"))
+        rows.append((f"{key}: real-time factor, compliant (wall / CPU)",
+                     f"{_f(c.get('real_time_factor'), '.2f')}x / "
+                     f"{_f(c.get('cpu_real_time_factor'), '.2f')}x at h = {_f(c.get('step_s'))} s"))
+        rows.append((f"{key}: real-time factor, no-slip (wall / CPU)",
+                     f"{_f(n.get('real_time_factor'), '.2f')}x / "
+                     f"{_f(n.get('cpu_real_time_factor'), '.2f')}x at h = {_f(n.get('step_s'))} s"))
+        for inst, f in (v.get("per_fmu") or {}).items():
+            rows.append((f"{key}: per-FMU cost {inst} (doStep + get/set)",
+                         f"{_f(f.get('do_step_s', 0) + f.get('get_set_s', 0), '.3f', 's')} "
+                         f"({_f(f.get('calls'), 'd')} calls)"))
+    return rows
+
+
 def container_rows(r: dict) -> Rows:
     """``python -m bench.container``: the container FMU in FMPy against our master."""
     return [(f"{k}: wall time / our master's (direct exchange)",
@@ -169,11 +190,13 @@ BENCHES: dict[str, tuple[str, str, Callable[[dict], Rows]]] = {
                        generic_rows),
     "compliant_cosim": ("The compliant robot as FMUs", "python -m bench.compliant_cosim",
                         generic_rows),
+    "compliant_speed": ("The compliant system against the no-slip system",
+                        "python -m bench.compliant_speed", compliant_speed_rows),
 }
 #: bench name -> its JSON in bench/out/
 FILES = {"fast": "fast.json", "sweeps": "sweeps.json", "wmr3": "wmr3_results.json",
          "container": "container.json", "compliant_wmr3": "compliant_wmr3.json",
-         "compliant_cosim": "compliant_cosim.json"}
+         "compliant_cosim": "compliant_cosim.json", "compliant_speed": "compliant_speed.json"}
 
 
 def _meta() -> dict:
@@ -223,9 +246,12 @@ def main(argv: list[str] | None = None) -> int:
     for name, file in FILES.items():
         path, meta = out / file, out / f"{name}.meta.json"
         if path.exists():
+            result = json.loads(path.read_text())
             m = json.loads(meta.read_text()) if meta.exists() else {
                 "date": f"{_dt.datetime.fromtimestamp(path.stat().st_mtime, _dt.UTC):%Y-%m-%d}"}
-            write(name, json.loads(path.read_text()), meta=m)
+            if "loadavg" not in m and isinstance(result.get("load"), str):  # "1.0 2.0 3.0"
+                m["loadavg"] = [float(x) for x in result["load"].split()[:3]]
+            write(name, result, meta=m)
     return 0
 
 
