@@ -161,10 +161,14 @@ def compliant_speed_rows(r: dict) -> Rows:
 
 def container_rows(r: dict) -> Rows:
     """``python -m bench.container``: the container FMU in FMPy against our master."""
-    return [(f"{k}: wall time / our master's (direct exchange)",
+    names = {"container_fmpy": "FMPy on the container FMU Omni3Flat.fmu",
+             "master_direct": "our master on its components, direct exchange (the container's)",
+             "master_default": "our master, default consistent exchange"}
+    rows = [(f"{names.get(k, k)}: wall time / our master's direct exchange (fastest runs)",
              f"{_f(v.get('ratio_to_master_direct'), '.2f')} (runs: "
              f"{', '.join(_f(s, '.2f', 's') for s in v.get('s', []))})")
             for k, v in r.items() if isinstance(v, dict)]
+    return [*rows, ("what", "1 s of the omni circle at h = 0.25 ms, alternating rounds")]
 
 
 def generic_rows(r: dict, prefix: str = "") -> Rows:
