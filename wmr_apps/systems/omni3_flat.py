@@ -35,7 +35,9 @@ Choices made here:
   forces, tip-over margin) are system output connectors: what a container of
   the whole robot exposes (fmu-manipulation-toolbox reads them from the connections to system
   connectors). libcosim 0.11.2 and Ecos 0.7.2 refuse such connections, so
-  ``omni3_flat.ssp``, the file for those tools, has none.
+  ``omni3_flat.ssp``, the file for those tools, has none: it binds the system
+  parameters in this master's annotation (:mod:`cosim.ssp_system`), the ``_io``
+  file by SSP 1.0 connections from the system's parameter connectors.
 - The default coupling: Jacobi with the consistent exchange (algebraic loop
   solved at every communication point) at h = 0.25 ms (:data:`DEFAULT_STEP`).
   The slip-traction force is stiff while a wheel's rolling speed is below
@@ -243,7 +245,9 @@ def build_system(fmu_dir: Path, out_ssp: Path, controller: str = "ComputedTorque
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", CosimWarning)  # F_dist/M_dist unconnected on purpose
             s.validate()
-        written = write_ssp(s, path)
+        # the opened file has connections to system connectors anyway (not for libcosim /
+        # Ecos): its system parameters are bound by SSP 1.0 connections too
+        written = write_ssp(s, path, links="connections" if opened else "annotation")
     return written
 
 
