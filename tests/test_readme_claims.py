@@ -262,7 +262,7 @@ def test_two_hills_no_slip_validity_is_lost_by_traction_not_load(tmp_path: Path)
     rows = list(csv.DictReader(open(tmp_path / "timeseries.csv", encoding="utf-8")))
     at = next(r for r in rows if abs(float(r["t"]) - 2.12) < 1e-9)
     assert s["no_slip_invalid_from_s"] == pytest.approx(2.12, abs=1e-9)
-    assert float(at["traction_ratio1"]) == pytest.approx(1.034, abs=0.0005) > 1.0
+    assert float(at["traction_ratio1"]) == pytest.approx(1.034, abs=0.0005)
     assert float(at["N1"]) == pytest.approx(16.6, abs=0.05)
     before = [r for r in rows if float(r["t"]) < 2.12 - 1e-9]
     assert all(float(r["traction_ratio1"]) <= 1.0 and float(r["N1"]) > 0 for r in before)
@@ -307,3 +307,25 @@ def test_fast_circle_differs_from_the_continuous_controller_scenario(tmp_path: P
              for i in (1, 2, 3))
     assert d.max() * 1e3 == pytest.approx(14.4, abs=0.05)
     assert ft == pytest.approx(8.6, abs=0.05)
+
+
+@pytest.mark.slow
+def test_two_hills_compliant_lifts_wheel_1_at_2_58_s(tmp_path: Path) -> None:
+    """docs/results.md and the README: the compliant robot (``--set model=compliant``,
+    started on its springs) has min xi 43.7 N over the case's 2.5 s without lift-off,
+    then wheel 1 lifts off at 2.58 s and xi reaches 0 with it. The case samples every
+    20 ms, so the instants are exact to the sampling; band on min xi: the quoted
+    rounding, 0.05 N (the case's BDF at rtol 1e-6 is 2e-3 N from LSODA at 1e-9)."""
+    import csv
+
+    quoted("min xi 43.7 N", "wheel 1\nlifts off at 2.58 s")
+    s = run_case("wmr3-stability-uneven", tmp_path / "a", {"model": "compliant"})
+    assert s["liftoff_time_s"] is None and s["tipover_time_s"] is None
+    assert s["min_xi"] == pytest.approx(43.7, abs=0.05)
+    s = run_case("wmr3-stability-uneven", tmp_path / "b",
+                 {"model": "compliant", "t_end": "2.7", "n_out": "136"})
+    assert s["liftoff_time_s"] == pytest.approx(2.58, abs=1e-9)
+    assert s["tipover_time_s"] == pytest.approx(2.58, abs=1e-9)
+    rows = list(csv.DictReader(open(tmp_path / "b" / "timeseries.csv", encoding="utf-8")))
+    at = next(r for r in rows if abs(float(r["t"]) - 2.58) < 1e-9)
+    assert float(at["N1"]) == 0.0 < min(float(at["N2"]), float(at["N3"]))
