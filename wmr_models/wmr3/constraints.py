@@ -57,6 +57,7 @@ __all__ = [
 
 #: Rates larger than this times the inputs flag a near-singular no-slip system.
 _RATE_LIMIT = 1e6
+_EYE3 = np.eye(3)
 
 
 def holonomic_residuals(geom: WMR3Geometry, ground: Surface, x: ArrayLike) -> Vec:
@@ -110,14 +111,14 @@ def constraint_matrix(x: Vec, ch: list[WheelGeometry], P: Sequence[Vec]) -> Vec:
     A = np.zeros((9, 12))
     for i in range(3):
         r0 = 3 * i
-        A[r0 : r0 + 3, 0:3] = np.eye(3)
+        A[r0 : r0 + 3, 0:3] = _EYE3
         # omega x d = -[d]x omega
         A[r0 : r0 + 3, 3:6] = -skew(P[i] - p) @ E
-        Jr = -skew(P[i] - ch[i].C_chain) @ ch[i].axes.T
         c0, c1 = IX.joints(i)
-        A[r0 : r0 + 3, c0] = Jr[:, 0]
-        A[r0 : r0 + 3, c1] = Jr[:, 1]
+        # joint axis a_j: a_j x (P - C) = -[P - C]x a_j
+        A[r0 : r0 + 3, [c0, c1]] = -skew(P[i] - ch[i].C_chain) @ ch[i].axes.T
     return A
+
 
 
 def _solve_rates(A: Vec, known: Sequence[int], values: ArrayLike) -> Vec:
@@ -164,13 +165,16 @@ def body_rates(
     return _solve_rates(constraint_matrix(x, ch, P), known, values)
 
 
+_UNK = np.array([j for j in range(12) if j not in ACTUATED])
+_ACT = np.array(ACTUATED)
+
+
 def null_space_rates(A: Vec) -> Vec:
     """N (12 x 3): body rates s = N u for unit actuated rates u (no slip, A N = 0)."""
-    unk = [j for j in range(12) if j not in ACTUATED]
     N = np.zeros((12, 3))
-    N[list(ACTUATED), :] = np.eye(3)
+    N[_ACT, :] = _EYE3
     try:
-        N[unk, :] = np.linalg.solve(A[:, unk], -A[:, list(ACTUATED)])
+        N[_UNK, :] = np.linalg.solve(A[:, _UNK], -A[:, _ACT])
     except np.linalg.LinAlgError as exc:
         raise SingularGeometryError(
             "no-slip rate system is singular (e.g. the front wheel steered by 90 degrees)"
