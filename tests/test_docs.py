@@ -203,7 +203,8 @@ def test_a_bench_rewrites_only_its_own_table(tmp_path, monkeypatch):
     text = page.read_text(encoding="utf-8")
     assert text.startswith("# Performance\n\nintro\n")
     assert text.count("<!-- bench:container -->") == 1 and "1.25" not in text
-    assert "| r1: wall time / our master's direct exchange (fastest runs) | 1.50 (runs: 3.00 s) |" in text
+    row = "| r1: wall time / our master's direct exchange (fastest runs) | 1.50 (runs: 3.00 s) |"
+    assert row in text
     assert "load average" in text and "cores" in text
     assert (tmp_path / "out" / "container.meta.json").exists()
 
