@@ -35,6 +35,7 @@ from pathlib import Path
 # The project's wmr_models first (before any FMU is loaded): an FMU loaded first would leave
 # wmr_models pointing at its extraction folder, deleted after the run (tests/conftest.py).
 import wmr_models  # noqa: F401
+from bench import report
 from cosim import algorithms as _algorithms
 from cosim import load_scenario, run_scenario
 from cosim import master as _master
@@ -170,6 +171,7 @@ def main() -> None:
     (OUT / "compliant_speed.json").write_text(json.dumps(res, indent=2))
     (OUT / "compliant_speed.md").write_text(markdown(res))
     print(markdown(res))
+    report.write("compliant_speed", res)
 
 
 if __name__ == "__main__":
