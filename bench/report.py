@@ -128,13 +128,22 @@ def sweeps_rows(r: dict) -> Rows:
 def wmr3_rows(r: dict) -> Rows:
     """``python -m bench.wmr3``: the no-slip system against the monolithic case."""
     rows = []
+    pair = lambda p: " / ".join(  # noqa: E731
+        "none" if x is None else _f(x, ".3g") + " s" for x in (p or [None, None]))
     for key, v in r.items():
-        if isinstance(v, dict):
+        if isinstance(v, dict) and "ratio_loop" in v:
             rows.append((f"{key}: co-simulation / monolithic (loop wall time)",
                          f"{_f(v.get('ratio_loop'), '.2f')}; real-time factor co-sim "
-                         f"{_f(v.get('rtf_cosim'), '.2f')}x, monolithic "
-                         f"{_f(v.get('rtf_monolithic'), '.2f')}x ({_f(v.get('stop_time_s'))} s "
-                         f"at h = {_f(v.get('step_s'))} s)"))
+                         f"{_f(v.get('rtf_cosim'), '.2f')}x wall, "
+                         f"{_f(v.get('rtf_cosim_cpu'), '.2f')}x CPU (loading included); "
+                         f"monolithic {_f(v.get('rtf_monolithic'), '.2f')}x wall, "
+                         f"{_f(v.get('rtf_monolithic_cpu'), '.2f')}x CPU "
+                         f"({_f(v.get('stop_time_s'))} s at h = {_f(v.get('step_s'))} s)"))
+            rows.append((f"{key}: co-simulation vs monolithic (position, xi)",
+                         f"{_f(v.get('max_position_diff_m'), '.2g', 'm')}, "
+                         f"{_f(v.get('max_xi_diff_N'), '.2g', 'N')}; tip-over (co-sim / "
+                         f"monolithic) {pair(v.get('tipover_s'))}, no-slip invalid from "
+                         f"{pair(v.get('invalid_from_s'))}"))
     return rows
 
 
