@@ -310,22 +310,17 @@ def test_fast_circle_differs_from_the_continuous_controller_scenario(tmp_path: P
 
 
 @pytest.mark.slow
-def test_two_hills_compliant_lifts_wheel_1_at_2_58_s(tmp_path: Path) -> None:
+def test_two_hills_compliant_folds_a_rear_wheel_at_2_53_s(tmp_path: Path) -> None:
     """docs/results.md and the README: the compliant robot (``--set model=compliant``,
-    started on its springs) has min xi 43.7 N over the case's 2.5 s without lift-off,
-    then wheel 1 lifts off at 2.58 s and xi reaches 0 with it. The case samples every
-    20 ms, so the instants are exact to the sampling; band on min xi: the quoted
-    rounding, 0.05 N (the case's BDF at rtol 1e-6 is 2e-3 N from LSODA at 1e-9)."""
-    import csv
-
-    quoted("min xi 43.7 N", "wheel 1\nlifts off at 2.58 s")
-    s = run_case("wmr3-stability-uneven", tmp_path / "a", {"model": "compliant"})
+    started on its springs) crosses the first hill without lifting a wheel, min xi
+    43.7 N, and the case stops at 2.53 s where a rear wheel's tilt passes 1 rad (the
+    tilt limit). Bands: the quoted rounding (0.05 N; the case's BDF is 0.035 N from
+    LSODA at rtol 1e-9 on this terrain) and 5 ms on the stop (an event, located by
+    the solver)."""
+    quoted("min xi 43.7 N", "The case stops at 2.53 s")
+    quoted("tilt > 1 rad at 2.53 s", page=ROOT / "README.md")
+    s = run_case("wmr3-stability-uneven", tmp_path, {"model": "compliant", "t_end": "2.7"})
+    assert "tilt limit" in s["solver_status"]
+    assert s["t_end_s"] == pytest.approx(2.53, abs=0.005)
     assert s["liftoff_time_s"] is None and s["tipover_time_s"] is None
     assert s["min_xi"] == pytest.approx(43.7, abs=0.05)
-    s = run_case("wmr3-stability-uneven", tmp_path / "b",
-                 {"model": "compliant", "t_end": "2.7", "n_out": "136"})
-    assert s["liftoff_time_s"] == pytest.approx(2.58, abs=1e-9)
-    assert s["tipover_time_s"] == pytest.approx(2.58, abs=1e-9)
-    rows = list(csv.DictReader(open(tmp_path / "b" / "timeseries.csv", encoding="utf-8")))
-    at = next(r for r in rows if abs(float(r["t"]) - 2.58) < 1e-9)
-    assert float(at["N1"]) == 0.0 < min(float(at["N2"]), float(at["N3"]))
