@@ -150,9 +150,10 @@ def wmr3_rows(r: dict) -> Rows:
 def compliant_speed_rows(r: dict) -> Rows:
     """``python -m bench.compliant_speed``: the compliant system against the no-slip one."""
     rows: Rows = []
+    ratios: Rows = []
     for key, v in (r.get("runs") or {}).items():
         c, n = v.get("compliant", {}), v.get("noslip", {})
-        rows.append((f"{key}: compliant loop / no-slip loop (wall / CPU)",
+        ratios.append((f"{key}: compliant loop / no-slip loop (wall / CPU)",
                      f"{_f(v.get('loop_ratio_compliant_to_noslip'), '.2f')} / "
                      f"{_f(v.get('cpu_ratio_compliant_to_noslip'), '.2f')}"))
         rows.append((f"{key}: real-time factor, compliant (wall / CPU)",
@@ -165,7 +166,7 @@ def compliant_speed_rows(r: dict) -> Rows:
             rows.append((f"{key}: per-FMU cost {inst} (doStep + get/set)",
                          f"{_f(f.get('do_step_s', 0) + f.get('get_set_s', 0), '.3f', 's')} "
                          f"({_f(f.get('calls'), 'd')} calls)"))
-    return rows
+    return ratios + rows
 
 
 def container_rows(r: dict) -> Rows:
