@@ -14,8 +14,11 @@ difference of the case from the reference: plane case over 2 s, pose 3e-7 m,
 normal loads 3e-4 N, xi 1.1e-3 N; two hills over 2.5 s, 2.5e-6 m, 0.017 N,
 0.035 N (tests/test_wmr3_compliant_case.py asserts 1e-6 m, 0.01 N, 0.01 N on
 the plane over 0.5 s). Integration loop, compliant / no-slip case on the same
-inputs, one run each on 2 shared cores: plane 2 s 1.78, two hills 1.19 (at
-rtol 1e-6: 3.76 and 1.51; 1e-4: 0.68 and 0.65, 10x the differences).
+inputs at the cases' defaults, one run each on 2 shared cores: plane 0.71,
+incline 1.92, obstacle 1.40, two hills 3.16 (the no-slip run stops at 2.3 s at
+its lift-off event, the compliant one runs on to 2.5 s: 2.9 per simulated
+second); whole case (plots included) 0.68-1.45. At rtol 1e-6 the plane's loop
+ratio is 3.8 (2 s), at 1e-4 0.7 with 10x the differences.
 
 ``timeseries.csv`` has the no-slip case's columns in the same order (t, the
 platform pose, xi, critical_axis (1-based), N1..N3, traction_ratio1..3, valid,
