@@ -142,7 +142,9 @@ def test_plane_2s_within_5mm_and_1N_rms_of_the_monolithic_model(fmu_dir):
     """The issue's accuracy on the plane: 2 s at h = 0.01 s, pose within 5 mm and the
     normal loads within 1 N RMS of the monolithic model (rtol 1e-9).
 
-    Measured: pose 6.7e-6 m, loads 0.012 N RMS (0.21 N at most), xi 0.14 N."""
+    Measured: pose 6.7e-6 m, loads 0.012 N RMS (0.21 N at most), xi 0.14 N; over the
+    scenario's 10 s (13.4 m of path): pose 0.44 mm at 5 s, 22.6 mm at 10 s (growing about
+    2x per second after 4 s), loads 0.05 N RMS."""
     T = 2.0
     d = _jacobi(fmu_dir, T, DEFAULT_STEP)
     diff = _differences(d, _reference(T))
@@ -185,7 +187,10 @@ def test_two_hills_liftoff_and_tipover_instants_within_10ms(fmu_dir):
     """scenarios/wmr3_compliant_uneven.toml's inputs (two hills, tau = -4, -4, 0) to 2.8 s:
     the first lift-off (some N_i reaching 0) and the first xi <= 0 of the co-simulation
     within 10 ms (the issue's) of the monolithic model's (rtol 1e-9, sampled every 2 ms),
-    both instants linearly interpolated between samples."""
+    both instants linearly interpolated between samples.
+
+    Measured: lift-off 2.580 s vs 2.578 s, xi <= 0 at 2.582 s vs 2.578 s (with the
+    tangent plane alone, no curvature: 1.97 s)."""
     from cosim import simulate
     from wmr_models.terrain import builtin_terrain
 
@@ -214,7 +219,11 @@ def test_passive_roll_down_never_gains_energy(fmu_dir):
     springs' 1/2 k_n d^2) never rises by more than 1e-6 of the energy turned over (the
     gravitational energy released, m g (z_com(0) - z_com(t))). Everything that dissipates
     (joint and contact dampers, friction, the integrator's damping of the stiff modes) only
-    takes energy out."""
+    takes energy out.
+
+    Measured: largest rise 0 J of 5.21 J turned over; the energy lost in 1 s is 7.2567e-4 J,
+    the monolithic model's dissipation 7.2573e-4 J: the coupling dissipates 5.6e-8 J less
+    than the physics (1e-8 of the energy turned over), it adds none."""
     from cosim import simulate
 
     T = 1.0

@@ -9,26 +9,29 @@ traction at the step start and evaluates the forces from its own state at
 every stage of a stiffly stable integration:
 
 * ground: the tangent plane at TorusContact's contact point ``p0`` with its
-  normal ``n0``. The torus-plane contact is closed form: with
+  normal ``n0``, bent by the terrain's second fundamental form ``B`` at p0
+  (TorusContact's ``kappa_*``): height ``xi^T B xi / 2`` above the plane and
+  normal ``n0 - (B xi, 0)`` at the tangential offset ``xi`` (x, y components)
+  of the plane contact point. The torus-plane contact is closed form: with
   ``e = (n - (n.a) a) / |n - (n.a) a|`` and ``Q = C - r2 e`` (the tube-centre
-  point nearest the plane), gap ``g = n.(Q - p0) - r1``, ground point
-  ``p = Q - n n.(Q - p0)``; at the step start this *is* TorusContact's
-  contact (same common-normal point), so the start forces are the
-  exchanged ones. On a plane the model is exact; on a curved terrain its gap
-  error is about ``kappa s^2 / 2`` for a contact travel ``s`` in the step.
+  point nearest the plane), gap ``g = n.(Q - p0) - r1`` less the bend, ground
+  point ``p = Q - n n.(Q - p0)`` plus the bend; at the step start this *is*
+  TorusContact's contact (same common-normal point), so the start forces are
+  the exchanged ones. On a plane the model is exact; on a curved terrain its
+  gap error is of third order in the contact travel within the step.
 * normal force: ``N = max(0, dN_dgap g + dN_dgap_rate g')`` for ``g < 0``
   (TorusContact's slopes of its law on the contact branch, through the touch
   point: exact for the Kelvin-Voigt law ``max(0, k_n d + c_n d')``);
   ``g' = n.v_m``, ``v_m = v_c + w x (p - C)``.
 * traction: ``F = N m(omega, v_roll, v_lat)`` with ``m`` linearised at the
-  step start, ``m = m0 + (dF/dv)/N0 (v - v0)``: ``m0 = dF/dN`` and ``dF/dv``
-  from WheelTraction (:func:`wmr_models.traction.combined_slip_partials`);
-  ``omega = v_surf / (r1 + r2)``, ``v_roll = v_c.t``, ``v_lat = v_m.l``
-  as TorusContact defines them; ``v0`` is the start state's. The resultant
-  coefficient is clipped to ``max(|m0|, mu_cap)`` (``mu_cap`` from the
-  slope-free part: the linearisation cannot create friction above the
-  start value or the curve's peak, which WheelTraction sends as
-  ``mu_max``). A wheel off the ground at the start (N0 = 0) gets ``F = N m0``.
+  step start, ``m = m0 + g (v - v0)``: ``m0 = dF/dN`` from WheelTraction
+  (:func:`wmr_models.traction.combined_slip_partials`), ``g = (dF/dv)/N0``
+  (the tangent) where the curve damps the slip and, on its falling branch,
+  the secant through zero slip (:func:`_slopes`); ``omega = v_surf / (r1 + r2)``,
+  ``v_roll = v_c.t``, ``v_lat = v_m.l`` as TorusContact defines them, ``v0``
+  the start state's. A component that would push along its slip velocity is 0
+  and the resultant at most ``max(|m0|, mu_max)`` (WheelTraction's ``mu_max``).
+  A wheel off the ground at the start (N0 = 0) gets ``F = N m0``.
 * force on wheel i: ``F_i = N n + F_t t + F_lat l`` at ``p`` (generalised force
   ``J_m^T F_i``, ``J_m`` the Jacobian of ``v_m``).
 
@@ -38,9 +41,10 @@ gamma = 1 + 1/sqrt(2). Its matrix is the stiff part only: the contact and
 traction force Jacobians mapped through the contact Jacobians,
 ``C = sum J_m^T dF/dv J``, ``K = sum J_m^T dF/dg n^T J_m`` on the 12 rates and
 coordinates, reduced to one 12 x 12 system ``M - gamma h C - gamma^2 h^2 K``
-(``M`` the mass matrix) per sub-step, two right-hand sides. ``n_sub`` such
-sub-steps per communication step; the macro step is then set by accuracy,
-not by the stability of the slip and contact modes.
+(``M`` the mass matrix) built once per communication step at its start and
+used by all ``n_sub`` sub-steps (a W-method keeps order 2 with it), two
+right-hand sides per sub-step; the macro step is then set by accuracy, not by
+the stability of the slip and contact modes.
 """
 
 from __future__ import annotations
