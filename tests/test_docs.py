@@ -169,17 +169,13 @@ def test_every_page_is_reached_from_the_readme():
     assert not missing, f"README.md does not link {missing}"
 
 
-def test_the_block_marks_are_read():
+def test_the_block_marks_are_read(tmp_path):
     """The parser sees the marks: a planted page with one block of each kind."""
-    page = ROOT / "build" / "docs-test-plant.md"
-    page.parent.mkdir(exist_ok=True)
+    page = tmp_path / "plant.md"
     page.write_text("<!-- docs-test: slow expect \"ok\" -->\n```console\n$ echo ok\n```\n\n"
                     "<!-- docs-test: skip (a cluster) -->\n```console\n$ dask scheduler\n```\n"
                     "\n```python\nprint(1)\n```\n\n```toml\nx = 1\n```\n", encoding="utf-8")
-    try:
-        got = [(b.lang, b.tier, b.expect) for b in blocks(page)]
-    finally:
-        page.unlink()
+    got = [(b.lang, b.tier, b.expect) for b in blocks(page)]
     assert got == [("console", "slow", ["ok"]), ("console", "skip", []), ("python", "fast", [])]
 
 
@@ -207,7 +203,8 @@ def test_a_bench_rewrites_only_its_own_table(tmp_path, monkeypatch):
     text = page.read_text(encoding="utf-8")
     assert text.startswith("# Performance\n\nintro\n")
     assert text.count("<!-- bench:container -->") == 1 and "1.25" not in text
-    assert "| r1: wall time / our master's (direct exchange) | 1.50 (runs: 3.00 s) |" in text
+    row = "| r1: wall time / our master's direct exchange (fastest runs) | 1.50 (runs: 3.00 s) |"
+    assert row in text
     assert "load average" in text and "cores" in text
     assert (tmp_path / "out" / "container.meta.json").exists()
 
@@ -221,3 +218,38 @@ def test_the_performance_page_holds_only_bench_tables():
     outside = re.sub(r"<!-- bench:(\w+) -->.*?<!-- /bench:\1 -->", "", text, flags=re.S)
     assert "| quantity |" not in outside
     assert set(re.findall(r"<!-- bench:(\w+) -->", text)) <= set(report.BENCHES)
+
+
+# ---------------------------------------------------------------------- no diary
+#: what a page of a finished product does not hold: measurement history, issue numbers,
+#: times of day, machine-load anecdotes (a bench table's heading states its load)
+DIARY = [r"\bissue\s*#?\d*\b", r"\bload average\b", r"\bUTC\b", r"\bwas\b[^.|]*\bbefore\b",
+         r"\b\d{1,2}:\d{2}\b", r"\bthis round\b", r"\bmain [0-9a-f]{7}\b"]
+
+
+def test_the_readme_is_short_and_has_its_parts():
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    assert len(text.splitlines()) <= 200
+    for heading in ("## Two commands", "## Five worked examples", "## The FMUs", "## Results",
+                    "## Documentation", "## Troubleshooting"):
+        assert heading in text, heading
+    assert len(blocks(ROOT / "README.md")) >= 6  # the two commands + five examples (+ env)
+    assert text.count("![") == 1  # one picture
+
+
+@pytest.mark.parametrize("page", PAGES, ids=_ids(PAGES))
+def test_no_diary_in_the_pages(page):
+    text = page.read_text(encoding="utf-8")
+    text = re.sub(r"<!-- bench:(\w+) -->.*?<!-- /bench:\1 -->", "", text, flags=re.S)
+    text = re.sub(r"^```.*?^```", "", text, flags=re.M | re.S)
+    found = [m.group(0) for pat in DIARY for m in re.finditer(pat, text, flags=re.I)]
+    assert not found, f"{page.relative_to(ROOT)}: {found}"
+
+
+def test_every_fmu_is_in_the_readme_table():
+    from wmr_fmi_tools.docs import NAMES, SUMMARY
+
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    missing = [n for n in NAMES
+               if f"| [{n}](fmus/{n}/README.md) | {SUMMARY[n]} |" not in text]
+    assert not missing, f"README's table of FMUs lacks (or words differently) {missing}"
