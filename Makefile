@@ -10,7 +10,7 @@ STAMP  := $(VENV)/.installed-stamp
 FMU_STAMP := build/fmus/.built-stamp
 PYTEST_ARGS ?=
 
-.PHONY: all venv fmus fmus3 demo test test-fast test-claims lint docs bench clean
+.PHONY: all venv fmus fmus3 demo test test-all test-fast test-claims lint docs bench clean
 
 all: test
 
@@ -49,11 +49,15 @@ docs: $(STAMP)
 	$(BIN)/sphinx-build -W --keep-going -q -b html docs/api build/docs
 	@echo "API reference: build/docs/index.html"
 
+# the default tier (what CI runs): lint, the API reference, every test not marked slow
 test: lint docs $(FMU_STAMP)
-	$(BIN)/python -m pytest -n 2 $(PYTEST_ARGS)
-
-test-fast: lint $(FMU_STAMP)
 	$(BIN)/python -m pytest -n 2 -m "not slow" $(PYTEST_ARGS)
+
+test-fast: test
+
+# every tier, the slow system tests (whole scenarios, long co-simulations) included
+test-all: lint docs $(FMU_STAMP)
+	$(BIN)/python -m pytest -n 2 $(PYTEST_ARGS)
 
 # the README's figures, fast tier (closed forms and short runs; also part of test-fast)
 test-claims: $(STAMP)

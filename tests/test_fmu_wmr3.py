@@ -29,6 +29,7 @@ from wmr3_fmu_helpers import (
     torque_inputs,
 )
 
+from wmr_fmi_tools.bundle import bundled_packages  # noqa: E402
 from wmr_fmi_tools.host import Instance, read_csv  # noqa: E402
 from wmr_fmi_tools.make_wmr3_references import REFERENCES  # noqa: E402
 
@@ -63,7 +64,9 @@ def fmu_dir() -> Path:
 @pytest.mark.parametrize("name", WMR3_FMUS)
 def test_validates_with_units_and_contract_names(fmu_dir, name):
     root, units, files = checked_description(fmu_dir / f"{name}.fmu")
-    assert "resources/wmr_models/terrain.py" in files  # built-in terrains travel along
+    if name != "TorqueProfile":  # the terrain FMUs carry the built-in terrains along
+        (package,) = bundled_packages(files)  # under the build's own name (two builds apart)
+        assert f"resources/{package}/wmr_models/terrain.py" in files
     names = set()
     for sv in root.iter("ScalarVariable"):
         names.add(sv.get("name"))

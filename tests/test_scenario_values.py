@@ -10,8 +10,9 @@
   both robot systems, in our master and in libcosim: WMR3NoSlip's contact points lie on
   the library's terrain (``wmr_models.terrain.load_terrain`` with the same values; the
   independent reference) to 1e-9 m; in wmr3_compliant the TorusContacts' contact points
-  lie on it too, and their gaps at t = 0 are 0 (WMR3Platform placed the robot on the
-  same terrain: on the plane they would be minus the terrain height, 0.04-0.2 m here).
+  lie on it too, and their gaps at t = 0 are the springs' static deflections, loads that
+  add up to the weight (WMR3Platform placed the robot at rest on its springs on the same
+  terrain: on the plane the gaps would be off by the terrain height, 0.04-0.2 m here).
   libcosim's samples lie on the library's terrain in the same way, and equal ours
   (libcosim's exchange, ``exchange="direct"``) to 1e-9 m: every sample of the no-slip
   system, the initial ones of the compliant system (two initialization passes, as in
@@ -119,9 +120,20 @@ def _check_on_terrain(d: dict, name: str) -> None:
     assert max(heights) > 0.04  # not the plane
     assert max(abs(h - default.height(x, y)) for h, (x, y, _) in
                zip(heights, _contacts(d, name, 0), strict=True)) > 1e-3  # hill1 = 0.25 arrived
-    if name == "wmr3_compliant":  # the platform stands on the same terrain: no gap at t = 0
-        for i in (1, 2, 3):
-            assert abs(d[f"TorusContact{i}.gap"][0]) < 1e-9
+    if name == "wmr3_compliant":
+        # WMR3Platform starts at rest on its contact springs on *its* terrain; on the same
+        # terrain as the TorusContacts, each gap is the static deflection of a spring that
+        # carries about a third of the weight: N_i = -k_n gap_i (gap rate 0) and the loads
+        # add up to m g within 3 % (the hill tilts the normals by a few degrees). A platform
+        # on another terrain (hill1 moves the heights by > 1 mm) misses this by > 100 N.
+        from wmr_apps.systems.wmr3_parts import ROBOT_MASS
+        from wmr_models.compliant_contact import ContactLaw
+        from wmr_models.constants import G_EARTH
+
+        k_n = ContactLaw().k_n
+        loads = [-k_n * d[f"TorusContact{i}.gap"][0] for i in (1, 2, 3)]
+        assert all(0 < n_i < ROBOT_MASS * G_EARTH for n_i in loads), loads
+        assert abs(sum(loads) - ROBOT_MASS * G_EARTH) < 0.03 * ROBOT_MASS * G_EARTH, loads
 
 
 @pytest.mark.fmu
