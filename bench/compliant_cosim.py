@@ -5,12 +5,12 @@ Runs the scenarios with our master (Jacobi) and writes
 
 1. uneven (two hills, tau = -4, -4, 0): ``scenarios/wmr3_uneven.toml`` (no-slip
    system, h = 0.02 s, to 2.3 s) and ``scenarios/wmr3_compliant_uneven.toml``
-   (compliant system, h = 5e-5 s, to 2.8 s): no-slip invalid-from and xi <= 0,
+   (compliant system, h = 0.01 s, to 2.8 s): no-slip invalid-from and xi <= 0,
    compliant first lift-off (some N_i = 0 after 0.1 s) and xi <= 0; the plot
    puts path, xi(t), normal loads and slip speeds side by side with these marked.
    The monolithic compliant run's times (``bench/out/compliant_wmr3.json``, from
    ``python -m bench.compliant_wmr3``) are copied in when that file exists.
-2. plane (tau = -0.5, -0.75, -0.004 t): the compliant system for 0.5 s and the
+2. plane (tau = -0.5, -0.75, -0.004 t): the compliant system for 2 s and the
    no-slip system for the same time: centroid path difference at the end.
 
 Wall time as a real-time factor (simulated time / wall time of the macro-step
@@ -156,7 +156,7 @@ def plane(out: Path, stop: float) -> dict:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true",
-                    help="uneven to 2.7 s, plane 0.2 s (default: 2.8 s, 0.5 s)")
+                    help="uneven to 2.7 s, plane 0.5 s (default: 2.8 s, 2 s)")
     ap.add_argument("--reuse", type=Path, metavar="DIR",
                     help="take a scenario's results from DIR/<scenario>/ when finished there")
     a = ap.parse_args()
@@ -166,7 +166,7 @@ def main() -> None:
     IMG.mkdir(parents=True, exist_ok=True)
     res = {}
     with tempfile.TemporaryDirectory() as tmp:
-        res["plane"] = plane(Path(tmp), 0.2 if a.quick else 0.5)
+        res["plane"] = plane(Path(tmp), 0.5 if a.quick else 2.0)
         res["uneven"] = uneven(Path(tmp), 2.7 if a.quick else 2.8)
     (OUT / "compliant_cosim.json").write_text(json.dumps(res, indent=2))
     report.write("compliant_cosim", res)
