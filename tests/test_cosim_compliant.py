@@ -201,8 +201,11 @@ def test_two_hills_liftoff_and_tipover_instants_within_10ms(fmu_dir):
     g = builtin_terrain("two-hills")
     model = CompliantModel()
     X0 = compliant_equilibrium(model, g, 1.0 / 3.0, 0.0, math.pi / 2)
+    # the reference without its rear-wheel tilt stop (max_wheel_tilt 1 rad by default): a
+    # rear wheel tilts to 1.38 rad before the lift-off here, the co-simulation has no stop
     ref = simulate_compliant(model, g, X0, (-4.0, -4.0, 0.0), T, n_out=1401, rtol=1e-9,
-                             atol=1e-11)  # fmt: skip
+                             atol=1e-11, max_wheel_tilt=1.5)  # fmt: skip
+    assert ref.t[-1] == pytest.approx(T), ref.t[-1]
     t = np.asarray(d["time"])
     N = np.column_stack([d[f"TorusContact{i}.N"] for i in WHEELS])
     xi = np.asarray(d["StabilityMonitor.xi"])

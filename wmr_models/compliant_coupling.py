@@ -54,12 +54,13 @@ from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
+from scipy.linalg.lapack import dposv
 
 from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia
-from wmr_models.wmr3_platform import N_Q, PlatformKinematics, mass_and_forces
+from wmr_models.wmr3_platform import N_Q, PlatformKinematics, PlatformState
 
-__all__ = ["LocalContact", "WheelInterface", "interface_forces", "interface_step",
-           "local_contact", "start_values"]
+__all__ = ["LocalContact", "StepStart", "WheelInterface", "interface_forces", "interface_start",
+           "interface_step", "local_contact", "net_load", "start_values"]
 
 Vec = NDArray[np.float64]
 GAMMA = 1.0 + 1.0 / math.sqrt(2.0)
@@ -209,72 +210,221 @@ def start_values(geom: WMR3Geometry, kin: PlatformKinematics,
             np.array([_normal(w, lc) for w, lc in zip(wheels, lcs, strict=True)]))
 
 
-def _stiff_matrices(geom: WMR3Geometry, kin: PlatformKinematics,
-                    wheels: tuple[WheelInterface, ...], base: tuple, dt: float
+# ----------------------------------------------------------------------------- fast path
+# interface_step evaluates the same local models in scalar arithmetic on
+# wmr3_platform.PlatformState (tested equal to local_contact / interface_forces /
+# evaluate_platform to 1e-12 in tests/test_compliant_coupling.py): per wheel the
+# interface's numbers are unpacked once per step, the traction slopes (_slopes) at the
+# step start computed once, and the step start's evaluation (StepStart) can be shared
+# with the platform's outputs (its net load) and the next step.
+
+
+class _Wheel:
+    """One wheel's local model in scalars for one step (WheelInterface + start values)."""
+
+    __slots__ = ("p0", "n0", "dN", "dNr", "B", "bent", "mu", "cap", "g", "v0", "N0")
+
+    def __init__(self, wi: WheelInterface) -> None:
+        self.p0 = tuple(float(x) for x in wi.p0)
+        self.n0 = tuple(float(x) for x in wi.n0)
+        self.dN, self.dNr = float(wi.dN_dgap), float(wi.dN_dgap_rate)
+        B = np.asarray(wi.B, dtype=float)
+        self.B = (float(B[0, 0]), float(B[0, 1]), float(B[1, 0]), float(B[1, 1]))
+        self.bent = B[0, 0] != 0.0 or B[0, 1] != 0.0 or B[1, 1] != 0.0
+        self.mu = (float(wi.mu[0]), float(wi.mu[1]))
+        self.cap = max(math.hypot(*self.mu), float(wi.mu_max))
+        self.g = self.v0 = None
+        self.N0 = 0.0
+
+
+def _local(r1: float, r2: float, C, a, vc, w, L: _Wheel) -> tuple:
+    """:func:`local_contact` in scalars: (gap, gap_rate, p, t, l, (omega, v_roll, v_lat), n)."""
+    n = L.n0
+    na = n[0] * a[0] + n[1] * a[1] + n[2] * a[2]
+    e0, e1, e2 = n[0] - na * a[0], n[1] - na * a[1], n[2] - na * a[2]
+    k = r2 / math.sqrt(e0 * e0 + e1 * e1 + e2 * e2)
+    Q0, Q1, Q2 = C[0] - k * e0, C[1] - k * e1, C[2] - k * e2
+    p0 = L.p0
+    h = n[0] * (Q0 - p0[0]) + n[1] * (Q1 - p0[1]) + n[2] * (Q2 - p0[2])
+    p = (Q0 - h * n[0], Q1 - h * n[1], Q2 - h * n[2])
+    if L.bent:
+        x0, x1 = p[0] - p0[0], p[1] - p0[1]
+        b00, b01, b10, b11 = L.B
+        B0, B1 = b00 * x0 + b01 * x1, b10 * x0 + b11 * x1
+        bend = 0.5 * (x0 * B0 + x1 * B1)
+        h -= bend
+        p = (p[0] + bend * n[0], p[1] + bend * n[1], p[2] + bend * n[2])
+        n = (n[0] - B0, n[1] - B1, n[2])
+        nn = math.sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2])
+        n = (n[0] / nn, n[1] / nn, n[2] / nn)
+    t = (n[1] * a[2] - n[2] * a[1], n[2] * a[0] - n[0] * a[2], n[0] * a[1] - n[1] * a[0])
+    tt = math.sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2])
+    t = (t[0] / tt, t[1] / tt, t[2] / tt)
+    lat = (t[1] * n[2] - t[2] * n[1], t[2] * n[0] - t[0] * n[2], t[0] * n[1] - t[1] * n[0])
+    d0, d1, d2 = p[0] - C[0], p[1] - C[1], p[2] - C[2]
+    s0, s1, s2 = w[1] * d2 - w[2] * d1, w[2] * d0 - w[0] * d2, w[0] * d1 - w[1] * d0
+    m0, m1, m2 = vc[0] + s0, vc[1] + s1, vc[2] + s2
+    v = (-(s0 * t[0] + s1 * t[1] + s2 * t[2]) / (r1 + r2),
+         vc[0] * t[0] + vc[1] * t[1] + vc[2] * t[2], m0 * lat[0] + m1 * lat[1] + m2 * lat[2])
+    return h - r1, m0 * n[0] + m1 * n[1] + m2 * n[2], p, t, lat, v, n
+
+
+def _force(L: _Wheel, lc: tuple, r: float) -> tuple[float, tuple]:
+    """(N, F (3-tuple)) of the local model at ``lc`` (:func:`_normal`, :func:`_coefficients`)."""
+    gap, rate, _, t, lat, v, n = lc
+    if gap >= 0.0:
+        return 0.0, (0.0, 0.0, 0.0)
+    N = L.dN * gap + L.dNr * rate
+    if N <= 0.0:
+        return 0.0, (0.0, 0.0, 0.0)
+    mt, ml = _clipped(L, lc, r)
+    return N, (N * (n[0] + mt * t[0] + ml * lat[0]), N * (n[1] + mt * t[1] + ml * lat[1]),
+               N * (n[2] + mt * t[2] + ml * lat[2]))
+
+
+def _solve(M: Vec, f: Vec) -> Vec:
+    """M x = f for the (symmetric positive definite) mass matrix."""
+    _, x, info = dposv(M, f)
+    return x if info == 0 else np.linalg.solve(M, f)
+
+
+class StepStart(NamedTuple):
+    """The step start's evaluation (:func:`interface_start`): ``state``
+    (:class:`~wmr_models.wmr3_platform.PlatformState`), the wheels' scalar local models
+    with their start values, the forces F (3 x 3) N at the points P (3 x 3) m, the loads
+    N (3,), the mass matrix M and the accelerations sdot (12,)."""
+
+    state: PlatformState
+    wheels: tuple
+    F: list
+    P: list
+    N: tuple
+    M: Vec
+    sdot: Vec
+
+
+def _stage(st: PlatformState, r1: float, r2: float, tau, Ls) -> tuple:
+    r = r1 + r2
+    F, P, N = [], [], []
+    for i in range(3):
+        lc = _local(r1, r2, st.C[i], st.a[i], st.v[i], st.w[i], Ls[i])
+        Ni, Fi = _force(Ls[i], lc, r)
+        F.append(Fi)
+        P.append(lc[2])
+        N.append(Ni)
+    M, f = st.mass_and_forces(tau, F, P)
+    return F, P, N, M, _solve(M, f)
+
+
+def interface_start(geom: WMR3Geometry, inertia: WMR3Inertia, X: Vec, tau: Vec,
+                    wheels: tuple[WheelInterface, ...],
+                    state: PlatformState | None = None) -> StepStart:
+    """The evaluation at the step start X (24,) with the local models ``wheels`` and the
+    torques ``tau`` (``state``: :class:`~wmr_models.wmr3_platform.PlatformState` at X,
+    if known): what :func:`interface_step` begins with and :func:`net_load` reads."""
+    st = PlatformState(geom, inertia, X) if state is None else state
+    r1, r2 = geom.wheel.r1, geom.wheel.r2
+    r = r1 + r2
+    tau = [float(x) for x in tau]
+    Ls = tuple(_Wheel(w) for w in wheels)
+    for i, L in enumerate(Ls):
+        lc = _local(r1, r2, st.C[i], st.a[i], st.v[i], st.w[i], L)
+        gap, rate = lc[0], lc[1]
+        L.v0 = lc[5]
+        L.N0 = 0.0 if gap >= 0.0 else max(0.0, L.dN * gap + L.dNr * rate)
+        L.g = tuple(tuple(float(x) for x in row)
+                    for row in _slopes(wheels[i], L.N0, np.array(L.v0), r))
+    F, P, N, M, sdot = _stage(st, r1, r2, tau, Ls)
+    return StepStart(st, Ls, F, P, tuple(N), M, sdot)
+
+
+def net_load(start: StepStart) -> tuple[Vec, Vec]:
+    """(f_r (3,) N, n_r (3,) N m): the net load at the CoM of :func:`interface_start`'s state
+    (contact forces excluded, gravity - inertial; as
+    :func:`~wmr_models.wmr3_platform.evaluate_platform`)."""
+    return start.state.net_load(start.sdot)
+
+
+def _stiff_matrices(st: PlatformState, r: float, Ls: tuple, lcs: list, dt: float
                     ) -> tuple[Vec, Vec]:
     """(C, K) (12, 12): d(generalised contact force)/d(rates, coordinates), stiff part.
 
     A wheel counts as in contact when it is, or will be within ``dt`` at its current
     gap rate (so that a touch-down inside the sub-step is implicit too)."""
-    v0, N0 = base
-    r = geom.wheel.r1 + geom.wheel.r2
     Cm, Km = np.zeros((N_Q, N_Q)), np.zeros((N_Q, N_Q))
-    for i, lc in enumerate(_wheel_states(geom, kin, wheels)):
-        wi = wheels[i]
-        if lc.gap + dt * min(lc.gap_rate, 0.0) >= 0.0:
+    for i, lc in enumerate(lcs):
+        L = Ls[i]
+        gap, rate, p, t, lat, _, n = lc
+        if gap + dt * min(rate, 0.0) >= 0.0:
             continue
-        N = _normal(wi, lc)
-        n, t, lat = lc.n, lc.t, lc.l
-        rho = lc.p - kin.pos[1 + i]
-        Jc = kin.J[1 + i]
+        N = 0.0 if gap >= 0.0 else max(0.0, L.dN * gap + L.dNr * rate)
+        mt, ml = _clipped(L, lc, r)
+        C = st.C[i]
+        rho = (p[0] - C[0], p[1] - C[1], p[2] - C[2])
+        Jc, W = st.wheel_jacobians(i)
         Jm = Jc - np.array([[0.0, -rho[2], rho[1]], [rho[2], 0.0, -rho[0]],
-                            [-rho[1], rho[0], 0.0]]) @ kin.W[1 + i]  # fmt: skip
-        m = _coefficients(wi, lc, v0[i], N0[i], r)
-        b = n + m[0] * t + m[1] * lat
-        g = _slopes(wi, N0[i], v0[i], r)
-        # d(omega, v_roll, v_lat)/dv_m and /dv_c (3 x 3 each)
-        dvm = np.array([-t / r, np.zeros(3), lat])
-        dvc = np.array([t / r, t, np.zeros(3)])
-        tl = np.column_stack((t, lat))  # 3 x 2
-        Gm = N * tl @ (g @ dvm) + wi.dN_dgap_rate * np.outer(b, n)
+                            [-rho[1], rho[0], 0.0]]) @ W  # fmt: skip
+        n_, t_, l_ = np.array(n), np.array(t), np.array(lat)
+        b = n_ + mt * t_ + ml * l_
+        g = np.array(L.g)
+        dvm = np.array([-t_ / r, np.zeros(3), l_])
+        dvc = np.array([t_ / r, t_, np.zeros(3)])
+        tl = np.column_stack((t_, l_))  # 3 x 2
+        bn = np.outer(b, n_)
+        Gm = N * tl @ (g @ dvm) + L.dNr * bn
         Gc = N * tl @ (g @ dvc)
-        Km += Jm.T @ (wi.dN_dgap * np.outer(b, n)) @ Jm
+        Km += Jm.T @ (L.dN * bn) @ Jm
         Cm += Jm.T @ (Gm @ Jm + Gc @ Jc)
     return Cm, Km
 
 
-def _accel(geom, inertia, X, tau, wheels, base, kin=None):
-    """(kin, M, s') at X with the local models' forces."""
-    if kin is None:
-        kin = PlatformKinematics(geom, inertia, X[:N_Q], X[N_Q:])
-    F, P, _ = interface_forces(geom, kin, wheels, base)
-    M, f = mass_and_forces(geom, inertia, kin, X, tau, F, P)
-    return kin, M, np.linalg.solve(M, f)
+def _clipped(L: _Wheel, lc: tuple, r: float) -> tuple[float, float]:
+    """The clipped traction coefficients (m_t, m_lat) at ``lc`` (:func:`_coefficients`)."""
+    _, _, _, _, _, v, _ = lc
+    g, v0 = L.g, L.v0
+    dv = (v[0] - v0[0], v[1] - v0[1], v[2] - v0[2])
+    mt = L.mu[0] + g[0][0] * dv[0] + g[0][1] * dv[1] + g[0][2] * dv[2]
+    ml = L.mu[1] + g[1][0] * dv[0] + g[1][1] * dv[1] + g[1][2] * dv[2]
+    if mt * (v[1] - r * v[0]) > 0.0:
+        mt = 0.0
+    if ml * v[2] > 0.0:
+        ml = 0.0
+    size = math.hypot(mt, ml)
+    return (mt * (L.cap / size), ml * (L.cap / size)) if size > L.cap else (mt, ml)
 
 
 def interface_step(geom: WMR3Geometry, inertia: WMR3Inertia, X: Vec, h: float, tau: Vec,
-                   wheels: tuple[WheelInterface, ...], n_sub: int = 1) -> Vec:
+                   wheels: tuple[WheelInterface, ...], n_sub: int = 1,
+                   start: StepStart | None = None) -> Vec:
     """Advance the platform state X (24,) over h with the torques ``tau`` held and the
     contact forces of the local models ``wheels`` (module doc): ``n_sub`` ROS2 sub-steps,
-    all with the step start's matrix (a W-method: order 2 with any matrix)."""
+    all with the step start's matrix (a W-method: order 2 with any matrix).
+
+    ``start``: :func:`interface_start` at the same X, tau and wheels, if already computed
+    (the platform's outputs evaluate it for the net load)."""
     X = np.asarray(X, dtype=float)
-    kin = PlatformKinematics(geom, inertia, X[:N_Q], X[N_Q:])
-    base = start_values(geom, kin, wheels)
+    if start is None:
+        start = interface_start(geom, inertia, X, tau, wheels)
+    st, Ls = start.state, start.wheels
+    r1, r2 = geom.wheel.r1, geom.wheel.r2
+    tau = [float(x) for x in tau]
     dt = h / int(n_sub)
     gd = GAMMA * dt
-    Cm, Km = _stiff_matrices(geom, kin, wheels, base, h)
+    lcs = [_local(r1, r2, st.C[i], st.a[i], st.v[i], st.w[i], Ls[i]) for i in range(3)]
+    Cm, Km = _stiff_matrices(st, r1 + r2, Ls, lcs, h)
+    M0 = start.M
+    Winv = np.linalg.inv(M0 - gd * Cm - gd * gd * Km)
+    gK = gd * Km
+    sdot = start.sdot
     for k in range(int(n_sub)):
-        kin, M, sdot = _accel(geom, inertia, X, tau, wheels, base, kin if k == 0 else None)
-        if k == 0:
-            M0 = M
-            Winv = np.linalg.inv(M - gd * Cm - gd * gd * Km)
-            gK = gd * Km
+        if k > 0:
+            sdot = _stage(PlatformState(geom, inertia, X), r1, r2, tau, Ls)[4]
         s = X[N_Q:]
         # stage 1: f = (s, s'); reduced system for k_s, then k_q = r_q + gamma dt k_s
         k1s = Winv @ (M0 @ sdot + gK @ s)
         k1q = s + gd * k1s
         X2 = X + dt * np.concatenate((k1q, k1s))
-        _, _, sdot2 = _accel(geom, inertia, X2, tau, wheels, base)
+        sdot2 = _stage(PlatformState(geom, inertia, X2), r1, r2, tau, Ls)[4]
         rq, rs = X2[N_Q:] - 2.0 * k1q, sdot2 - 2.0 * k1s
         k2s = Winv @ (M0 @ rs + gK @ rq)
         k2q = rq + gd * k2s

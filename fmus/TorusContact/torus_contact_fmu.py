@@ -4,10 +4,13 @@ Thin wrapper of :func:`wmr_models.compliant_contact.evaluate_contact` on the
 terrain of :func:`wmr_models.terrain.load_terrain` (see README.md).
 """
 
+import math
+
 import numpy as np
 
 from wmr_fmi_tools.experiments import WMR3_COMPLIANT
 from wmr_fmi_tools.faces import declare_terrain, terrain_from_parameters
+from wmr_fmi_tools.fmi import Status
 from wmr_fmi_tools.slave import WmrSlave
 from wmr_models.compliant_contact import ContactLaw, evaluate_contact, ground_second_form
 from wmr_models.torus_wheel import TorusWheel
@@ -19,6 +22,29 @@ XYZ = "xyz"
 POSE = tuple(f"c.{c}" for c in XYZ) + tuple(f"axle.{c}" for c in XYZ)
 MOTION = POSE + tuple(f"v_c.{c}" for c in XYZ) + tuple(f"w.{c}" for c in XYZ)
 FORCE = ("F_t", "F_lat")
+
+
+class _Lazy(dict):
+    """Outputs with the contact's part computed on the first read of one of it; a library
+    error there is handled as WmrSlave handles one in ``_outputs`` (logged, the outputs
+    NaN, the next doStep discarded)."""
+
+    def __init__(self, slave, values: dict) -> None:
+        super().__init__(values)
+        self._slave = slave
+
+    def __missing__(self, key: str) -> float:
+        slave = self._slave
+        if key not in slave._specs or slave._specs[key].causality != "output":
+            raise KeyError(key)
+        try:
+            self.update(slave._contact_outputs())
+        except ValueError as e:  # a library error: a documented stop, not a crash
+            slave._eval_error = str(e)
+            slave.log(f"t = {slave._time!r}: outputs undefined: {e}", Status.error)
+            self.update({n: math.nan for n, s in slave._specs.items()
+                         if s.causality == "output"})
+        return self[key]
 
 
 class TorusContact(WmrSlave):
@@ -100,14 +126,21 @@ class TorusContact(WmrSlave):
         return res
 
     def _outputs(self):
+        """The law's slopes now (state outputs: the exchange reads them before it sets this
+        step's inputs); the rest on the first read of one of it (:class:`_Lazy`)."""
+        return _Lazy(self, {"dN_dgap": -self._law.k_n, "dN_dgap_rate": -self._law.c_n})
+
+    def _geometry_outputs(self):
+        """The outputs that depend on the motion inputs only (kept with the contact)."""
+        memo = getattr(self, "_out_memo", None)
         res = self._contact()
+        if memo is not None and memo[0] is res:
+            return memo[1], res
         cp, vel = res.point, res.vel
-        self._uv_next = cp.uv
-        F = res.N * cp.n + self.p("F_t") * cp.t + self.p("F_lat") * cp.l
         out = {"gap": cp.gap, "N": res.N, "v_long": vel.v_long, "v_surf": vel.v_surf,
                "omega_roll": vel.v_surf / (self.p("r1") + self.p("r2")),
                "v_slip_long": vel.v_slip_long, "v_slip_lat": vel.v_slip_lat,
-               "r_eff": cp.r_eff, "dN_dgap": -self._law.k_n, "dN_dgap_rate": -self._law.c_n}
+               "r_eff": cp.r_eff}
         out.update(zip(("kappa_xx", "kappa_xy", "kappa_yy"),
                        ground_second_form(self._ground, cp.p), strict=True))
         for k, c in enumerate(XYZ):
@@ -115,6 +148,16 @@ class TorusContact(WmrSlave):
             out[f"n.{c}"] = float(cp.n[k])
             out[f"t.{c}"] = float(cp.t[k])
             out[f"l.{c}"] = float(cp.l[k])
+        self._out_memo = (res, out)
+        return out, res
+
+    def _contact_outputs(self):
+        out, res = self._geometry_outputs()
+        cp = res.point
+        self._uv_next = cp.uv
+        F = res.N * cp.n + self.p("F_t") * cp.t + self.p("F_lat") * cp.l
+        out = dict(out)
+        for k, c in enumerate(XYZ):
             out[f"F.{c}"] = float(F[k])
         return out
 

@@ -21,11 +21,15 @@ from wmr_fmi_tools.faces import (
 )
 from wmr_fmi_tools.slave import WmrSlave
 from wmr_models.compliant_contact import ContactLaw
-from wmr_models.compliant_coupling import WheelInterface, interface_forces, interface_step
+from wmr_models.compliant_coupling import (
+    WheelInterface,
+    interface_start,
+    interface_step,
+    net_load,
+)
 from wmr_models.wmr3_compliant import CompliantModel, compliant_equilibrium
 from wmr_models.wmr3_platform import (
-    PlatformKinematics,
-    energy,
+    PlatformState,
     evaluate_platform,
     initial_platform_state,
     step,
@@ -147,56 +151,72 @@ class WMR3Platform(WmrSlave):
                           [v[f"kappa_xy[{i}]"], v[f"kappa_yy[{i}]"]]])))
         return tuple(out)
 
-    def _loads(self, kin=None):
-        """(tau, F_c, p): the inputs, or with the coupling on the local models' forces at
-        the current state (``kin``: its kinematics)."""
-        wheels = self._interfaces()
-        if wheels is not None:
-            X = self._X
-            if kin is None:
-                kin = PlatformKinematics(self._geom, self._inertia, X[:12], X[12:])
-            F, P, _ = interface_forces(self._geom, kin, wheels)
-            return self.vec("tau[{}]"), F, P
+    def _loads(self):
+        """(tau, F_c, p): the inputs (the coupling off)."""
         F = np.array([[self.p(f"F_c[{i}].{c}") for c in XYZ] for i in (1, 2, 3)])
         P = np.array([[self.p(f"p[{i}].{c}") for c in XYZ] for i in (1, 2, 3)])
         return self.vec("tau[{}]"), F, P
+
+    def _state(self):
+        """The library's PlatformState at the current state (computed once per state)."""
+        memo = getattr(self, "_state_memo", None)
+        if memo is None or memo[0] is not self._X:
+            memo = self._state_memo = (self._X, PlatformState(self._geom, self._inertia, self._X))
+        return memo[1]
+
+    def _start(self, wheels):
+        """The coupling's step start (compliant_coupling.interface_start) at the current
+        state and inputs, computed once for the net load and the next step."""
+        key = tuple(self._val[n] for n in LOADS)
+        memo = getattr(self, "_start_memo", None)
+        if memo is None or memo[0] is not self._X or memo[1] != key:
+            start = interface_start(self._geom, self._inertia, self._X, self.vec("tau[{}]"),
+                                    wheels, self._state())
+            memo = self._start_memo = (self._X, key, start)
+        return memo[2]
 
     def _outputs(self):
         """State outputs now; f_r, n_r (they need the loads) on their first read
         (the exchange reads the state outputs before it sets this step's inputs)."""
         X = self._X
-        kin = PlatformKinematics(self._geom, self._inertia, X[:12], X[12:])
+        st = self._state()
         out = wmr3_pose_outputs(X)
         for i in range(3):
             out[f"theta[{i + 1}]"] = float(X[6 + i])
             out[f"theta_dot[{i + 1}]"] = float(X[18 + i])
             for k, c in enumerate(XYZ):
-                out[f"c[{i + 1}].{c}"] = float(kin.pos[1 + i, k])
-                out[f"axle[{i + 1}].{c}"] = float(kin.axle[i, k])
-                out[f"v_c[{i + 1}].{c}"] = float(kin.v[1 + i, k])
-                out[f"w[{i + 1}].{c}"] = float(kin.w[1 + i, k])
+                out[f"c[{i + 1}].{c}"] = st.C[i][k]
+                out[f"axle[{i + 1}].{c}"] = st.a[i][k]
+                out[f"v_c[{i + 1}].{c}"] = st.v[i][k]
+                out[f"w[{i + 1}].{c}"] = st.w[i][k]
         out["delta[1]"], out["delta[2]"] = float(X[9]), float(X[10])
         out["phi_3"], out["phi_3_dot"] = float(X[11]), float(X[23])
-        out["energy"] = float(np.sum(energy(self._geom, self._inertia, X, kin)))
-        com = (kin.m @ kin.pos) / kin.m.sum()
+        out["energy"] = float(sum(st.energy()))
+        com = st.com()
         for k, c in enumerate(XYZ):
             out[f"com.{c}"] = float(com[k])
 
-        def net_load():
-            ev = evaluate_platform(self._geom, self._inertia, X, *self._loads(kin), kin)
+        def fill():
+            wheels = self._interfaces()
+            if wheels is not None:
+                f_r, n_r = net_load(self._start(wheels))
+            else:
+                ev = evaluate_platform(self._geom, self._inertia, X, *self._loads(),
+                                       st.kinematics(self._geom, self._inertia))
+                f_r, n_r = ev.f_r, ev.n_r
             res = {}
             for k, c in enumerate(XYZ):
-                res[f"f_r.{c}"] = float(ev.f_r[k])
-                res[f"n_r.{c}"] = float(ev.n_r[k])
+                res[f"f_r.{c}"] = float(f_r[k])
+                res[f"n_r.{c}"] = float(n_r[k])
             return res
 
-        return _Lazy(out, net_load)
+        return _Lazy(out, fill)
 
     def _advance(self, t, h):
         wheels = self._interfaces()
         if wheels is not None:
             self._X = interface_step(self._geom, self._inertia, self._X, h, self.vec("tau[{}]"),
-                                     wheels, self.p("n_sub"))
+                                     wheels, self.p("n_sub"), self._start(wheels))
             return
         self._X = step(self._geom, self._inertia, t, self._X, h, *self._loads(),
                        n_sub=self.p("n_sub"))
