@@ -197,3 +197,32 @@ def test_newton_converges_in_few_iterations():
     st = wheel_state(wheel, ter, x0[:5])
     cp = torus_contact_point(R1, R2, ter, st.centre, st.R[:, 0])
     assert cp.iterations <= 5
+
+
+@pytest.mark.parametrize("terrain", ["two-hills", "bump", "lecture"])
+def test_graph_newton_equals_the_frame_newton(terrain):
+    """The scalar Newton of terrain graphs (graph tangents) finds the root of the generic
+    frame Newton (_newton, from the surface's forms): same point, normal and gap to
+    1e-12 m at wheels tilted up to 0.4 rad, from the centre's (x, y) and from a guess."""
+    from wmr_models import compliant_contact as cc
+    from wmr_models.surfaces import GraphSurface
+    from wmr_models.terrain import builtin_terrain
+
+    ter = lecture_like_terrain(3) if terrain == "lecture" else builtin_terrain(terrain)
+    assert isinstance(ter, GraphSurface)
+    rng = np.random.default_rng(7)
+    for _ in range(20):
+        lo, hi = ((2.0, 2.0), (6.0, 6.0)) if terrain == "lecture" else ((-1.0, 0.0), (3.0, 10.0))
+        x, y = rng.uniform(lo, hi)
+        h = ter.height_partials(x, y)[0]
+        phi, psi = rng.uniform(-0.4, 0.4), rng.uniform(-math.pi, math.pi)
+        a = np.array([math.cos(psi) * math.cos(phi), math.sin(psi) * math.cos(phi),
+                      math.sin(phi)])  # fmt: skip
+        c = np.array([x, y, h + R1 + R2 - 1e-3])
+        cp = torus_contact_point(R1, R2, ter, c, a)
+        _, uv, E, P, d = cc._newton(ter, c, a / np.linalg.norm(a), R2, c[:2].copy())
+        assert np.max(np.abs(cp.p - P)) < 1e-12 and np.max(np.abs(cp.n - E[:, 2])) < 1e-12
+        assert abs(cp.gap - (float(E[:, 2] @ d) - R1)) < 1e-12
+        warm = torus_contact_point(R1, R2, ter, c + 1e-3, a, cp.uv)
+        cold = torus_contact_point(R1, R2, ter, c + 1e-3, a)
+        assert np.max(np.abs(warm.p - cold.p)) < 1e-12 and warm.iterations <= cold.iterations

@@ -191,3 +191,20 @@ def test_interface_step_equals_the_reference_w_method(bent, falling):
     assert float(np.max(np.abs(out - ref))) < 1e-11
     start = interface_start(GEOM, INERTIA, X, tau, wheels)  # a shared start: the same step
     assert np.array_equal(interface_step(GEOM, INERTIA, X, 0.01, tau, wheels, 4, start), out)
+
+
+@pytest.mark.parametrize("bent", [False, True])
+@pytest.mark.parametrize("falling", [False, True])
+def test_stiff_matrices_equal_the_numpy_forms(bent, falling):
+    """The W matrix's contact and traction Jacobians in their rank-one / rank-two form
+    against the products J_m^T dF/dv J of the numpy forms (1e-12 relative)."""
+    from wmr_models.compliant_coupling import _local, _stiff_matrices
+
+    X, k, wheels = _state_and_wheels(bent, falling, seed=1)
+    C0, K0 = _reference_stiff(k, wheels, start_values(GEOM, k, wheels), 0.01)
+    s = interface_start(GEOM, INERTIA, X, np.zeros(3), wheels)
+    st, r1, r2 = s.state, GEOM.wheel.r1, GEOM.wheel.r2
+    lcs = [_local(r1, r2, st.C[i], st.a[i], st.v[i], st.w[i], s.wheels[i]) for i in range(3)]
+    C1, K1 = _stiff_matrices(st, r1 + r2, s.wheels, lcs, 0.01)
+    assert np.max(np.abs(C0)) > 300.0 and np.max(np.abs(K0)) > 1e4  # the contact damping, k_n
+    assert _rel(C0, C1) < 1e-12 and _rel(K0, K1) < 1e-12

@@ -173,6 +173,10 @@ def _first_crossing(t: np.ndarray, y: np.ndarray) -> float | None:
     return float(t[k - 1] + (t[k] - t[k - 1]) * y[k - 1] / (y[k - 1] - y[k]))
 
 
+#: xi at or below this counts as xi <= 0 (N; rounding of a zero measure is ~1e-13 N)
+XI_ZERO = 1e-9
+
+
 def _uneven_system(fmu_dir: Path, T: float):
     s = _system(fmu_dir, T, DEFAULT_STEP)
     s.set_system_parameter("terrain", "two-hills")
@@ -209,8 +213,10 @@ def test_two_hills_liftoff_and_tipover_instants_within_10ms(fmu_dir):
     t = np.asarray(d["time"])
     N = np.column_stack([d[f"TorusContact{i}.N"] for i in WHEELS])
     xi = np.asarray(d["StabilityMonitor.xi"])
-    co = (_first_crossing(t, N.min(axis=1)), _first_crossing(t, xi))
-    mono = (_first_crossing(ref.t, ref.N.min(axis=1)), _first_crossing(ref.t, ref.xi))
+    # xi <= 0 as xi <= 1e-9 N: after the lift-off the robot pivots on a tip-over axis and
+    # xi is 0 up to rounding (+-2e-13 N, either sign from one step to the next)
+    co = (_first_crossing(t, N.min(axis=1)), _first_crossing(t, xi - XI_ZERO))
+    mono = (_first_crossing(ref.t, ref.N.min(axis=1)), _first_crossing(ref.t, ref.xi - XI_ZERO))
     assert None not in co and None not in mono, (co, mono)
     assert abs(co[0] - mono[0]) <= 0.01 and abs(co[1] - mono[1]) <= 0.01, (co, mono)
 

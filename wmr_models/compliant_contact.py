@@ -253,6 +253,8 @@ def torus_contact_point(
     a = _unit3("axle direction", axle)
     if isinstance(ground, Plane):
         return _plane_contact(r1, r2, ground, c, a)
+    if isinstance(ground, GraphSurface):
+        return _graph_contact(r1, r2, ground, c, a, guess)
     starts = [c[:2].copy()]
     if guess is not None:
         starts.insert(0, np.asarray(guess, dtype=float).reshape(2).copy())
@@ -273,6 +275,87 @@ def torus_contact_point(
     return ContactPoint(P, Q - r1 * n, n, t, lat, gap, r_eff, uv, iterations)
 
 
+def _graph_newton(ground: GraphSurface, c: Vec, a: Vec, r2: float, x: float, y: float):
+    """Damped Newton in the ground (x, y) of a terrain graph, in scalars: the residual is
+    Q(n) - P projected on the graph's tangents (1, 0, h_x), (0, 1, h_y) (the same root as
+    :func:`_residual_jacobian`'s frame tangents; exact Jacobian from h's second
+    derivatives). Returns (iterations, (x, y), P, n, d = Q - P)."""
+    ax, ay, az = float(a[0]), float(a[1]), float(a[2])
+    cx, cy, cz = float(c[0]), float(c[1]), float(c[2])
+    hp = ground.height_partials
+    for it in range(1, NEWTON_MAX_ITER + 1):
+        h, hx, hy, hxx, hxy, hyy = hp(x, y)
+        W = math.sqrt(1.0 + hx * hx + hy * hy)
+        n0, n1, n2 = -hx / W, -hy / W, 1.0 / W
+        na = n0 * ax + n1 * ay + n2 * az
+        p0, p1, p2 = n0 - na * ax, n1 - na * ay, n2 - na * az
+        ne = math.sqrt(p0 * p0 + p1 * p1 + p2 * p2)
+        if ne < 1e-9:
+            raise SingularGeometryError(
+                "torus contact: the axle is normal to the ground (wheel lying flat), "
+                "the contact is a circle, not a point"
+            )
+        e0, e1, e2 = p0 / ne, p1 / ne, p2 / ne
+        d0, d1, d2 = cx - r2 * e0 - x, cy - r2 * e1 - y, cz - r2 * e2 - h
+        r_x, r_y = d0 + hx * d2, d1 + hy * d2
+        jac = []
+        for mx, my, fx, fy in ((-hxx, -hxy, 1.0, 0.0), (-hxy, -hyy, 0.0, 1.0)):
+            # dn for this parameter: (dm - (n.dm) n) / W, dm = (mx, my, 0)
+            nd = n0 * mx + n1 * my
+            dn0, dn1, dn2 = (mx - nd * n0) / W, (my - nd * n1) / W, -nd * n2 / W
+            da = dn0 * ax + dn1 * ay + dn2 * az
+            q0, q1, q2 = dn0 - da * ax, dn1 - da * ay, dn2 - da * az
+            eq = e0 * q0 + e1 * q1 + e2 * q2
+            k = -r2 / ne
+            dd0 = k * (q0 - eq * e0) - fx
+            dd1 = k * (q1 - eq * e1) - fy
+            dd2 = k * (q2 - eq * e2) - (hx * fx + hy * fy)
+            # d(h_x), d(h_y) for this parameter: -mx, -my
+            jac.append((dd0 + hx * dd2 - mx * d2, dd1 + hy * dd2 - my * d2))
+        (j00, j10), (j01, j11) = jac
+        det = j00 * j11 - j01 * j10
+        if det == 0.0 or not math.isfinite(det):
+            raise SingularGeometryError(
+                f"torus contact: singular Newton system at ground parameters {[x, y]}")
+        sx = -(j11 * r_x - j01 * r_y) / det
+        sy = -(-j10 * r_x + j00 * r_y) / det
+        size = max(abs(sx), abs(sy))
+        if size <= NEWTON_TOL * max(1.0, abs(x), abs(y)):
+            return it, (x, y), (x, y, h), (n0, n1, n2), (d0, d1, d2)
+        if size > MAX_STEP:
+            sx, sy = sx * (MAX_STEP / size), sy * (MAX_STEP / size)
+        x, y = x + sx, y + sy
+    raise SingularGeometryError(
+        f"torus contact: Newton did not converge in {NEWTON_MAX_ITER} iterations near "
+        f"ground parameters {[x, y]} (terrain curvature above the wheel's?)"
+    )
+
+
+def _graph_contact(r1: float, r2: float, ground: GraphSurface, c: Vec, a: Vec,
+                   guess: ArrayLike | None) -> ContactPoint:
+    """:func:`torus_contact_point` on a terrain graph (:func:`_graph_newton`; from the
+    guess, then from the centre's (x, y))."""
+    starts = [(float(c[0]), float(c[1]))]
+    if guess is not None:
+        g = np.asarray(guess, dtype=float).reshape(2)
+        starts.insert(0, (float(g[0]), float(g[1])))
+    for k, (x, y) in enumerate(starts):
+        try:
+            iterations, uv, P, n, d = _graph_newton(ground, c, a, r2, x, y)
+            break
+        except SingularGeometryError:
+            if k == len(starts) - 1:
+                raise
+    P, n, d = np.array(P), np.array(n), np.array(d)
+    gap = float(n @ d) - r1
+    Q = P + d
+    t = _cross(n, a)
+    t /= math.sqrt(float(t @ t))
+    lat = _cross(t, n)
+    r_eff = math.sqrt(float(np.sum(_cross(a, P - c) ** 2)))
+    return ContactPoint(P, Q - r1 * n, n, t, lat, gap, r_eff, np.array(uv), iterations)
+
+
 def _plane_contact(r1: float, r2: float, ground: Plane, c: Vec, a: Vec) -> ContactPoint:
     """The common-normal contact on a plane in closed form (no Newton; iterations = 0):
     the normal is the plane's, Q = C - r2 e(n), P = Q - n n.(Q - origin)."""
@@ -291,8 +374,12 @@ def _plane_contact(r1: float, r2: float, ground: Plane, c: Vec, a: Vec) -> Conta
     t = _cross(n, a)
     t /= math.sqrt(float(t @ t))
     lat = _cross(t, n)
-    E2 = np.column_stack((ground.e1, ground.e2))
-    uv = np.linalg.lstsq(E2, P - ground.origin, rcond=None)[0]
+    # (u, v) of P: the normal equations of P - origin = u e1 + v e2 (2 x 2, closed form)
+    e1, e2, d = ground.e1, ground.e2, P - ground.origin
+    g11, g12, g22 = float(e1 @ e1), float(e1 @ e2), float(e2 @ e2)
+    b1, b2 = float(e1 @ d), float(e2 @ d)
+    det = g11 * g22 - g12 * g12
+    uv = np.array([(g22 * b1 - g12 * b2) / det, (g11 * b2 - g12 * b1) / det])
     r_eff = math.sqrt(float(np.sum(_cross(a, P - c) ** 2)))
     return ContactPoint(P, Q - r1 * n, n, t, lat, h - r1, r_eff, uv, 0)
 

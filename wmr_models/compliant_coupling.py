@@ -345,13 +345,30 @@ def net_load(start: StepStart) -> tuple[Vec, Vec]:
     return start.state.net_load(start.sdot)
 
 
+def _jt(E, r, x) -> list:
+    """The first six entries of J^T x for a point at r from the centroid (J = [1, -[r]x E]):
+    (x, E^T (r x x))."""
+    c0, c1, c2 = r[1] * x[2] - r[2] * x[1], r[2] * x[0] - r[0] * x[2], r[0] * x[1] - r[1] * x[0]
+    return [x[0], x[1], x[2], c2, E[0][1] * c0 + E[1][1] * c1,
+            E[0][2] * c0 + E[1][2] * c1 + E[2][2] * c2]
+
+
 def _stiff_matrices(st: PlatformState, r: float, Ls: tuple, lcs: list, dt: float
                     ) -> tuple[Vec, Vec]:
     """(C, K) (12, 12): d(generalised contact force)/d(rates, coordinates), stiff part.
 
     A wheel counts as in contact when it is, or will be within ``dt`` at its current
-    gap rate (so that a touch-down inside the sub-step is implicit too)."""
+    gap rate (so that a touch-down inside the sub-step is implicit too).
+
+    With F = N b (b = n + m_t t + m_lat l), N = dN_dgap g + dN_dgap_rate g', the
+    material point's Jacobian J_m = [1, -[p - x_c]x E, -(rho x u) e_j, -(rho x a) e_s]
+    (rho = p - C; u, a: the wheel's joint and spin axes) and the centre's
+    J_c = [1, -[C - x_c]x E, 0]: K = dN_dgap (J_m^T b)(J_m^T n)^T and
+    C = N (J_m^T [t, l]) (g D_m J_m + g D_c J_c) + dN_dgap_rate (J_m^T b)(J_m^T n)^T,
+    D_m, D_c = d(omega, v_roll, v_lat)/d(v_m, v_c), g the traction slopes per unit load."""
     Cm, Km = np.zeros((N_Q, N_Q)), np.zeros((N_Q, N_Q))
+    E, q = st.E, st.q
+    jcol = ((9, 6), (10, 7), (11, 8))
     for i, lc in enumerate(lcs):
         L = Ls[i]
         gap, rate, p, t, lat, _, n = lc
@@ -359,22 +376,39 @@ def _stiff_matrices(st: PlatformState, r: float, Ls: tuple, lcs: list, dt: float
             continue
         N = 0.0 if gap >= 0.0 else max(0.0, L.dN * gap + L.dNr * rate)
         mt, ml = _clipped(L, lc, r)
+        b = tuple(n[k] + mt * t[k] + ml * lat[k] for k in range(3))
         C = st.C[i]
         rho = (p[0] - C[0], p[1] - C[1], p[2] - C[2])
-        Jc, W = st.wheel_jacobians(i)
-        Jm = Jc - np.array([[0.0, -rho[2], rho[1]], [rho[2], 0.0, -rho[0]],
-                            [-rho[1], rho[0], 0.0]]) @ W  # fmt: skip
-        n_, t_, l_ = np.array(n), np.array(t), np.array(lat)
-        b = n_ + mt * t_ + ml * l_
-        g = np.array(L.g)
-        dvm = np.array([-t_ / r, np.zeros(3), l_])
-        dvc = np.array([t_ / r, t_, np.zeros(3)])
-        tl = np.column_stack((t_, l_))  # 3 x 2
-        bn = np.outer(b, n_)
-        Gm = N * tl @ (g @ dvm) + L.dNr * bn
-        Gc = N * tl @ (g @ dvc)
-        Km += Jm.T @ (L.dN * bn) @ Jm
-        Cm += Jm.T @ (Gm @ Jm + Gc @ Jc)
+        rp = (p[0] - q[0], p[1] - q[1], p[2] - q[2])
+        rc = st.rho[i]
+        u, a = st.u[i], st.a[i]
+        ru = (rho[1] * u[2] - rho[2] * u[1], rho[2] * u[0] - rho[0] * u[2],
+              rho[0] * u[1] - rho[1] * u[0])
+        ra = (rho[1] * a[2] - rho[2] * a[1], rho[2] * a[0] - rho[0] * a[2],
+              rho[0] * a[1] - rho[1] * a[0])
+        jc, sc = jcol[i]
+
+        def jmt(x, rp=rp, ru=ru, ra=ra, jc=jc, sc=sc):  # J_m^T x
+            y = _jt(E, rp, x) + [0.0] * 6
+            y[jc] = -(ru[0] * x[0] + ru[1] * x[1] + ru[2] * x[2])
+            y[sc] = -(ra[0] * x[0] + ra[1] * x[1] + ra[2] * x[2])
+            return y
+
+        jb, jn = np.array(jmt(b)), np.array(jmt(n))
+        bn = np.outer(jb, jn)
+        Km += L.dN * bn
+        Cm += L.dNr * bn
+        if N > 0.0:
+            g = L.g
+            rows = []
+            for k in range(2):
+                gm0, gm2 = -g[k][0] / r, g[k][2]
+                gc0, gc1 = g[k][0] / r, g[k][1]
+                ym = tuple(gm0 * t[j] + gm2 * lat[j] for j in range(3))
+                yc = tuple((gc0 + gc1) * t[j] for j in range(3))
+                rows.append(np.array(jmt(ym)) + np.array(_jt(E, rc, yc) + [0.0] * 6))
+            A = np.array([jmt(t), jmt(lat)])  # (J_m^T [t, l])^T, 2 x 12
+            Cm += N * (A.T @ np.array(rows))
     return Cm, Km
 
 

@@ -164,20 +164,46 @@ class WMR3Platform(WmrSlave):
             memo = self._state_memo = (self._X, PlatformState(self._geom, self._inertia, self._X))
         return memo[1]
 
-    def _start(self, wheels):
+    def _start(self):
         """The coupling's step start (compliant_coupling.interface_start) at the current
-        state and inputs, computed once for the net load and the next step."""
+        state and inputs, computed once for the net load and the next step; None when the
+        coupling is off."""
         key = tuple(self._val[n] for n in LOADS)
         memo = getattr(self, "_start_memo", None)
         if memo is None or memo[0] is not self._X or memo[1] != key:
-            start = interface_start(self._geom, self._inertia, self._X, self.vec("tau[{}]"),
-                                    wheels, self._state())
-            memo = self._start_memo = (self._X, key, start)
-        return memo[2]
+            wheels = self._interfaces()
+            start = None if wheels is None else interface_start(
+                self._geom, self._inertia, self._X, self.vec("tau[{}]"), wheels, self._state())
+            memo = self._start_memo = (self._X, key, wheels, start)
+        return memo[2], memo[3]
 
     def _outputs(self):
         """State outputs now; f_r, n_r (they need the loads) on their first read
         (the exchange reads the state outputs before it sets this step's inputs)."""
+        X = self._X
+        memo = getattr(self, "_out_memo", None)
+        if memo is None or memo[0] is not X:
+            memo = self._out_memo = (X, self._state_outputs())
+        st = self._state()
+
+        def fill():
+            wheels, start = self._start()
+            if wheels is not None:
+                f_r, n_r = net_load(start)
+            else:
+                ev = evaluate_platform(self._geom, self._inertia, X, *self._loads(),
+                                       st.kinematics(self._geom, self._inertia))
+                f_r, n_r = ev.f_r, ev.n_r
+            res = {}
+            for k, c in enumerate(XYZ):
+                res[f"f_r.{c}"] = float(f_r[k])
+                res[f"n_r.{c}"] = float(n_r[k])
+            return res
+
+        return _Lazy(memo[1], fill)
+
+    def _state_outputs(self):
+        """The outputs that depend on the state only."""
         X = self._X
         st = self._state()
         out = wmr3_pose_outputs(X)
@@ -195,28 +221,13 @@ class WMR3Platform(WmrSlave):
         com = st.com()
         for k, c in enumerate(XYZ):
             out[f"com.{c}"] = float(com[k])
-
-        def fill():
-            wheels = self._interfaces()
-            if wheels is not None:
-                f_r, n_r = net_load(self._start(wheels))
-            else:
-                ev = evaluate_platform(self._geom, self._inertia, X, *self._loads(),
-                                       st.kinematics(self._geom, self._inertia))
-                f_r, n_r = ev.f_r, ev.n_r
-            res = {}
-            for k, c in enumerate(XYZ):
-                res[f"f_r.{c}"] = float(f_r[k])
-                res[f"n_r.{c}"] = float(n_r[k])
-            return res
-
-        return _Lazy(out, fill)
+        return out
 
     def _advance(self, t, h):
-        wheels = self._interfaces()
+        wheels, start = self._start()
         if wheels is not None:
             self._X = interface_step(self._geom, self._inertia, self._X, h, self.vec("tau[{}]"),
-                                     wheels, self.p("n_sub"), self._start(wheels))
+                                     wheels, self.p("n_sub"), start)
             return
         self._X = step(self._geom, self._inertia, t, self._X, h, *self._loads(),
                        n_sub=self.p("n_sub"))

@@ -37,23 +37,29 @@ CURVE_PARAMETERS = {
     3: ("mu_peak", "c_stiff", "decay"),
 }
 #: the combined-slip partials beyond dF_t_domega, dF_t_dv_roll (combined_slip_partials order)
+#: the law's outputs at the current inputs (besides those and mu_max)
+LAW = ("F_t", "slip", "mu", "dF_t_domega", "dF_t_dv_roll", "F_lat")
 COMBINED = ("dF_t_dv_lat", "dF_lat_domega", "dF_lat_dv_roll", "dF_lat_dv_lat", "dF_t_dN",
             "dF_lat_dN")
 
 
 class _Lazy(dict):
-    """Outputs whose costly part (the combined-slip partials, 8 law evaluations) is
-    computed on the first read of one of them (the omni systems never read them)."""
+    """Outputs with costly parts computed on the first read of one of them: ``fills``
+    pairs (names, fill) (the law's outputs: the exchange reads the state output mu_max
+    before it sets this step's inputs; the combined-slip partials, 8 law evaluations:
+    the omni systems never read them)."""
 
-    def __init__(self, values: dict, fill) -> None:
+    def __init__(self, values: dict, *fills) -> None:
         super().__init__(values)
-        self._fill = fill
+        self._fills = list(fills)
 
     def __missing__(self, key: str) -> float:
-        if key not in COMBINED:
-            raise KeyError(key)
-        self.update(self._fill())
-        return self[key]
+        for k, (names, fill) in enumerate(self._fills):
+            if key in names:
+                del self._fills[k]
+                self.update(fill())
+                return self[key]
+        raise KeyError(key)
 
 
 class WheelTraction(WmrSlave):
@@ -140,27 +146,28 @@ class WheelTraction(WmrSlave):
             F, lam, mu = self._transient.evaluate(self._kappa, self.p("N"))
             return {"F_t": F, "slip": lam, "mu": mu, "dF_t_domega": 0.0, "dF_t_dv_roll": 0.0,
                     "F_lat": 0.0, **dict.fromkeys(COMBINED, 0.0), "mu_max": self._mu_max}
-        omega, v_roll, N = self.p("omega"), self.p("v_roll"), self.p("N")
-        dw, dv = traction_partials(self._traction, omega, v_roll, N)
-        if self.p("v_lat") == 0.0:
-            F, lam, mu = self._traction.evaluate(omega, v_roll, N)
-            F_lat = 0.0
-        else:
-            tm = self._traction
-            F, F_lat, _, _, mu = combined_slip_traction(tm.curve, omega, v_roll,
-                                                        self.p("v_lat"), N, tm.r, tm.v_eps)
-            lam = slip_ratio(omega, v_roll, tm.r, tm.v_eps)
-        tm, v_lat = self._traction, self.p("v_lat")
-        done = []
+        return _Lazy({"mu_max": self._mu_max}, (LAW, self._law_outputs),
+                     (COMBINED, self._combined_partials))
 
-        def partials():
-            if not done:
-                done.append(combined_slip_partials(tm.curve, omega, v_roll, v_lat, N, tm.r,
-                                                   tm.v_eps))
-            return dict(zip(COMBINED, done[0][2:], strict=True))
+    def _law_outputs(self):
+        omega, v_roll, N, v_lat = self.p("omega"), self.p("v_roll"), self.p("N"), self.p("v_lat")
+        tm = self._traction
+        if v_lat == 0.0:
+            dw, dv = traction_partials(tm, omega, v_roll, N)
+            F, lam, mu = tm.evaluate(omega, v_roll, N)
+            return {"F_t": F, "slip": lam, "mu": mu, "dF_t_domega": dw, "dF_t_dv_roll": dv,
+                    "F_lat": 0.0}
+        F, F_lat, _, _, mu = combined_slip_traction(tm.curve, omega, v_roll, v_lat, N, tm.r,
+                                                    tm.v_eps)  # fmt: skip
+        lam = slip_ratio(omega, v_roll, tm.r, tm.v_eps)
+        # the combined law's partials (traction_partials: v_lat = 0's), all of them now
+        part = combined_slip_partials(tm.curve, omega, v_roll, v_lat, N, tm.r, tm.v_eps)
+        return {"F_t": F, "slip": lam, "mu": mu, "dF_t_domega": part[0],
+                "dF_t_dv_roll": part[1], "F_lat": F_lat,
+                **dict(zip(COMBINED, part[2:], strict=True))}
 
-        if v_lat != 0.0:  # the combined law's partials (traction_partials: v_lat = 0's)
-            partials()
-            dw, dv = done[0][0], done[0][1]
-        return _Lazy({"F_t": F, "slip": lam, "mu": mu, "dF_t_domega": dw, "dF_t_dv_roll": dv,
-                      "F_lat": F_lat, "mu_max": self._mu_max}, partials)
+    def _combined_partials(self):
+        tm = self._traction
+        part = combined_slip_partials(tm.curve, self.p("omega"), self.p("v_roll"),
+                                      self.p("v_lat"), self.p("N"), tm.r, tm.v_eps)
+        return dict(zip(COMBINED, part[2:], strict=True))
