@@ -189,7 +189,12 @@ def test_two_hills_liftoff_and_tipover_instants_within_10ms(fmu_dir):
     within 10 ms (the issue's) of the monolithic model's (rtol 1e-9, sampled every 2 ms),
     both instants linearly interpolated between samples.
 
-    Measured: lift-off 2.580 s vs 2.578 s, xi <= 0 at 2.582 s vs 2.578 s (with the
+    The reference runs without simulate_compliant's rear-wheel tilt stop (limit 1.5 rad,
+    above the 1.377 rad that a rear wheel reaches on this run): the co-simulation has no
+    such stop, and with the library's default limit of 1 rad (passed at 2.529 s) the
+    reference would end before either instant.
+
+    Measured: lift-off 2.580 s vs 2.578 s, xi <= 0 at 2.580 s vs 2.580 s (with the
     tangent plane alone, no curvature: 1.97 s)."""
     from cosim import simulate
     from wmr_models.terrain import builtin_terrain
@@ -202,7 +207,8 @@ def test_two_hills_liftoff_and_tipover_instants_within_10ms(fmu_dir):
     model = CompliantModel()
     X0 = compliant_equilibrium(model, g, 1.0 / 3.0, 0.0, math.pi / 2)
     ref = simulate_compliant(model, g, X0, (-4.0, -4.0, 0.0), T, n_out=1401, rtol=1e-9,
-                             atol=1e-11)  # fmt: skip
+                             atol=1e-11, max_wheel_tilt=1.5)  # fmt: skip
+    assert ref.t[-1] == pytest.approx(T), ref.status  # no stop: the co-simulation's horizon
     t = np.asarray(d["time"])
     N = np.column_stack([d[f"TorusContact{i}.N"] for i in WHEELS])
     xi = np.asarray(d["StabilityMonitor.xi"])
