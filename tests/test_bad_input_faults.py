@@ -171,12 +171,13 @@ def test_robot_lift_off_is_a_warning(box: Box, capsys):
     ``omni-curve-stability --set h_com=5``: lift-off and tip-over at 2.7 ms). The
     co-simulation of the same scenario must say so: lift-off and tip-over events as
     warnings and in the summary (negative N and tipover = 1 used to pass silently).
-    The events are checked at the recorded points (every 10 ms here)."""
+    The events are checked at the recorded points (every 10 ms here). The height is
+    the system parameter ``h_com`` (it sets OmniPlatform.h_com and TerrainContact.h_com;
+    the instances' own variables are refused, bound to it)."""
     sc = ROOT / "scenarios" / "omni3_curve_stability.toml"
     res = check_cli(box, capsys, main, [
         "run", sc, "--out", box.out, "--no-progress", "--stop-time", "0.02",
-        "--set", "OmniPlatform.h_com=5", "--set", "TerrainContact.h_com=5"], 1,
-        "min_xi")  # the scenario's own xi >= 0 check fails too
+        "--set", "h_com=5"], 1, "min_xi")  # the scenario's own xi >= 0 check fails too
     names = [e["name"] for e in res.summary["events"]]
     assert names == ["lift-off", "tip-over"] and res.summary["status"] == "ok"
     assert "warning: lift-off at t = 0.01 s" in res.err
