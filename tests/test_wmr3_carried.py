@@ -76,3 +76,26 @@ def test_reset_reproduces_a_step_bit_for_bit():
     c.reset()
     again = c(3 * H, X, H, A + B * 3 * H, B)
     np.testing.assert_array_equal(first, again)
+
+
+def test_a_failure_past_the_step_end_retries_the_step_bounded():
+    """The carried run's internal steps end beyond the communication point; where the
+    right-hand side refuses a stage there (as past the two hills' tip-over, off the
+    terrain) the step is taken again by a solver bounded by its end. Reference: the
+    closed form exp(-t) of x' = -x, to the tolerance's order (rtol 1e-6)."""
+    from wmr_models.integrate import CarriedDOP853
+
+    refused = []
+
+    def rhs(t, x):
+        if t > 0.3 + 1e-12:
+            refused.append(t)
+            raise ValueError(f"t = {t} is past the end of the data")
+        return -x
+
+    run = CarriedDOP853()
+    x = np.array([1.0])
+    for n in range(3):
+        x = run.advance(True, lambda: rhs, 0.1 * n, x, 0.1, 1e-6, 1e-9, "test step")
+    assert refused, "the carried run never stepped past t = 0.3: the test tests nothing"
+    assert abs(float(x[0]) - math.exp(-0.3)) < 1e-6

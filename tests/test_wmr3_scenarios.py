@@ -2,18 +2,20 @@
 ``wmr3-stability-*`` cases of the same inputs (slow: whole-scenario runs).
 
 Both runs integrate the same ODE (TorqueProfile's tau_rate makes the platform's
-torque within a step exactly a + b t, as in the monolithic run) with DOP853 at
-rtol 1e-9 / atol 1e-11; they differ in that the co-simulation restarts the
-solver at every communication point. Tolerances (the issue's) and why they hold:
-- platform position within 1e-4 m: the integration error is ~1e-9..1e-8 m
-  (measured 2e-8 m at most), 4 orders below;
+torque within a step exactly a + b t, as in the monolithic run) with DOP853: the
+monolithic case at rtol 1e-9 / atol 1e-11, the co-simulation with one run carried
+across the communication points at the scenarios' rtol 1e-6 / atol 1e-8.
+Tolerances (the issue's) and why they hold:
+- platform position within 1e-4 m: the co-simulation's integration error is
+  ~1e-7..1e-6 m (measured 3.6e-7 m at most), over 2 orders below;
 - xi within 0.5 N: xi is evaluated at each communication point from the state
   and the torque of that instant in both runs (consistent exchange); measured
-  differences are <= 2e-4 N;
+  differences are <= 4e-3 N (two hills, near the tip-over);
 - the same critical-axis sequence (run-length encoded over the recorded times),
   the same first tip-over (xi <= 0) and first validity-loss sample, within one
-  macro step (the two runs sample at the same times; a state difference of 1e-8
+  macro step (the two runs sample at the same times; a state difference of 1e-6
   could move a threshold crossing by one sample only if it is that close).
+The fast tier checks the two hills in-process (tests/test_wmr3_scenario_tolerance.py).
 """
 
 from __future__ import annotations

@@ -227,7 +227,13 @@ class CarriedDOP853:
 
     def advance(self, same_rhs: bool, make_rhs: Callable[[], Rhs], t0: float,
                 X0: np.ndarray, h: float, rtol: float, atol: float, what: str) -> np.ndarray:
-        """X at ``t0 + h`` (class docstring); failures become :class:`SimulationError`."""
+        """X at ``t0 + h`` (class docstring); failures become :class:`SimulationError`.
+
+        The carried run's last internal step ends beyond ``t0 + h``; where it fails
+        (the right-hand side refuses a stage, e.g. a state past a tip-over off the
+        terrain), the step is taken again by a new solver bounded by ``t0 + h``
+        (:func:`dop853_step`) and the next step starts a new run. Only when that fails
+        too does the step fail."""
         t1 = t0 + h
         try:
             if not (same_rhs and self._continues(t0, X0, rtol, atol)):
@@ -241,13 +247,12 @@ class CarriedDOP853:
                 if s.status == "failed":
                     raise SimulationError(f"{what} at t = {t0!r} failed: {msg}")
             X = s.y.copy() if s.t == t1 else self._dense_at(s, t1)
-        except SimulationError:
+        except Exception:  # noqa: BLE001 - retried bounded below, which raises if it fails
+            first = None if self._h is None else min(self._h, h)
             self.reset()
-            raise
-        except Exception as exc:
-            self.reset()
-            raise SimulationError(f"{what} at t = {t0!r} failed: {type(exc).__name__}: {exc}") \
-                from exc
+            X, self._h = dop853_step(make_rhs(), t0, np.array(X0, dtype=float), h, rtol, atol,
+                                     first, what)
+            return X
         self._h = float(s.h_abs)
         self._end = (t1, X, (rtol, atol))
         return X

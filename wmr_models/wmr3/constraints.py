@@ -19,7 +19,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy.optimize import least_squares
 
-from wmr_models.contact import SINGULAR_TOL, pose_rate, rolling_rates, twist_from_pose_rate
+from wmr_models.contact import SINGULAR_TOL, pose_rate, rolling_rates
 from wmr_models.errors import ParameterError, SimulationError, SingularGeometryError
 from wmr_models.surfaces import Forms, GraphSurface, Surface
 from wmr_models.wmr3.geometry import (
@@ -30,11 +30,11 @@ from wmr_models.wmr3.geometry import (
     Vec,
     WheelGeometry,
     WMR3Geometry,
+    chain_arrays,
     chain_wheel_pose,
     check_state,
     euler_rate_matrix,
     ground_points,
-    skew,
     torus_frame_forms,
     vee_skew,
     wheel_contact_geometry,
@@ -104,21 +104,37 @@ def max_position_residual(holonomic: ArrayLike, distance: ArrayLike) -> float:
 # ----------------------------------------------------------------------------- rates
 
 
-def constraint_matrix(x: Vec, ch: list[WheelGeometry], P: Sequence[Vec]) -> Vec:
-    """A (9 x 12): velocity of each wheel's material point at P_i, linear in s."""
-    E = euler_rate_matrix(x[3], x[4])
-    p = x[0:3]
-    A = np.zeros((9, 12))
-    for i in range(3):
-        r0 = 3 * i
-        A[r0 : r0 + 3, 0:3] = _EYE3
-        # omega x d = -[d]x omega
-        A[r0 : r0 + 3, 3:6] = -skew(P[i] - p) @ E
-        c0, c1 = IX.joints(i)
-        # joint axis a_j: a_j x (P - C) = -[P - C]x a_j
-        A[r0 : r0 + 3, [c0, c1]] = -skew(P[i] - ch[i].C_chain) @ ch[i].axes.T
-    return A
+#: (rows, columns) of the joint-axis entries of A: wheel i's rows 3i..3i+2, its joint columns
+_JOINT_ROWS = np.array([[[3 * i + r] * 2 for r in range(3)] for i in range(3)])
+_JOINT_COLS = np.array([[list(IX.joints(i))] * 3 for i in range(3)])
+_A_EYE = np.tile(_EYE3, (3, 1))
 
+
+def _cross_last(a: Vec, b: Vec) -> Vec:
+    """a x b along the last axis (broadcasting; what np.cross gives, without its axis
+    handling)."""
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack((a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0), axis=-1)
+
+
+def constraint_matrix(x: Vec, ch: list[WheelGeometry], P: Sequence[Vec]) -> Vec:
+    """A (9 x 12): velocity of each wheel's material point at P_i, linear in s.
+
+    Rows 3i..3i+2 (wheel i): the platform translation (identity), omega_p x (P_i - p)
+    with omega_p = E (gamma', beta', alpha') (column j: E_j x (P_i - p)), and each joint
+    axis a_j x (P_i - C_i) in that joint's column."""
+    E = euler_rate_matrix(x[3], x[4])
+    Pm = np.array(P, dtype=float)
+    C = np.array([g.C_chain for g in ch])
+    ax = np.array([g.axes for g in ch])  # (wheel, joint, xyz)
+    A = np.empty((9, 12))
+    A[:, 0:3] = _A_EYE
+    A[:, 3:6] = _cross_last(E.T[None, :, :], (Pm - x[0:3])[:, None, :]).transpose(0, 2, 1) \
+        .reshape(9, 3)
+    A[:, 6:12] = 0.0
+    A[_JOINT_ROWS, _JOINT_COLS] = _cross_last(ax, (Pm - C)[:, None, :]).transpose(0, 2, 1)
+    return A
 
 
 def _solve_rates(A: Vec, known: Sequence[int], values: ArrayLike) -> Vec:
@@ -275,20 +291,20 @@ def slip_velocities(geom: WMR3Geometry, ground: Surface, x: ArrayLike, xdot: Arr
     def poses(z: Vec) -> Vec:
         T = np.zeros((3, 4, 4))
         T[:, 3, 3] = 1.0
-        for i, g in enumerate(chain_wheel_pose(geom, z)):
-            T[i, :3, :3] = g.R_chain
-            T[i, :3, 3] = g.C_chain
+        _, T[:, :3, :3], T[:, :3, 3] = chain_arrays(geom, z)
         return T
 
     # Only the body coordinates enter the chain; differentiate along them (all three
     # wheels' poses in one difference: the same steps as one wheel at a time).
     T = poses(x)
     Td = pose_rate(poses, x, xd)
-    out = np.empty((3, 3))
-    for i in range(3):
-        P = ground.point(*x[IX.ground(i)])
-        out[i], _ = twist_from_pose_rate(T[i], Td[i], P)
-    return out
+    # twist_from_pose_rate of each wheel, the three at once
+    R, Rd = T[:, :3, :3], Td[:, :3, :3]
+    W = Rd @ R.transpose(0, 2, 1)
+    W = 0.5 * (W - W.transpose(0, 2, 1))
+    w = np.stack((W[:, 2, 1], W[:, 0, 2], W[:, 1, 0]), axis=1)
+    P = np.array([ground.point(*x[IX.ground(i)]) for i in range(3)])
+    return Td[:, :3, 3] + np.cross(w, P - T[:, :3, 3])
 
 
 # ----------------------------------------------------------------------------- consistent states

@@ -445,7 +445,10 @@ def contact_loads(geom, ground, inertia, ev: Evaluation, x: Vec) -> tuple[Vec, V
     rot = Ia + gyro
     rot[0] -= ev.Md
     r += np.einsum("bji,bj->i", kin.J, lin) + np.einsum("bji,bj->i", kin.W, rot)
-    F, *_ = np.linalg.lstsq(kin.A.T, r, rcond=None)
+    # least squares of the consistent 12 x 9 system A^T F = r by its normal equations
+    # (A has full row rank; cond(A) is about 7-10 along the cases, so cond(A A^T) ~ 1e2)
+    A = kin.A
+    F = np.linalg.solve(A @ A.T, A @ r)
     if ev.contacts is not None and np.array_equal(ev.x, x):
         normals = np.array([c.n_g for c in ev.contacts])
     else:

@@ -30,6 +30,7 @@ __all__ = [
     "Vec",
     "WMR3Geometry",
     "WheelGeometry",
+    "chain_arrays",
     "chain_wheel_pose",
     "check_state",
     "contact_points",
@@ -208,19 +209,51 @@ def check_state(x: ArrayLike) -> Vec:
     return a
 
 
-def chain_wheel_pose(geom: WMR3Geometry, x: ArrayLike) -> list[WheelGeometry]:
-    """Wheel poses from the platform pose and joint angles (the serial chains)."""
+def _attachments(geom: WMR3Geometry) -> Vec:
+    """:attr:`WMR3Geometry.attachments`, computed once per geometry (frozen) and read-only."""
+    B = geom.__dict__.get("_attachments_cache")
+    if B is None:
+        B = geom.attachments
+        B.setflags(write=False)
+        object.__setattr__(geom, "_attachments_cache", B)
+    return B
+
+
+def chain_arrays(geom: WMR3Geometry, x: ArrayLike) -> tuple[Vec, Vec, Vec]:
+    """(R_p (3, 3), wheel orientations R_chain (3, 3, 3), wheel centres C_chain (3, 3)) from
+    the platform pose and joint angles: what :func:`chain_wheel_pose` returns, as arrays.
+
+    Per wheel R_w = R_p M with M = Rx(delta_i) R0 Rx(theta_i) (rear) or
+    Rz(phi_3) R0 Rx(theta_3) (front) multiplied out (R0 = Rz(-pi/2): the products with
+    its zeros and ones are exact, so M is what the three factors give).
+    """
     x = np.asarray(x, dtype=float)
-    Rp = platform_rotation(x[3], x[4], x[5])
-    Cs = x[0:3] + geom.attachments @ Rp.T
-    out = []
+    xl = x[:12].tolist()
+    Rp = platform_rotation(xl[3], xl[4], xl[5])
+    Cs = x[0:3] + _attachments(geom) @ Rp.T
+    M = []
     for i in range(3):
-        # wheel: platform, then tilt (rear) or steering (front), Rz(-pi/2), then spin
-        Rj = _rx(x[9 + i]) if i < 2 else _rz(x[11])
-        Rw = Rp @ (Rj @ _R0 @ _rx(x[6 + i]))
-        axes = np.array([Rp[:, 0] if i < 2 else Rp[:, 2], Rw[:, 0]])
-        out.append(WheelGeometry(Rw, Cs[i], axes))
-    return out
+        ct, st = math.cos(xl[6 + i]), math.sin(xl[6 + i])
+        if i < 2:
+            cd, sd = math.cos(xl[9 + i]), math.sin(xl[9 + i])
+            M.append(((0.0, ct, -st), (-cd, -sd * st, -sd * ct), (-sd, cd * st, cd * ct)))
+        else:
+            cp, sp = math.cos(xl[11]), math.sin(xl[11])
+            M.append(((sp, cp * ct, -cp * st), (-cp, sp * ct, -sp * st), (0.0, st, ct)))
+    return Rp, Rp @ np.array(M), Cs
+
+
+def chain_wheel_pose(geom: WMR3Geometry, x: ArrayLike) -> list[WheelGeometry]:
+    """Wheel poses from the platform pose and joint angles (the serial chains).
+
+    Wheel: platform, then tilt (rear) or steering (front), Rz(-pi/2), then spin
+    (:func:`chain_arrays`)."""
+    Rp, Rw, Cs = chain_arrays(geom, x)
+    ax = np.empty((3, 2, 3))
+    ax[0:2, 0] = Rp[:, 0]
+    ax[2, 0] = Rp[:, 2]
+    ax[:, 1] = Rw[:, :, 0]
+    return [WheelGeometry(Rw[i], Cs[i], ax[i]) for i in range(3)]
 
 
 class ContactGeometry(NamedTuple):
@@ -264,9 +297,10 @@ def wheel_contact_and_partials(
     geom: WMR3Geometry, ground: Surface, q: ArrayLike
 ) -> tuple[ContactGeometry, Partials]:
     """:func:`wheel_contact_geometry` and the ground's partials at the contact."""
-    fw_pt, Ew, fw = torus_frame_forms(geom, q[0], q[1])
-    pg, Eg, fg = ground.frame_and_forms(q[2], q[3])
-    R02 = Eg @ contact_frame_rotation(q[4])
+    u_w, v_w, u_g, v_g, psi = np.asarray(q, dtype=float).tolist()  # floats: cheaper scalar code
+    fw_pt, Ew, fw = torus_frame_forms(geom, u_w, v_w)
+    pg, Eg, fg = ground.frame_and_forms(u_g, v_g)
+    R02 = Eg @ contact_frame_rotation(psi)
     R = R02 @ Ew.T
     C = pg.f - R @ fw_pt
     return ContactGeometry(R, C, pg.f, R02, Eg[:, 2], fw, fg), pg
