@@ -99,3 +99,24 @@ def test_a_failure_past_the_step_end_retries_the_step_bounded():
         x = run.advance(True, lambda: rhs, 0.1 * n, x, 0.1, 1e-6, 1e-9, "test step")
     assert refused, "the carried run never stepped past t = 0.3: the test tests nothing"
     assert abs(float(x[0]) - math.exp(-0.3)) < 1e-6
+
+
+def test_carried_rk45_at_the_scenarios_tolerance_matches_tight_dop853():
+    """step_method 1 of the FMU (the wmr3 scenarios' setting): a carried RK45 run at
+    rtol 1e-6 / atol 1e-8 against the restarted DOP853 at 1e-9 / 1e-11 over 1 s on the
+    plane. Bound 1e-5 (m, rad, rad/s), a tenth of the scenario tests' 1e-4 m: the
+    looser run's error is of the order of its tolerance (measured ~1e-7)."""
+    g, ground, inertia, X0 = _setup()
+
+    def profile(t):
+        return A + B * t, B
+
+    ref = _restarted(g, ground, inertia, X0, profile)
+    c = CarriedAdvance(g, ground, inertia)
+    got, X = [], X0
+    for n in range(N):
+        tau, rate = profile(n * H)
+        X = c(n * H, X, H, tau, rate, None, 1e-6, 1e-8, "RK45")
+        got.append(X)
+    err = float(np.max(np.abs(np.array(got) - ref)))
+    assert 0.0 < err < 1e-5, err  # > 0: it is another solver, not the reference again

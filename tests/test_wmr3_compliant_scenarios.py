@@ -38,7 +38,7 @@ def _params(name: str) -> dict:
 
 
 #: WMR3NoSlip's own solver settings (no WMR3Platform counterpart)
-NOSLIP_SOLVER_OPTIONS = ("rtol", "atol", "carry_solver")
+NOSLIP_SOLVER_OPTIONS = ("rtol", "atol", "carry_solver", "step_method")
 
 
 @pytest.mark.parametrize("key", KEYS)

@@ -1,15 +1,15 @@
 """The no-slip two-hills scenario at its own solver settings against the monolithic run
 (fast tier: one scenario in this process, about 2 s of CPU).
 
-The ``wmr3_*`` scenarios integrate WMR3NoSlip with one carried DOP853 run at the
-``rtol`` / ``atol`` they set (looser than the FMU's 1e-9 / 1e-11 default: the cost of
+The ``wmr3_*`` scenarios integrate WMR3NoSlip with one carried RK45 run at the
+``rtol`` / ``atol`` they set (the FMU's default is DOP853 at 1e-9 / 1e-11: the cost of
 a communication step is mostly right-hand sides); the reference is the monolithic
 ``wmr3-stability-uneven`` computation (:func:`wmr_models.wmr3.simulate_dynamics`,
 DOP853 at rtol 1e-9), sampled at the same times. The bounds are the issue's: platform
 position within 1e-4 m, xi within 0.5 N, the same critical-axis sequence and the same
 tip-over and "no-slip invalid from" instants (the scenario's reason to exist: the robot
 tips over about the left side at 2.28 s, the model is invalid from 2.12 s). Measured at
-the scenario's rtol 1e-6 / atol 1e-8: 3.2e-7 m and 3.1e-3 N, so a solver 300 times
+the scenario's settings: 1.2e-7 m and 2.9e-3 N, so a solver 300 times
 less accurate would still pass the position bound; what this test catches is a
 setting or a solver change that moves an instant or the axes. The two hills are the
 hardest of the four (a tip-over at the end; the carried run's last internal step goes
@@ -54,6 +54,7 @@ def test_scenarios_set_a_looser_carried_solver_than_the_fmu_default():
     for key in ("plane", "incline", "obstacle", "uneven"):
         p = tomllib.loads((ROOT / "scenarios" / f"wmr3_{key}.toml").read_text())["parameters"]
         assert p["WMR3NoSlip.carry_solver"] == 1, key
+        assert p["WMR3NoSlip.step_method"] == 1, key  # RK45
         assert (p["WMR3NoSlip.rtol"], p["WMR3NoSlip.atol"]) == (1e-6, 1e-8), key
 
 

@@ -3,7 +3,7 @@
 
 Both runs integrate the same ODE (TorqueProfile's tau_rate makes the platform's
 torque within a step exactly a + b t, as in the monolithic run) with DOP853: the
-monolithic case at rtol 1e-9 / atol 1e-11, the co-simulation with one run carried
+monolithic case at rtol 1e-9 / atol 1e-11; the co-simulation carries one RK45 run
 across the communication points at the scenarios' rtol 1e-6 / atol 1e-8.
 Tolerances (the issue's) and why they hold:
 - platform position within 1e-4 m: the co-simulation's integration error is

@@ -8,8 +8,9 @@
   result types).
 * :func:`output_times`, :func:`sample_times`: output grids by integer counting
   (``k * dt``; ``n_out`` samples over ``[0, t_end]``).
-* :func:`dop853_step`: one error-controlled step (DOP853) for the FMUs that
-  keep the reference's solver.
+* :func:`dop853_step`: one error-controlled step (DOP853, or :data:`STEP_METHODS`'
+  RK45) for the FMUs that keep the reference's solver; :class:`CarriedDOP853` carries
+  one run across their communication steps.
 * :func:`rk4_steps`: the FMU wrappers hold no physics; they call it with the
   model's right-hand side and the inputs held constant over the step
   (zero-order hold, the FMI 2.0 co-simulation default).
@@ -22,7 +23,7 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.integrate import DOP853, solve_ivp
+from scipy.integrate import DOP853, RK45, solve_ivp
 
 from wmr_models.errors import ParameterError, SimulationError, require_positive
 
@@ -171,16 +172,33 @@ def rk4_steps(f: Rhs, t0: float, x0: np.ndarray, h: float, n: int = 1) -> np.nda
     return x
 
 
+#: The error-controlled Runge-Kutta pairs of :func:`dop853_step` and :class:`CarriedDOP853`
+#: by name: DOP853 (order 8, the reference's; its dense output costs 3 right-hand sides
+#: per internal step) and RK45 (Dormand-Prince 5(4), 6 right-hand sides a step, a free
+#: 4th-order dense output; cheaper at loose tolerances).
+STEP_METHODS = {"DOP853": DOP853, "RK45": RK45}
+
+
+def _step_method(method: str):
+    try:
+        return STEP_METHODS[method]
+    except KeyError:
+        raise ParameterError("step method", method, f"one of {sorted(STEP_METHODS)}") from None
+
+
 def dop853_step(rhs: Rhs, t0: float, X0: np.ndarray, h: float, rtol: float, atol: float,
-                first_step: float | None, what: str) -> tuple[np.ndarray, float]:
-    """Error-controlled DOP853 from t0 to t0 + h (one communication step of an FMU):
-    (X at t0 + h, the solver's proposed next internal step). ``first_step``: the
-    first internal step (e.g. the one proposed at the end of the previous call; None
-    or <= 0: scipy's own choice). Failures become :class:`SimulationError` naming ``what``."""
+                first_step: float | None, what: str,
+                method: str = "DOP853") -> tuple[np.ndarray, float]:
+    """Error-controlled DOP853 (or another of :data:`STEP_METHODS`) from t0 to t0 + h (one
+    communication step of an FMU): (X at t0 + h, the solver's proposed next internal
+    step). ``first_step``: the first internal step (e.g. the one proposed at the end of
+    the previous call; None or <= 0: scipy's own choice). Failures become
+    :class:`SimulationError` naming ``what``."""
+    solver_cls = _step_method(method)
     if first_step is not None and not (0.0 < first_step):
         first_step = None
     try:
-        solver = DOP853(rhs, t0, X0, t0 + h, rtol=rtol, atol=atol,
+        solver = solver_cls(rhs, t0, X0, t0 + h, rtol=rtol, atol=atol,
                         first_step=None if first_step is None else min(first_step, (t0 + h) - t0))
         while solver.status == "running":
             msg = solver.step()
@@ -196,7 +214,8 @@ def dop853_step(rhs: Rhs, t0: float, X0: np.ndarray, h: float, rtol: float, atol
 class CarriedDOP853:
     """DOP853 carried across communication points: one error-controlled run through
     many FMU steps, as in a monolithic run, each step's end state read from the
-    dense output (7th order, within the tolerances).
+    dense output (7th order, within the tolerances). ``method``: another of
+    :data:`STEP_METHODS` instead (RK45: 4th-order dense output).
 
     :meth:`advance` goes on with the running solver when it stands at ``(t0, X0)``
     from the previous call with the same tolerances and ``same_rhs`` is true;
@@ -207,12 +226,14 @@ class CarriedDOP853:
     run (after a rollback, or to make the next step start afresh).
     """
 
-    def __init__(self) -> None:
+    def __init__(self, method: str = "DOP853") -> None:
+        self._method = method
+        self._cls = _step_method(method)
         self._h: float | None = None
         self.reset()
 
     def reset(self) -> None:
-        self._solver: DOP853 | None = None
+        self._solver = None
         self._end: tuple[float, np.ndarray, tuple[float, float]] | None = None
         # the dense output of the solver's last step, built once per internal step (DOP853
         # spends 3 right-hand sides on it) however many communication points it spans
@@ -238,8 +259,8 @@ class CarriedDOP853:
         try:
             if not (same_rhs and self._continues(t0, X0, rtol, atol)):
                 first = None if self._h is None else min(self._h, h)
-                self._solver = DOP853(make_rhs(), t0, np.array(X0, dtype=float), math.inf,
-                                      rtol=rtol, atol=atol, first_step=first)
+                self._solver = self._cls(make_rhs(), t0, np.array(X0, dtype=float), math.inf,
+                                         rtol=rtol, atol=atol, first_step=first)
                 self._dense = None
             s = self._solver
             while s.t < t1:
@@ -251,13 +272,13 @@ class CarriedDOP853:
             first = None if self._h is None else min(self._h, h)
             self.reset()
             X, self._h = dop853_step(make_rhs(), t0, np.array(X0, dtype=float), h, rtol, atol,
-                                     first, what)
+                                     first, what, self._method)
             return X
         self._h = float(s.h_abs)
         self._end = (t1, X, (rtol, atol))
         return X
 
-    def _dense_at(self, s: DOP853, t: float) -> np.ndarray:
+    def _dense_at(self, s, t: float) -> np.ndarray:
         if self._dense is None or self._dense[0] != s.t:
             self._dense = (s.t, s.dense_output())
         return self._dense[1](t)

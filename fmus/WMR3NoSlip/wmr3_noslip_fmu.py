@@ -27,6 +27,7 @@ from wmr_models.wmr3.stepping import CarriedAdvance, advance, check_on_terrain, 
 XYZ = "xyz"
 WRENCH = tuple(f"F_dist.{c}" for c in XYZ) + tuple(f"M_dist.{c}" for c in XYZ)
 LOADED = ("tau[1]", "tau[2]", "tau[3]", *WRENCH)
+METHODS = ("DOP853", "RK45")  # step_method 0, 1 (wmr_models.integrate.STEP_METHODS)
 
 
 class WMR3NoSlip(WmrSlave):
@@ -68,6 +69,9 @@ class WMR3NoSlip(WmrSlave):
                        "communication steps while the inputs continue the torque profile (no "
                        "restart per step; wmr_models.wmr3.stepping.CarriedAdvance); 0: restart "
                        "it at every step", kind="Integer")
+        self.parameter("step_method", 0, None, 0, 1, "step solver: 0 DOP853 (order 8, the "
+                       "monolithic cases'), 1 RK45 (Dormand-Prince 5(4): fewer right-hand sides "
+                       "at loose rtol)", kind="Integer")
 
     def _build(self):
         self._geom, self._ground, self._inertia = wmr3_robot_from_parameters(self)
@@ -149,11 +153,12 @@ class WMR3NoSlip(WmrSlave):
         check_on_terrain(self._ground, self._X, self.p("edge_margin"))
         # latch validity at the communication point the step starts from
         self._valid = bool(self._get_output("valid"))
+        method = METHODS[int(self.p("step_method"))]
         if self.p("carry_solver"):
             self._X = self._carried(t, self._X, h, self.vec("tau[{}]"), self.vec("tau_rate[{}]"),
-                                    self._wrench(), self.p("rtol"), self.p("atol"))
+                                    self._wrench(), self.p("rtol"), self.p("atol"), method)
             return
         self._X, self._h_next = advance(
             self._geom, self._ground, self._inertia, t, self._X, h, self.vec("tau[{}]"),
             self.vec("tau_rate[{}]"), self._wrench(), self.p("rtol"), self.p("atol"),
-            self._h_next or None)
+            self._h_next or None, method)

@@ -77,12 +77,14 @@ def advance(
     rtol: float = 1e-9,
     atol: float = 1e-11,
     first_step: float | None = None,
+    method: str = "DOP853",
 ) -> tuple[Vec, float]:
     """(X at t0 + h, next internal step) (s): torques tau + tau_rate (t - t0) (N m),
     disturbance ``wrench`` = (F_dist (N), M_dist (N m)) in {0} held over the step
     (module docstring). ``first_step``: the solver's first internal step (s), e.g. the
     step proposed at the end of the previous call (None: scipy's own choice); passing
-    it on saves the step-size search at every communication point.
+    it on saves the step-size search at every communication point. ``method``: the
+    solver (:data:`wmr_models.integrate.STEP_METHODS`).
 
     Raises :class:`~wmr_models.errors.SimulationError` when the solver fails.
     """
@@ -102,7 +104,7 @@ def advance(
 
     rhs = dynamics_rhs(geom, ground, inertia, torques, dist)
     X0 = np.asarray(X, dtype=float)
-    return dop853_step(rhs, t0, X0, h, rtol, atol, first_step, "wmr3 no-slip step")
+    return dop853_step(rhs, t0, X0, h, rtol, atol, first_step, "wmr3 no-slip step", method)
 
 
 def advance_kinematics(
@@ -142,7 +144,7 @@ class CarriedAdvance:
 
     def __init__(self, geom: WMR3Geometry, ground: Surface, inertia: WMR3Inertia) -> None:
         self.geom, self.ground, self.inertia = geom, ground, inertia
-        self._run = CarriedDOP853()
+        self._run, self._method = CarriedDOP853(), "DOP853"
         self._profile: tuple[float, Vec, Vec, Vec, Vec] | None = None
 
     def reset(self) -> None:
@@ -161,8 +163,11 @@ class CarriedAdvance:
     def __call__(self, t0: float, X: ArrayLike, h: float, tau: ArrayLike,
                  tau_rate: ArrayLike = (0.0, 0.0, 0.0),
                  wrench: tuple[ArrayLike, ArrayLike] | None = None, rtol: float = 1e-9,
-                 atol: float = 1e-11) -> Vec:
-        """X at t0 + h (s) (the arguments of :func:`advance`)."""
+                 atol: float = 1e-11, method: str = "DOP853") -> Vec:
+        """X at t0 + h (s) (the arguments of :func:`advance`; another ``method`` than the
+        previous step's starts a new run)."""
+        if method != self._method:
+            self._run, self._method = CarriedDOP853(method), method
         tau0 = np.asarray(tau, dtype=float).reshape(3)
         rate = np.asarray(tau_rate, dtype=float).reshape(3)
         F, M = (np.zeros(3), np.zeros(3)) if wrench is None else \
