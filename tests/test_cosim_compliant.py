@@ -9,7 +9,7 @@
    differences to the monolithic run: the linearisation of the traction
    coefficients over the step (the tangent on the curve's rising branch, the
    secant on the falling one), the tangent plane (exact on the plane), the
-   held torques, and ROS2's O(dt^2) error (dt = 2.5 ms). Both forms start at
+   held torques, and ROS2's O(dt^2) error (dt = 3.3 ms). Both forms start at
    rest on the contact springs (wmr3_compliant.compliant_equilibrium).
    Without the coupling (forces held over the step, ``linearised=False``) the
    stiffest mode, the lateral slip of a wheel (slip stiffness mu'(0) N / v_eps
@@ -126,7 +126,7 @@ def test_linearised_coupling_matches_the_monolithic_reference(fmu_dir):
     """0.2 s on the plane at the system's default step 0.01 s (20 steps: the start of
     the drive from rest on the springs).
 
-    Measured: pose 7e-8 m, loads 0.21 N at most, xi 0.14 N. Tolerances: 1e-5 m (40x below
+    Measured: pose 1.4e-7 m, loads 0.28 N at most, xi 0.18 N. Tolerances: 1e-5 m (40x below
     the static contact deflection of 0.4 mm), 1 N on loads of 43 N (the issue's RMS
     figure as a maximum), 1 N on xi of about 150 N; the slow test asserts the issue's
     2 s figures."""
@@ -142,9 +142,9 @@ def test_plane_2s_within_5mm_and_1N_rms_of_the_monolithic_model(fmu_dir):
     """The issue's accuracy on the plane: 2 s at h = 0.01 s, pose within 5 mm and the
     normal loads within 1 N RMS of the monolithic model (rtol 1e-9).
 
-    Measured: pose 6.7e-6 m, loads 0.012 N RMS (0.21 N at most), xi 0.14 N; over the
-    scenario's 10 s (13.4 m of path): pose 0.44 mm at 5 s, 22.6 mm at 10 s (growing about
-    2x per second after 4 s), loads 0.05 N RMS."""
+    Measured: pose 6.6e-6 m, loads 0.015 N RMS (0.28 N at most), xi 0.18 N; over the
+    scenario's 10 s (13.4 m of path): pose 0.49 mm at 5 s, 32.7 mm at 10 s (growing about
+    2x per second after 4 s), loads 0.07 N RMS."""
     T = 2.0
     d = _jacobi(fmu_dir, T, DEFAULT_STEP)
     diff = _differences(d, _reference(T))
@@ -193,7 +193,7 @@ def test_two_hills_liftoff_and_tipover_instants_within_10ms(fmu_dir):
     within 10 ms (the issue's) of the monolithic model's (rtol 1e-9, sampled every 2 ms),
     both instants linearly interpolated between samples.
 
-    Measured: lift-off 2.580 s vs 2.578 s, xi <= 0 at 2.582 s vs 2.578 s (with the
+    Measured: lift-off 2.580 s vs 2.578 s, xi <= 0 at 2.580 s vs 2.578 s (with the
     tangent plane alone, no curvature: 1.97 s)."""
     from cosim import simulate
     from wmr_models.terrain import builtin_terrain
@@ -230,8 +230,8 @@ def test_passive_roll_down_never_gains_energy(fmu_dir):
     (joint and contact dampers, friction, the integrator's damping of the stiff modes) only
     takes energy out.
 
-    Measured: largest rise 0 J of 5.21 J turned over; the energy lost in 1 s is 7.2567e-4 J,
-    the monolithic model's dissipation 7.2573e-4 J: the coupling dissipates 5.6e-8 J less
+    Measured: largest rise 0 J of 5.21 J turned over; the energy lost in 1 s is 7.2568e-4 J,
+    the monolithic model's dissipation 7.2573e-4 J: the coupling dissipates 5e-8 J less
     than the physics (1e-8 of the energy turned over), it adds none."""
     from cosim import simulate
 

@@ -475,8 +475,8 @@ class PlatformState:
 
     def __init__(self, geom: WMR3Geometry, inertia: WMR3Inertia, X) -> None:
         c = self.c = _constants(geom, inertia)
-        q = self.q = X[:N_Q].tolist() if isinstance(X, np.ndarray) else list(X[:N_Q])
-        s = self.s = X[N_Q:].tolist() if isinstance(X, np.ndarray) else list(X[N_Q:])
+        Xl = X.tolist() if isinstance(X, np.ndarray) else [float(x) for x in X]
+        q, s = self.q, self.s = Xl[:N_Q], Xl[N_Q:]
         self._kin = None
         cg, sg = math.cos(q[3]), math.sin(q[3])
         cb, sb = math.cos(q[4]), math.sin(q[4])
@@ -514,26 +514,33 @@ class PlatformState:
             A.append(a)
             U.append(u)
             ss = s[6 + i]
-            wr = _xp(wp, r)
-            V.append((v0[0] + wr[0], v0[1] + wr[1], v0[2] + wr[2]))
-            wj = (wp[0] + sj * u[0], wp[1] + sj * u[1], wp[2] + sj * u[2])
-            Wv.append((wj[0] + ss * a[0], wj[1] + ss * a[1], wj[2] + ss * a[2]))
-            ar, wwr = _xp(alp, r), _xp(wp, wr)
-            A0.append((ar[0] + wwr[0], ar[1] + wwr[1], ar[2] + wwr[2]))
-            wu, wa = _xp(wp, u), _xp(wj, a)
-            AL0.append((alp[0] + sj * wu[0] + ss * wa[0], alp[1] + sj * wu[1] + ss * wa[1],
-                        alp[2] + sj * wu[2] + ss * wa[2]))
+            w0, w1, w2 = wp
+            r0, r1, r2 = r
+            x0, x1, x2 = w1 * r2 - w2 * r1, w2 * r0 - w0 * r2, w0 * r1 - w1 * r0  # wp x r
+            V.append((v0[0] + x0, v0[1] + x1, v0[2] + x2))
+            j0, j1, j2 = w0 + sj * u[0], w1 + sj * u[1], w2 + sj * u[2]
+            Wv.append((j0 + ss * a[0], j1 + ss * a[1], j2 + ss * a[2]))
+            l0, l1, l2 = alp
+            A0.append((l1 * r2 - l2 * r1 + w1 * x2 - w2 * x1,
+                       l2 * r0 - l0 * r2 + w2 * x0 - w0 * x2,
+                       l0 * r1 - l1 * r0 + w0 * x1 - w1 * x0))
+            AL0.append((l0 + sj * (w1 * u[2] - w2 * u[1]) + ss * (j1 * a[2] - j2 * a[1]),
+                        l1 + sj * (w2 * u[0] - w0 * u[2]) + ss * (j2 * a[0] - j0 * a[2]),
+                        l2 + sj * (w0 * u[1] - w1 * u[0]) + ss * (j0 * a[1] - j1 * a[0])))
         self.rho, self.C, self.a, self.u, self.v, self.w = rho, C, A, U, V, Wv
         self.a0, self.al0 = A0, AL0
         s11 = s[11]
         self.ws = (wp[0] + s11 * zp[0], wp[1] + s11 * zp[1], wp[2] + s11 * zp[2])
         wz = _xp(wp, zp)
         self.al0s = (alp[0] + s11 * wz[0], alp[1] + s11 * wz[1], alp[2] + s11 * wz[2])
-        # platform inertia in {0}: Rp Ip Rp^T
-        Ip = c.Ip
-        RI = [tuple(_dot(Rr, (Ip[0][k], Ip[1][k], Ip[2][k])) for k in range(3))
-              for Rr in self.Rp]
-        self.Ipw = tuple(tuple(_dot(RI[i], self.Rp[j]) for j in range(3)) for i in range(3))
+        # platform inertia in {0}: Rp Ip Rp^T (symmetric)
+        (p00, p01, p02), (p10, p11, p12), (p20, p21, p22) = c.Ip
+        Rp = self.Rp
+        RI = [(r0 * p00 + r1 * p10 + r2 * p20, r0 * p01 + r1 * p11 + r2 * p21,
+               r0 * p02 + r1 * p12 + r2 * p22) for r0, r1, r2 in Rp]
+        i00, i01, i02 = (_dot(RI[0], Rp[j]) for j in range(3))
+        i11, i12, i22 = _dot(RI[1], Rp[1]), _dot(RI[1], Rp[2]), _dot(RI[2], Rp[2])
+        self.Ipw = ((i00, i01, i02), (i01, i11, i12), (i02, i12, i22))
 
     def kinematics(self, geom: WMR3Geometry, inertia: WMR3Inertia) -> PlatformKinematics:
         """:class:`PlatformKinematics` at the same state (computed once)."""

@@ -70,8 +70,10 @@ TRACTION = {"mu_peak": MODEL.curve.mu_peak, "slip_peak": MODEL.curve.slip_peak,
 TREAD_RADIUS = MODEL.geom.wheel.r1 + MODEL.geom.wheel.r2
 STOP_TIME = 1.0
 DEFAULT_STEP = 0.01
-#: WMR3Platform's ROS2 sub-steps per macro step (dt = 2.5 ms)
-N_SUB = 4
+#: WMR3Platform's ROS2 sub-steps per macro step (dt = 3.3 ms; 4 take 8 platform evaluations
+#: per step instead of 6 and change the 2 s plane figures by 1e-7 m and 4e-3 N RMS,
+#: tests/test_cosim_compliant.py)
+N_SUB = 3
 #: instances that carry the ``terrain`` parameter
 TERRAIN_INSTANCES = ("WMR3Platform", "TorusContact1", "TorusContact2", "TorusContact3")
 XYZ = "xyz"
