@@ -310,17 +310,37 @@ def test_fast_circle_differs_from_the_continuous_controller_scenario(tmp_path: P
 
 
 @pytest.mark.slow
-def test_two_hills_compliant_folds_a_rear_wheel_at_2_53_s(tmp_path: Path) -> None:
+def test_two_hills_compliant_lifts_wheel_1_at_2_577_s(tmp_path: Path) -> None:
     """docs/results.md and the README: the compliant robot (``--set model=compliant``,
-    started on its springs) crosses the first hill without lifting a wheel, min xi
-    43.7 N, and the case stops at 2.53 s where a rear wheel's tilt passes 1 rad (the
-    tilt limit). Bands: the quoted rounding (0.05 N; the case's BDF is 0.035 N from
-    LSODA at rtol 1e-9 on this terrain) and 5 ms on the stop (an event, located by
-    the solver)."""
-    quoted("min xi 43.7 N", "The case stops at 2.53 s")
-    quoted("tilt > 1 rad at 2.53 s", page=ROOT / "README.md")
+    started on its springs, ``--set t_end=2.7``) crosses the first hill without lifting
+    a wheel, min xi 43.7 N (at 2.12 s), and lifts wheel 1 at the second at 2.577 s (xi
+    reaches 0 there: on two wheels) and sets it down again by 2.7 s, with a rear wheel
+    tilted by up to 1.38 rad; it runs to the end without reaching the tilt limit
+    (1.5 rad), while the former limit of 1 rad stops it at 2.53 s, before the lift-off.
+    Bands: the quoted rounding (0.05 N; the case's BDF is 0.039 N from LSODA at rtol
+    1e-9 on this terrain; 0.5 ms on the lift-off, located on the dense output: 6e-6 s
+    from the reference; 0.01 rad on the sampled tilt peak; 5 ms on the stop, an event
+    located by the solver)."""
+    import csv
+
+    quoted("min xi 43.7 N", "lifts wheel 1 at 2.577 s")
+    quoted("lifts wheel 1 at 2.577 s", page=ROOT / "README.md")
     s = run_case("wmr3-stability-uneven", tmp_path, {"model": "compliant", "t_end": "2.7"})
-    assert "tilt limit" in s["solver_status"]
-    assert s["t_end_s"] == pytest.approx(2.53, abs=0.005)
-    assert s["liftoff_time_s"] is None and s["tipover_time_s"] is None
-    assert s["min_xi"] == pytest.approx(43.7, abs=0.05)
+    assert s["t_end_s"] == pytest.approx(2.7) and "tilt limit" not in s["solver_status"]
+    assert s["liftoff_time_s"] == pytest.approx(2.577, abs=0.0005)
+    assert s["tipover_time_s"] == pytest.approx(s["liftoff_time_s"], abs=1e-6)
+    rows = list(csv.DictReader(open(tmp_path / "timeseries.csv", encoding="utf-8")))
+    first = [r for r in rows if float(r["t"]) < s["liftoff_time_s"] - 0.05]
+    assert min(float(r["xi"]) for r in first) == pytest.approx(43.7, abs=0.05)
+    assert all(min(float(r[f"N{i}"]) for i in (1, 2, 3)) > 0 for r in first)
+    lifted = [r for r in rows if float(r["t"]) > s["liftoff_time_s"]]
+    assert float(lifted[0]["N1"]) == 0.0 and float(rows[-1]["N1"]) > 0.0  # lands again
+    # the peak 1.377 rad (2 ms samples of the reference); the case's 21.6 ms samples: 1.371
+    assert max(-s["delta_range_rad"][0], s["delta_range_rad"][1]) == pytest.approx(1.377,
+                                                                                 abs=0.01)
+    # the library's former limit, 1 rad, passed before the lift-off
+    quoted("with `--set max_wheel_tilt=1` it stops at 2.53 s, before the lift-off")
+    s1 = run_case("wmr3-stability-uneven", tmp_path / "tilt1",
+                  {"model": "compliant", "t_end": "2.7", "max_wheel_tilt": "1"})  # fmt: skip
+    assert "tilt limit" in s1["solver_status"] and s1["liftoff_time_s"] is None
+    assert s1["t_end_s"] == pytest.approx(2.53, abs=0.005)

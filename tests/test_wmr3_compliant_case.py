@@ -12,6 +12,9 @@
   start differs by 0.4 mm and 40 N).
 * Its cost, slow tier: the compliant case's integration loop within 3x the
   no-slip case's on the same inputs, measured in one process.
+* Its lift-off on the two hills (slow tier): located on the dense output, within
+  1 ms of the reference's located the same way (measured 6e-6 s), and the tilt
+  limit as a case parameter (``--set max_wheel_tilt``).
 """
 
 from __future__ import annotations
@@ -104,3 +107,44 @@ def test_wheel_tilt_limit_stops_the_run_and_keeps_the_samples():
     assert "tilt limit" in run.status and run.t[-1] < 0.5
     assert np.max(np.abs(run.X[:-1, 9:11])) < 2e-4
     assert np.max(np.abs(run.X[-1, 9:11])) == pytest.approx(2e-4, rel=1e-3)
+
+
+def test_case_tilt_limit_is_a_parameter(tmp_path):
+    """``--set max_wheel_tilt``: 2e-4 rad stops the plane case's turn (rear tilts of
+    about 1e-3 rad within 0.5 s) at the limit, the summary says so; 0 and pi/2 (the
+    wheel lying flat, where the torus contact degenerates) are refused."""
+    s = run_case("wmr3-stability-plane", tmp_path,
+                 {"t_end": "0.5", "n_out": "26", "model": "compliant",
+                  "max_wheel_tilt": "2e-4"})  # fmt: skip
+    assert "tilt limit" in s["solver_status"] and s["t_end_s"] < 0.5
+    assert s["max_wheel_tilt"] == 2e-4
+    assert max(-s["delta_range_rad"][0], s["delta_range_rad"][1]) == pytest.approx(2e-4,
+                                                                                 rel=1e-3)
+    for bad in ("0", str(math.pi / 2)):
+        with pytest.raises(ValueError, match="max_wheel_tilt"):
+            coerce_params(get_case("wmr3-stability-plane"), {"max_wheel_tilt": bad})
+
+
+@pytest.mark.slow
+def test_two_hills_liftoff_within_1ms_of_the_reference(tmp_path):
+    """The two-hills case past its lift-off (``--set t_end=2.7``; the case's BDF at rtol
+    1e-5, its default tilt limit 1.5 rad) against LSODA at rtol 1e-9 on the same inputs
+    to 2.6 s, both lift-offs located on the solvers' dense outputs: within 1 ms (the
+    issue asks 10 ms; measured 2.577246 s vs 2.577252 s), the tip-over (xi reaching 0)
+    at the same instant (on two wheels xi is 0), and the reference runs through to
+    2.6 s without a stop, so the case's 1.5 rad limit does not cut the physics short."""
+    import math as m
+
+    from wmr_models.terrain import builtin_terrain
+    from wmr_models.traction import PeakedCurve
+
+    s = run_case("wmr3-stability-uneven", tmp_path, {"model": "compliant", "t_end": "2.7"})
+    g = builtin_terrain("two-hills")
+    model = CompliantModel(curve=PeakedCurve(mu_peak=1.0))
+    X0 = compliant_equilibrium(model, g, 1.0 / 3.0, 0.0, m.pi / 2)
+    ref = simulate_compliant(model, g, X0, (-4.0, -4.0, 0.0), 2.6, n_out=131, method="LSODA",
+                             rtol=1e-9, atol=1e-11, max_wheel_tilt=1.5)  # fmt: skip
+    assert ref.t[-1] == pytest.approx(2.6), ref.status
+    assert ref.liftoff_at is not None and s["liftoff_time_s"] is not None
+    assert abs(s["liftoff_time_s"] - ref.liftoff_at) < 1e-3, (s["liftoff_time_s"], ref.liftoff_at)
+    assert abs(s["tipover_time_s"] - ref.tipover_at) < 1e-3, (s["tipover_time_s"], ref.tipover_at)

@@ -25,14 +25,17 @@ up to the integration error (:meth:`CompliantRun.energy_residual`).
 Modelling choices: the ones of the three modules above; the no-slip model's
 inertia data; tip-over time = first sample with the force-angle measure
 xi <= 0 (support points: the three contact points, as the no-slip model);
-lift-off time = first sample after ``settle_time`` with some N_i = 0.
+lift-off time = first sample after ``settle_time`` with some N_i = 0. The first
+lift-off and the first xi <= 0 are also located between the samples on the
+solver's dense output (:attr:`CompliantRun.liftoff_at`, :attr:`CompliantRun.tipover_at`).
 """
 
 from __future__ import annotations
 
+import bisect
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -56,6 +59,21 @@ N_X = 24
 N_AUG = N_X + 4  # + actuator work, joint, contact and friction dissipation
 #: the integrators :func:`simulate_compliant` takes
 METHODS = {"BDF": BDF, "LSODA": LSODA, "Radau": Radau, "RK45": RK45, "DOP853": DOP853}
+
+
+def jacobian_sparsity() -> NDArray[np.float64]:
+    """Structure of d rhs / d Y (N_AUG, N_AUG) for the implicit methods (BDF, Radau).
+
+    Rows 0-11 (q' = s) are the identity on s; nothing depends on the wheel spin angles
+    theta_1..3 (q[6:9]: the wheels are axisymmetric about their axles) or on the four
+    quadratures. The finite-difference Jacobian then costs 21 evaluations instead of 28;
+    the structure only enters the Newton iteration, not the accepted solution."""
+    S = np.ones((N_AUG, N_AUG))
+    S[:12] = 0.0
+    S[np.arange(12), 12 + np.arange(12)] = 1.0
+    S[:, 6:9] = 0.0
+    S[:, N_X:] = 0.0
+    return S
 
 
 @dataclass(frozen=True)
@@ -144,6 +162,13 @@ def wheel_loads(
 
 
 TorqueFn = Callable[[float, Vec], ArrayLike]
+#: N (N) below which a wheel counts as off the ground when the lift-off is located (N is
+#: exactly 0 off the ground, never negative: the root of N - LOAD_ZERO is the lift-off)
+LOAD_ZERO = 1e-9
+#: xi (N) at or below which the robot counts as tipping when xi <= 0 is located: on two
+#: wheels (one lifted) the resultant passes through their axis and xi is 0 to round-off
+#: (+-1e-13 N on the two hills), so "xi <= 0" at a sample is decided by that noise
+XI_ZERO = 1e-9
 
 
 def _rhs(model: CompliantModel, ground: Surface, torques: TorqueFn):
@@ -172,7 +197,11 @@ class CompliantRun:
     contact and friction dissipation; contacts (T, 3, 3) m; N, gap, v_slip_long,
     v_slip_lat, F_t, F_lat (T, 3); com, f_r, n_r (T, 3); xi (T,) N,
     critical_axis (T,) 0-based; energy (T, 3) J: kinetic, potential (gravity
-    + tilt springs), contact elastic; wall_s; status; nfev (right-hand side evaluations).
+    + tilt springs), contact elastic; wall_s; status; nfev (right-hand side evaluations);
+    liftoff_at, tipover_at (s): the first lift-off (some N_i reaching 0) and the first
+    xi <= 0 after t = 0 located between the samples that bracket it (root on the
+    solver's dense output, to 1e-9 s; thresholds :data:`LOAD_ZERO`, :data:`XI_ZERO`),
+    None when no sample has it.
     """
 
     t: Vec
@@ -194,6 +223,8 @@ class CompliantRun:
     wall_s: float
     status: str
     nfev: int = 0
+    liftoff_at: float | None = None
+    tipover_at: float | None = None
 
     def energy_residual(self) -> Vec:
         """E(t) + dissipation - actuator work - E(0) (J), (T,)."""
@@ -266,29 +297,73 @@ def simulate_compliant(
              (folded, "a rear wheel tilted past max_wheel_tilt (tilt limit)"))
 
     t0 = time.perf_counter()
-    T, Y, status = _integrate(rhs, np.concatenate((X0, np.zeros(4))), t_eval, stops,
-                              method, rtol, atol)  # fmt: skip
+    T, Y, status, steps = _integrate(rhs, np.concatenate((X0, np.zeros(4))), t_eval, stops,
+                                     method, rtol, atol)  # fmt: skip
     wall = time.perf_counter() - t0
-    return _post(model, ground, tq, T, Y, wall, status, rhs.nfev)
+    run = _post(model, ground, tq, T, Y, wall, status, rhs.nfev)
+    return _locate_instants(model, ground, tq, run, steps)
+
+
+def _min_load(model: CompliantModel, ground: Surface, tq, t: float, Y: Vec) -> float:
+    return float(wheel_loads(model, ground, Y[:N_X]).N.min())
+
+
+def _xi(model: CompliantModel, ground: Surface, tq, t: float, Y: Vec) -> float:
+    X = Y[:N_X]
+    wl = wheel_loads(model, ground, X)
+    ev = evaluate_platform(model.geom, model.inertia, X, tq(t, X), wl.F, wl.p)
+    fa = force_angle_measure_series(wl.p[None], ev.com[None], ev.f_r[None], ev.n_r[None])
+    return float(fa.xi[0])
+
+
+def _locate_instants(model, ground, tq, run: CompliantRun, steps) -> CompliantRun:
+    """``run`` with liftoff_at / tipover_at: the first sample k > 0 with min N <= LOAD_ZERO
+    (xi <= XI_ZERO), refined by brentq on the dense output over [t_{k-1}, t_k] (the root
+    of min N - LOAD_ZERO, of xi - XI_ZERO)."""
+    ends = [b for _, b, _ in steps]
+
+    def state(t: float) -> Vec:
+        j = min(bisect.bisect_left(ends, t), len(steps) - 1)
+        return steps[j][2](t)
+
+    def locate(samples: Vec, fn, level: float) -> float | None:
+        k = np.flatnonzero(samples[1:] <= level)
+        if not k.size or not steps:
+            return None
+        k = int(k[0]) + 1
+        a, b = float(run.t[k - 1]), float(run.t[k])
+        try:
+            return float(brentq(lambda t: fn(model, ground, tq, t, state(t)) - level, a, b,
+                                xtol=1e-9))  # fmt: skip
+        except (ValueError, RuntimeError, SimulationError):
+            return b  # no sign change on the interpolant (or no contact): the sample
+
+    return replace(run, liftoff_at=locate(run.N.min(axis=1), _min_load, LOAD_ZERO),
+                   tipover_at=locate(run.xi, _xi, XI_ZERO))  # fmt: skip
 
 
 def _integrate(rhs, Y0: Vec, t_eval: Vec, stops, method: str, rtol: float, atol: float):
     """One solver (scipy's OdeSolver ``method``) stepped to t_eval[-1], sampled at t_eval
     with its dense output, so that a failure (a contact the geometry cannot resolve, a
-    solver breakdown) keeps the samples already computed: (times, states, status)."""
+    solver breakdown) keeps the samples already computed: (times, states, status, steps:
+    (t_old, t, dense output) per step)."""
     if method not in METHODS:
         raise ParameterError("method", method, f"one of {', '.join(METHODS)}")
     T, Y = [float(t_eval[0])], [Y0]
+    steps: list = []  # (t_old, t, dense output) of every step: the instants' location
     status = "The solver successfully reached the end of the integration interval."
     try:
+        extra = {"jac_sparsity": jacobian_sparsity()} if method in ("BDF", "Radau") else {}
         solver = METHODS[method](rhs, float(t_eval[0]), Y0, float(t_eval[-1]), rtol=rtol,
-                                 atol=atol)  # fmt: skip
+                                 atol=atol, **extra)  # fmt: skip
         k = 1
         while k < len(t_eval):
             msg = solver.step()
             if solver.status == "failed":
-                return np.array(T), np.array(Y), f"stopped after t = {T[-1]:.4g} s: {msg}"
+                return (np.array(T), np.array(Y), f"stopped after t = {T[-1]:.4g} s: {msg}",
+                        steps)  # fmt: skip
             sol = solver.dense_output()
+            steps.append((solver.t_old, solver.t, sol))
             hit = [(fn, what) for fn, what in stops if fn(solver.t, solver.y) < 0]
             if hit:
                 fn, what = hit[0]
@@ -299,15 +374,15 @@ def _integrate(rhs, Y0: Vec, t_eval: Vec, stops, method: str, rtol: float, atol:
                     k += 1
                 T.append(te)
                 Y.append(sol(te))
-                return np.array(T), np.array(Y), f"stopped at t = {te:.4g} s: {what}"
+                return np.array(T), np.array(Y), f"stopped at t = {te:.4g} s: {what}", steps
             while k < len(t_eval) and t_eval[k] <= solver.t:
                 T.append(float(t_eval[k]))
                 Y.append(solver.y.copy() if t_eval[k] == solver.t else sol(t_eval[k]))
                 k += 1
     except Exception as exc:
         return np.array(T), np.array(Y), (
-            f"stopped after t = {T[-1]:.4g} s: {type(exc).__name__}: {exc}")
-    return np.array(T), np.array(Y), status
+            f"stopped after t = {T[-1]:.4g} s: {type(exc).__name__}: {exc}"), steps
+    return np.array(T), np.array(Y), status, steps
 
 
 def compliant_equilibrium(

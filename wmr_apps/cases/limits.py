@@ -64,6 +64,7 @@ RANGES: dict[str, Range] = {
     # torus wheel (lecture 2)
     "r1": POSITIVE, "r2": POSITIVE, "mass": POSITIVE, "degree": Range(ge=1, le=5, integer=True),
     "tilt0": Range(gt=-HALF_PI, lt=HALF_PI), "max_tilt": Range(gt=0.0, le=HALF_PI),
+    "max_wheel_tilt": Range(gt=0.0, lt=HALF_PI),
     "rtol": Range(gt=0.0, lt=1.0), "patch_size": POSITIVE, "start_u": FRACTION,
     "start_v": FRACTION, "amplitude": NONNEGATIVE, "speed0": Range(),
     # three-wheeled robot (lecture 3): friction, terrain shape, stabilisation

@@ -36,8 +36,10 @@ hills) and the start poses are ours; the plots say so.
 
 * The four stability cases take ``--set model=compliant`` (default ``noslip``):
   the monolithic compliant robot (slip, lift-off) with the same inputs, terrain
-  and start, at ``rtol`` (default 1e-5); columns, summary keys and what is not
-  defined for it: :mod:`wmr_apps.cases.wmr3_compliant_case`.
+  and start, at ``rtol`` (default 1e-5), stopping where a rear wheel's tilt passes
+  ``max_wheel_tilt`` (default 1.5 rad; the no-slip model keeps its own 1.2 rad);
+  columns, summary keys and what is not defined for it:
+  :mod:`wmr_apps.cases.wmr3_compliant_case`.
 
 All dynamics cases use :class:`~wmr_models.wmr3.WMR3Inertia`'s defaults,
 including our steering link, actuator rotor inertias and steering damper
@@ -73,7 +75,7 @@ from wmr_apps.cases.motion import (
 )
 from wmr_apps.cases.plotting import pyplot
 from wmr_apps.cases.registry import register
-from wmr_apps.cases.wmr3_compliant_case import compliant_case
+from wmr_apps.cases.wmr3_compliant_case import MAX_WHEEL_TILT, compliant_case
 from wmr_models.stability import force_angle_measure_series
 from wmr_models.surfaces import GraphSurface, Surface
 from wmr_models.terrain import (  # noqa: F401  (hills_terrain: re-exported, moved there)
@@ -97,8 +99,9 @@ from wmr_models.wmr3 import (
 )
 
 _RECON = "reconstruction, not the lecture's data"
-#: the stability cases' model choice (wmr_apps.cases.wmr3_compliant_case) and its rtol
-MODEL_DEFAULTS = {"model": "noslip", "rtol": 1e-5}
+#: the stability cases' model choice (wmr_apps.cases.wmr3_compliant_case), its rtol and
+#: its rear-wheel tilt limit (rad; compliant model only)
+MODEL_DEFAULTS = {"model": "noslip", "rtol": 1e-5, "max_wheel_tilt": MAX_WHEEL_TILT}
 
 
 # ----------------------------------------------------------------------------- plots

@@ -7,18 +7,30 @@ defaults) with the no-slip case's inputs (torques), terrain and start pose
 (x_c, y_c, heading), started at rest in static equilibrium on the contact
 springs (:func:`~wmr_models.wmr3_compliant.compliant_equilibrium`: no drop).
 
-Integrator: BDF at ``rtol`` (default 1e-5, atol 1e-2 rtol), the fastest of
+Integrator: BDF at ``rtol`` (default 1e-5, atol 1e-2 rtol) with the Jacobian's
+structure (:func:`~wmr_models.wmr3_compliant.jacobian_sparsity`), the fastest of
 BDF/LSODA/Radau on this stiff model (contact modes about 300 rad/s, slip time
 constants about 0.1 ms); the tests' reference is LSODA at rtol 1e-9. Measured
 difference of the case from the reference: plane case over 2 s, pose 3e-7 m,
-normal loads 3e-4 N, xi 1.1e-3 N; two hills over 2.5 s, 2.5e-6 m, 0.017 N,
-0.035 N (tests/test_wmr3_compliant_case.py asserts 1e-6 m, 0.01 N, 0.01 N on
-the plane over 0.5 s). Integration loop, compliant / no-slip case on the same
-inputs at the cases' defaults, one run each on 2 shared cores: plane 0.71,
-incline 1.92, obstacle 1.40, two hills 3.16 (the no-slip run stops at 2.3 s at
-its lift-off event, the compliant one runs on to 2.5 s: 2.9 per simulated
-second); whole case (plots included) 0.68-1.45. At rtol 1e-6 the plane's loop
-ratio is 3.8 (2 s), at 1e-4 0.7 with 10x the differences.
+normal loads 3e-4 N, xi 1.1e-3 N; two hills over 2.7 s (``--set t_end=2.7``,
+past the lift-off), 5.8e-6 m, 0.018 N, 0.039 N, and the first lift-off at
+2.577246 s vs 2.577252 s (tests/test_wmr3_compliant_case.py asserts 1e-6 m,
+0.01 N, 0.01 N on the plane over 0.5 s and the lift-off within 1 ms).
+
+The run stops where a rear wheel's tilt |delta_i| passes ``max_wheel_tilt``
+(default :data:`MAX_WHEEL_TILT` = 1.5 rad, the "tilt limit": towards lying flat
+the torus contact degenerates to a circle, at pi/2) or where the platform tilts
+past 1.2 rad (fallen). On the two hills a rear wheel reaches 1.377 rad at
+2.6 s; a limit of 1 rad (the library's default) would stop the run at 2.529 s,
+before the lift-off at 2.577 s.
+
+Integration loop, compliant / no-slip case on the same inputs at the cases'
+defaults, CPU time in one process, median of 3 (load 3.5 on 2 shared cores):
+plane 0.63, incline 2.05, obstacle 1.22, two hills 1.49, and 1.92 on the two
+hills to 2.7 s (the no-slip run stops at 2.3 s at its lift-off event). The
+Jacobian's structure saves 7 of its 28 finite-difference evaluations (on the
+two hills to 2.7 s: 3149 right-hand sides instead of 4475, loop ratio 3.0
+before).
 
 ``timeseries.csv`` has the no-slip case's columns in the same order (t, the
 platform pose, xi, critical_axis (1-based), N1..N3, traction_ratio1..3, valid,
@@ -29,9 +41,11 @@ of its own) and ``holonomic_residual`` (it has no holonomic constraints) are
 NaN. The summary has the no-slip case's keys where they are defined
 (``max_holonomic_residual_m`` and ``no_slip_invalid_from_s`` are null;
 ``max_slip_speed_mps`` is the largest contact slip speed, which a traction
-needs) and adds ``model``, ``liftoff_time_s`` (first output time after the
-start with some N_i = 0, null when none) beside ``tipover_time_s`` (first
-xi <= 0), ``min_normal_load_N``, ``nfev`` and ``rtol``. Plots:
+needs) and adds ``model``, ``liftoff_time_s`` (the first lift-off after the
+start, some N_i reaching 0, null when none) beside ``tipover_time_s`` (the first
+xi <= 0), both located between the output samples on the solver's dense output
+(:attr:`~wmr_models.wmr3_compliant.CompliantRun.liftoff_at`, ``tipover_at``),
+``min_normal_load_N``, ``nfev``, ``rtol`` and ``max_wheel_tilt``. Plots:
 ``stability.png`` and ``normal_loads.png`` with the lift-off and tip-over times.
 """
 
@@ -59,6 +73,8 @@ __all__ = ["MODELS", "compliant_case", "write_compliant_timeseries"]
 
 #: the values of the stability cases' ``model`` parameter
 MODELS = ("noslip", "compliant")
+#: the case's rear-wheel tilt limit (rad, parameter ``max_wheel_tilt``; module doc)
+MAX_WHEEL_TILT = 1.5
 HEAD = ("t,x_c,y_c,z_c,gamma,beta,alpha,xi,critical_axis,N1,N2,N3,traction_ratio1,"
         "traction_ratio2,traction_ratio3,valid,holonomic_residual")
 
@@ -80,7 +96,7 @@ def write_compliant_timeseries(path: Path, run: CompliantRun) -> None:
                fmt="%.17g")  # fmt: skip
 
 
-def _summary(run: CompliantRun, rtol: float, nfev: int) -> dict[str, Any]:
+def _summary(run: CompliantRun, rtol: float, nfev: int, max_wheel_tilt: float) -> dict[str, Any]:
     E = run.energy.sum(axis=1)
     k = int(np.argmin(run.xi))
     slip = np.hypot(run.v_slip_long, run.v_slip_lat)
@@ -97,8 +113,8 @@ def _summary(run: CompliantRun, rtol: float, nfev: int) -> dict[str, Any]:
         "max_traction_ratio": float(np.nanmax(tr)) if np.isfinite(tr).any() else None,
         "min_xi": float(run.xi[k]),
         "critical_axis": int(run.critical_axis[k]) + 1,
-        "tipover_time_s": run.tipover_time,
-        "liftoff_time_s": run.liftoff_time(0.0),
+        "tipover_time_s": run.tipover_at,
+        "liftoff_time_s": run.liftoff_at,
         "no_slip_invalid_from_s": None,
         "delta_range_rad": [float(run.X[:, 9:11].min()), float(run.X[:, 9:11].max())],
         "phi3_range_rad": [float(run.X[:, 11].min()), float(run.X[:, 11].max())],
@@ -107,6 +123,7 @@ def _summary(run: CompliantRun, rtol: float, nfev: int) -> dict[str, Any]:
         "xi_start_N": float(run.xi[0]),
         "xi_end_N": float(run.xi[-1]),
         "rtol": rtol,
+        "max_wheel_tilt": max_wheel_tilt,
         "nfev": nfev,
         "solver_status": run.status,
     }
@@ -134,8 +151,8 @@ def _plot(path: Path, t, ys, ylabel: str, title: str, vlines) -> None:
 
 
 def _plots(out: Path, run: CompliantRun, name: str, theta: np.ndarray) -> None:
-    vl = [(v, lab) for v, lab in ((run.liftoff_time(0.0), "first lift-off (N = 0)"),
-                                  (run.tipover_time, "xi <= 0")) if v is not None]
+    vl = [(v, lab) for v, lab in ((run.liftoff_at, "first lift-off (N = 0)"),
+                                  (run.tipover_at, "xi <= 0")) if v is not None]
     fr = np.linalg.norm(run.f_r, axis=1)
     names = ("axis 1 (1-2, rear)", "axis 2 (2-3, left)", "axis 3 (3-1, right)")
     _plot(out / "stability.png", run.t,
@@ -155,13 +172,14 @@ def compliant_case(out: Path, params: Mapping[str, Any], ground: Surface, pose, 
     X0 = compliant_equilibrium(model, ground, *pose)
     t_start = time.perf_counter() - t0
     rtol = float(params.get("rtol", 1e-5))
+    tilt = float(params.get("max_wheel_tilt", MAX_WHEEL_TILT))
     run = simulate_compliant(model, ground, X0, torques, float(params["t_end"]),
                              n_out=int(params["n_out"]), method="BDF", rtol=rtol,
-                             atol=1e-2 * rtol)  # fmt: skip
+                             atol=1e-2 * rtol, max_wheel_tilt=tilt)  # fmt: skip
     write_compliant_timeseries(out / "timeseries.csv", run)
     fa = force_angle_measure_series(run.contacts, run.com, run.f_r, run.n_r)
     _plots(out, run, name, np.asarray(fa.theta))
-    s = _summary(run, rtol, run.nfev)
+    s = _summary(run, rtol, run.nfev, tilt)
     s["equilibrium_wall_s"] = t_start
     view = SimpleNamespace(t=run.t, X=run.X, contacts=run.contacts, com=run.com, f_r=run.f_r,
                            xi=run.xi, theta=np.asarray(fa.theta))
