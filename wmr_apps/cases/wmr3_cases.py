@@ -73,7 +73,8 @@ from wmr_apps.cases.motion import (
     wmr3_kinematics_motion,
     wmr3_motion,
 )
-from wmr_apps.cases.plotting import pyplot
+from wmr_apps.cases.plotting import RECON as _RECON
+from wmr_apps.cases.plotting import plot_series, pyplot
 from wmr_apps.cases.registry import register
 from wmr_apps.cases.wmr3_compliant_case import MAX_WHEEL_TILT, compliant_case
 from wmr_models.stability import force_angle_measure_series
@@ -98,7 +99,6 @@ from wmr_models.wmr3 import (
     simulate_inverse_kinematics,
 )
 
-_RECON = "reconstruction, not the lecture's data"
 #: the stability cases' model choice (wmr_apps.cases.wmr3_compliant_case), its rtol and
 #: its rear-wheel tilt limit (rad; compliant model only)
 MODEL_DEFAULTS = {"model": "noslip", "rtol": 1e-5, "max_wheel_tilt": MAX_WHEEL_TILT}
@@ -140,36 +140,11 @@ def _plot_loci(path: Path, ground: Surface, contacts, centres, platform, title: 
     plt.close(fig)
 
 
-def _plot_series(
-    path: Path,
-    t,
-    ys: list[tuple[np.ndarray, str]],
-    ylabel: str,
-    title: str,
-    logy: bool = False,
-    vlines: list[tuple[float, str]] | None = None,
-) -> None:
-    plt = pyplot()
-    fig, ax = plt.subplots(figsize=(7, 4))
-    for y, lab in ys:
-        (ax.semilogy if logy else ax.plot)(t, np.abs(y) if logy else y, label=lab)
-    for tv, lab in vlines or []:
-        ax.axvline(tv, color="k", ls=":", label=lab)
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel(ylabel)
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8)
-    ax.set_title(f"{title} ({_RECON})", fontsize=9)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-
-
 def _common_plots(
     out: Path, ground: Surface, t, x, contacts, centres, hol, dist, slip, name: str
 ) -> None:
     _plot_loci(out / "loci.png", ground, contacts, centres, x[:, 0:3], f"{name}: loci")
-    _plot_series(
+    plot_series(
         out / "tilts.png",
         t,
         [(x[:, 9], "delta_1"), (x[:, 10], "delta_2")],
@@ -179,11 +154,11 @@ def _common_plots(
     pos = np.max(np.abs(hol.reshape(-1, 3, 6)[:, :, :3]), axis=2)
     ys = [(pos[:, i] + 1e-18, f"|C_{i + 1}(q) - C_{i + 1}(chain)|_inf") for i in range(3)]
     ys += [(dist[:, k] + 1e-18, lab) for k, lab in enumerate(("l_12", "l_23", "l_31"))]
-    _plot_series(
+    plot_series(
         out / "constraints.png", t, ys, "residual [m]", f"{name}: holonomic constraints", logy=True
     )
     sp = np.linalg.norm(slip, axis=2)
-    _plot_series(
+    plot_series(
         out / "slip.png",
         t,
         [(sp[:, i] + 1e-18, f"wheel {i + 1}") for i in range(3)],
@@ -288,14 +263,14 @@ def run_inverse(out_dir: Path, params: Mapping[str, Any]) -> dict[str, Any]:
         inv.slip,
         "inverse kinematics",
     )
-    _plot_series(
+    plot_series(
         out_dir / "actuator_rates.png",
         inv.t,
         [(inv.xdot[:, 6], "theta_1'"), (inv.xdot[:, 7], "theta_2'"), (inv.xdot[:, 11], "phi_3'")],
         "rate [rad/s]",
         "inverse kinematics: actuator rates",
     )
-    _plot_series(
+    plot_series(
         out_dir / "roundtrip.png",
         direct.t[:n],
         [
@@ -369,7 +344,7 @@ def _dyn_plots(out: Path, ground: Surface, run: DynamicsRun, name: str, mu: floa
     if inv is not None:
         vl.append((inv, "no-slip model invalid"))
     names = ("axis 1 (1-2, rear)", "axis 2 (2-3, left)", "axis 3 (3-1, right)")
-    _plot_series(
+    plot_series(
         out / "stability.png",
         run.t,
         [(run.theta[:, i] * fr, f"theta_{i} |f_r| {names[i]}") for i in range(3)]
@@ -378,7 +353,7 @@ def _dyn_plots(out: Path, ground: Surface, run: DynamicsRun, name: str, mu: floa
         f"{name}: force-angle measure per axis",
         vlines=vl,
     )
-    _plot_series(
+    plot_series(
         out / "normal_loads.png",
         run.t,
         [(run.normal_load[:, i], f"wheel {i + 1}") for i in range(3)],

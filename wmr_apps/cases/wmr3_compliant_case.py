@@ -59,6 +59,7 @@ from typing import Any
 
 import numpy as np
 
+from wmr_apps.cases.plotting import plot_series
 from wmr_models.stability import force_angle_measure_series
 from wmr_models.surfaces import Surface
 from wmr_models.traction import PeakedCurve
@@ -129,38 +130,18 @@ def _summary(run: CompliantRun, rtol: float, nfev: int, max_wheel_tilt: float) -
     }
 
 
-def _plot(path: Path, t, ys, ylabel: str, title: str, vlines) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(7, 4))
-    for y, lab in ys:
-        ax.plot(t, y, label=lab)
-    for tv, lab in vlines:
-        ax.axvline(tv, color="k", ls=":", label=lab)
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel(ylabel)
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8)
-    ax.set_title(f"{title} (reconstruction, not the lecture's data)", fontsize=9)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-
-
 def _plots(out: Path, run: CompliantRun, name: str, theta: np.ndarray) -> None:
     vl = [(v, lab) for v, lab in ((run.liftoff_at, "first lift-off (N = 0)"),
                                   (run.tipover_at, "xi <= 0")) if v is not None]
     fr = np.linalg.norm(run.f_r, axis=1)
     names = ("axis 1 (1-2, rear)", "axis 2 (2-3, left)", "axis 3 (3-1, right)")
-    _plot(out / "stability.png", run.t,
-          [(theta[:, i] * fr, f"theta_{i} |f_r| {names[i]}") for i in range(3)]
-          + [(run.xi, "xi = min")], "stability margin [N]",
-          f"{name} (compliant): force-angle measure", vl)  # fmt: skip
-    _plot(out / "normal_loads.png", run.t, [(run.N[:, i], f"wheel {i + 1}") for i in range(3)],
-          "normal load [N]", f"{name} (compliant): normal loads", vl)  # fmt: skip
+    plot_series(out / "stability.png", run.t,
+                [(theta[:, i] * fr, f"theta_{i} |f_r| {names[i]}") for i in range(3)]
+                + [(run.xi, "xi = min")], "stability margin [N]",
+                f"{name} (compliant): force-angle measure", vlines=vl)  # fmt: skip
+    plot_series(out / "normal_loads.png", run.t,
+                [(run.N[:, i], f"wheel {i + 1}") for i in range(3)], "normal load [N]",
+                f"{name} (compliant): normal loads", vlines=vl)  # fmt: skip
 
 
 def compliant_case(out: Path, params: Mapping[str, Any], ground: Surface, pose, torques,
