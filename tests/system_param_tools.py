@@ -3,9 +3,9 @@
 
 :func:`run` returns {"ok": bool, "error": text, signal: [...]} for the Real signals
 ``"Inst.var"`` asked for: the samples at 0, h, 2h, ... (libcosim: its time-series
-observer; Ecos: ``get_real`` before the first and after each step, with the file's
-parameter set ``default``; ours: :func:`cosim.simulate` with libcosim's exchange,
-``exchange="direct"``, and ``init_passes``).
+observer, and "time": its sample times in s; Ecos: ``get_real`` before the first and
+after each step, with the file's parameter set ``default``; ours: :func:`cosim.simulate`
+with libcosim's exchange, ``exchange="direct"``, and ``init_passes``).
 """
 
 from __future__ import annotations
@@ -38,8 +38,9 @@ def _libcosim(ssp: str, stop: float, step: float, signals: list[str], _: int) ->
     ex.simulate_until(n * int(round(step * 1e9)))
     out = {}
     for s, ref in refs.items():
-        _, _, vals = obs.time_series_real_samples(*ref, 0, n + 1)
+        t, _, vals = obs.time_series_real_samples(*ref, 0, n + 1)
         out[s] = [float(v) for v in vals]
+    out["time"] = [x * 1e-9 for x in t]
     return out
 
 

@@ -26,15 +26,13 @@
 
 from __future__ import annotations
 
-import json
 import math
-import subprocess
-import sys
 import warnings
 from pathlib import Path
 
 import numpy as np
 import pytest
+from system_param_tools import run_tool
 
 from wmr_apps.systems.wmr3_compliant import DEFAULT_STEP, TORQUES, TRACTION, wmr3_compliant_system
 from wmr_fmi_tools.host import ensure_built
@@ -49,7 +47,6 @@ from wmr_models.wmr3_compliant import CompliantModel, compliant_equilibrium, sim
 
 pytestmark = pytest.mark.fmu
 
-ROOT = Path(__file__).resolve().parents[1]
 WHEELS = (1, 2, 3)
 REC = (["WMR3Platform.x_c", "WMR3Platform.y_c", "WMR3Platform.z_c", "WMR3Platform.gamma",
         "StabilityMonitor.xi"] + [f"TorusContact{i}.N" for i in WHEELS]
@@ -250,37 +247,6 @@ def test_passive_roll_down_never_gains_energy(fmu_dir):
     assert rise <= 1e-6 * turned, (rise, turned)
 
 
-LIBCOSIM_CHILD = r"""
-import json, os, sys, tempfile, zipfile
-from libcosimpy.CosimEnums import CosimVariableType
-from libcosimpy.CosimExecution import CosimExecution
-from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-from libcosimpy.CosimObserver import CosimObserver
-log_output_level(CosimLogLevel.ERROR)
-ssp, T, signals = sys.argv[1], float(sys.argv[2]), json.loads(sys.argv[3])
-d = tempfile.mkdtemp()
-zipfile.ZipFile(ssp).extractall(d)
-ex = CosimExecution.from_ssp_file(d)
-obs = CosimObserver.create_time_series()
-ex.add_observer(obs)
-refs = {}
-for s in signals:
-    inst, var = s.split(".", 1)
-    i = ex.slave_index_from_instance_name(inst)
-    refs[s] = (i, next(v.reference for v in ex.slave_variables(i) if v.name.decode() == var))
-    obs.start_time_series(*refs[s], CosimVariableType.REAL)
-ex.simulate_until(int(round(T * 1e9)))
-out = {}
-for s, r in refs.items():
-    t, _, vals = obs.time_series_real_samples(*r, 0, 1_000_000)
-    out[s] = list(vals)
-out["time"] = [x * 1e-9 for x in t]
-print(json.dumps(out))
-sys.stdout.flush()
-os._exit(0)
-"""
-
-
 def test_ssp_in_libcosim_equals_our_jacobi_with_its_exchange(fmu_dir, tmp_path):
     """The written .ssp (0.2 s, 20 steps of 0.01 s) in libcosim with nothing but the
     file, and in our Jacobi with libcosim's exchange: pose to 1e-9 m, loads to 1e-6 N."""
@@ -291,13 +257,10 @@ def test_ssp_in_libcosim_equals_our_jacobi_with_its_exchange(fmu_dir, tmp_path):
         warnings.simplefilter("ignore")
         ssp = write_ssp(_system(fmu_dir, T, h), tmp_path / "wmr3_compliant.ssp")
     signals = REC[:3] + [f"TorusContact{i}.N" for i in WHEELS]
-    proc = subprocess.run([sys.executable, "-c", LIBCOSIM_CHILD, str(ssp), str(T),
-                           json.dumps(signals)], capture_output=True, text=True,
-                          cwd=ROOT, timeout=600)  # fmt: skip
-    if "No module named 'libcosimpy'" in proc.stderr:
+    lc = run_tool("libcosim", ssp, T, h, signals)  # in a fresh interpreter
+    if "No module named 'libcosimpy'" in lc["error"]:
         pytest.skip("libcosimpy not installed")
-    assert proc.returncode == 0, proc.stderr[-3000:]
-    lc = json.loads(proc.stdout.strip().splitlines()[-1])
+    assert lc["ok"], lc["error"]
     ours = _jacobi(fmu_dir, T, h, exchange="direct", init_passes=3)
     m = len(lc["time"])
     assert m >= round(T / h)

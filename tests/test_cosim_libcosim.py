@@ -9,13 +9,12 @@ step ahead through the Gain: it differs by O(h).
 
 from __future__ import annotations
 
-import tempfile
 import warnings
-import zipfile
 
 import numpy as np
 import pytest
 from cosim_fixtures.helpers import decay_system
+from system_param_tools import run
 
 from cosim import simulate
 from cosim.ssp import write_ssp
@@ -24,24 +23,10 @@ libcosimpy = pytest.importorskip("libcosimpy")
 
 
 def run_libcosim(ssp, T, h, instance, var):
-    from libcosimpy.CosimEnums import CosimVariableType
-    from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-    from libcosimpy.CosimObserver import CosimObserver
-
-    log_output_level(CosimLogLevel.ERROR)
-    d = tempfile.mkdtemp()
-    with zipfile.ZipFile(ssp) as zf:
-        zf.extractall(d)
-    ex = CosimExecution.from_ssp_file(d)
-    obs = CosimObserver.create_time_series()
-    ex.add_observer(obs)
-    idx = ex.slave_index_from_instance_name(instance)
-    vr = next(v.reference for v in ex.slave_variables(idx) if v.name.decode() == var)
-    obs.start_time_series(idx, vr, CosimVariableType.REAL)
-    ex.simulate_until(int(round(T * 1e9)))
-    t, _, vals = obs.time_series_real_samples(idx, vr, 0, int(round(T / h)) + 1)
-    return np.array(t) * 1e-9, np.array(vals)
+    """libcosim on ``ssp`` in this process (system_param_tools' runner): times (s), values."""
+    got = run("libcosim", str(ssp), T, h, [f"{instance}.{var}"])
+    assert got["ok"], got["error"]
+    return np.array(got["time"]), np.array(got[f"{instance}.{var}"])
 
 
 def test_jacobi_direct_matches_libcosim(tmp_path):
