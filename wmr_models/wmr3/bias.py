@@ -84,30 +84,48 @@ def bias_accelerations(
     code (3-vectors as float tuples); one 9 x 9 solve.
     """
     xl, sl, xd = x.tolist(), s.tolist(), xdot.tolist()
-    p, v0 = xl[0:3], sl[0:3]
-    E, wp, wpd = _euler(xl, sl)
+    p0, p1, p2 = xl[0:3]
+    v00, v01, v02 = sl[0:3]
+    E, (w0, w1, w2), (q0, q1, q2) = _euler(xl, sl)  # E, omega_p, (dE/dt) s_e
     geo = []
     Dc: list[float] = []
     for i in range(3):
         c0, c1 = IX.joints(i)
-        a0, a1 = ch[i].axes.tolist()
-        C = ch[i].C_chain.tolist()
+        (a00, a01, a02), (a10, a11, a12) = ch[i].axes.tolist()
+        C0, C1, C2 = ch[i].C_chain.tolist()
+        k0, k1 = sl[c0], sl[c1]
         # the tilt / steering axis turns with the platform, the spin axis with that link
-        a0d = _cross(wp, a0)
-        a1d = _cross(_add(wp, _mul(sl[c0], a0)), a1)
-        d = _sub(C, p)
-        Cd = _add(v0, _cross(wp, d))
-        gu, gv = (t.tolist() for t in ground_tangents[i])
+        b00, b01, b02 = w1 * a02 - w2 * a01, w2 * a00 - w0 * a02, w0 * a01 - w1 * a00
+        l0, l1, l2 = w0 + k0 * a00, w1 + k0 * a01, w2 + k0 * a02
+        b10, b11, b12 = l1 * a12 - l2 * a11, l2 * a10 - l0 * a12, l0 * a11 - l1 * a10
+        d0, d1, d2 = C0 - p0, C1 - p1, C2 - p2
+        Cd0 = v00 + (w1 * d2 - w2 * d1)
+        Cd1 = v01 + (w2 * d0 - w0 * d2)
+        Cd2 = v02 + (w0 * d1 - w1 * d0)
+        (gu0, gu1, gu2), (gv0, gv1, gv2) = (t.tolist() for t in ground_tangents[i])
         j = 12 + 5 * i
-        Pd = _add(_mul(xd[j + 2], gu), _mul(xd[j + 3], gv))
-        Pi = P[i].tolist()
-        rP, rC = _sub(Pi, p), _sub(Pi, C)
-        Dc += _add(
-            _cross(wpd, rP), _cross(wp, _sub(Pd, v0)),
-            _mul(sl[c0], _add(_cross(a0d, rC), _cross(a0, _sub(Pd, Cd)))),
-            _mul(sl[c1], _add(_cross(a1d, rC), _cross(a1, _sub(Pd, Cd)))),
+        ud, vd = xd[j + 2], xd[j + 3]
+        Pd0, Pd1, Pd2 = ud * gu0 + vd * gv0, ud * gu1 + vd * gv1, ud * gu2 + vd * gv2
+        P0, P1, P2 = P[i].tolist()
+        r0, r1, r2 = P0 - p0, P1 - p1, P2 - p2  # P - p
+        e0, e1, e2 = P0 - C0, P1 - C1, P2 - C2  # P - C
+        f0, f1, f2 = Pd0 - v00, Pd1 - v01, Pd2 - v02  # P' - p'
+        g0, g1, g2 = Pd0 - Cd0, Pd1 - Cd1, Pd2 - Cd2  # P' - C'
+        # (dA/dt)|_s s, rows of wheel i: omega_p' x rP + omega_p x (P' - p')
+        #   + s_c0 (a0' x rC + a0 x (P' - C')) + s_c1 (a1' x rC + a1 x (P' - C'))
+        Dc += (
+            (q1 * r2 - q2 * r1) + (w1 * f2 - w2 * f1)
+            + k0 * ((b01 * e2 - b02 * e1) + (a01 * g2 - a02 * g1))
+            + k1 * ((b11 * e2 - b12 * e1) + (a11 * g2 - a12 * g1)),
+            (q2 * r0 - q0 * r2) + (w2 * f0 - w0 * f2)
+            + k0 * ((b02 * e0 - b00 * e2) + (a02 * g0 - a00 * g2))
+            + k1 * ((b12 * e0 - b10 * e2) + (a12 * g0 - a10 * g2)),
+            (q0 * r1 - q1 * r0) + (w0 * f1 - w1 * f0)
+            + k0 * ((b00 * e1 - b01 * e0) + (a00 * g1 - a01 * g0))
+            + k1 * ((b10 * e1 - b11 * e0) + (a10 * g1 - a11 * g0)),
         )
-        geo.append((c0, c1, a0, a1, a0d, a1d, d))
+        geo.append((c0, c1, (a00, a01, a02), (a10, a11, a12), (b00, b01, b02),
+                    (b10, b11, b12), (d0, d1, d2)))
     try:
         sol = np.linalg.solve(A[:, _UNACT], -np.array(Dc)).tolist()
     except np.linalg.LinAlgError as exc:
@@ -117,6 +135,7 @@ def bias_accelerations(
     sd = [0.0] * 12
     for k, j in enumerate(_UNACT):
         sd[j] = sol[k]
+    wp, wpd = (w0, w1, w2), (q0, q1, q2)
     # the platform's angular acceleration at fixed u
     alp = tuple(wpd[r] + E[r][0] * sd[3] + E[r][1] * sd[4] + E[r][2] * sd[5] for r in range(3))
     a, al = [tuple(sd[0:3])], [alp]

@@ -104,37 +104,36 @@ def max_position_residual(holonomic: ArrayLike, distance: ArrayLike) -> float:
 # ----------------------------------------------------------------------------- rates
 
 
-#: (rows, columns) of the joint-axis entries of A: wheel i's rows 3i..3i+2, its joint columns
-_JOINT_ROWS = np.array([[[3 * i + r] * 2 for r in range(3)] for i in range(3)])
-_JOINT_COLS = np.array([[list(IX.joints(i))] * 3 for i in range(3)])
-_A_EYE = np.tile(_EYE3, (3, 1))
-
-
-def _cross_last(a: Vec, b: Vec) -> Vec:
-    """a x b along the last axis (broadcasting; what np.cross gives, without its axis
-    handling)."""
-    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
-    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
-    return np.stack((a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0), axis=-1)
-
-
 def constraint_matrix(x: Vec, ch: list[WheelGeometry], P: Sequence[Vec]) -> Vec:
     """A (9 x 12): velocity of each wheel's material point at P_i, linear in s.
 
     Rows 3i..3i+2 (wheel i): the platform translation (identity), omega_p x (P_i - p)
     with omega_p = E (gamma', beta', alpha') (column j: E_j x (P_i - p)), and each joint
-    axis a_j x (P_i - C_i) in that joint's column."""
-    E = euler_rate_matrix(x[3], x[4])
-    Pm = np.array(P, dtype=float)
-    C = np.array([g.C_chain for g in ch])
-    ax = np.array([g.axes for g in ch])  # (wheel, joint, xyz)
-    A = np.empty((9, 12))
-    A[:, 0:3] = _A_EYE
-    A[:, 3:6] = _cross_last(E.T[None, :, :], (Pm - x[0:3])[:, None, :]).transpose(0, 2, 1) \
-        .reshape(9, 3)
-    A[:, 6:12] = 0.0
-    A[_JOINT_ROWS, _JOINT_COLS] = _cross_last(ax, (Pm - C)[:, None, :]).transpose(0, 2, 1)
-    return A
+    axis a_j x (P_i - C_i) in that joint's column. Scalar code, one array at the end."""
+    xl = x[0:5].tolist()
+    p0, p1, p2 = xl[0], xl[1], xl[2]
+    cg, sg, cb, sb = math.cos(xl[3]), math.sin(xl[3]), math.cos(xl[4]), math.sin(xl[4])
+    # the columns of E (euler_rate_matrix)
+    cols_e = ((0.0, 0.0, 1.0), (-sg, cg, 0.0), (cb * cg, cb * sg, -sb))
+    rows = []
+    for i in range(3):
+        q0, q1, q2 = P[i].tolist()
+        c0, c1, c2 = ch[i].C_chain.tolist()
+        (a00, a01, a02), (a10, a11, a12) = ch[i].axes.tolist()
+        r0, r1, r2 = q0 - p0, q1 - p1, q2 - p2
+        d0, d1, d2 = q0 - c0, q1 - c1, q2 - c2
+        # E_j x r for the three Euler-rate columns
+        e = [(e1 * r2 - e2 * r1, e2 * r0 - e0 * r2, e0 * r1 - e1 * r0) for e0, e1, e2 in cols_e]
+        j0 = (a01 * d2 - a02 * d1, a02 * d0 - a00 * d2, a00 * d1 - a01 * d0)
+        j1 = (a11 * d2 - a12 * d1, a12 * d0 - a10 * d2, a10 * d1 - a11 * d0)
+        k0, k1 = IX.joints(i)
+        for c in range(3):
+            row = [0.0] * 12
+            row[c] = 1.0
+            row[3], row[4], row[5] = e[0][c], e[1][c], e[2][c]
+            row[k0], row[k1] = j0[c], j1[c]
+            rows.append(row)
+    return np.array(rows)
 
 
 def _solve_rates(A: Vec, known: Sequence[int], values: ArrayLike) -> Vec:
@@ -248,12 +247,25 @@ def contact_rates(
     geom: WMR3Geometry, ground: Surface, x: Vec, s: Vec, ch: list[WheelGeometry],
     cgs: Sequence[ContactGeometry],
 ) -> Vec:
-    """The 15 contact-coordinate rates (Montana's pure rolling) for body rates s."""
-    om = wheel_omegas(x, s, ch)
+    """The 15 contact-coordinate rates (Montana's pure rolling) for body rates s.
+
+    Each wheel's angular velocity (:func:`wheel_omegas`) in its contact frame C_l1,
+    scalar code."""
+    sl = s.tolist()
+    cg_, sg_, cb, sb = math.cos(x[3]), math.sin(x[3]), math.cos(x[4]), math.sin(x[4])
+    gd, bd, ad = sl[3], sl[4], sl[5]
+    wp = (-sg_ * bd + cb * cg_ * ad, cg_ * bd + cb * sg_ * ad, gd - sb * ad)
     qd = []
     for i in range(3):
         cg = cgs[i]
-        qd += rolling_rates_scalar(cg.forms_w, cg.forms_g, float(x[IX.psi(i)]), cg.R02.T @ om[i])
+        c0, c1 = IX.joints(i)
+        (a00, a01, a02), (a10, a11, a12) = ch[i].axes.tolist()
+        k0, k1 = sl[c0], sl[c1]
+        w = (wp[0] + a00 * k0 + a10 * k1, wp[1] + a01 * k0 + a11 * k1,
+             wp[2] + a02 * k0 + a12 * k1)
+        R = cg.R02.tolist()
+        om = [R[0][k] * w[0] + R[1][k] * w[1] + R[2][k] * w[2] for k in range(3)]
+        qd += rolling_rates_scalar(cg.forms_w, cg.forms_g, float(x[IX.psi(i)]), om)
     return np.array(qd)
 
 

@@ -193,9 +193,16 @@ class _Kin:
         W = np.zeros((N_BODIES, 3, 12))
         J[:, :, 0:3] = _EYE3
         W[:, :, 3:6] = E
-        # wheel i: -[C_i - p]x E, column j = E_j x (C_i - p)
-        d = np.array([g.C_chain for g in ch]) - x[0:3]
-        J[1:4, :, 3:6] = _cross(E.T[None, :, :], d[:, None, :]).transpose(0, 2, 1)
+        # wheel i: -[C_i - p]x E, column j = E_j x (C_i - p) (scalar code)
+        p0, p1, p2 = x[0:3].tolist()
+        Ec = E.T.tolist()
+        blocks = []
+        for g in ch:
+            c0, c1, c2 = g.C_chain.tolist()
+            d0, d1, d2 = c0 - p0, c1 - p1, c2 - p2
+            cols = [(e1 * d2 - e2 * d1, e2 * d0 - e0 * d2, e0 * d1 - e1 * d0) for e0, e1, e2 in Ec]
+            blocks.append([[cols[0][r], cols[1][r], cols[2][r]] for r in range(3)])
+        J[1:4, :, 3:6] = blocks
         for i in range(3):
             c0, c1 = IX.joints(i)
             W[1 + i, :, c0] = ch[i].axes[0]
@@ -214,11 +221,16 @@ _UNACTUATED = [j for j in range(12) if j not in ACTUATED]
 _EYE3 = np.eye(3)
 
 
+#: the Levi-Civita symbol: (a x b)_i = eps_ijk a_j b_k
+_EPS = np.zeros((3, 3, 3))
+_EPS[0, 1, 2] = _EPS[1, 2, 0] = _EPS[2, 0, 1] = 1.0
+_EPS[0, 2, 1] = _EPS[2, 1, 0] = _EPS[1, 0, 2] = -1.0
+
+
 def _cross(a: Vec, b: Vec) -> Vec:
-    """a x b along the last axis (what np.cross gives, without its axis handling)."""
-    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
-    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
-    return np.stack((a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0), axis=-1)
+    """a x b along the last axis, broadcasting (what np.cross gives, in one einsum: the products
+    with the symbol's zeros and ones are exact, so the values are a1 b2 - a2 b1, ...)."""
+    return np.einsum("ijk,...j,...k->...i", _EPS, a, b)
 
 
 def _body_velocities(geom: WMR3Geometry, ground: Surface, x: Vec, u: Vec) -> tuple[Vec, Vec]:
