@@ -491,14 +491,14 @@ class GraphSurface(ParametricSurface):
         i00, i01, i11 = 1.0 / a, -m01 / (a * m11), 1.0 / m11
         L, Mm, N = huu / w, huv / w, hvv / w
         k01 = -i00 * (L * i01 + Mm * i11)
-        K = np.array(
-            [[-i00 * i00 * L, k01], [k01, -(i01 * i01 * L + 2.0 * i01 * i11 * Mm + i11 * i11 * N)]]
-        )
         # T = [y . f_uu, y . f_uv] / |f_u| M^-1, y . f_uu = y_z h_uu, y_z = h_v / (a w)
         yz = hv / aw
         t0, t1 = yz * huu / a, yz * huv / a
-        T = np.array([[t0 * i00, t0 * i01 + t1 * i11]])
-        M = np.array([[a, m01], [0.0, m11]])
+        # M, K, T as views of one array (one allocation)
+        k11 = -(i01 * i01 * L + 2.0 * i01 * i11 * Mm + i11 * i11 * N)
+        forms = np.array([[a, m01], [0.0, m11], [-i00 * i00 * L, k01], [k01, k11],
+                          [t0 * i00, t0 * i01 + t1 * i11]])
+        M, K, T = forms[0:2], forms[2:4], forms[4:5]
         rows = np.array(
             [[u, v, h], [1.0, 0.0, hu], [0.0, 1.0, hv], [0.0, 0.0, huu], [0.0, 0.0, huv],
              [0.0, 0.0, hvv]], dtype=float,

@@ -218,6 +218,7 @@ class _Kin:
 
 
 _UNACTUATED = [j for j in range(12) if j not in ACTUATED]
+_ACT_IDX = np.array(ACTUATED)
 _EYE3 = np.eye(3)
 
 
@@ -373,7 +374,7 @@ def evaluate(
     x, s, kin, w, m, I0, V, Om = mo.x, mo.s, mo.kin, mo.w, mo.m, mo.I0, mo.V, mo.Om
     tau = np.asarray(torques(t, X), dtype=float).reshape(3)
     Qs = np.zeros(12)
-    Qs[list(ACTUATED)] = tau
+    Qs[_ACT_IDX] = tau
     Qs[9:11] = -inertia.tilt_stiffness * x[9:11] - inertia.tilt_damping * s[9:11]
     Qs[11] -= inertia.steering_damping * s[11]
     g = np.array([0.0, 0.0, -inertia.gravity])

@@ -10,6 +10,7 @@ the same functions; :func:`kinematic_outputs` is the direct kinematics' share.
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 import numpy as np
@@ -111,8 +112,11 @@ class Sample(NamedTuple):
     def valid(self, mu: float = VALID_MU, slip_limit: float = SLIP_LIMIT) -> bool:
         """No-slip model valid here: every normal load > 0, traction ratios <= mu and
         slip speeds <= slip_limit (m/s) (the test of :meth:`DynamicsRun.invalid_from`)."""
-        return bool(no_slip_valid(self.normal_load, self.traction_ratio, self.slip, mu,
-                                  slip_limit)[0])
+        # no_slip_valid of this one sample in floats (the same comparisons; a NaN fails)
+        return (all(n > 0 for n in self.normal_load.tolist())
+                and all(r <= mu for r in self.traction_ratio.tolist())
+                and all(math.sqrt(a * a + b * b + c * c) <= slip_limit
+                        for a, b, c in np.asarray(self.slip, dtype=float).reshape(3, 3).tolist()))
 
 
 class StateSample(NamedTuple):
