@@ -89,3 +89,11 @@ def pytest_unconfigure(config: pytest.Config) -> None:
     sys.stdout.flush()
     sys.stderr.flush()
     os._exit(_EXIT_STATUS[-1])
+
+
+@pytest.fixture()
+def box(tmp_path, monkeypatch):
+    """The bad-input tests' sandbox (tests/badinput_fixtures/harness.py: make_box)."""
+    from badinput_fixtures.harness import make_box
+
+    return make_box(tmp_path, monkeypatch)

@@ -20,7 +20,6 @@ import pytest
 from badinput_fixtures.harness import (
     Box,
     check_cli,
-    make_box,
     rezip,
     write_fault_ssp,
     zip_bytes,
@@ -33,11 +32,6 @@ from cosim.cli import main
 def base_ssp(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """The good archive (A.b = 1, A.mode = 0 as an Integer binding)."""
     return write_fault_ssp(tmp_path_factory.mktemp("base") / "good.ssp", a={"mode": 0})
-
-
-@pytest.fixture()
-def box(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Box:
-    return make_box(tmp_path, monkeypatch)
 
 
 def _ssd_edit(old: str, new: str, after: str = "") -> Callable[[Box, Path], Path]:

@@ -11,20 +11,12 @@ and gains non-negative, slip peak in (0, 1], B-spline degree 1..5.
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
-from badinput_fixtures.harness import Box, check_cli, interrupt_once_started, make_box
+from badinput_fixtures.harness import Box, check_cli, interrupt_once_started
 
 from wmr_apps.cases import all_cases, coerce_params
 from wmr_apps.cases.cli import main
 from wmr_apps.cases.limits import RANGES
-
-
-@pytest.fixture()
-def box(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Box:
-    return make_box(tmp_path, monkeypatch)
-
 
 # (id, case, --set items, culprits)
 CASES = [

@@ -29,7 +29,6 @@ from badinput_fixtures.harness import (
     box_env,
     check_cli,
     interrupt_once_started,
-    make_box,
     scenario_text,
     snapshot,
     write_fault_ssp,
@@ -39,11 +38,6 @@ from cosim.cli import main
 from cosim.recording import read_results
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-@pytest.fixture()
-def box(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Box:
-    return make_box(tmp_path, monkeypatch)
 
 
 def _run(box: Box, capsys, rc: int, culprits: list[str], *options: str, **system):  # noqa: ANN001, ANN003, ANN202

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from badinput_fixtures.harness import Box, box_env, check_cli, make_box, write_fault_ssp
+from badinput_fixtures.harness import Box, box_env, check_cli, write_fault_ssp
 
 from cosim.cli import main
 from cosim.recording import read_results
@@ -59,11 +59,6 @@ def fmi3_fmu(path: Path, *, token: bool = True, tool: str = "PythonFMU3 0.3.4") 
         zf.writestr("modelDescription.xml", xml)
         zf.writestr("resources/slavemodule.txt", "bi_fault_fmu")
     return path
-
-
-@pytest.fixture()
-def box(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Box:
-    return make_box(tmp_path, monkeypatch)
 
 
 def _run(box: Box, capsys, fmu: Path, *culprits: str):  # noqa: ANN001, ANN202

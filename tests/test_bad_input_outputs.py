@@ -28,7 +28,6 @@ from badinput_fixtures.harness import (
     Box,
     box_env,
     check_cli,
-    make_box,
     scenario_text,
     write_fault_ssp,
 )
@@ -39,11 +38,6 @@ from cosim.recording import CsvRecorder, read_results
 from cosim.safefiles import inside
 from wmr_apps.cases import coerce_params, get_case
 from wmr_apps.cases.cli import main as cases_main
-
-
-@pytest.fixture()
-def box(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Box:
-    return make_box(tmp_path, monkeypatch)
 
 
 @pytest.fixture()

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 from badinput_fixtures.build import fault_fmu
-from badinput_fixtures.harness import Box, check_cli, make_box, scenario_text, write_fault_ssp
+from badinput_fixtures.harness import Box, check_cli, scenario_text, write_fault_ssp
 
 from cosim.cli import main
 
@@ -78,11 +78,6 @@ SCENARIOS = [
 @pytest.fixture(scope="module")
 def base_ssp(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return write_fault_ssp(tmp_path_factory.mktemp("base") / "good.ssp")
-
-
-@pytest.fixture()
-def box(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Box:
-    return make_box(tmp_path, monkeypatch)
 
 
 def _run(box: Box, capsys, target: Path, *extra: str, rc: int = 2, culprits=()):  # noqa: ANN001, ANN202

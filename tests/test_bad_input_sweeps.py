@@ -27,7 +27,6 @@ from badinput_fixtures.harness import (
     Box,
     box_env,
     check_cli,
-    make_box,
     scenario_text,
     write_fault_ssp,
 )
@@ -39,11 +38,6 @@ from wmr_sweep.design import DEFAULT_MAX_RUNS
 from wmr_sweep.probe import probe_scheduler
 from wmr_sweep.table import find_table
 from wmr_sweep.testing import toy_model
-
-
-@pytest.fixture()
-def box(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Box:
-    return make_box(tmp_path, monkeypatch)
 
 
 # ----------------------------------------------------------------- designs

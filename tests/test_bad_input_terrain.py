@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from badinput_fixtures.harness import Box, check_cli, make_box
+from badinput_fixtures.harness import Box, check_cli
 
 from cosim.cli import main as main_cosim
 from wmr_apps.cases.cli import main
@@ -29,11 +29,6 @@ from wmr_models.terrain import TerrainFileError, load_elevation, load_terrain
 
 GRID6 = "y\\x,0,1,2,3,4,5\n" + "".join(f"{j},0,0,0,{0.1 * j},0,0\n" for j in range(6))
 SECRET = "root:x:0:0:SECRET-FIRST-LINE"
-
-
-@pytest.fixture()
-def box(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Box:
-    return make_box(tmp_path, monkeypatch)
 
 
 def _npy_bad_header() -> bytes:

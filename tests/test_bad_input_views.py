@@ -14,18 +14,13 @@ import sys
 from pathlib import Path
 
 import pytest
-from badinput_fixtures.harness import Box, check_cli, make_box, scenario_text, write_fault_ssp
+from badinput_fixtures.harness import Box, check_cli, scenario_text, write_fault_ssp
 
 from wmr_apps.cases.cli import main as cases_main
 from wmr_apps.cosim_cli import main as cosim_main
 
 #: the fault FMU's outputs x, y, z stand for a robot's contact points and CoM
 ANIMATION = '[animation]\ncontacts = ["A", "B", "B"]\ncom = "B"\n'
-
-
-@pytest.fixture()
-def box(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Box:
-    return make_box(tmp_path, monkeypatch)
 
 
 @pytest.fixture()
