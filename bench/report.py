@@ -135,6 +135,7 @@ def wmr3_rows(r: dict) -> Rows:
             rows.append((f"{key}: co-simulation / monolithic (loop wall time)",
                          f"{_f(v.get('ratio_loop'), '.2f')}; real-time factor co-sim "
                          f"{_f(v.get('rtf_cosim'), '.2f')}x wall, "
+                         f"{_f(v.get('rtf_cosim_loop_cpu'), '.2f')}x loop CPU, "
                          f"{_f(v.get('rtf_cosim_cpu'), '.2f')}x CPU (loading included); "
                          f"monolithic {_f(v.get('rtf_monolithic'), '.2f')}x wall, "
                          f"{_f(v.get('rtf_monolithic_cpu'), '.2f')}x CPU "

@@ -19,7 +19,8 @@ the loop's); and the machine (CPU model, cores this process may use) with the
 load average before and after each scenario. On a loaded machine the wall
 figures fall with the load and the CPU figures much less; the idle-machine
 real-time factors are the wall ones of a run at a load average below about 1 a
-core. Only the ratios of one run compare.
+core; on a shared machine the loop's CPU time (``rtf_cosim_loop_cpu``) is the closer
+estimate of them. Only the ratios of one run compare.
 """
 
 from __future__ import annotations
@@ -34,6 +35,7 @@ import warnings
 from pathlib import Path
 
 from bench import report
+from bench.compliant_speed import loop_cpu
 from cosim import simulate
 from cosim.recording import read_results
 from cosim.scenario import apply_overrides, load_scenario
@@ -73,19 +75,21 @@ def monolithic(key: str, T: float, h: float):
 
 def cosim_run(key: str):
     """(loop wall s, total wall s, stop time, step, recorded data) of the co-simulation;
-    ``data["cpu_s"]``: its CPU time, loading and initialization included."""
+    ``data["cpu_s"]``: its CPU time, loading and initialization included;
+    ``data["loop_cpu_s"]``: the CPU time of the macro steps alone (the scheme's
+    ``advance``, as :func:`bench.compliant_speed.loop_cpu` measures it)."""
     register_views()  # the scenario's [animation] table, as wmr-cosim reads it
     sc = load_scenario(ROOT / "scenarios" / f"wmr3_{key}.toml")
     t0, c0 = time.perf_counter(), time.process_time()
     system = read_ssp(sc.ssp)
     apply_overrides(system, sc.parameters, sc.swap)
-    with tempfile.TemporaryDirectory() as d, warnings.catch_warnings():
+    with tempfile.TemporaryDirectory() as d, warnings.catch_warnings(), loop_cpu() as acc:
         warnings.simplefilter("ignore")
         res = simulate(system, d, stop_time=sc.stop_time, step_size=sc.step_size,
                        algorithm=sc.algorithm, record_every=sc.record_every)
         total, cpu = time.perf_counter() - t0, time.process_time() - c0
         data = read_results(Path(d) / "results.csv")
-        data["cpu_s"] = cpu
+        data["cpu_s"], data["loop_cpu_s"] = cpu, acc[0]
     return float(res.summary["wall_time_loop_s"]), total, sc.stop_time, sc.step_size, data
 
 
@@ -141,7 +145,7 @@ def main() -> int:
     for key in SETUPS:
         load0 = os.getloadavg()
         loop, total, T, h, data = cosim_run(key)
-        cpu = data.pop("cpu_s")
+        cpu, loop_cpu_s = data.pop("cpu_s"), data.pop("loop_cpu_s")
         mono, run, mono_cpu = monolithic(key, T, h)
         res[key] = {
             **compare(data, run),
@@ -150,6 +154,7 @@ def main() -> int:
             "rtf_monolithic": T / mono, "rtf_cosim": T / loop,
             "monolithic_cpu_s": mono_cpu, "cosim_total_cpu_s": cpu,
             "rtf_monolithic_cpu": T / mono_cpu, "rtf_cosim_cpu": T / cpu,
+            "cosim_loop_cpu_s": loop_cpu_s, "rtf_cosim_loop_cpu": T / loop_cpu_s,
             "loadavg_before": load0, "loadavg_after": os.getloadavg(),
         }
         r = res[key]
@@ -158,6 +163,7 @@ def main() -> int:
               f"({r['ratio_total']:.2f})  RTF mono {r['rtf_monolithic']:.2f} co-sim "
               f"{r['rtf_cosim']:.2f} (wall); CPU: mono {mono_cpu:.2f} s, co-sim {cpu:.2f} s "
               f"with loading, RTF {r['rtf_monolithic_cpu']:.2f} / >= {r['rtf_cosim_cpu']:.2f}; "
+              f"co-sim loop CPU {loop_cpu_s:.2f} s, RTF {r['rtf_cosim_loop_cpu']:.2f}; "
               f"load {r['loadavg_before'][0]:.2f} -> {r['loadavg_after'][0]:.2f}"
               f"\n    {json.dumps(compare(data, run))}", flush=True)
     (OUT / "wmr3_results.json").write_text(json.dumps(res, indent=2))
