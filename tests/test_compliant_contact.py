@@ -226,3 +226,36 @@ def test_graph_newton_equals_the_frame_newton(terrain):
         warm = torus_contact_point(R1, R2, ter, c + 1e-3, a, cp.uv)
         cold = torus_contact_point(R1, R2, ter, c + 1e-3, a)
         assert np.max(np.abs(warm.p - cold.p)) < 1e-12 and warm.iterations <= cold.iterations
+
+
+@pytest.mark.parametrize("terrain", ["plane", "incline", "two-hills", "lecture"])
+def test_evaluate_contact_equals_the_point_and_velocities(terrain):
+    """evaluate_contact's scalar path (planes, terrain graphs) against torus_contact_point
+    + contact_velocities + the law: every field to 1e-12, also off the ground."""
+    from wmr_models.terrain import builtin_terrain
+
+    ter = lecture_like_terrain(3) if terrain == "lecture" else builtin_terrain(terrain)
+    law = ContactLaw()
+    rng = np.random.default_rng(11)
+    lo, hi = ((2.0, 2.0), (6.0, 6.0)) if terrain == "lecture" else ((-1.0, 0.0), (3.0, 10.0))
+    for k in range(20):
+        x, y = rng.uniform(lo, hi)
+        phi, psi = rng.uniform(-0.4, 0.4), rng.uniform(-math.pi, math.pi)
+        a = 2.0 * np.array([math.cos(psi) * math.cos(phi), math.sin(psi) * math.cos(phi),
+                            math.sin(phi)])  # fmt: skip
+        z = (ter.height_partials(x, y)[0] if hasattr(ter, "height_partials")
+             else torus_contact_point(R1, R2, ter, [x, y, 5.0], a).p[2])  # plane: closed form
+        c = np.array([x, y, z + R1 + R2 + (1e-3 if k % 4 == 0 else -1e-3)])
+        v, w = rng.normal(size=3), 5.0 * rng.normal(size=3)
+        res = evaluate_contact(R1, R2, ter, law, c, a, v, w)
+        cp = torus_contact_point(R1, R2, ter, c, a)
+        vel = contact_velocities(cp, c, v, w)
+        for f, g in zip(res.point, cp, strict=True):
+            assert np.max(np.abs(np.asarray(f) - np.asarray(g))) < 1e-12, (f, g)
+        for f, g in zip(res.vel, vel, strict=True):
+            assert np.max(np.abs(np.asarray(f) - np.asarray(g))) < 1e-12, (f, g)
+        assert abs(res.N - law.normal_force(cp.gap, vel.gap_rate)) < 1e-7
+    with pytest.raises(ParameterError, match="axle"):
+        evaluate_contact(R1, R2, ter, law, c, [0.0, 0.0, 0.0], v, w)
+    with pytest.raises(ParameterError, match="centre"):
+        evaluate_contact(R1, R2, ter, law, [math.nan, 0.0, 1.0], a, v, w)

@@ -470,6 +470,94 @@ class TorusContactResult(NamedTuple):
     N: float
 
 
+def _floats3(name: str, a: ArrayLike) -> tuple[float, float, float]:
+    """A finite 3-vector as floats (the checks of :func:`_vec3`)."""
+    try:
+        x, y, z = (float(v) for v in a)
+    except (TypeError, ValueError):
+        return tuple(float(v) for v in _vec3(name, a))
+    if not math.isfinite(x + y + z):
+        return tuple(float(v) for v in _vec3(name, a))  # raises naming the input
+    return x, y, z
+
+
+def _fast_contact(r1: float, r2: float, ground: Plane | GraphSurface, law: ContactLaw,
+                  centre: ArrayLike, axle: ArrayLike, v_c: ArrayLike, w: ArrayLike,
+                  guess: ArrayLike | None) -> TorusContactResult:
+    """:func:`evaluate_contact` on a plane or a terrain graph in scalar arithmetic (the
+    same formulas as :func:`torus_contact_point` + :func:`contact_velocities`; tested
+    equal to 1e-12)."""
+    r1 = require_positive("torus r1 [m]", r1)
+    r2 = require_positive("torus r2 [m]", r2)
+    c0, c1, c2 = _floats3("wheel centre [m]", centre)
+    a0, a1, a2 = _floats3("axle direction", axle)
+    na = math.sqrt(a0 * a0 + a1 * a1 + a2 * a2)
+    if not (math.isfinite(na) and na >= 1e-12):
+        _unit3("axle direction", axle)  # raises naming the input
+    a0, a1, a2 = a0 / na, a1 / na, a2 / na
+    v0, v1, v2 = _floats3("wheel centre velocity [m/s]", v_c)
+    w0, w1, w2 = _floats3("wheel angular velocity [rad/s]", w)
+    if isinstance(ground, Plane):
+        e1, e2, o = ground.e1, ground.e2, ground.origin
+        n0, n1, n2 = (float(e1[1] * e2[2] - e1[2] * e2[1]), float(e1[2] * e2[0] - e1[0] * e2[2]),
+                      float(e1[0] * e2[1] - e1[1] * e2[0]))  # fmt: skip
+        nn = math.sqrt(n0 * n0 + n1 * n1 + n2 * n2)
+        n0, n1, n2 = n0 / nn, n1 / nn, n2 / nn
+        d = n0 * a0 + n1 * a1 + n2 * a2
+        q0, q1, q2 = n0 - d * a0, n1 - d * a1, n2 - d * a2
+        ne = math.sqrt(q0 * q0 + q1 * q1 + q2 * q2)
+        if ne < 1e-9:
+            raise SingularGeometryError(
+                "torus contact: the axle is normal to the ground (wheel lying flat), "
+                "the contact is a circle, not a point"
+            )
+        k = r2 / ne
+        Q0, Q1, Q2 = c0 - k * q0, c1 - k * q1, c2 - k * q2
+        h = n0 * (Q0 - float(o[0])) + n1 * (Q1 - float(o[1])) + n2 * (Q2 - float(o[2]))
+        P = np.array([Q0 - h * n0, Q1 - h * n1, Q2 - h * n2])
+        dd = P - o
+        g11, g12, g22 = float(e1 @ e1), float(e1 @ e2), float(e2 @ e2)
+        b1, b2 = float(e1 @ dd), float(e2 @ dd)
+        det = g11 * g22 - g12 * g12
+        uv = np.array([(g22 * b1 - g12 * b2) / det, (g11 * b2 - g12 * b1) / det])
+        gap, iterations = h - r1, 0
+        P0, P1, P2 = float(P[0]), float(P[1]), float(P[2])
+    else:
+        starts = [(c0, c1)]
+        if guess is not None:
+            g = np.asarray(guess, dtype=float).reshape(2)
+            starts.insert(0, (float(g[0]), float(g[1])))
+        cc, aa = (c0, c1, c2), (a0, a1, a2)
+        for j, (x, y) in enumerate(starts):
+            try:
+                iterations, uv, (P0, P1, P2), (n0, n1, n2), (d0, d1, d2) = _graph_newton(
+                    ground, cc, aa, r2, x, y)
+                break
+            except SingularGeometryError:
+                if j == len(starts) - 1:
+                    raise
+        gap = n0 * d0 + n1 * d1 + n2 * d2 - r1
+        Q0, Q1, Q2 = P0 + d0, P1 + d1, P2 + d2
+        P, uv = np.array([P0, P1, P2]), np.array(uv)
+    t0, t1, t2 = n1 * a2 - n2 * a1, n2 * a0 - n0 * a2, n0 * a1 - n1 * a0
+    tt = math.sqrt(t0 * t0 + t1 * t1 + t2 * t2)
+    t0, t1, t2 = t0 / tt, t1 / tt, t2 / tt
+    l0, l1, l2 = t1 * n2 - t2 * n1, t2 * n0 - t0 * n2, t0 * n1 - t1 * n0
+    p0, p1, p2 = P0 - c0, P1 - c1, P2 - c2
+    x0, x1, x2 = a1 * p2 - a2 * p1, a2 * p0 - a0 * p2, a0 * p1 - a1 * p0
+    r_eff = math.sqrt(x0 * x0 + x1 * x1 + x2 * x2)
+    cp = ContactPoint(P, np.array([Q0 - r1 * n0, Q1 - r1 * n1, Q2 - r1 * n2]),
+                      np.array([n0, n1, n2]), np.array([t0, t1, t2]), np.array([l0, l1, l2]),
+                      gap, r_eff, uv, iterations)  # fmt: skip
+    s0, s1, s2 = w1 * p2 - w2 * p1, w2 * p0 - w0 * p2, w0 * p1 - w1 * p0  # w x (p - c)
+    m0, m1, m2 = v0 + s0, v1 + s1, v2 + s2
+    rate = m0 * n0 + m1 * n1 + m2 * n2
+    vel = ContactVelocities(np.array([m0, m1, m2]), rate, v0 * t0 + v1 * t1 + v2 * t2,
+                            -(s0 * t0 + s1 * t1 + s2 * t2), m0 * t0 + m1 * t1 + m2 * t2,
+                            m0 * l0 + m1 * l1 + m2 * l2)  # fmt: skip
+    return TorusContactResult(cp, vel, law.normal_force(gap, rate))
+
+
 def evaluate_contact(
     r1: float,
     r2: float,
@@ -482,6 +570,8 @@ def evaluate_contact(
     guess: ArrayLike | None = None,
 ) -> TorusContactResult:
     """Contact point, velocities and normal force of one torus wheel (all in {0})."""
+    if isinstance(ground, Plane | GraphSurface):
+        return _fast_contact(r1, r2, ground, law, centre, axle, v_c, w, guess)
     cp = torus_contact_point(r1, r2, ground, centre, axle, guess)
     vel = contact_velocities(cp, centre, v_c, w)
     return TorusContactResult(cp, vel, law.normal_force(cp.gap, vel.gap_rate))
