@@ -202,10 +202,13 @@ def test_newton_converges_in_few_iterations():
 @pytest.mark.parametrize("terrain", ["two-hills", "bump", "lecture"])
 def test_graph_newton_equals_the_frame_newton(terrain):
     """The scalar Newton of terrain graphs (graph tangents) finds the root of the generic
-    frame Newton (_newton, from the surface's forms): same point, normal and gap to
+    frame Newton (from the surface's forms, as for any surface): same point, normal and gap to
     1e-12 m at wheels tilted up to 0.4 rad, from the centre's (x, y) and from a guess."""
-    from wmr_models import compliant_contact as cc
     from wmr_models.surfaces import GraphSurface
+
+    class Generic:  # the same terrain seen as a generic surface: the frame Newton
+        def __init__(self, g):
+            self.frame_and_forms = g.frame_and_forms
     from wmr_models.terrain import builtin_terrain
 
     ter = lecture_like_terrain(3) if terrain == "lecture" else builtin_terrain(terrain)
@@ -220,9 +223,9 @@ def test_graph_newton_equals_the_frame_newton(terrain):
                       math.sin(phi)])  # fmt: skip
         c = np.array([x, y, h + R1 + R2 - 1e-3])
         cp = torus_contact_point(R1, R2, ter, c, a)
-        _, uv, E, P, d = cc._newton(ter, c, a / np.linalg.norm(a), R2, c[:2].copy())
-        assert np.max(np.abs(cp.p - P)) < 1e-12 and np.max(np.abs(cp.n - E[:, 2])) < 1e-12
-        assert abs(cp.gap - (float(E[:, 2] @ d) - R1)) < 1e-12
+        ref = torus_contact_point(R1, R2, Generic(ter), c, a)
+        assert np.max(np.abs(cp.p - ref.p)) < 1e-12 and np.max(np.abs(cp.n - ref.n)) < 1e-12
+        assert abs(cp.gap - ref.gap) < 1e-12
         warm = torus_contact_point(R1, R2, ter, c + 1e-3, a, cp.uv)
         cold = torus_contact_point(R1, R2, ter, c + 1e-3, a)
         assert np.max(np.abs(warm.p - cold.p)) < 1e-12 and warm.iterations <= cold.iterations

@@ -1,12 +1,12 @@
 """The linearised coupling's fast path (:mod:`wmr_models.compliant_coupling` on
-:class:`wmr_models.wmr3_platform.PlatformState`) against the readable numpy forms.
+:class:`wmr_models.wmr3_platform_fast.PlatformState`) against the readable numpy forms.
 
 * PlatformState's mass matrix, generalised forces, net load, CoM and energy against
   PlatformKinematics + mass_and_forces / evaluate_platform / energy at random states
   (1e-12 relative: the same sums in another order);
-* the scalar local models (contact, clipped traction, loads) against local_contact +
-  interface_forces, on the tangent plane and on a bent ground, traction on its rising and
-  falling branch (1e-12);
+* the scalar local models (contact, clipped traction, loads; evaluate_stage) against
+  local_contact + interface_forces, on the tangent plane and on a bent ground, traction on
+  its rising and falling branch (1e-12);
 * interface_step against the ROS2 W-method written with those numpy forms
   (:func:`_reference_step`, the coupling's first implementation), 4 sub-steps of 2.5 ms
   (1e-11 in the state after a 0.01 s step that moves it by 1e-2).
@@ -22,26 +22,28 @@ import pytest
 from wmr_models.compliant_coupling import (
     GAMMA,
     WheelInterface,
-    _coefficients,
-    _normal,
-    _slopes,
-    _wheel_states,
+    evaluate_stage,
     interface_forces,
     interface_start,
     interface_step,
+    local_contact,
     net_load,
+    normal_load,
     start_values,
+    stiff_matrices,
+    traction_coefficients,
+    traction_slopes,
 )
 from wmr_models.surfaces import Plane
 from wmr_models.wmr3_compliant import CompliantModel, compliant_equilibrium
 from wmr_models.wmr3_platform import (
     N_Q,
     PlatformKinematics,
-    PlatformState,
     energy,
     evaluate_platform,
     mass_and_forces,
 )
+from wmr_models.wmr3_platform_fast import PlatformState
 
 MODEL = CompliantModel()
 GEOM, INERTIA = MODEL.geom, MODEL.inertia
@@ -112,10 +114,7 @@ def test_scalar_local_models_equal_the_numpy_forms(bent, falling):
     X1 = X + 1e-3 * np.random.default_rng(3).normal(size=2 * N_Q)
     k1 = PlatformKinematics(GEOM, INERTIA, X1[:N_Q], X1[N_Q:])
     F1, P1, N1 = interface_forces(GEOM, k1, wheels, base)
-    from wmr_models.compliant_coupling import _stage
-
-    F2, P2, N2, _, _ = _stage(PlatformState(GEOM, INERTIA, X1), GEOM.wheel.r1, GEOM.wheel.r2,
-                             tau.tolist(), start.wheels)  # fmt: skip
+    F2, P2, N2, _, _ = evaluate_stage(GEOM, INERTIA, start, X1, tau)
     assert _rel(F1, F2) < 1e-12 and _rel(P1, P2) < 1e-12 and _rel(N1, N2) < 1e-12
     ev = evaluate_platform(GEOM, INERTIA, X, tau, F, P, k)
     assert _rel(ev.sdot, start.sdot) < 1e-10
@@ -127,19 +126,22 @@ def _reference_stiff(kin, wheels, base, dt):
     v0, N0 = base
     r = GEOM.wheel.r1 + GEOM.wheel.r2
     Cm, Km = np.zeros((N_Q, N_Q)), np.zeros((N_Q, N_Q))
-    for i, lc in enumerate(_wheel_states(GEOM, kin, wheels)):
+    r1, r2 = GEOM.wheel.r1, GEOM.wheel.r2
+    lcs = [local_contact(r1, r2, kin.pos[1 + i], kin.axle[i], kin.v[1 + i], kin.w[1 + i],
+                         wheels[i]) for i in range(3)]  # fmt: skip
+    for i, lc in enumerate(lcs):
         wi = wheels[i]
         if lc.gap + dt * min(lc.gap_rate, 0.0) >= 0.0:
             continue
-        N = _normal(wi, lc)
+        N = normal_load(wi, lc)
         n, t, lat = lc.n, lc.t, lc.l
         rho = lc.p - kin.pos[1 + i]
         Jc = kin.J[1 + i]
         Jm = Jc - np.array([[0.0, -rho[2], rho[1]], [rho[2], 0.0, -rho[0]],
                             [-rho[1], rho[0], 0.0]]) @ kin.W[1 + i]  # fmt: skip
-        m = _coefficients(wi, lc, v0[i], N0[i], r)
+        m = traction_coefficients(wi, lc, v0[i], N0[i], r)
         b = n + m[0] * t + m[1] * lat
-        g = _slopes(wi, N0[i], v0[i], r)
+        g = traction_slopes(wi, N0[i], v0[i], r)
         dvm = np.array([-t / r, np.zeros(3), lat])
         dvc = np.array([t / r, t, np.zeros(3)])
         tl = np.column_stack((t, lat))
@@ -198,13 +200,8 @@ def test_interface_step_equals_the_reference_w_method(bent, falling):
 def test_stiff_matrices_equal_the_numpy_forms(bent, falling):
     """The W matrix's contact and traction Jacobians in their rank-one / rank-two form
     against the products J_m^T dF/dv J of the numpy forms (1e-12 relative)."""
-    from wmr_models.compliant_coupling import _local, _stiff_matrices
-
     X, k, wheels = _state_and_wheels(bent, falling, seed=1)
     C0, K0 = _reference_stiff(k, wheels, start_values(GEOM, k, wheels), 0.01)
-    s = interface_start(GEOM, INERTIA, X, np.zeros(3), wheels)
-    st, r1, r2 = s.state, GEOM.wheel.r1, GEOM.wheel.r2
-    lcs = [_local(r1, r2, st.C[i], st.a[i], st.v[i], st.w[i], s.wheels[i]) for i in range(3)]
-    C1, K1 = _stiff_matrices(st, r1 + r2, s.wheels, lcs, 0.01)
+    C1, K1 = stiff_matrices(GEOM, interface_start(GEOM, INERTIA, X, np.zeros(3), wheels), 0.01)
     assert np.max(np.abs(C0)) > 300.0 and np.max(np.abs(K0)) > 1e4  # the contact damping, k_n
     assert _rel(C0, C1) < 1e-12 and _rel(K0, K1) < 1e-12

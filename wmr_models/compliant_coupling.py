@@ -27,7 +27,7 @@ every stage of a stiffly stable integration:
   step start, ``m = m0 + g (v - v0)``: ``m0 = dF/dN`` from WheelTraction
   (:func:`wmr_models.traction.combined_slip_partials`), ``g = (dF/dv)/N0``
   (the tangent) where the curve damps the slip and, on its falling branch,
-  the secant through zero slip (:func:`_slopes`); ``omega = v_surf / (r1 + r2)``,
+  the secant through zero slip (:func:`traction_slopes`); ``omega = v_surf / (r1 + r2)``,
   ``v_roll = v_c.t``, ``v_lat = v_m.l`` as TorusContact defines them, ``v0``
   the start state's. A component that would push along its slip velocity is 0
   and the resultant at most ``max(|m0|, mu_max)`` (WheelTraction's ``mu_max``).
@@ -57,10 +57,12 @@ from numpy.typing import NDArray
 from scipy.linalg.lapack import dposv
 
 from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia
-from wmr_models.wmr3_platform import N_Q, PlatformKinematics, PlatformState
+from wmr_models.wmr3_platform import N_Q, PlatformKinematics
+from wmr_models.wmr3_platform_fast import PlatformState
 
-__all__ = ["LocalContact", "StepStart", "WheelInterface", "interface_forces", "interface_start",
-           "interface_step", "local_contact", "net_load", "start_values"]
+__all__ = ["LocalContact", "StepStart", "WheelInterface", "evaluate_stage", "interface_forces",
+           "interface_start", "interface_step", "local_contact", "net_load", "normal_load",
+           "start_values", "stiff_matrices", "traction_coefficients", "traction_slopes"]
 
 Vec = NDArray[np.float64]
 GAMMA = 1.0 + 1.0 / math.sqrt(2.0)
@@ -134,7 +136,7 @@ def local_contact(r1: float, r2: float, C: Vec, a: Vec, v_c: Vec, w: Vec,
     return LocalContact(h - r1, float(vm @ n), p, t, lat, v, n)
 
 
-def _slopes(wi: WheelInterface, N0: float, v0: Vec, r: float) -> Vec:
+def traction_slopes(wi: WheelInterface, N0: float, v0: Vec, r: float) -> Vec:
     """d(m_t, m_lat)/d(omega, v_roll, v_lat) (2, 3): the traction slopes per unit load.
 
     The tangent of the law (WheelTraction's partials / N0) where it damps the slip; a
@@ -156,12 +158,12 @@ def _slopes(wi: WheelInterface, N0: float, v0: Vec, r: float) -> Vec:
     return g
 
 
-def _coefficients(wi: WheelInterface, lc: LocalContact, v0: Vec, N0: float,
+def traction_coefficients(wi: WheelInterface, lc: LocalContact, v0: Vec, N0: float,
                   r: float) -> Vec:
     """(m_t, m_lat): the linearised traction coefficients, clipped (module doc): a
     component that would push along its slip velocity is 0, the resultant at most
     max(|m0|, mu_max)."""
-    m = wi.mu + _slopes(wi, N0, v0, r) @ (lc.v - v0)
+    m = wi.mu + traction_slopes(wi, N0, v0, r) @ (lc.v - v0)
     if m[0] * (lc.v[1] - r * lc.v[0]) > 0.0:  # v_slip_long = v_roll - r omega
         m[0] = 0.0
     if m[1] * lc.v[2] > 0.0:  # v_slip_lat
@@ -171,7 +173,7 @@ def _coefficients(wi: WheelInterface, lc: LocalContact, v0: Vec, N0: float,
     return m * (cap / size) if size > cap else m
 
 
-def _normal(wi: WheelInterface, lc: LocalContact) -> float:
+def normal_load(wi: WheelInterface, lc: LocalContact) -> float:
     if lc.gap >= 0.0:
         return 0.0
     return max(0.0, wi.dN_dgap * lc.gap + wi.dN_dgap_rate * lc.gap_rate)
@@ -195,8 +197,8 @@ def interface_forces(geom: WMR3Geometry, kin: PlatformKinematics,
     r = geom.wheel.r1 + geom.wheel.r2
     F, P, N = np.zeros((3, 3)), np.zeros((3, 3)), np.zeros(3)
     for i, lc in enumerate(_wheel_states(geom, kin, wheels)):
-        N[i] = _normal(wheels[i], lc)
-        m = _coefficients(wheels[i], lc, v0[i], N0[i], r)
+        N[i] = normal_load(wheels[i], lc)
+        m = traction_coefficients(wheels[i], lc, v0[i], N0[i], r)
         F[i] = N[i] * (lc.n + m[0] * lc.t + m[1] * lc.l)
         P[i] = lc.p
     return F, P, N
@@ -207,14 +209,14 @@ def start_values(geom: WMR3Geometry, kin: PlatformKinematics,
     """(v0 (3, 3), N0 (3,)): traction inputs (omega, v_roll, v_lat) and loads at ``kin``."""
     lcs = _wheel_states(geom, kin, wheels)
     return (np.array([lc.v for lc in lcs]),
-            np.array([_normal(w, lc) for w, lc in zip(wheels, lcs, strict=True)]))
+            np.array([normal_load(w, lc) for w, lc in zip(wheels, lcs, strict=True)]))
 
 
 # ----------------------------------------------------------------------------- fast path
 # interface_step evaluates the same local models in scalar arithmetic on
 # wmr3_platform.PlatformState (tested equal to local_contact / interface_forces /
 # evaluate_platform to 1e-12 in tests/test_compliant_coupling.py): per wheel the
-# interface's numbers are unpacked once per step, the traction slopes (_slopes) at the
+# interface's numbers are unpacked once per step, the traction slopes (traction_slopes) at the
 # step start computed once, and the step start's evaluation (StepStart) can be shared
 # with the platform's outputs (its net load) and the next step.
 
@@ -270,7 +272,8 @@ def _local(r1: float, r2: float, C, a, vc, w, L: _Wheel) -> tuple:
 
 
 def _force(L: _Wheel, lc: tuple, r: float) -> tuple[float, tuple]:
-    """(N, F (3-tuple)) of the local model at ``lc`` (:func:`_normal`, :func:`_coefficients`)."""
+    """(N, F (3-tuple)) of the local model at ``lc`` (:func:`normal_load`,
+    :func:`traction_coefficients`)."""
     gap, rate, _, t, lat, v, n = lc
     if gap >= 0.0:
         return 0.0, (0.0, 0.0, 0.0)
@@ -316,6 +319,15 @@ def _stage(st: PlatformState, r1: float, r2: float, tau, Ls) -> tuple:
     return F, P, N, M, _solve(M, f)
 
 
+def evaluate_stage(geom: WMR3Geometry, inertia: WMR3Inertia, start: StepStart, X: Vec,
+                   tau: Vec) -> tuple[list, list, list, Vec, Vec]:
+    """(F (3 x 3) N, P (3 x 3) m, N (3,) N, M (12, 12), sdot (12,)): the local models'
+    forces with the step start's linearisation (``start``: :func:`interface_start`), the
+    mass matrix and the accelerations at the state X (24,) (one ROS2 stage)."""
+    return _stage(PlatformState(geom, inertia, X), geom.wheel.r1, geom.wheel.r2,
+                  [float(x) for x in tau], start.wheels)
+
+
 def interface_start(geom: WMR3Geometry, inertia: WMR3Inertia, X: Vec, tau: Vec,
                     wheels: tuple[WheelInterface, ...],
                     state: PlatformState | None = None) -> StepStart:
@@ -333,7 +345,7 @@ def interface_start(geom: WMR3Geometry, inertia: WMR3Inertia, X: Vec, tau: Vec,
         L.v0 = lc[5]
         L.N0 = 0.0 if gap >= 0.0 else max(0.0, L.dN * gap + L.dNr * rate)
         L.g = tuple(tuple(float(x) for x in row)
-                    for row in _slopes(wheels[i], L.N0, np.array(L.v0), r))
+                    for row in traction_slopes(wheels[i], L.N0, np.array(L.v0), r))
     F, P, N, M, sdot = _stage(st, r1, r2, tau, Ls)
     return StepStart(st, Ls, F, P, tuple(N), M, sdot)
 
@@ -353,8 +365,7 @@ def _jt(E, r, x) -> list:
             E[0][2] * c0 + E[1][2] * c1 + E[2][2] * c2]
 
 
-def _stiff_matrices(st: PlatformState, r: float, Ls: tuple, lcs: list, dt: float
-                    ) -> tuple[Vec, Vec]:
+def stiff_matrices(geom: WMR3Geometry, start: StepStart, dt: float) -> tuple[Vec, Vec]:
     """(C, K) (12, 12): d(generalised contact force)/d(rates, coordinates), stiff part.
 
     A wheel counts as in contact when it is, or will be within ``dt`` at its current
@@ -366,6 +377,10 @@ def _stiff_matrices(st: PlatformState, r: float, Ls: tuple, lcs: list, dt: float
     J_c = [1, -[C - x_c]x E, 0]: K = dN_dgap (J_m^T b)(J_m^T n)^T and
     C = N (J_m^T [t, l]) (g D_m J_m + g D_c J_c) + dN_dgap_rate (J_m^T b)(J_m^T n)^T,
     D_m, D_c = d(omega, v_roll, v_lat)/d(v_m, v_c), g the traction slopes per unit load."""
+    st, Ls = start.state, start.wheels
+    r1, r2 = geom.wheel.r1, geom.wheel.r2
+    r = r1 + r2
+    lcs = [_local(r1, r2, st.C[i], st.a[i], st.v[i], st.w[i], Ls[i]) for i in range(3)]
     Cm, Km = np.zeros((N_Q, N_Q)), np.zeros((N_Q, N_Q))
     E, q = st.E, st.q
     jcol = ((9, 6), (10, 7), (11, 8))
@@ -413,7 +428,7 @@ def _stiff_matrices(st: PlatformState, r: float, Ls: tuple, lcs: list, dt: float
 
 
 def _clipped(L: _Wheel, lc: tuple, r: float) -> tuple[float, float]:
-    """The clipped traction coefficients (m_t, m_lat) at ``lc`` (:func:`_coefficients`)."""
+    """The clipped traction coefficients (m_t, m_lat) at ``lc`` (:func:`traction_coefficients`)."""
     _, _, _, _, _, v, _ = lc
     g, v0 = L.g, L.v0
     dv = (v[0] - v0[0], v[1] - v0[1], v[2] - v0[2])
@@ -439,13 +454,12 @@ def interface_step(geom: WMR3Geometry, inertia: WMR3Inertia, X: Vec, h: float, t
     X = np.asarray(X, dtype=float)
     if start is None:
         start = interface_start(geom, inertia, X, tau, wheels)
-    st, Ls = start.state, start.wheels
+    Ls = start.wheels
     r1, r2 = geom.wheel.r1, geom.wheel.r2
     tau = [float(x) for x in tau]
     dt = h / int(n_sub)
     gd = GAMMA * dt
-    lcs = [_local(r1, r2, st.C[i], st.a[i], st.v[i], st.w[i], Ls[i]) for i in range(3)]
-    Cm, Km = _stiff_matrices(st, r1 + r2, Ls, lcs, h)
+    Cm, Km = stiff_matrices(geom, start, h)
     M0 = start.M
     Winv = np.linalg.inv(M0 - gd * Cm - gd * gd * Km)
     gK = gd * Km

@@ -28,12 +28,8 @@ from wmr_models.compliant_coupling import (
     net_load,
 )
 from wmr_models.wmr3_compliant import CompliantModel, compliant_equilibrium
-from wmr_models.wmr3_platform import (
-    PlatformState,
-    evaluate_platform,
-    initial_platform_state,
-    step,
-)
+from wmr_models.wmr3_platform import evaluate_platform, initial_platform_state, step
+from wmr_models.wmr3_platform_fast import PlatformState
 
 XYZ = "xyz"
 TAU = ("tau[1]", "tau[2]", "tau[3]")
