@@ -25,12 +25,15 @@ past 1.2 rad (fallen). On the two hills a rear wheel reaches 1.377 rad at
 before the lift-off at 2.577 s.
 
 Integration loop, compliant / no-slip case on the same inputs at the cases'
-defaults, CPU time in one process, median of 3 (load 3.5 on 2 shared cores):
-plane 0.63, incline 2.05, obstacle 1.22, two hills 1.49, and 1.92 on the two
+defaults, CPU time in one process, median of 3 (load 2-3 on 2 shared cores):
+plane 0.72, incline 2.29, obstacle 1.39, two hills 2.14, and 2.60 on the two
 hills to 2.7 s (the no-slip run stops at 2.3 s at its lift-off event). The
 Jacobian's structure saves 7 of its 28 finite-difference evaluations (on the
-two hills to 2.7 s: 3149 right-hand sides instead of 4475, loop ratio 3.0
-before).
+two hills to 2.7 s: about 3200-3500 right-hand sides instead of 4475). Tried
+and not taken: atol 0.1 rtol (18 % fewer evaluations on the incline and the
+hills, none on the obstacle, with 4-10x the differences), a looser contact
+Newton tolerance (1e-11 m: more steps; 1e-9 m: the finite-difference Jacobian
+turns noisy and the run 4x slower).
 
 ``timeseries.csv`` has the no-slip case's columns in the same order (t, the
 platform pose, xi, critical_axis (1-based), N1..N3, traction_ratio1..3, valid,
