@@ -3,13 +3,15 @@
 Each scenario is the no-slip one (``scenarios/wmr3_*.toml``) with the same
 inputs, terrain and start pose on the compliant system: checked here are that
 the parameters carry over (the same values in both files, the terrain on all
-four terrain-carrying instances) and a short run of each (0.15 s = 3000 macro
-steps) through ``wmr-cosim``: status ok, and the vertical force balance of
-Newton's law once the drop onto the contact springs has settled: the mean of
-sum F_i.z over 0.1-0.15 s equals the weight m g = 13 kg x 9.81 m/s2 within 2 %
-(the body's bounce on the contacts, 150 rad/s at damping ratio 0.23, has
-decayed to about 1 % of its initial amplitude there, and the vertical
-acceleration of the driving is below 0.1 m/s2 on these slopes).
+four terrain-carrying instances) and a short run of each (0.15 s = 15 macro
+steps of 0.01 s) through ``wmr-cosim``: status ok, and the vertical force balance
+of Newton's law: the system starts at rest in static equilibrium on its contact
+springs, and the mean of sum F_i.z over 0.1-0.15 s (the last 6 of 16 samples)
+equals the weight m g = 13 kg x 9.81 m/s2 within 2 % (the vertical acceleration
+of the driving is below 0.1 m/s2 on these slopes). Measured: plane 0.0 %,
+incline +0.5 %, obstacle +0.2 %, two hills 0.0 % (on the incline the start is
+frictionless, so its contacts carry m g cos^2(slope) = 0.99 m g vertically at
+t = 0, until the slip builds the traction).
 """
 
 from __future__ import annotations
