@@ -382,6 +382,7 @@ def stiff_matrices(geom: WMR3Geometry, start: StepStart, dt: float) -> tuple[Vec
     r = r1 + r2
     lcs = [_local(r1, r2, st.C[i], st.a[i], st.v[i], st.w[i], Ls[i]) for i in range(3)]
     Cm, Km = np.zeros((N_Q, N_Q)), np.zeros((N_Q, N_Q))
+    KB, CB, JN, AL, BR = [], [], [], [], []  # rows of the products (module doc)
     E, q = st.E, st.q
     jcol = ((9, 6), (10, 7), (11, 8))
     for i, lc in enumerate(lcs):
@@ -409,21 +410,28 @@ def stiff_matrices(geom: WMR3Geometry, start: StepStart, dt: float) -> tuple[Vec
             y[sc] = -(ra[0] * x[0] + ra[1] * x[1] + ra[2] * x[2])
             return y
 
-        jb, jn = np.array(jmt(b)), np.array(jmt(n))
-        bn = np.outer(jb, jn)
-        Km += L.dN * bn
-        Cm += L.dNr * bn
+        jb, jn = jmt(b), jmt(n)
+        KB.append([L.dN * x for x in jb])
+        CB.append([L.dNr * x for x in jb])
+        JN.append(jn)
         if N > 0.0:
             g = L.g
-            rows = []
             for k in range(2):
                 gm0, gm2 = -g[k][0] / r, g[k][2]
-                gc0, gc1 = g[k][0] / r, g[k][1]
+                gc = g[k][0] / r + g[k][1]
                 ym = tuple(gm0 * t[j] + gm2 * lat[j] for j in range(3))
-                yc = tuple((gc0 + gc1) * t[j] for j in range(3))
-                rows.append(np.array(jmt(ym)) + np.array(_jt(E, rc, yc) + [0.0] * 6))
-            A = np.array([jmt(t), jmt(lat)])  # (J_m^T [t, l])^T, 2 x 12
-            Cm += N * (A.T @ np.array(rows))
+                row = jmt(ym)
+                for j, x in enumerate(_jt(E, rc, (gc * t[0], gc * t[1], gc * t[2]))):
+                    row[j] += x
+                BR.append(row)
+                AL.append([N * x for x in jmt((t, lat)[k])])  # N J_m^T t, N J_m^T l
+    if not KB:
+        return Cm, Km
+    JN = np.array(JN)
+    Km = np.array(KB).T @ JN
+    Cm = np.array(CB).T @ JN
+    if AL:
+        Cm += np.array(AL).T @ np.array(BR)
     return Cm, Km
 
 
