@@ -470,19 +470,19 @@ def interface_step(geom: WMR3Geometry, inertia: WMR3Inertia, X: Vec, h: float, t
     Cm, Km = stiff_matrices(geom, start, h)
     M0 = start.M
     Winv = np.linalg.inv(M0 - gd * Cm - gd * gd * Km)
-    gK = gd * Km
+    WM, WK = Winv @ M0, Winv @ (gd * Km)  # the reduced system's two operators
     sdot = start.sdot
     for k in range(int(n_sub)):
         if k > 0:
             sdot = _stage(PlatformState(geom, inertia, X), r1, r2, tau, Ls)[4]
         s = X[N_Q:]
         # stage 1: f = (s, s'); reduced system for k_s, then k_q = r_q + gamma dt k_s
-        k1s = Winv @ (M0 @ sdot + gK @ s)
+        k1s = WM @ sdot + WK @ s
         k1q = s + gd * k1s
         X2 = X + dt * np.concatenate((k1q, k1s))
         sdot2 = _stage(PlatformState(geom, inertia, X2), r1, r2, tau, Ls)[4]
         rq, rs = X2[N_Q:] - 2.0 * k1q, sdot2 - 2.0 * k1s
-        k2s = Winv @ (M0 @ rs + gK @ rq)
+        k2s = WM @ rs + WK @ rq
         k2q = rq + gd * k2s
         X = X + dt * np.concatenate((1.5 * k1q + 0.5 * k2q, 1.5 * k1s + 0.5 * k2s))
     return X

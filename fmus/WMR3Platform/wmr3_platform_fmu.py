@@ -164,9 +164,11 @@ class WMR3Platform(WmrSlave):
         """The coupling's step start (compliant_coupling.interface_start) at the current
         state and inputs, computed once for the net load and the next step; None when the
         coupling is off."""
-        key = tuple(self._val[n] for n in LOADS)
+        # the outputs' cache is rebuilt after every change of an input or parameter: while
+        # it is the same object, so are the inputs
+        key = self._cache
         memo = getattr(self, "_start_memo", None)
-        if memo is None or memo[0] is not self._X or memo[1] != key:
+        if key is None or memo is None or memo[0] is not self._X or memo[1] is not key:
             wheels = self._interfaces()
             start = None if wheels is None else interface_start(
                 self._geom, self._inertia, self._X, self.vec("tau[{}]"), wheels, self._state())
