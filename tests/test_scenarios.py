@@ -229,7 +229,7 @@ def test_ct_circle_matches_monolithic(ssp, mu_peak, K):
     dynamics lose the damping of the curve's slope and small differences
     grow; K = 40 m/s there, not checked for order 1)."""
     sc = _scenario("omni3_ct_circle", ssp)
-    over = {f"WheelTraction{i}.mu_peak": mu_peak for i in (1, 2, 3)}
+    over = {"mu_peak": mu_peak}  # the system parameter: WheelTraction1..3.mu_peak
     d = _cosim(sc, POS_F, parameters=over, record_every=40)
     ref = _mono("circle", sc.stop_time, mu_peak=mu_peak)
     assert _pos_err(d, ref) < K * sc.step_size  # 0.5 mm, 1 cm
