@@ -22,6 +22,9 @@ XYZ = "xyz"
 POSE = tuple(f"c.{c}" for c in XYZ) + tuple(f"axle.{c}" for c in XYZ)
 MOTION = POSE + tuple(f"v_c.{c}" for c in XYZ) + tuple(f"w.{c}" for c in XYZ)
 FORCE = ("F_t", "F_lat")
+#: output names of the contact point and frame (p, n, t, l) and of the force F
+FRAME_OUT = tuple(tuple(f"{v}.{c}" for c in XYZ) for v in ("p", "n", "t", "l"))
+F_OUT = tuple(f"F.{c}" for c in XYZ)
 
 
 class _Lazy(dict):
@@ -143,22 +146,20 @@ class TorusContact(WmrSlave):
                "r_eff": cp.r_eff}
         out.update(zip(("kappa_xx", "kappa_xy", "kappa_yy"),
                        ground_second_form(self._ground, cp.p), strict=True))
-        for k, c in enumerate(XYZ):
-            out[f"p.{c}"] = float(cp.p[k])
-            out[f"n.{c}"] = float(cp.n[k])
-            out[f"t.{c}"] = float(cp.t[k])
-            out[f"l.{c}"] = float(cp.l[k])
-        self._out_memo = (res, out)
+        frame = (cp.n.tolist(), cp.t.tolist(), cp.l.tolist())
+        for names, v in zip(FRAME_OUT, (cp.p.tolist(),) + frame, strict=True):
+            out.update(zip(names, v, strict=True))
+        self._out_memo = (res, out, frame)
         return out, res
 
     def _contact_outputs(self):
         out, res = self._geometry_outputs()
-        cp = res.point
-        self._uv_next = cp.uv
-        F = res.N * cp.n + self.p("F_t") * cp.t + self.p("F_lat") * cp.l
+        self._uv_next = res.point.uv
+        n, t, l = self._out_memo[2]
+        N, F_t, F_lat = res.N, self.p("F_t"), self.p("F_lat")
         out = dict(out)
-        for k, c in enumerate(XYZ):
-            out[f"F.{c}"] = float(F[k])
+        out.update(zip(F_OUT, (N * n[k] + F_t * t[k] + F_lat * l[k] for k in range(3)),
+                       strict=True))
         return out
 
     def _advance(self, t, h):

@@ -55,6 +55,14 @@ NORMALS = tuple(f"n[{i}].{c}" for i in (1, 2, 3) for c in XYZ)
 LOADS = (TAU + tuple(f"{v}[{i}].{c}" for v in ("F_c", "p") for i in (1, 2, 3) for c in XYZ)
          + NORMALS + tuple(f"{n}[{i}]" for n, _, _ in LINEAR for i in (1, 2, 3)))
 
+#: state outputs: (theta[i], theta_dot[i]), delta[1], delta[2], phi_3, phi_3_dot and their
+#: indices in X; the wheels' c, axle, v_c, w names (per output, per wheel)
+JOINT_OUT = (tuple(f"theta[{i}]" for i in (1, 2, 3)) + tuple(f"theta_dot[{i}]" for i in (1, 2, 3))
+             + ("delta[1]", "delta[2]", "phi_3", "phi_3_dot"))
+JOINT_IDX = (6, 7, 8, 18, 19, 20, 9, 10, 11, 23)
+WHEEL_OUT = tuple(tuple(tuple(f"{v}[{i}].{c}" for c in XYZ) for i in (1, 2, 3))
+                  for v in ("c", "axle", "v_c", "w"))
+
 NET_LOAD = tuple(f"{v}.{c}" for v in ("f_r", "n_r") for c in XYZ)
 
 
@@ -205,16 +213,11 @@ class WMR3Platform(WmrSlave):
         X = self._X
         st = self._state()
         out = wmr3_pose_outputs(X)
-        for i in range(3):
-            out[f"theta[{i + 1}]"] = float(X[6 + i])
-            out[f"theta_dot[{i + 1}]"] = float(X[18 + i])
-            for k, c in enumerate(XYZ):
-                out[f"c[{i + 1}].{c}"] = st.C[i][k]
-                out[f"axle[{i + 1}].{c}"] = st.a[i][k]
-                out[f"v_c[{i + 1}].{c}"] = st.v[i][k]
-                out[f"w[{i + 1}].{c}"] = st.w[i][k]
-        out["delta[1]"], out["delta[2]"] = float(X[9]), float(X[10])
-        out["phi_3"], out["phi_3_dot"] = float(X[11]), float(X[23])
+        Xl = X.tolist()
+        out.update(zip(JOINT_OUT, [Xl[k] for k in JOINT_IDX], strict=True))
+        for names, rows in zip(WHEEL_OUT, (st.C, st.a, st.v, st.w), strict=True):
+            for i in range(3):
+                out.update(zip(names[i], rows[i], strict=True))
         out["energy"] = float(sum(st.energy()))
         com = st.com()
         for k, c in enumerate(XYZ):
