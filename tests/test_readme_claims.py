@@ -317,10 +317,10 @@ def test_two_hills_compliant_lifts_wheel_1_at_2_577_s(tmp_path: Path) -> None:
     reaches 0 there: on two wheels) and sets it down again by 2.7 s, with a rear wheel
     tilted by up to 1.38 rad; it runs to the end without reaching the tilt limit
     (1.5 rad), while the former limit of 1 rad stops it at 2.53 s, before the lift-off.
-    Bands: the quoted rounding (0.05 N; the case's BDF is 0.039 N from LSODA at rtol
-    1e-9 on this terrain; 0.5 ms on the lift-off, located on the dense output: 6e-6 s
-    from the reference; 0.01 rad on the sampled tilt peak; 5 ms on the stop, an event
-    located by the solver)."""
+    Bands: the quoted rounding (0.05 N; the case's min xi there is 0.004 N from LSODA's
+    at rtol 1e-9, its largest xi difference over the run 0.06 N; 0.5 ms on the lift-off,
+    located on the dense output: 3e-6 s from the reference; 0.01 rad on the sampled tilt
+    peak; 5 ms on the stop, an event located by the solver)."""
     import csv
 
     quoted("min xi 43.7 N", "lifts wheel 1 at 2.577 s")

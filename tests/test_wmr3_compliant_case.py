@@ -4,16 +4,16 @@
   columns (same names, same order; ``valid`` and ``holonomic_residual`` NaN, not
   defined for the compliant model), the summary has ``liftoff_time_s`` beside
   ``tipover_time_s``; an unknown model is refused naming the allowed values.
-* The case's integrator (BDF, rtol 1e-5) against the tests' reference (LSODA,
-  rtol 1e-9), another solver at a 1e4x tighter tolerance. Measured on the plane
-  case over 2 s: pose 3e-7 m, N 3e-4 N, xi 1.1e-3 N; over the two hills (2.5 s):
-  2.5e-6 m, 0.017 N, 0.035 N. Asserted here (plane, 0.5 s): 1e-6 m, 0.01 N, 0.01 N:
-  above the measured, 1e3-1e4x below a wrong force or a wrong start (the drop
-  start differs by 0.4 mm and 40 N).
+* The case's integrator (BDF, rtol 1e-5, its atol: case_atol) against the tests'
+  reference (LSODA, rtol 1e-9), another solver at a 1e4x tighter tolerance.
+  Measured on the plane case over 2 s: pose 6.8e-7 m, N 5.4e-3 N, xi 4.7e-3 N; over
+  the two hills (2.7 s): 2.0e-5 m, 0.11 N, 0.058 N. Asserted here (plane, 0.5 s):
+  1e-6 m, 0.01 N, 0.01 N: above the measured, 1e3-1e4x below a wrong force or a
+  wrong start (the drop start differs by 0.4 mm and 40 N).
 * Its cost, slow tier: the compliant case's integration loop within 3x the
   no-slip case's on the same inputs, measured in one process.
 * Its lift-off on the two hills (slow tier): located on the dense output, within
-  1 ms of the reference's located the same way (measured 6e-6 s), and the tilt
+  1 ms of the reference's located the same way (measured 3e-6 s), and the tilt
   limit as a case parameter (``--set max_wheel_tilt``).
 """
 
@@ -28,6 +28,7 @@ import pytest
 
 from wmr_apps.cases import coerce_params, get_case
 from wmr_apps.cases.runner import run_case
+from wmr_apps.cases.wmr3_compliant_case import case_atol
 from wmr_models.surfaces import Plane
 from wmr_models.wmr3_compliant import CompliantModel, compliant_equilibrium, simulate_compliant
 
@@ -75,7 +76,7 @@ def test_case_tolerance_against_the_rtol_1e9_reference():
     model = CompliantModel()
     X0 = compliant_equilibrium(model, Plane(), 0.0, 0.0, math.pi / 2)
     case = simulate_compliant(model, Plane(), X0, tq, 0.5, n_out=26, method="BDF", rtol=1e-5,
-                              atol=1e-7)  # fmt: skip
+                              atol=case_atol(1e-5))  # fmt: skip
     ref = simulate_compliant(model, Plane(), X0, tq, 0.5, n_out=26, method="LSODA", rtol=1e-9,
                              atol=1e-11)  # fmt: skip
     assert np.max(np.linalg.norm(case.X[:, :3] - ref.X[:, :3], axis=1)) < 1e-6
@@ -130,7 +131,7 @@ def test_two_hills_liftoff_within_1ms_of_the_reference(tmp_path):
     """The two-hills case past its lift-off (``--set t_end=2.7``; the case's BDF at rtol
     1e-5, its default tilt limit 1.5 rad) against LSODA at rtol 1e-9 on the same inputs
     to 2.6 s, both lift-offs located on the solvers' dense outputs: within 1 ms (the
-    issue asks 10 ms; measured 2.577246 s vs 2.577252 s), the tip-over (xi reaching 0)
+    issue asks 10 ms; measured 2.577255 s vs 2.577252 s), the tip-over (xi reaching 0)
     at the same instant (on two wheels xi is 0), and the reference runs through to
     2.6 s without a stop, so the case's 1.5 rad limit does not cut the physics short."""
     import math as m

@@ -252,13 +252,14 @@ def simulate_compliant(
     n_out: int = 201,
     method: str = "LSODA",
     rtol: float = 1e-7,
-    atol: float = 1e-8,
+    atol: float | ArrayLike = 1e-8,
     max_tilt: float = 1.2,
     max_wheel_tilt: float = 1.0,
 ) -> CompliantRun:
     """Integrate from the platform state X0 (24,) = (q, s) (see :mod:`wmr_models.wmr3_platform`).
 
-    ``X0``: for a start on the springs use :func:`compliant_equilibrium`.
+    ``X0``: for a start on the springs use :func:`compliant_equilibrium`. ``atol``: a
+    number or one per component of (X, the four quadratures) (28,).
     ``torques``: 3 constants (N m) or a callable (t, X) -> 3. ``method``: a
     :func:`scipy.integrate.solve_ivp` method (``BDF`` is the fastest on this
     stiff model, LSODA next; the right-hand side is

@@ -7,15 +7,18 @@ defaults) with the no-slip case's inputs (torques), terrain and start pose
 (x_c, y_c, heading), started at rest in static equilibrium on the contact
 springs (:func:`~wmr_models.wmr3_compliant.compliant_equilibrium`: no drop).
 
-Integrator: BDF at ``rtol`` (default 1e-5, atol 1e-2 rtol) with the Jacobian's
-structure (:func:`~wmr_models.wmr3_compliant.jacobian_sparsity`), the fastest of
+Integrator: BDF at ``rtol`` (default 1e-5; atol :func:`case_atol`: 1e-2 rtol on
+positions and angles, 1e-1 rtol on velocities) with the Jacobian's structure
+(:func:`~wmr_models.wmr3_compliant.jacobian_sparsity`), the fastest of
 BDF/LSODA/Radau on this stiff model (contact modes about 300 rad/s, slip time
 constants about 0.1 ms); the tests' reference is LSODA at rtol 1e-9. Measured
-difference of the case from the reference: plane case over 2 s, pose 3e-7 m,
-normal loads 3e-4 N, xi 1.1e-3 N; two hills over 2.7 s (``--set t_end=2.7``,
-past the lift-off), 5.8e-6 m, 0.018 N, 0.039 N, and the first lift-off at
-2.577246 s vs 2.577252 s (tests/test_wmr3_compliant_case.py asserts 1e-6 m,
-0.01 N, 0.01 N on the plane over 0.5 s and the lift-off within 1 ms).
+difference of the case from the reference: plane case over 2 s, pose 6.8e-7 m,
+normal loads 5.4e-3 N, xi 4.7e-3 N; obstacle over 2 s, 8.3e-6 m, 0.051 N,
+0.11 N; two hills over 2.7 s (``--set t_end=2.7``, past the lift-off), 2.0e-5 m,
+0.11 N, 0.058 N, and the first lift-off at 2.577255 s vs 2.577252 s
+(tests/test_wmr3_compliant_case.py asserts 1e-6 m, 0.01 N, 0.01 N on the plane
+over 0.5 s and the lift-off within 1 ms). With atol 1e-2 rtol on the velocities
+too the differences are 2-6x smaller at 17-20 % more right-hand sides.
 
 The run stops where a rear wheel's tilt |delta_i| passes ``max_wheel_tilt``
 (default :data:`MAX_WHEEL_TILT` = 1.5 rad, the "tilt limit": towards lying flat
@@ -25,13 +28,12 @@ past 1.2 rad (fallen). On the two hills a rear wheel reaches 1.377 rad at
 before the lift-off at 2.577 s.
 
 Integration loop, compliant / no-slip case on the same inputs at the cases'
-defaults, CPU time in one process, median of 3 (load 2-3 on 2 shared cores):
-plane 0.72, incline 2.29, obstacle 1.39, two hills 2.14, and 2.60 on the two
-hills to 2.7 s (the no-slip run stops at 2.3 s at its lift-off event). The
-Jacobian's structure saves 7 of its 28 finite-difference evaluations (on the
-two hills to 2.7 s: about 3200-3500 right-hand sides instead of 4475). Tried
-and not taken: atol 0.1 rtol (18 % fewer evaluations on the incline and the
-hills, none on the obstacle, with 4-10x the differences), a looser contact
+defaults, CPU time in one process, median of 3 (load about 2 on 2 shared cores):
+plane 0.73, incline 2.05, obstacle 1.21, two hills 2.07, and 2.22 on the two
+hills to 2.7 s (the no-slip run stops at 2.3 s at its lift-off event; 3.09 with
+atol 1e-2 rtol on the velocities). The Jacobian's structure saves 7 of its 28
+finite-difference evaluations (on the two hills to 2.7 s: about 3500 right-hand
+sides instead of 4475 at the same atol). Tried and not taken: a looser contact
 Newton tolerance (1e-11 m: more steps; 1e-9 m: the finite-difference Jacobian
 turns noisy and the run 4x slower).
 
@@ -147,6 +149,14 @@ def _plots(out: Path, run: CompliantRun, name: str, theta: np.ndarray) -> None:
                 f"{name} (compliant): normal loads", vlines=vl)  # fmt: skip
 
 
+def case_atol(rtol: float) -> np.ndarray:
+    """The case's absolute tolerances (28,): 1e-2 rtol on the positions and angles (m, rad)
+    and the four energy quadratures (J), 1e-1 rtol on the velocities (m/s, rad/s; module
+    doc)."""
+    return np.concatenate((np.full(12, 1e-2 * rtol), np.full(12, 1e-1 * rtol),
+                           np.full(4, 1e-2 * rtol)))  # fmt: skip
+
+
 def compliant_case(out: Path, params: Mapping[str, Any], ground: Surface, pose, torques,
                    name: str):
     """Run the compliant model for a stability case: (summary, run view for the incline's
@@ -159,7 +169,7 @@ def compliant_case(out: Path, params: Mapping[str, Any], ground: Surface, pose, 
     tilt = float(params.get("max_wheel_tilt", MAX_WHEEL_TILT))
     run = simulate_compliant(model, ground, X0, torques, float(params["t_end"]),
                              n_out=int(params["n_out"]), method="BDF", rtol=rtol,
-                             atol=1e-2 * rtol, max_wheel_tilt=tilt)  # fmt: skip
+                             atol=case_atol(rtol), max_wheel_tilt=tilt)  # fmt: skip
     write_compliant_timeseries(out / "timeseries.csv", run)
     fa = force_angle_measure_series(run.contacts, run.com, run.f_r, run.n_r)
     _plots(out, run, name, np.asarray(fa.theta))
