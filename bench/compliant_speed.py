@@ -15,6 +15,10 @@ master, and reports
   each instance (a get of a feedthrough output includes that output's
   computation), the master's own work as the rest of the loop.
 
+``--repeat N`` runs each system N times per scenario, interleaved, and keeps
+the fastest loop of each (with its per-FMU table): on a shared machine single
+runs of 2 s scatter by tens of percent.
+
 Writes ``bench/out/compliant_speed.json`` and ``bench/out/compliant_speed.md``
 (the table) and prints ``uptime``'s load beside the figures: on a shared
 machine only the ratios in one run mean much.
@@ -117,20 +121,28 @@ def _run(name: str, out: Path, stop: float, profile: bool = False) -> dict:
             "cpu_real_time_factor": s["final_time"] / cpu}  # fmt: skip
 
 
-def compare(key: str, stop: float, out: Path) -> dict:
-    """One compliant and one no-slip run of scenario ``key`` to ``stop`` s (module doc)."""
-    with per_instance_timing() as table:
-        comp = _run(f"wmr3_compliant_{key}.toml", out, stop, profile=True)
-    noslip = _run(f"wmr3_{key}.toml", out, stop)
+def compare(key: str, stop: float, out: Path, repeat: int = 1) -> dict:
+    """``repeat`` compliant and no-slip runs of scenario ``key`` to ``stop`` s, interleaved;
+    the fastest loop (wall) of each system counts, with its per-FMU table (module doc)."""
+    comps, noslips = [], []
+    for _ in range(max(1, int(repeat))):
+        with per_instance_timing() as table:
+            comp = _run(f"wmr3_compliant_{key}.toml", out, stop, profile=True)
+        comp["per_fmu"] = {k: dict(v) for k, v in sorted(table.items())}
+        comps.append(comp)
+        noslips.append(_run(f"wmr3_{key}.toml", out, stop))
+    comp = min(comps, key=lambda r: r["loop_wall_s"])
+    noslip = min(noslips, key=lambda r: r["loop_wall_s"])
+    per_fmu = comp.pop("per_fmu")
     return {"compliant": comp, "noslip": noslip,
             "loop_ratio_compliant_to_noslip": comp["loop_wall_s"] / noslip["loop_wall_s"],
             "cpu_ratio_compliant_to_noslip": comp["process_cpu_s"] / noslip["process_cpu_s"],
-            "per_fmu": {k: dict(v) for k, v in sorted(table.items())}}  # fmt: skip
+            "per_fmu": per_fmu, "repeat": len(comps)}  # fmt: skip
 
 
 def markdown(res: dict) -> str:
     """The per-FMU cost table and the ratios as Markdown."""
-    lines = [f"load (uptime): {res['load']}", "",
+    lines = [f"load (uptime): {res['load']}; fastest of {res.get('repeat', 1)} run(s) each", "",
              "| scenario | compliant h [s] | compliant x real time (wall / CPU) | "
              "no-slip x real time (wall / CPU) | loop ratio compliant/no-slip (wall / CPU) |",
              "|---|---|---|---|---|"]  # fmt: skip
@@ -159,14 +171,18 @@ def main() -> None:
     ap.add_argument("--keys", nargs="+", default=list(KEYS), choices=KEYS)
     ap.add_argument("--stop-time", type=float, default=2.0,
                     help="simulated time of every run (s; default 2)")
+    ap.add_argument("--repeat", type=int, default=1,
+                    help="runs of each system per scenario, interleaved; the fastest loop of "
+                         "each counts (default 1; on a shared machine 3 steadies the ratios)")
     a = ap.parse_args()
     register_views()  # the scenarios' [animation] tables (wmr-cosim registers them too)
     register_checks()
     OUT.mkdir(parents=True, exist_ok=True)
-    res = {"load": " ".join(f"{x:.2f}" for x in os.getloadavg()), "runs": {}}
+    res = {"load": " ".join(f"{x:.2f}" for x in os.getloadavg()), "repeat": a.repeat,
+           "runs": {}}
     with tempfile.TemporaryDirectory() as tmp:
         for key in a.keys:
-            res["runs"][key] = compare(key, a.stop_time, Path(tmp))
+            res["runs"][key] = compare(key, a.stop_time, Path(tmp), a.repeat)
     res["load_after"] = " ".join(f"{x:.2f}" for x in os.getloadavg())
     (OUT / "compliant_speed.json").write_text(json.dumps(res, indent=2))
     (OUT / "compliant_speed.md").write_text(markdown(res))

@@ -152,6 +152,9 @@ def compliant_speed_rows(r: dict) -> Rows:
     """``python -m bench.compliant_speed``: the compliant system against the no-slip one."""
     rows: Rows = []
     ratios: Rows = []
+    if (r.get("repeat") or 1) > 1:
+        ratios.append(("runs per system and scenario", f"{r['repeat']}, interleaved; the "
+                       "fastest loop of each counts"))
     for key, v in (r.get("runs") or {}).items():
         c, n = v.get("compliant", {}), v.get("noslip", {})
         ratios.append((f"{key}: compliant loop / no-slip loop (wall / CPU)",

@@ -63,6 +63,14 @@ JOINT_IDX = (6, 7, 8, 18, 19, 20, 9, 10, 11, 23)
 WHEEL_OUT = tuple(tuple(tuple(f"{v}[{i}].{c}" for c in XYZ) for i in (1, 2, 3))
                   for v in ("c", "axle", "v_c", "w"))
 
+#: per wheel, the coupling's inputs in the order _interfaces reads them: n, dN_dgap,
+#: dN_dgap_rate, mu_max, p, the traction partials (JAC), dF_t_dN, dF_lat_dN, kappa_*
+WHEEL_IN = tuple(tuple(f"n[{i}].{c}" for c in XYZ)
+                 + (f"dN_dgap[{i}]", f"dN_dgap_rate[{i}]", f"mu_max[{i}]")
+                 + tuple(f"p[{i}].{c}" for c in XYZ) + tuple(f"{j}[{i}]" for j in JAC)
+                 + (f"dF_t_dN[{i}]", f"dF_lat_dN[{i}]", f"kappa_xx[{i}]", f"kappa_xy[{i}]",
+                    f"kappa_yy[{i}]") for i in (1, 2, 3))
+
 NET_LOAD = tuple(f"{v}.{c}" for v in ("f_r", "n_r") for c in XYZ)
 
 
@@ -141,18 +149,16 @@ class WMR3Platform(WmrSlave):
     def _interfaces(self):
         """The three wheels' local models, None when the coupling is off (all dN_dgap 0)."""
         v = self._val
-        if all(v[f"dN_dgap[{i}]"] == 0.0 for i in (1, 2, 3)):
+        if all(v[n] == 0.0 for n in WHEEL_IN[0][3:4] + WHEEL_IN[1][3:4] + WHEEL_IN[2][3:4]):
             return None
         out = []
-        for i in (1, 2, 3):
-            n = np.array([v[f"n[{i}].{c}"] for c in XYZ])
+        for names in WHEEL_IN:
+            x = [v[n] for n in names]
+            s = math.sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2])
             out.append(WheelInterface(
-                np.array([v[f"p[{i}].{c}"] for c in XYZ]), n / math.sqrt(float(n @ n)),
-                v[f"dN_dgap[{i}]"], v[f"dN_dgap_rate[{i}]"],
-                np.array([[v[f"{j}[{i}]"] for j in JAC[:3]], [v[f"{j}[{i}]"] for j in JAC[3:]]]),
-                np.array([v[f"dF_t_dN[{i}]"], v[f"dF_lat_dN[{i}]"]]), v[f"mu_max[{i}]"],
-                np.array([[v[f"kappa_xx[{i}]"], v[f"kappa_xy[{i}]"]],
-                          [v[f"kappa_xy[{i}]"], v[f"kappa_yy[{i}]"]]])))
+                (x[6], x[7], x[8]), (x[0] / s, x[1] / s, x[2] / s), x[3], x[4],
+                np.array([x[9:12], x[12:15]]), (x[15], x[16]), x[5],
+                ((x[17], x[18]), (x[18], x[19]))))
         return tuple(out)
 
     def _loads(self):
