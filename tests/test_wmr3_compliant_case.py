@@ -85,9 +85,13 @@ def test_case_tolerance_against_the_rtol_1e9_reference():
 
 
 @pytest.mark.slow
-def test_compliant_case_within_3x_the_noslip_loop(tmp_path):
-    """Plane case, 2 s: the integration loops (summary wall_s) in one process; measured
-    1.78 (plane, 2 s) and 1.19 (two hills) under load 8 (2 cores shared)."""
+def test_compliant_case_within_3x_the_noslip_loop(tmp_path, monkeypatch):
+    """Plane case, 2 s: the integration loops (summary wall_s) in one process, timed in CPU
+    seconds (both loops read time.perf_counter: a 0.13 s no-slip loop on a shared machine
+    is otherwise timed by the load); measured 1.45 (load 1, 2 cores shared)."""
+    import time
+
+    monkeypatch.setattr(time, "perf_counter", time.process_time)
     common = {"t_end": "2.0"}
     ns = run_case("wmr3-stability-plane", tmp_path / "ns", common)
     co = run_case("wmr3-stability-plane", tmp_path / "co", {**common, "model": "compliant"})
