@@ -135,6 +135,7 @@ def wmr3_rows(r: dict) -> Rows:
             rows.append((f"{key}: co-simulation / monolithic (loop wall time)",
                          f"{_f(v.get('ratio_loop'), '.2f')}; real-time factor co-sim "
                          f"{_f(v.get('rtf_cosim'), '.2f')}x wall, "
+                         f"{_f(v.get('rtf_cosim_loop_cpu'), '.2f')}x loop CPU, "
                          f"{_f(v.get('rtf_cosim_cpu'), '.2f')}x CPU (loading included); "
                          f"monolithic {_f(v.get('rtf_monolithic'), '.2f')}x wall, "
                          f"{_f(v.get('rtf_monolithic_cpu'), '.2f')}x CPU "
@@ -151,6 +152,9 @@ def compliant_speed_rows(r: dict) -> Rows:
     """``python -m bench.compliant_speed``: the compliant system against the no-slip one."""
     rows: Rows = []
     ratios: Rows = []
+    if (r.get("repeat") or 1) > 1:
+        ratios.append(("runs per system and scenario", f"{r['repeat']}, interleaved; the "
+                       "fastest loop of each counts"))
     for key, v in (r.get("runs") or {}).items():
         c, n = v.get("compliant", {}), v.get("noslip", {})
         ratios.append((f"{key}: compliant loop / no-slip loop (wall / CPU)",

@@ -9,7 +9,7 @@
    differences to the monolithic run: the linearisation of the traction
    coefficients over the step (the tangent on the curve's rising branch, the
    secant on the falling one), the tangent plane (exact on the plane), the
-   held torques, and ROS2's O(dt^2) error (dt = 2.5 ms). Both forms start at
+   held torques, and ROS2's O(dt^2) error (dt = 3.3 ms). Both forms start at
    rest on the contact springs (wmr3_compliant.compliant_equilibrium).
    Without the coupling (forces held over the step, ``linearised=False``) the
    stiffest mode, the lateral slip of a wheel (slip stiffness mu'(0) N / v_eps
@@ -26,15 +26,13 @@
 
 from __future__ import annotations
 
-import json
 import math
-import subprocess
-import sys
 import warnings
 from pathlib import Path
 
 import numpy as np
 import pytest
+from system_param_tools import run_tool
 
 from wmr_apps.systems.wmr3_compliant import DEFAULT_STEP, TORQUES, TRACTION, wmr3_compliant_system
 from wmr_fmi_tools.host import ensure_built
@@ -49,7 +47,6 @@ from wmr_models.wmr3_compliant import CompliantModel, compliant_equilibrium, sim
 
 pytestmark = pytest.mark.fmu
 
-ROOT = Path(__file__).resolve().parents[1]
 WHEELS = (1, 2, 3)
 REC = (["WMR3Platform.x_c", "WMR3Platform.y_c", "WMR3Platform.z_c", "WMR3Platform.gamma",
         "StabilityMonitor.xi"] + [f"TorusContact{i}.N" for i in WHEELS]
@@ -126,7 +123,7 @@ def test_linearised_coupling_matches_the_monolithic_reference(fmu_dir):
     """0.2 s on the plane at the system's default step 0.01 s (20 steps: the start of
     the drive from rest on the springs).
 
-    Measured: pose 7e-8 m, loads 0.21 N at most, xi 0.14 N. Tolerances: 1e-5 m (40x below
+    Measured: pose 1.4e-7 m, loads 0.28 N at most, xi 0.18 N. Tolerances: 1e-5 m (40x below
     the static contact deflection of 0.4 mm), 1 N on loads of 43 N (the issue's RMS
     figure as a maximum), 1 N on xi of about 150 N; the slow test asserts the issue's
     2 s figures."""
@@ -142,9 +139,9 @@ def test_plane_2s_within_5mm_and_1N_rms_of_the_monolithic_model(fmu_dir):
     """The issue's accuracy on the plane: 2 s at h = 0.01 s, pose within 5 mm and the
     normal loads within 1 N RMS of the monolithic model (rtol 1e-9).
 
-    Measured: pose 6.7e-6 m, loads 0.012 N RMS (0.21 N at most), xi 0.14 N; over the
-    scenario's 10 s (13.4 m of path): pose 0.44 mm at 5 s, 22.6 mm at 10 s (growing about
-    2x per second after 4 s), loads 0.05 N RMS."""
+    Measured: pose 6.6e-6 m, loads 0.015 N RMS (0.28 N at most), xi 0.18 N; over the
+    scenario's 10 s (13.4 m of path): pose 0.49 mm at 5 s, 32.7 mm at 10 s (growing about
+    2x per second after 4 s), loads 0.07 N RMS."""
     T = 2.0
     d = _jacobi(fmu_dir, T, DEFAULT_STEP)
     diff = _differences(d, _reference(T))
@@ -173,6 +170,10 @@ def _first_crossing(t: np.ndarray, y: np.ndarray) -> float | None:
     return float(t[k - 1] + (t[k] - t[k - 1]) * y[k - 1] / (y[k - 1] - y[k]))
 
 
+#: xi at or below this counts as xi <= 0 (N; rounding of a zero measure is ~1e-13 N)
+XI_ZERO = 1e-9
+
+
 def _uneven_system(fmu_dir: Path, T: float):
     s = _system(fmu_dir, T, DEFAULT_STEP)
     s.set_system_parameter("terrain", "two-hills")
@@ -189,7 +190,7 @@ def test_two_hills_liftoff_and_tipover_instants_within_10ms(fmu_dir):
     within 10 ms (the issue's) of the monolithic model's (rtol 1e-9, sampled every 2 ms),
     both instants linearly interpolated between samples.
 
-    Measured: lift-off 2.580 s vs 2.578 s, xi <= 0 at 2.582 s vs 2.578 s (with the
+    Measured: lift-off 2.580 s vs 2.578 s, xi <= 0 at 2.580 s vs 2.578 s (with the
     tangent plane alone, no curvature: 1.97 s)."""
     from cosim import simulate
     from wmr_models.terrain import builtin_terrain
@@ -201,13 +202,18 @@ def test_two_hills_liftoff_and_tipover_instants_within_10ms(fmu_dir):
     g = builtin_terrain("two-hills")
     model = CompliantModel()
     X0 = compliant_equilibrium(model, g, 1.0 / 3.0, 0.0, math.pi / 2)
+    # the reference without its rear-wheel tilt stop (max_wheel_tilt 1 rad by default): a
+    # rear wheel tilts to 1.38 rad before the lift-off here, the co-simulation has no stop
     ref = simulate_compliant(model, g, X0, (-4.0, -4.0, 0.0), T, n_out=1401, rtol=1e-9,
-                             atol=1e-11)  # fmt: skip
+                             atol=1e-11, max_wheel_tilt=1.5)  # fmt: skip
+    assert ref.t[-1] == pytest.approx(T), ref.t[-1]
     t = np.asarray(d["time"])
     N = np.column_stack([d[f"TorusContact{i}.N"] for i in WHEELS])
     xi = np.asarray(d["StabilityMonitor.xi"])
-    co = (_first_crossing(t, N.min(axis=1)), _first_crossing(t, xi))
-    mono = (_first_crossing(ref.t, ref.N.min(axis=1)), _first_crossing(ref.t, ref.xi))
+    # xi <= 0 as xi <= 1e-9 N: after the lift-off the robot pivots on a tip-over axis and
+    # xi is 0 up to rounding (+-2e-13 N, either sign from one step to the next)
+    co = (_first_crossing(t, N.min(axis=1)), _first_crossing(t, xi - XI_ZERO))
+    mono = (_first_crossing(ref.t, ref.N.min(axis=1)), _first_crossing(ref.t, ref.xi - XI_ZERO))
     assert None not in co and None not in mono, (co, mono)
     assert abs(co[0] - mono[0]) <= 0.01 and abs(co[1] - mono[1]) <= 0.01, (co, mono)
 
@@ -221,8 +227,8 @@ def test_passive_roll_down_never_gains_energy(fmu_dir):
     (joint and contact dampers, friction, the integrator's damping of the stiff modes) only
     takes energy out.
 
-    Measured: largest rise 0 J of 5.21 J turned over; the energy lost in 1 s is 7.2567e-4 J,
-    the monolithic model's dissipation 7.2573e-4 J: the coupling dissipates 5.6e-8 J less
+    Measured: largest rise 0 J of 5.21 J turned over; the energy lost in 1 s is 7.2568e-4 J,
+    the monolithic model's dissipation 7.2573e-4 J: the coupling dissipates 5e-8 J less
     than the physics (1e-8 of the energy turned over), it adds none."""
     from cosim import simulate
 
@@ -247,37 +253,6 @@ def test_passive_roll_down_never_gains_energy(fmu_dir):
     assert rise <= 1e-6 * turned, (rise, turned)
 
 
-LIBCOSIM_CHILD = r"""
-import json, os, sys, tempfile, zipfile
-from libcosimpy.CosimEnums import CosimVariableType
-from libcosimpy.CosimExecution import CosimExecution
-from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-from libcosimpy.CosimObserver import CosimObserver
-log_output_level(CosimLogLevel.ERROR)
-ssp, T, signals = sys.argv[1], float(sys.argv[2]), json.loads(sys.argv[3])
-d = tempfile.mkdtemp()
-zipfile.ZipFile(ssp).extractall(d)
-ex = CosimExecution.from_ssp_file(d)
-obs = CosimObserver.create_time_series()
-ex.add_observer(obs)
-refs = {}
-for s in signals:
-    inst, var = s.split(".", 1)
-    i = ex.slave_index_from_instance_name(inst)
-    refs[s] = (i, next(v.reference for v in ex.slave_variables(i) if v.name.decode() == var))
-    obs.start_time_series(*refs[s], CosimVariableType.REAL)
-ex.simulate_until(int(round(T * 1e9)))
-out = {}
-for s, r in refs.items():
-    t, _, vals = obs.time_series_real_samples(*r, 0, 1_000_000)
-    out[s] = list(vals)
-out["time"] = [x * 1e-9 for x in t]
-print(json.dumps(out))
-sys.stdout.flush()
-os._exit(0)
-"""
-
-
 def test_ssp_in_libcosim_equals_our_jacobi_with_its_exchange(fmu_dir, tmp_path):
     """The written .ssp (0.2 s, 20 steps of 0.01 s) in libcosim with nothing but the
     file, and in our Jacobi with libcosim's exchange: pose to 1e-9 m, loads to 1e-6 N."""
@@ -288,13 +263,10 @@ def test_ssp_in_libcosim_equals_our_jacobi_with_its_exchange(fmu_dir, tmp_path):
         warnings.simplefilter("ignore")
         ssp = write_ssp(_system(fmu_dir, T, h), tmp_path / "wmr3_compliant.ssp")
     signals = REC[:3] + [f"TorusContact{i}.N" for i in WHEELS]
-    proc = subprocess.run([sys.executable, "-c", LIBCOSIM_CHILD, str(ssp), str(T),
-                           json.dumps(signals)], capture_output=True, text=True,
-                          cwd=ROOT, timeout=600)  # fmt: skip
-    if "No module named 'libcosimpy'" in proc.stderr:
+    lc = run_tool("libcosim", ssp, T, h, signals)  # in a fresh interpreter
+    if "No module named 'libcosimpy'" in lc["error"]:
         pytest.skip("libcosimpy not installed")
-    assert proc.returncode == 0, proc.stderr[-3000:]
-    lc = json.loads(proc.stdout.strip().splitlines()[-1])
+    assert lc["ok"], lc["error"]
     ours = _jacobi(fmu_dir, T, h, exchange="direct", init_passes=3)
     m = len(lc["time"])
     assert m >= round(T / h)

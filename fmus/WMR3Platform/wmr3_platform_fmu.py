@@ -21,15 +21,15 @@ from wmr_fmi_tools.faces import (
 )
 from wmr_fmi_tools.slave import WmrSlave
 from wmr_models.compliant_contact import ContactLaw
-from wmr_models.compliant_coupling import WheelInterface, interface_forces, interface_step
-from wmr_models.wmr3_compliant import CompliantModel, compliant_equilibrium
-from wmr_models.wmr3_platform import (
-    PlatformKinematics,
-    energy,
-    evaluate_platform,
-    initial_platform_state,
-    step,
+from wmr_models.compliant_coupling import (
+    WheelInterface,
+    interface_start,
+    interface_step,
+    net_load,
 )
+from wmr_models.wmr3_compliant import CompliantModel, compliant_equilibrium
+from wmr_models.wmr3_platform import evaluate_platform, initial_platform_state, step
+from wmr_models.wmr3_platform_fast import PlatformState
 
 XYZ = "xyz"
 TAU = ("tau[1]", "tau[2]", "tau[3]")
@@ -54,6 +54,22 @@ LINEAR = (("dN_dgap", "N/m", "TorusContact's dN/dgap on the contact branch (0 on
 NORMALS = tuple(f"n[{i}].{c}" for i in (1, 2, 3) for c in XYZ)
 LOADS = (TAU + tuple(f"{v}[{i}].{c}" for v in ("F_c", "p") for i in (1, 2, 3) for c in XYZ)
          + NORMALS + tuple(f"{n}[{i}]" for n, _, _ in LINEAR for i in (1, 2, 3)))
+
+#: state outputs: (theta[i], theta_dot[i]), delta[1], delta[2], phi_3, phi_3_dot and their
+#: indices in X; the wheels' c, axle, v_c, w names (per output, per wheel)
+JOINT_OUT = (tuple(f"theta[{i}]" for i in (1, 2, 3)) + tuple(f"theta_dot[{i}]" for i in (1, 2, 3))
+             + ("delta[1]", "delta[2]", "phi_3", "phi_3_dot"))
+JOINT_IDX = (6, 7, 8, 18, 19, 20, 9, 10, 11, 23)
+WHEEL_OUT = tuple(tuple(tuple(f"{v}[{i}].{c}" for c in XYZ) for i in (1, 2, 3))
+                  for v in ("c", "axle", "v_c", "w"))
+
+#: per wheel, the coupling's inputs in the order _interfaces reads them: n, dN_dgap,
+#: dN_dgap_rate, mu_max, p, the traction partials (JAC), dF_t_dN, dF_lat_dN, kappa_*
+WHEEL_IN = tuple(tuple(f"n[{i}].{c}" for c in XYZ)
+                 + (f"dN_dgap[{i}]", f"dN_dgap_rate[{i}]", f"mu_max[{i}]")
+                 + tuple(f"p[{i}].{c}" for c in XYZ) + tuple(f"{j}[{i}]" for j in JAC)
+                 + (f"dF_t_dN[{i}]", f"dF_lat_dN[{i}]", f"kappa_xx[{i}]", f"kappa_xy[{i}]",
+                    f"kappa_yy[{i}]") for i in (1, 2, 3))
 
 NET_LOAD = tuple(f"{v}.{c}" for v in ("f_r", "n_r") for c in XYZ)
 
@@ -133,70 +149,92 @@ class WMR3Platform(WmrSlave):
     def _interfaces(self):
         """The three wheels' local models, None when the coupling is off (all dN_dgap 0)."""
         v = self._val
-        if all(v[f"dN_dgap[{i}]"] == 0.0 for i in (1, 2, 3)):
+        if all(v[n] == 0.0 for n in WHEEL_IN[0][3:4] + WHEEL_IN[1][3:4] + WHEEL_IN[2][3:4]):
             return None
         out = []
-        for i in (1, 2, 3):
-            n = np.array([v[f"n[{i}].{c}"] for c in XYZ])
+        for names in WHEEL_IN:
+            x = [v[n] for n in names]
+            s = math.sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2])
             out.append(WheelInterface(
-                np.array([v[f"p[{i}].{c}"] for c in XYZ]), n / math.sqrt(float(n @ n)),
-                v[f"dN_dgap[{i}]"], v[f"dN_dgap_rate[{i}]"],
-                np.array([[v[f"{j}[{i}]"] for j in JAC[:3]], [v[f"{j}[{i}]"] for j in JAC[3:]]]),
-                np.array([v[f"dF_t_dN[{i}]"], v[f"dF_lat_dN[{i}]"]]), v[f"mu_max[{i}]"],
-                np.array([[v[f"kappa_xx[{i}]"], v[f"kappa_xy[{i}]"]],
-                          [v[f"kappa_xy[{i}]"], v[f"kappa_yy[{i}]"]]])))
+                (x[6], x[7], x[8]), (x[0] / s, x[1] / s, x[2] / s), x[3], x[4],
+                np.array([x[9:12], x[12:15]]), (x[15], x[16]), x[5],
+                ((x[17], x[18]), (x[18], x[19]))))
         return tuple(out)
 
-    def _loads(self, kin=None):
-        """(tau, F_c, p): the inputs, or with the coupling on the local models' forces at
-        the current state (``kin``: its kinematics)."""
-        wheels = self._interfaces()
-        if wheels is not None:
-            X = self._X
-            if kin is None:
-                kin = PlatformKinematics(self._geom, self._inertia, X[:12], X[12:])
-            F, P, _ = interface_forces(self._geom, kin, wheels)
-            return self.vec("tau[{}]"), F, P
+    def _loads(self):
+        """(tau, F_c, p): the inputs (the coupling off)."""
         F = np.array([[self.p(f"F_c[{i}].{c}") for c in XYZ] for i in (1, 2, 3)])
         P = np.array([[self.p(f"p[{i}].{c}") for c in XYZ] for i in (1, 2, 3)])
         return self.vec("tau[{}]"), F, P
+
+    def _state(self):
+        """The library's PlatformState at the current state (computed once per state)."""
+        memo = getattr(self, "_state_memo", None)
+        if memo is None or memo[0] is not self._X:
+            memo = self._state_memo = (self._X, PlatformState(self._geom, self._inertia, self._X))
+        return memo[1]
+
+    def _start(self):
+        """The coupling's step start (compliant_coupling.interface_start) at the current
+        state and inputs, computed once for the net load and the next step; None when the
+        coupling is off."""
+        # the outputs' cache is rebuilt after every change of an input or parameter: while
+        # it is the same object, so are the inputs
+        key = self._cache
+        memo = getattr(self, "_start_memo", None)
+        if key is None or memo is None or memo[0] is not self._X or memo[1] is not key:
+            wheels = self._interfaces()
+            start = None if wheels is None else interface_start(
+                self._geom, self._inertia, self._X, self.vec("tau[{}]"), wheels, self._state())
+            memo = self._start_memo = (self._X, key, wheels, start)
+        return memo[2], memo[3]
 
     def _outputs(self):
         """State outputs now; f_r, n_r (they need the loads) on their first read
         (the exchange reads the state outputs before it sets this step's inputs)."""
         X = self._X
-        kin = PlatformKinematics(self._geom, self._inertia, X[:12], X[12:])
-        out = wmr3_pose_outputs(X)
-        for i in range(3):
-            out[f"theta[{i + 1}]"] = float(X[6 + i])
-            out[f"theta_dot[{i + 1}]"] = float(X[18 + i])
-            for k, c in enumerate(XYZ):
-                out[f"c[{i + 1}].{c}"] = float(kin.pos[1 + i, k])
-                out[f"axle[{i + 1}].{c}"] = float(kin.axle[i, k])
-                out[f"v_c[{i + 1}].{c}"] = float(kin.v[1 + i, k])
-                out[f"w[{i + 1}].{c}"] = float(kin.w[1 + i, k])
-        out["delta[1]"], out["delta[2]"] = float(X[9]), float(X[10])
-        out["phi_3"], out["phi_3_dot"] = float(X[11]), float(X[23])
-        out["energy"] = float(np.sum(energy(self._geom, self._inertia, X, kin)))
-        com = (kin.m @ kin.pos) / kin.m.sum()
-        for k, c in enumerate(XYZ):
-            out[f"com.{c}"] = float(com[k])
+        memo = getattr(self, "_out_memo", None)
+        if memo is None or memo[0] is not X:
+            memo = self._out_memo = (X, self._state_outputs())
+        st = self._state()
 
-        def net_load():
-            ev = evaluate_platform(self._geom, self._inertia, X, *self._loads(kin), kin)
+        def fill():
+            wheels, start = self._start()
+            if wheels is not None:
+                f_r, n_r = net_load(start)
+            else:
+                ev = evaluate_platform(self._geom, self._inertia, X, *self._loads(),
+                                       st.kinematics(self._geom, self._inertia))
+                f_r, n_r = ev.f_r, ev.n_r
             res = {}
             for k, c in enumerate(XYZ):
-                res[f"f_r.{c}"] = float(ev.f_r[k])
-                res[f"n_r.{c}"] = float(ev.n_r[k])
+                res[f"f_r.{c}"] = float(f_r[k])
+                res[f"n_r.{c}"] = float(n_r[k])
             return res
 
-        return _Lazy(out, net_load)
+        return _Lazy(memo[1], fill)
+
+    def _state_outputs(self):
+        """The outputs that depend on the state only."""
+        X = self._X
+        st = self._state()
+        out = wmr3_pose_outputs(X)
+        Xl = X.tolist()
+        out.update(zip(JOINT_OUT, [Xl[k] for k in JOINT_IDX], strict=True))
+        for names, rows in zip(WHEEL_OUT, (st.C, st.a, st.v, st.w), strict=True):
+            for i in range(3):
+                out.update(zip(names[i], rows[i], strict=True))
+        out["energy"] = float(sum(st.energy()))
+        com = st.com()
+        for k, c in enumerate(XYZ):
+            out[f"com.{c}"] = float(com[k])
+        return out
 
     def _advance(self, t, h):
-        wheels = self._interfaces()
+        wheels, start = self._start()
         if wheels is not None:
             self._X = interface_step(self._geom, self._inertia, self._X, h, self.vec("tau[{}]"),
-                                     wheels, self.p("n_sub"))
+                                     wheels, self.p("n_sub"), start)
             return
         self._X = step(self._geom, self._inertia, t, self._X, h, *self._loads(),
                        n_sub=self.p("n_sub"))
