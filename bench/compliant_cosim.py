@@ -41,6 +41,9 @@ OUT = ROOT / "bench" / "out"
 IMG = ROOT / "docs" / "img"
 SCEN = ROOT / "scenarios"
 W = (1, 2, 3)
+#: xi <= 0 as xi <= 1e-9 N: once the robot pivots on a tip-over axis xi is 0 up to rounding
+#: (+-2e-13 N, either sign from one step to the next; tests/test_cosim_compliant.py)
+XI_ZERO = 1e-9
 
 
 def _read(path: Path) -> dict[str, np.ndarray]:
@@ -118,7 +121,7 @@ def uneven(out: Path, stop: float) -> dict:
         "compliant_liftoff_s": _first(t, (t >= 0.1) & np.any(N <= 0.0, axis=1)),
         "compliant_liftoff_wheels": [i + 1 for i in range(3)
                                      if np.any((t >= 0.1) & (N[:, i] <= 0))],
-        "compliant_tipover_s": _first(t, cp["StabilityMonitor.xi"] <= 0),
+        "compliant_tipover_s": _first(t, cp["StabilityMonitor.xi"] <= XI_ZERO),
         "compliant_t_end_s": float(t[-1]), "compliant_status": cp_sum["status"],
         "compliant_max_roll_rad": float(np.max(np.abs(cp["WMR3Platform.alpha"]))),
         "compliant_max_slip_speed_mps": float(slip.max()),

@@ -12,12 +12,16 @@ Writes ``bench/out/compliant_wmr3.json`` and the side-by-side plots
    2 mu_peak / slip_peak, which v_eps does not change), then two levels with
    the adhesion curve 4x steeper (slip_peak 0.025 instead of 0.1) at k_n =
    1e5 and 4e5 N/m; max path difference of the platform centroid and max
-   relative xi difference from t = 0.2 s (after the contact settles) against
-   the no-slip model; wall time as a real-time factor.
+   relative xi difference from t = 0.2 s against the no-slip model; wall time
+   as a real-time factor.
 2. uneven (``wmr3-stability-uneven``: two hills, tau = -4, -4, 0): the no-slip
    model (stops when a load falls below -0.25 of the weight) and the compliant
    model run past that instant: first lift-off (some N_i = 0), tip-over
    (xi <= 0) and the time the platform rolls past 1.2 rad (fallen).
+
+Every compliant run starts at rest in static equilibrium on its contact springs
+(:func:`wmr_models.wmr3_compliant.compliant_equilibrium`), the no-slip runs from the
+same pose; LSODA at rtol 1e-7.
 
 All timings come from this one run on this machine (2 shared cores).
 """
@@ -42,7 +46,11 @@ from wmr_models.surfaces import Plane  # noqa: E402
 from wmr_models.terrain import builtin_terrain  # noqa: E402
 from wmr_models.traction import PeakedCurve  # noqa: E402
 from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia, consistent_state, simulate_dynamics  # noqa: E402
-from wmr_models.wmr3_compliant import CompliantModel, simulate_compliant  # noqa: E402
+from wmr_models.wmr3_compliant import (  # noqa: E402
+    CompliantModel,
+    compliant_equilibrium,
+    simulate_compliant,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "bench" / "out"
@@ -69,11 +77,12 @@ def plane(t_end: float, n_out: int) -> tuple[dict, tuple]:
     t0 = time.perf_counter()
     ref = simulate_dynamics(geom, g, WMR3Inertia(), x0, tq, t_end, n_out=n_out)
     ref_wall = time.perf_counter() - t0
-    X0 = np.concatenate((x0[:12], np.zeros(12)))
     rows, runs = [], []
     settled = ref.t >= 0.2
     for k_n, v_eps, slip_peak in LEVELS:
-        run = simulate_compliant(_model(k_n, v_eps, slip_peak), g, X0, tq, t_end, n_out=n_out)
+        model = _model(k_n, v_eps, slip_peak)
+        X0 = compliant_equilibrium(model, g, 0.0, 0.0, math.pi / 2)  # at rest on its springs
+        run = simulate_compliant(model, g, X0, tq, t_end, n_out=n_out)
         runs.append(run)
         n = min(len(run.t), len(ref.t))
         d = np.linalg.norm(run.X[:n, :2] - ref.X[:n, :2], axis=1)
@@ -97,8 +106,11 @@ def uneven(t_end: float, n_out: int) -> tuple[dict, tuple]:
     x0 = consistent_state(geom, g, 1.0 / 3.0, 0.0, math.pi / 2)
     tq = (-4.0, -4.0, 0.0)
     ref = simulate_dynamics(geom, g, WMR3Inertia(), x0, tq, 2.5, n_out=126)
-    run = simulate_compliant(_model(1e5, 0.1), g, np.concatenate((x0[:12], np.zeros(12))), tq,
-                             t_end, n_out=n_out)  # fmt: skip
+    model = _model(1e5, 0.1)
+    # at rest on its springs; no rear-wheel tilt stop below 1.5 rad (a rear wheel tilts to
+    # 1.38 rad before the lift-off, the library's default stop is 1 rad)
+    X0 = compliant_equilibrium(model, g, 1.0 / 3.0, 0.0, math.pi / 2)
+    run = simulate_compliant(model, g, X0, tq, t_end, n_out=n_out, max_wheel_tilt=1.5)
     res = {"noslip_invalid_from_s": ref.invalid_from(1.0), "noslip_tipover_s": ref.tipover_time,
            "noslip_status": ref.status, "compliant_liftoff_s": run.liftoff_time(),
            "compliant_tipover_s": run.tipover_time, "compliant_status": run.status,

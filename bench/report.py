@@ -185,6 +185,37 @@ def container_rows(r: dict) -> Rows:
     return [*rows, ("what", "1 s of the omni circle at h = 0.25 ms, alternating rounds")]
 
 
+def compliant_cosim_rows(r: dict) -> Rows:
+    """``python -m bench.compliant_cosim``: the compliant and the no-slip systems side by side."""
+    p, u = r.get("plane", {}), r.get("uneven", {})
+    t = _f(p.get("t_end_s"), "g", "s")
+    return [
+        (f"plane, {t}: real-time factor compliant / no-slip (loop wall)",
+         f"{_f(p.get('compliant_real_time_factor'), '.2f')}x / "
+         f"{_f(p.get('noslip_real_time_factor'), '.2f')}x (compliant at h = "
+         f"{_f(p.get('compliant_step_s'), 'g', 's')})"),
+        (f"plane, {t}: centroid path, compliant vs no-slip system (largest)",
+         _mm(p.get("max_path_diff_m"), ".3g")),
+        ("two hills: real-time factor compliant / no-slip (loop wall)",
+         f"{_f(u.get('compliant_real_time_factor'), '.2f')}x to "
+         f"{_f(u.get('compliant_t_end_s'), '.3g', 's')} / "
+         f"{_f(u.get('noslip_real_time_factor'), '.2f')}x to "
+         f"{_f(u.get('noslip_t_end_s'), '.3g', 's')}"),
+        ("two hills, no-slip system: invalid from / xi <= 0",
+         f"{_f(u.get('noslip_invalid_from_s'), '.3g', 's')} / "
+         f"{_f(u.get('noslip_tipover_s'), '.3g', 's')}"),
+        ("two hills, compliant system: first lift-off / xi <= 0 (recorded every step)",
+         f"{_f(u.get('compliant_liftoff_s'), '.3g', 's')} / "
+         f"{_f(u.get('compliant_tipover_s'), '.3g', 's')}"),
+        ("two hills, monolithic compliant model: first lift-off / xi <= 0",
+         f"{_f(u.get('monolithic_compliant_liftoff_s'), '.4g', 's')} / "
+         f"{_f(u.get('monolithic_compliant_tipover_s'), '.4g', 's')}"),
+        ("two hills, compliant system: largest roll / slip speed",
+         f"{_f(u.get('compliant_max_roll_rad'), '.3g', 'rad')} / "
+         f"{_f(u.get('compliant_max_slip_speed_mps'), '.3g', 'm/s')}"),
+    ]
+
+
 def generic_rows(r: dict, prefix: str = "") -> Rows:
     """Any result dict: its numbers, ratios first (keys naming a ratio, factor or speed-up)."""
     rows: Rows = []
@@ -207,7 +238,7 @@ BENCHES: dict[str, tuple[str, str, Callable[[dict], Rows]]] = {
     "compliant_wmr3": ("The monolithic compliant model", "python -m bench.compliant_wmr3",
                        generic_rows),
     "compliant_cosim": ("The compliant robot as FMUs", "python -m bench.compliant_cosim",
-                        generic_rows),
+                        compliant_cosim_rows),
     "compliant_speed": ("The compliant system against the no-slip system",
                         "python -m bench.compliant_speed", compliant_speed_rows),
 }
