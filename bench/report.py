@@ -185,6 +185,37 @@ def container_rows(r: dict) -> Rows:
     return [*rows, ("what", "1 s of the omni circle at h = 0.25 ms, alternating rounds")]
 
 
+def compliant_wmr3_rows(r: dict) -> Rows:
+    """``python -m bench.compliant_wmr3``: the monolithic compliant model beside the no-slip one."""
+    p, u = r.get("plane", {}), r.get("uneven", {})
+    t = _f(p.get("t_end_s"), "g", "s")
+    rows: Rows = [(f"plane, {t}: no-slip model, real-time factor (wall)",
+                   f"{_f(p.get('noslip_real_time_factor'), '.2f')}x")]
+    for lv in p.get("levels", []):
+        xi = lv.get("max_xi_rel_diff")
+        rows.append((f"plane, {t}: compliant, k_n {_f(lv.get('k_n_N_per_m'), '.3g', 'N/m')}, "
+                     f"v_eps {_f(lv.get('v_eps_mps'), 'g', 'm/s')}, slip_peak "
+                     f"{_f(lv.get('slip_peak'), 'g')}",
+                     f"path {_mm(lv.get('max_path_diff_m'), '.3g')} and xi "
+                     f"{_f(None if xi is None else 100 * xi, '.2g')}"
+                     f" % from the no-slip model; {_f(lv.get('real_time_factor'), '.2f')}x "
+                     "real time"))
+    rows += [
+        ("two hills, no-slip model: invalid from / xi <= 0",
+         f"{_f(u.get('noslip_invalid_from_s'), '.3g', 's')} / "
+         f"{_f(u.get('noslip_tipover_s'), '.3g', 's')} ({u.get('noslip_status', 'n/a')})"),
+        ("two hills, compliant model: first lift-off / xi <= 0 (output samples)",
+         f"{_f(u.get('compliant_liftoff_s'), '.3g', 's')} / "
+         f"{_f(u.get('compliant_tipover_s'), '.3g', 's')}"),
+        ("two hills, compliant model: end of the run",
+         f"{_f(u.get('compliant_t_end_s'), '.3g', 's')} ({u.get('compliant_status', 'n/a')})"),
+        ("two hills, compliant model: real-time factor (wall) / largest slip speed",
+         f"{_f(u.get('compliant_real_time_factor'), '.2f')}x / "
+         f"{_f(u.get('compliant_max_slip_speed_mps'), '.3g', 'm/s')}"),
+    ]
+    return rows
+
+
 def compliant_cosim_rows(r: dict) -> Rows:
     """``python -m bench.compliant_cosim``: the compliant and the no-slip systems side by side."""
     p, u = r.get("plane", {}), r.get("uneven", {})
@@ -236,7 +267,7 @@ BENCHES: dict[str, tuple[str, str, Callable[[dict], Rows]]] = {
     "wmr3": ("The no-slip three-wheeled robot as FMUs", "python -m bench.wmr3", wmr3_rows),
     "container": ("The container FMU", "python -m bench.container", container_rows),
     "compliant_wmr3": ("The monolithic compliant model", "python -m bench.compliant_wmr3",
-                       generic_rows),
+                       compliant_wmr3_rows),
     "compliant_cosim": ("The compliant robot as FMUs", "python -m bench.compliant_cosim",
                         compliant_cosim_rows),
     "compliant_speed": ("The compliant system against the no-slip system",
