@@ -63,9 +63,15 @@ test-all: lint docs $(FMU_STAMP)
 test-claims: $(STAMP)
 	$(BIN)/python -m pytest -m "not slow" tests/test_readme_claims.py $(PYTEST_ARGS)
 
+# every benchmark; each rewrites its table in docs/performance.md (compliant_cosim after
+# compliant_wmr3: it copies the monolithic instants)
 bench: $(FMU_STAMP)
 	$(BIN)/python -m bench
 	$(BIN)/python -m bench.wmr3
+	$(BIN)/python -m bench.container
+	$(BIN)/python -m bench.compliant_wmr3
+	$(BIN)/python -m bench.compliant_cosim
+	$(BIN)/python -m bench.compliant_speed --repeat 3
 
 clean:
 	rm -rf build results .pytest_cache

@@ -49,11 +49,12 @@ from wmr_models.wmr3.outputs import SLIP_LIMIT, VALID_MU, no_slip_valid, sample_
 
 __all__ = ["MEASURED_RTF", "DynamicsRun", "simulate_dynamics"]
 
-#: Real-time factor (simulated s per wall s, integration only) measured on the development
-#: machine (2 cores, Python 3.11, one process, with the steering link, rotor inertias and
-#: steering damper): ``wmr3-dynamics`` 3.4 (4 s in 1.18 s), ``wmr3-stability-plane`` 4.4,
-#: ``-incline`` 4.2; fast runs over bumps (obstacle, uneven) about 1.0.
-MEASURED_RTF: float = 3.4
+#: Real-time factor (simulated s per wall s of :func:`simulate_dynamics`) measured on the
+#: development machine (2-core AMD EPYC, Python 3.11, one process, no other jobs, with the
+#: steering link, rotor inertias and steering damper): ``wmr3-dynamics`` 6.8 (4 s in
+#: 0.58 s); ``python -m bench.wmr3``'s monolithic runs: ``wmr3-stability-plane`` 4.7,
+#: ``-incline`` 5.4, ``-obstacle`` 2.1, ``-uneven`` 2.2.
+MEASURED_RTF: float = 6.8
 
 
 @dataclass
