@@ -71,6 +71,7 @@ bench: $(FMU_STAMP)
 	$(BIN)/python -m bench.container
 	$(BIN)/python -m bench.compliant_wmr3
 	$(BIN)/python -m bench.compliant_cosim
+	$(BIN)/python -m bench.compliant_case
 	$(BIN)/python -m bench.compliant_speed --repeat 3
 
 clean:

@@ -185,6 +185,19 @@ def container_rows(r: dict) -> Rows:
     return [*rows, ("what", "1 s of the omni circle at h = 0.25 ms, alternating rounds")]
 
 
+def compliant_case_rows(r: dict) -> Rows:
+    """``python -m bench.compliant_case``: the compliant case's loop against the no-slip case's."""
+    rows: Rows = []
+    for label, c in r.get("cases", {}).items():
+        rows.append((f"{label}: compliant case / no-slip case, integration loop (whole case CPU)",
+                     f"{_f(c.get('loop_ratio_compliant_to_noslip'), '.2f')} "
+                     f"({_f(c.get('case_cpu_ratio_compliant_to_noslip'), '.2f')}); loops "
+                     f"{_f(c.get('compliant_loop_s'), '.2f', 's')} / "
+                     f"{_f(c.get('noslip_loop_s'), '.2f', 's')}"))
+    return [*rows, ("what", f"median of {r.get('repeat', 'n/a')} alternating runs of each "
+                    "model, the cases' defaults (inputs, terrain, start, tolerances)")]
+
+
 def compliant_wmr3_rows(r: dict) -> Rows:
     """``python -m bench.compliant_wmr3``: the monolithic compliant model beside the no-slip one."""
     p, u = r.get("plane", {}), r.get("uneven", {})
@@ -270,13 +283,16 @@ BENCHES: dict[str, tuple[str, str, Callable[[dict], Rows]]] = {
                        compliant_wmr3_rows),
     "compliant_cosim": ("The compliant robot as FMUs", "python -m bench.compliant_cosim",
                         compliant_cosim_rows),
+    "compliant_case": ("The compliant case against the no-slip case",
+                       "python -m bench.compliant_case", compliant_case_rows),
     "compliant_speed": ("The compliant system against the no-slip system",
                         "python -m bench.compliant_speed", compliant_speed_rows),
 }
 #: bench name -> its JSON in bench/out/
 FILES = {"fast": "fast.json", "sweeps": "sweeps.json", "wmr3": "wmr3_results.json",
          "container": "container.json", "compliant_wmr3": "compliant_wmr3.json",
-         "compliant_cosim": "compliant_cosim.json", "compliant_speed": "compliant_speed.json"}
+         "compliant_cosim": "compliant_cosim.json", "compliant_speed": "compliant_speed.json",
+         "compliant_case": "compliant_case.json"}
 
 
 def _meta() -> dict:

@@ -10,8 +10,8 @@
   the two hills (2.7 s): 2.0e-5 m, 0.11 N, 0.058 N. Asserted here (plane, 0.5 s):
   1e-6 m, 0.01 N, 0.01 N: above the measured, 1e3-1e4x below a wrong force or a
   wrong start (the drop start differs by 0.4 mm and 40 N).
-* Its cost, slow tier: the compliant case's integration loop within 3x the
-  no-slip case's on the same inputs, measured in one process.
+* Its cost is a benchmark, not a test: ``python -m bench.compliant_case``
+  (docs/performance.md).
 * Its lift-off on the two hills (slow tier): located on the dense output, within
   1 ms of the reference's located the same way (measured 3e-6 s), and the tilt
   limit as a case parameter (``--set max_wheel_tilt``).
@@ -85,19 +85,6 @@ def test_case_tolerance_against_the_rtol_1e9_reference():
 
 
 @pytest.mark.slow
-def test_compliant_case_within_3x_the_noslip_loop(tmp_path, monkeypatch):
-    """Plane case, 2 s: the integration loops (summary wall_s) in one process, timed in CPU
-    seconds (both loops read time.perf_counter: a 0.13 s no-slip loop on a shared machine
-    is otherwise timed by the load); measured 1.45 (load 1, 2 cores shared)."""
-    import time
-
-    monkeypatch.setattr(time, "perf_counter", time.process_time)
-    common = {"t_end": "2.0"}
-    ns = run_case("wmr3-stability-plane", tmp_path / "ns", common)
-    co = run_case("wmr3-stability-plane", tmp_path / "co", {**common, "model": "compliant"})
-    assert co["wall_s"] < 3.0 * ns["wall_s"], (co["wall_s"], ns["wall_s"])
-
-
 def test_wheel_tilt_limit_stops_the_run_and_keeps_the_samples():
     """The plane case's turn tilts the rear wheels by about 1e-3 rad within 0.5 s: a
     limit of 2e-4 rad stops the run there (status says which limit), the samples up
