@@ -86,6 +86,7 @@ __all__ = [
     "contact_velocities",
     "evaluate_contact",
     "graph_frame_and_forms",
+    "graph_newton",
     "ground_second_form",
     "torus_contact_point",
 ]
@@ -275,11 +276,14 @@ def torus_contact_point(
     return ContactPoint(P, Q - r1 * n, n, t, lat, gap, r_eff, uv, iterations)
 
 
-def _graph_newton(ground: GraphSurface, c: Vec, a: Vec, r2: float, x: float, y: float):
+def graph_newton(ground: GraphSurface, c: Vec, a: Vec, r2: float, x: float, y: float,
+                 tol: float = NEWTON_TOL):
     """Damped Newton in the ground (x, y) of a terrain graph, in scalars: the residual is
     Q(n) - P projected on the graph's tangents (1, 0, h_x), (0, 1, h_y) (the same root as
     :func:`_residual_jacobian`'s frame tangents; exact Jacobian from h's second
-    derivatives). Returns (iterations, (x, y), P, n, d = Q - P)."""
+    derivatives), for a torus of tube radius ``r2`` with centre ``c`` and unit axle ``a``
+    from the start (x, y); a step below ``tol`` (relative to max(1, |x|, |y|)) ends it.
+    Returns (iterations, (x, y), P, n, d = Q - P) as tuples of floats."""
     ax, ay, az = float(a[0]), float(a[1]), float(a[2])
     cx, cy, cz = float(c[0]), float(c[1]), float(c[2])
     hp = ground.height_partials
@@ -320,7 +324,7 @@ def _graph_newton(ground: GraphSurface, c: Vec, a: Vec, r2: float, x: float, y: 
         sx = -(j11 * r_x - j01 * r_y) / det
         sy = -(-j10 * r_x + j00 * r_y) / det
         size = max(abs(sx), abs(sy))
-        if size <= NEWTON_TOL * max(1.0, abs(x), abs(y)):
+        if size <= tol * max(1.0, abs(x), abs(y)):
             return it, (x, y), (x, y, h), (n0, n1, n2), (d0, d1, d2)
         if size > MAX_STEP:
             sx, sy = sx * (MAX_STEP / size), sy * (MAX_STEP / size)
@@ -333,7 +337,7 @@ def _graph_newton(ground: GraphSurface, c: Vec, a: Vec, r2: float, x: float, y: 
 
 def _graph_contact(r1: float, r2: float, ground: GraphSurface, c: Vec, a: Vec,
                    guess: ArrayLike | None) -> ContactPoint:
-    """:func:`torus_contact_point` on a terrain graph (:func:`_graph_newton`; from the
+    """:func:`torus_contact_point` on a terrain graph (:func:`graph_newton`; from the
     guess, then from the centre's (x, y))."""
     starts = [(float(c[0]), float(c[1]))]
     if guess is not None:
@@ -341,7 +345,7 @@ def _graph_contact(r1: float, r2: float, ground: GraphSurface, c: Vec, a: Vec,
         starts.insert(0, (float(g[0]), float(g[1])))
     for k, (x, y) in enumerate(starts):
         try:
-            iterations, uv, P, n, d = _graph_newton(ground, c, a, r2, x, y)
+            iterations, uv, P, n, d = graph_newton(ground, c, a, r2, x, y)
             break
         except SingularGeometryError:
             if k == len(starts) - 1:
@@ -530,7 +534,7 @@ def _fast_contact(r1: float, r2: float, ground: Plane | GraphSurface, law: Conta
         cc, aa = (c0, c1, c2), (a0, a1, a2)
         for j, (x, y) in enumerate(starts):
             try:
-                iterations, uv, (P0, P1, P2), (n0, n1, n2), (d0, d1, d2) = _graph_newton(
+                iterations, uv, (P0, P1, P2), (n0, n1, n2), (d0, d1, d2) = graph_newton(
                     ground, cc, aa, r2, x, y)
                 break
             except SingularGeometryError:

@@ -34,7 +34,7 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from wmr_models.compliant_contact import torus_contact_point
+from wmr_models.compliant_contact import graph_newton, torus_contact_point
 from wmr_models.errors import SingularGeometryError
 from wmr_models.surfaces import GraphSurface, Plane, Surface
 from wmr_models.traction import combined_slip_traction
@@ -42,8 +42,6 @@ from wmr_models.traction import combined_slip_traction
 __all__ = ["CompliantRHS"]
 
 Vec = NDArray[np.float64]
-_MAX_STEP = 0.05  # m, Newton step damping (as compliant_contact.MAX_STEP)
-_MAX_IT = 40
 
 
 def _cross_rows(a: Vec, b: Vec) -> Vec:
@@ -171,54 +169,13 @@ class CompliantRHS:
     # ------------------------------------------------------------------ contact
 
     def _graph_point(self, i: int, c: Vec, a: Vec):
-        """(P, n, d) of wheel i on a terrain graph: Newton in the ground (x, y)."""
-        r2 = self.r2
-        ax, ay, az = float(a[0]), float(a[1]), float(a[2])
-        cx, cy, cz = float(c[0]), float(c[1]), float(c[2])
+        """(P, n, d) of wheel i on a terrain graph: Newton in the ground (x, y)
+        (:func:`~wmr_models.compliant_contact.graph_newton` from the last point, at this
+        right-hand side's ``newton_tol``)."""
         g = self.guess[i]
-        x, y = (cx, cy) if g is None else (float(g[0]), float(g[1]))
-        hp = self.ground.height_partials
-        for _ in range(_MAX_IT):
-            h, hx, hy, hxx, hxy, hyy = hp(x, y)
-            W = math.sqrt(1.0 + hx * hx + hy * hy)
-            n0, n1, n2 = -hx / W, -hy / W, 1.0 / W
-            na = n0 * ax + n1 * ay + n2 * az
-            p0, p1, p2 = n0 - na * ax, n1 - na * ay, n2 - na * az
-            ne = math.sqrt(p0 * p0 + p1 * p1 + p2 * p2)
-            if ne < 1e-9:
-                raise SingularGeometryError("torus contact: the axle is normal to the ground")
-            e0, e1, e2 = p0 / ne, p1 / ne, p2 / ne
-            d0, d1, d2 = cx - r2 * e0 - x, cy - r2 * e1 - y, cz - r2 * e2 - h
-            r_x, r_y = d0 + hx * d2, d1 + hy * d2
-            jac = []
-            for mx, my, fx, fy, ezx, ezy in ((-hxx, -hxy, 1.0, 0.0, hxx, hxy),
-                                             (-hxy, -hyy, 0.0, 1.0, hxy, hyy)):
-                # dn for this parameter: (dm - (n.dm) n) / W, dm = (mx, my, 0)
-                nd = n0 * mx + n1 * my
-                dn0, dn1, dn2 = (mx - nd * n0) / W, (my - nd * n1) / W, -nd * n2 / W
-                da = dn0 * ax + dn1 * ay + dn2 * az
-                q0, q1, q2 = dn0 - da * ax, dn1 - da * ay, dn2 - da * az
-                eq = e0 * q0 + e1 * q1 + e2 * q2
-                k = -r2 / ne
-                dd0 = k * (q0 - eq * e0) - fx
-                dd1 = k * (q1 - eq * e1) - fy
-                dd2 = k * (q2 - eq * e2) - (hx * fx + hy * fy)
-                # r = (d0 + hx d2, d1 + hy d2): d/dparam
-                jac.append((dd0 + hx * dd2 + ezx * d2, dd1 + hy * dd2 + ezy * d2))
-            (j00, j10), (j01, j11) = jac
-            det = j00 * j11 - j01 * j10
-            if det == 0.0 or not math.isfinite(det):
-                raise SingularGeometryError(f"torus contact: singular Newton system at {x}, {y}")
-            sx = -(j11 * r_x - j01 * r_y) / det
-            sy = -(-j10 * r_x + j00 * r_y) / det
-            size = max(abs(sx), abs(sy))
-            if size <= self.tol * max(1.0, abs(x), abs(y)):
-                self.guess[i] = (x, y)
-                return (x, y, h), (n0, n1, n2), (d0, d1, d2)
-            if size > _MAX_STEP:
-                sx, sy = sx * _MAX_STEP / size, sy * _MAX_STEP / size
-            x, y = x + sx, y + sy
-        raise SingularGeometryError(f"torus contact: Newton did not converge near {x}, {y}")
+        x, y = (float(c[0]), float(c[1])) if g is None else (float(g[0]), float(g[1]))
+        _, self.guess[i], P, n, d = graph_newton(self.ground, c, a, self.r2, x, y, self.tol)
+        return P, n, d
 
     def _point(self, i: int, c: Vec, a: Vec):
         if self._plane is not None:
