@@ -83,6 +83,7 @@ __all__ = [
     "ContactPoint",
     "ContactVelocities",
     "TorusContactResult",
+    "axle_normal_part",
     "contact_velocities",
     "evaluate_contact",
     "graph_frame_and_forms",
@@ -117,6 +118,23 @@ class ContactPoint(NamedTuple):
     r_eff: float
     uv: Vec
     iterations: int
+
+
+def axle_normal_part(n0: float, n1: float, n2: float, a0: float, a1: float, a2: float
+                     ) -> tuple[float, float, float, float]:
+    """(q0, q1, q2, |q|): the part q = n - (n.a) a of the unit ground normal n across the
+    unit axle a (the tube point nearest the ground is C - r2 q / |q|). Raises
+    SingularGeometryError when |q| < 1e-9: the axle is normal to the ground (the wheel
+    lies flat) and the contact is a circle, not a point."""
+    na = n0 * a0 + n1 * a1 + n2 * a2
+    q0, q1, q2 = n0 - na * a0, n1 - na * a1, n2 - na * a2
+    size = math.sqrt(q0 * q0 + q1 * q1 + q2 * q2)
+    if size < 1e-9:
+        raise SingularGeometryError(
+            "torus contact: the axle is normal to the ground (wheel lying flat), "
+            "the contact is a circle, not a point"
+        )
+    return q0, q1, q2, size
 
 
 def _unit3(name: str, a: ArrayLike) -> Vec:
@@ -179,13 +197,8 @@ def _residual_jacobian(
         p, E, (M, K, T) = ground.frame_and_forms(float(uv[0]), float(uv[1]))
         P = p.f
     x, y, n = E[:, 0], E[:, 1], E[:, 2]
-    n_perp = n - float(n @ a) * a
-    ne = math.sqrt(float(n_perp @ n_perp))
-    if ne < 1e-9:
-        raise SingularGeometryError(
-            "torus contact: the axle is normal to the ground (wheel lying flat), "
-            "the contact is a circle, not a point"
-        )
+    *q, ne = axle_normal_part(*(float(v) for v in n), *(float(v) for v in a))
+    n_perp = np.array(q)
     e = n_perp / ne
     d = c - (r2 / ne) * n_perp - P
     r = np.array([float(x @ d), float(y @ d)])
@@ -291,14 +304,7 @@ def graph_newton(ground: GraphSurface, c: Vec, a: Vec, r2: float, x: float, y: f
         h, hx, hy, hxx, hxy, hyy = hp(x, y)
         W = math.sqrt(1.0 + hx * hx + hy * hy)
         n0, n1, n2 = -hx / W, -hy / W, 1.0 / W
-        na = n0 * ax + n1 * ay + n2 * az
-        p0, p1, p2 = n0 - na * ax, n1 - na * ay, n2 - na * az
-        ne = math.sqrt(p0 * p0 + p1 * p1 + p2 * p2)
-        if ne < 1e-9:
-            raise SingularGeometryError(
-                "torus contact: the axle is normal to the ground (wheel lying flat), "
-                "the contact is a circle, not a point"
-            )
+        p0, p1, p2, ne = axle_normal_part(n0, n1, n2, ax, ay, az)
         e0, e1, e2 = p0 / ne, p1 / ne, p2 / ne
         d0, d1, d2 = cx - r2 * e0 - x, cy - r2 * e1 - y, cz - r2 * e2 - h
         r_x, r_y = d0 + hx * d2, d1 + hy * d2
@@ -365,14 +371,8 @@ def _plane_contact(r1: float, r2: float, ground: Plane, c: Vec, a: Vec) -> Conta
     the normal is the plane's, Q = C - r2 e(n), P = Q - n n.(Q - origin)."""
     n = _cross(ground.e1, ground.e2)
     n /= math.sqrt(float(n @ n))
-    n_perp = n - float(n @ a) * a
-    ne = math.sqrt(float(n_perp @ n_perp))
-    if ne < 1e-9:
-        raise SingularGeometryError(
-            "torus contact: the axle is normal to the ground (wheel lying flat), "
-            "the contact is a circle, not a point"
-        )
-    Q = c - (r2 / ne) * n_perp
+    *q, ne = axle_normal_part(*(float(v) for v in n), *(float(v) for v in a))
+    Q = c - (r2 / ne) * np.array(q)
     h = float(n @ (Q - ground.origin))
     P = Q - h * n
     t = _cross(n, a)
@@ -507,14 +507,7 @@ def _fast_contact(r1: float, r2: float, ground: Plane | GraphSurface, law: Conta
                       float(e1[0] * e2[1] - e1[1] * e2[0]))  # fmt: skip
         nn = math.sqrt(n0 * n0 + n1 * n1 + n2 * n2)
         n0, n1, n2 = n0 / nn, n1 / nn, n2 / nn
-        d = n0 * a0 + n1 * a1 + n2 * a2
-        q0, q1, q2 = n0 - d * a0, n1 - d * a1, n2 - d * a2
-        ne = math.sqrt(q0 * q0 + q1 * q1 + q2 * q2)
-        if ne < 1e-9:
-            raise SingularGeometryError(
-                "torus contact: the axle is normal to the ground (wheel lying flat), "
-                "the contact is a circle, not a point"
-            )
+        q0, q1, q2, ne = axle_normal_part(n0, n1, n2, a0, a1, a2)
         k = r2 / ne
         Q0, Q1, Q2 = c0 - k * q0, c1 - k * q1, c2 - k * q2
         h = n0 * (Q0 - float(o[0])) + n1 * (Q1 - float(o[1])) + n2 * (Q2 - float(o[2]))

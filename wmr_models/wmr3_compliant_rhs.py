@@ -34,7 +34,7 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from wmr_models.compliant_contact import graph_newton, torus_contact_point
+from wmr_models.compliant_contact import axle_normal_part, graph_newton, torus_contact_point
 from wmr_models.errors import SingularGeometryError
 from wmr_models.surfaces import GraphSurface, Plane, Surface
 from wmr_models.traction import combined_slip_traction
@@ -180,12 +180,8 @@ class CompliantRHS:
     def _point(self, i: int, c: Vec, a: Vec):
         if self._plane is not None:
             o, n = self._plane
-            na = float(n @ a)
-            e = n - na * a
-            ne = math.sqrt(float(e @ e))
-            if ne < 1e-9:
-                raise SingularGeometryError("torus contact: the axle is normal to the ground")
-            Q = c - (self.r2 / ne) * e
+            *e, ne = axle_normal_part(*(float(v) for v in n), *(float(v) for v in a))
+            Q = c - (self.r2 / ne) * np.array(e)
             hq = float(n @ (Q - o))
             return Q - hq * n, n, hq * n
         if self._graph:
