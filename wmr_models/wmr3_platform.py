@@ -43,8 +43,10 @@ of the actuators and contact forces minus the joint dampers' dissipation
 
 from __future__ import annotations
 
+import functools
 import math
-from typing import NamedTuple
+from collections.abc import Callable
+from typing import NamedTuple, TypeVar
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -68,6 +70,7 @@ __all__ = [
     "evaluate_platform",
     "initial_platform_state",
     "mass_and_forces",
+    "per_records",
     "platform_accelerations",
     "platform_kinematics",
     "power_balance",
@@ -79,6 +82,7 @@ Vec = NDArray[np.float64]
 #: Number of coordinates q (and rates s).
 N_Q = 12
 N_BODIES = 5  # platform, wheels 1-3, steering link
+T = TypeVar("T")
 _ACT = (6, 7, 11)
 
 
@@ -117,23 +121,35 @@ class WheelKinematics(NamedTuple):
     w: Vec
 
 
-_BODY_INERTIAS: dict = {}
+def per_records(fn: Callable[[WMR3Geometry, WMR3Inertia], T]
+                ) -> Callable[[WMR3Geometry, WMR3Inertia], T]:
+    """``fn(geom, inertia)`` computed once per pair of record objects (both frozen; keyed
+    on their identity, as they hold arrays and do not hash), for constants derived from
+    the records on a hot path; at most 64 pairs are kept."""
+    cache: dict = {}
+
+    @functools.wraps(fn)
+    def cached(geom: WMR3Geometry, inertia: WMR3Inertia) -> T:
+        hit = cache.get((id(geom), id(inertia)))
+        if hit is not None and hit[0] is geom and hit[1] is inertia:
+            return hit[2]
+        value = fn(geom, inertia)
+        if len(cache) > 64:
+            cache.clear()
+        cache[(id(geom), id(inertia))] = (geom, inertia, value)
+        return value
+
+    return cached
 
 
-def _body_inertias(geom: WMR3Geometry, inertia: WMR3Inertia) -> Vec:
+@per_records
+def _body_inertias(geom: WMR3Geometry, inertia: WMR3Inertia) -> tuple[Vec, Vec]:
     """(5, 3, 3) inertias in the body frames (platform, wheels 1-3, steering link) and the
-    masses (5,), computed once per (geom, inertia) pair (both frozen records)."""
-    key = (id(geom), id(inertia))
-    hit = _BODY_INERTIAS.get(key)
-    if hit is not None and hit[0] is geom and hit[1] is inertia:
-        return hit[2], hit[3]
+    masses (5,)."""
     Js = inertia.steering_inertia
     Ib = np.array([inertia.plate_inertia(geom), geom.wheel.inertia, geom.wheel.inertia,
                    geom.wheel.inertia, np.diag([Js / 2, Js / 2, Js])])  # fmt: skip
-    if len(_BODY_INERTIAS) > 64:
-        _BODY_INERTIAS.clear()
-    _BODY_INERTIAS[key] = (geom, inertia, Ib, _masses(geom, inertia))
-    return Ib, _BODY_INERTIAS[key][3]
+    return Ib, _masses(geom, inertia)
 
 
 def _cross_rows(a: Vec, b: Vec) -> Vec:

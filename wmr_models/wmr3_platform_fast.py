@@ -31,7 +31,7 @@ from numpy.typing import NDArray
 
 from wmr_models.errors import ParameterError
 from wmr_models.wmr3 import WMR3Geometry, WMR3Inertia
-from wmr_models.wmr3_platform import N_Q, PlatformKinematics
+from wmr_models.wmr3_platform import N_Q, PlatformKinematics, per_records
 
 __all__ = ["PlatformState"]
 
@@ -55,14 +55,9 @@ class _Constants(NamedTuple):
     g: float
 
 
-_CONSTANTS: dict = {}
-
-
+@per_records
 def _constants(geom: WMR3Geometry, inertia: WMR3Inertia) -> _Constants:
-    key = (id(geom), id(inertia))
-    hit = _CONSTANTS.get(key)
-    if hit is not None and hit[0] is geom and hit[1] is inertia:
-        return hit[2]
+    """The records' numbers that PlatformState reads, as floats and tuples."""
     Iw = np.asarray(geom.wheel.inertia, dtype=float)
     if not (Iw[1, 1] == Iw[2, 2] and np.count_nonzero(Iw - np.diag(np.diag(Iw))) == 0):
         raise ParameterError("wheel inertia", "not diag(I_a, I_d, I_d)",
@@ -75,9 +70,6 @@ def _constants(geom: WMR3Geometry, inertia: WMR3Inertia) -> _Constants:
                    tuple(float(r) for r in inertia.rotor_inertias),
                    float(inertia.tilt_stiffness), float(inertia.tilt_damping),
                    float(inertia.steering_damping), float(inertia.gravity))  # fmt: skip
-    if len(_CONSTANTS) > 64:
-        _CONSTANTS.clear()
-    _CONSTANTS[key] = (geom, inertia, c)
     return c
 
 
